@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(stitchsim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+option(STITCHSIM_NATIVE "Compile for the build machine's instruction set (-march=native)" OFF)
+option(STITCHSIM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(STITCHSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(STITCHSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(STITCHSIM_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(STITCHSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(GSL REQUIRED)
+
+# Dependencies point one way: app -> calibration -> verification -> io -> core.
+add_subdirectory(core)
+add_subdirectory(io)
+add_subdirectory(verification)
+add_subdirectory(calibration)
+add_subdirectory(app)
+if(STITCHSIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(STITCHSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,201 @@
+#include "app/commands.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "core/error.h"
+#include "core/explicit_solver.h"
+#include "core/mass_scaling.h"
+#include "core/modal.h"
+#include "core/scene.h"
+#include "io/json.h"
+#include "io/run_output.h"
+#include "io/scene_reader.h"
+#include "verification/suite.h"
+
+namespace stitchsim::app {
+
+namespace {
+
+bool WantsHelp(const Args& a) {
+  for (const std::string& s : a)
+    if (s == "--help" || s == "-h") return true;
+  return false;
+}
+
+// Value of option `name` at position i (advances i); UsageError when missing.
+std::string OptionValue(const Args& a, std::size_t* i, const std::string& name) {
+  if (*i + 1 >= a.size()) throw UsageError{"option " + name + " needs a value"};
+  return a[++*i];
+}
+
+}  // namespace
+
+int Verify(const Args& args) {
+  if (WantsHelp(args)) {
+    std::puts(
+        "usage: stitchsim verify [--case NAME]... [--json FILE] [--list]\n"
+        "Runs the default verification suite (or the named cases) and prints one row per check:\n"
+        "case, quantity, expected (oracle or cited value), got, relative error, tolerance,\n"
+        "wall time [s], PASS/FAIL. --json writes the rows as a JSON array of objects with keys\n"
+        "case, quantity, expected, got, rel_error, tolerance, pass, wall_s.\n"
+        "Exit code 1 when any check fails.");
+    return kOk;
+  }
+  std::vector<std::string> only;
+  std::string json;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--case") {
+      only.push_back(OptionValue(args, &i, "--case"));
+    } else if (args[i] == "--json") {
+      json = OptionValue(args, &i, "--json");
+    } else if (args[i] == "--list") {
+      for (const VerificationCase& c : DefaultSuite())
+        std::printf("%-16s %s\n", c.name.c_str(), c.summary.c_str());
+      return kOk;
+    } else {
+      throw UsageError{"unknown argument '" + args[i] + "'"};
+    }
+  }
+  for (const std::string& name : only) {
+    bool found = false;
+    for (const VerificationCase& c : DefaultSuite()) found = found || c.name == name;
+    if (!found) {
+      std::string known;
+      for (const VerificationCase& c : DefaultSuite()) known += " " + c.name;
+      throw UsageError{"unknown case '" + name + "'; cases:" + known};
+    }
+  }
+  std::vector<CheckRow> rows;
+  for (const VerificationCase& c : DefaultSuite()) {
+    bool run = only.empty();
+    for (const std::string& name : only) run = run || c.name == name;
+    if (!run) continue;
+    std::fprintf(stderr, "stitchsim verify: %s ...\n", c.name.c_str());
+    std::vector<CheckRow> r = c.run();
+    rows.insert(rows.end(), r.begin(), r.end());
+  }
+  std::fputs(FormatTable(rows).c_str(), stdout);
+  if (!json.empty()) WriteFileAtomic(json, RowsToJson(rows));
+  for (const CheckRow& r : rows)
+    if (!r.pass) return kFailed;
+  return kOk;
+}
+
+int Modes(const Args& args) {
+  if (WantsHelp(args)) {
+    std::puts(
+        "usage: stitchsim modes SCENE [--count K] [--json FILE]\n"
+        "Small-vibration modes about the scene's prestressed initial state (tangent stiffness\n"
+        "with material and geometric parts, lumped mass, constrained DOFs removed). Prints the\n"
+        "first K (default 10) distinct transverse frequencies [Hz]; a degenerate pair (two\n"
+        "transverse directions) counts once. --json writes {scene, dofs, transverse_hz: [...]}.");
+    return kOk;
+  }
+  std::string scene_path, json;
+  int count = 10;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--count") {
+      const std::string v = OptionValue(args, &i, "--count");
+      try {
+        count = std::stoi(v);
+      } catch (...) {
+        count = 0;
+      }
+      if (count < 1) throw UsageError{"--count " + v + ": must be an integer >= 1"};
+    } else if (args[i] == "--json") {
+      json = OptionValue(args, &i, "--json");
+    } else if (!args[i].empty() && args[i][0] == '-') {
+      throw UsageError{"unknown option '" + args[i] + "'"};
+    } else if (scene_path.empty()) {
+      scene_path = args[i];
+    } else {
+      throw UsageError{"more than one scene given"};
+    }
+  }
+  if (scene_path.empty()) throw UsageError{"no scene file given"};
+  SceneSpec scene = ReadScene(scene_path);
+  scene.initial.clear();
+  const Model model = BuildModel(scene);
+  const ModalResult m = ComputeModes(model);
+  std::printf("scene %s: %d free DOFs in %d independent blocks\n", scene.name.c_str(), m.num_dofs,
+              m.num_blocks);
+  std::printf("%4s  %18s\n", "n", "frequency_Hz");
+  const int shown = std::min<int>(count, static_cast<int>(m.transverse_frequencies.size()));
+  for (int k = 0; k < shown; ++k) std::printf("%4d  %18.10g\n", k + 1, m.transverse_frequencies[k]);
+  if (!json.empty()) {
+    JsonWriter j;
+    j.BeginObject().Field("scene", scene.name).Field("dofs", m.num_dofs);
+    j.Key("transverse_hz").BeginArray();
+    for (int k = 0; k < shown; ++k) j.Value(m.transverse_frequencies[k]);
+    j.EndArray().EndObject();
+    WriteFileAtomic(json, j.str() + "\n");
+  }
+  return kOk;
+}
+
+int Run(const Args& args) {
+  if (WantsHelp(args)) {
+    std::puts(
+        "usage: stitchsim run SCENE --out DIR [--quiet]\n"
+        "Explicit central-difference run of the scene. Writes into DIR:\n"
+        "  history.csv   time [s], energies [J], balance error, reactions [N], probe u [m], v "
+        "[m/s]\n"
+        "  summary.json  status, increments, added mass, final energies, quasi-static ratios\n"
+        "  chain.pvd + vtk/chain_*.vtp   snapshots for ParaView\n"
+        "A progress line goes to stderr every 2 s (not with --quiet). Exit code 1 when the run\n"
+        "stopped early (unstable, non-finite); the outputs written so far stay valid.");
+    return kOk;
+  }
+  std::string scene_path, out;
+  bool quiet = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--out") {
+      out = OptionValue(args, &i, "--out");
+    } else if (args[i] == "--quiet") {
+      quiet = true;
+    } else if (!args[i].empty() && args[i][0] == '-') {
+      throw UsageError{"unknown option '" + args[i] + "'"};
+    } else if (scene_path.empty()) {
+      scene_path = args[i];
+    } else {
+      throw UsageError{"more than one scene given"};
+    }
+  }
+  if (scene_path.empty()) throw UsageError{"no scene file given"};
+  if (out.empty()) throw UsageError{"--out DIR is required"};
+  SceneSpec scene = ReadScene(scene_path);
+  Model model = BuildModel(scene);
+  const MassScalingReport mass = ApplyMassScaling(model, scene.mass_scaling);
+  ExplicitSettings settings = scene.solver;
+  settings.output_interval = scene.output.history_interval > 0.0 ? scene.output.history_interval
+                                                                 : settings.duration / 1000.0;
+  if (!quiet)
+    settings.progress = [](const std::string& s) { std::fprintf(stderr, "  %s\n", s.c_str()); };
+  ExplicitSolver solver(model, settings);
+  RunOutput output(out, model, scene);
+  solver.AddObserver([&](const StepInfo& s) { output.Observe(s); });
+  const RunResult r = solver.Run();
+  output.Finish(r, mass);
+  for (const std::string& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  std::printf("scene %s: %s after %ld steps, t = %.6e s (dt %.4e .. %.4e s, critical %s)\n",
+              scene.name.c_str(), ToString(r.status), r.steps, r.end_time, r.dt_min, r.dt_max,
+              r.critical_element.c_str());
+  std::printf("mass %.6e kg, added by scaling %.6e kg (%.3g %%)\n", mass.mass_after,
+              mass.added_mass, 100.0 * mass.added_fraction);
+  const EnergyLedger& L = r.ledger;
+  std::printf("energy [J]: internal %.6e  kinetic %.6e  viscous %.6e  external work %.6e\n",
+              L.internal, L.kinetic, L.viscous, L.external_work);
+  std::printf("balance error: final %.3e, max %.3e of the largest energy %.6e J\n",
+              L.relative_error(), r.max_relative_error, L.largest);
+  std::printf("wall %.3f s; outputs in %s\n", r.wall_seconds, out.c_str());
+  if (r.status != RunStatus::kCompleted) {
+    std::fprintf(stderr, "stitchsim run: %s\n", r.message.c_str());
+    return kFailed;
+  }
+  return kOk;
+}
+
+}  // namespace stitchsim::app

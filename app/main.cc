@@ -1,0 +1,61 @@
+// stitchsim: the command line. Thin by design: parse, dispatch, print.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "app/commands.h"
+#include "core/error.h"
+
+namespace {
+
+constexpr const char* kUsageText =
+    "stitchsim: explicit truss-chain (yarn) dynamics with analytical oracles\n"
+    "\n"
+    "usage: stitchsim <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  verify [--case NAME] [--json FILE] [--list]\n"
+    "                     run the verification suite and print one row per check\n"
+    "  modes SCENE [--count K] [--json FILE]\n"
+    "                     transverse natural frequencies of a scene's chains [Hz]\n"
+    "  run SCENE --out DIR [--quiet]\n"
+    "                     explicit dynamic run: history.csv, summary.json, VTK (ParaView)\n"
+    "  help, --help       this text; `stitchsim <command> --help` for one command\n"
+    "\n"
+    "Units are SI (m, kg, s, N, Pa, J) in every output; scene keys name their unit.\n"
+    "exit codes: 0 ok, 1 a check failed or a run stopped early, 2 bad command line,\n"
+    "            3 bad input file or setting, 4 internal error\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace stitchsim::app;
+  if (argc < 2) {
+    std::fputs(kUsageText, stderr);
+    return kUsage;
+  }
+  const std::string cmd = argv[1];
+  Args args(argv + 2, argv + argc);
+  try {
+    if (cmd == "help" || cmd == "--help" || cmd == "-h") {
+      std::fputs(kUsageText, stdout);
+      return kOk;
+    }
+    if (cmd == "verify") return Verify(args);
+    if (cmd == "modes") return Modes(args);
+    if (cmd == "run") return Run(args);
+    std::fprintf(stderr, "stitchsim: unknown command '%s'\n\n%s", cmd.c_str(), kUsageText);
+    return kUsage;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "stitchsim %s: %s (see stitchsim %s --help)\n", cmd.c_str(),
+                 e.message.c_str(), cmd.c_str());
+    return kUsage;
+  } catch (const stitchsim::Error& e) {
+    std::fprintf(stderr, "stitchsim %s: error: %s\n", cmd.c_str(), e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "stitchsim %s: internal error: %s\n", cmd.c_str(), e.what());
+    return kInternal;
+  }
+}

@@ -1,0 +1,4 @@
+# bench: Google Benchmark kernels (not part of ctest; speed is measured here, not in tests).
+find_package(benchmark REQUIRED)
+add_executable(bench_truss bench_truss.cc)
+target_link_libraries(bench_truss PRIVATE stitchsim_core benchmark::benchmark)

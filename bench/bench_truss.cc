@@ -1,0 +1,79 @@
+// Google Benchmark: the truss force kernel and one full explicit step (forces + update +
+// ledger) for straight prestressed chains of 1e3 .. 1e6 elements. The counter per_elem_step is
+// wall time per element and step. Run: ./stitchsim bench  (or build/release/bench/bench_truss)
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "core/explicit_solver.h"
+#include "core/scene.h"
+
+namespace stitchsim {
+namespace {
+
+// A Table 5.5-like chain (E = 73 GPa, rho = 1153 kg/m^3, A = 0.785 mm^2), 1 mm elements,
+// prestrain 1e-3, both ends fixed, started in a transverse sine so that the forces are general.
+Model Chain(int elements) {
+  SceneSpec s;
+  ChainSpec c;
+  c.name = "yarn";
+  c.end = {1e-3 * elements, 0.0, 0.0};
+  c.elements = elements;
+  c.material = {73e9, 1153.0, 0.785e-6};
+  c.prestrain = 1e-3;
+  s.chains.push_back(c);
+  s.boundaries.push_back({"yarn.start", {true, true, true}});
+  s.boundaries.push_back({"yarn.end", {true, true, true}});
+  s.initial.push_back({InitialFieldSpec::Quantity::kDisplacement,
+                       InitialFieldSpec::Shape::kSine,
+                       "yarn",
+                       {0, 1, 1},
+                       1e-4,
+                       3,
+                       0.0});
+  return BuildModel(s);
+}
+
+void BM_TrussForces(benchmark::State& state) {
+  Model m = Chain(static_cast<int>(state.range(0)));
+  double e = 0.0;
+  for (auto _ : state) {
+    e += m.trusses[0].AddInternalForces(m.nodes);
+    benchmark::DoNotOptimize(e);
+    benchmark::ClobberMemory();
+  }
+  // Inverted per-iteration rate: seconds per element-step, printed in ns.
+  state.counters["per_elem_step"] = benchmark::Counter(
+      static_cast<double>(state.range(0)),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_TrussForces)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMicrosecond);
+
+// One benchmark iteration = a run of kSteps explicit steps (the solver's whole loop: force
+// assembly, constraints, fused velocity/position update with kinetic energy and powers, energy
+// ledger and guard, stable-increment refresh every 100 steps).
+void BM_ExplicitStep(benchmark::State& state) {
+  constexpr long kSteps = 200;
+  const int n = static_cast<int>(state.range(0));
+  Model m = Chain(n);
+  ExplicitSettings s;
+  s.duration = 1.0;
+  s.max_steps = kSteps;
+  for (auto _ : state) {
+    ExplicitSolver solver(m, s);
+    const RunResult r = solver.Run();
+    benchmark::DoNotOptimize(r.ledger.total);
+  }
+  state.counters["per_elem_step"] = benchmark::Counter(
+      static_cast<double>(n) * kSteps,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ExplicitStep)
+    ->RangeMultiplier(10)
+    ->Range(1000, 1000000)
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace stitchsim
+
+BENCHMARK_MAIN();

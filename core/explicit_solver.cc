@@ -1,0 +1,344 @@
+#include "core/explicit_solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "core/error.h"
+
+namespace stitchsim {
+
+const char* ToString(RunStatus s) {
+  switch (s) {
+    case RunStatus::kCompleted:
+      return "completed";
+    case RunStatus::kUnstable:
+      return "unstable";
+    case RunStatus::kNonFinite:
+      return "non-finite";
+    case RunStatus::kStepLimit:
+      return "step-limit";
+  }
+  return "?";
+}
+
+ExplicitSolver::ExplicitSolver(Model& model, ExplicitSettings settings)
+    : model_(model), settings_(std::move(settings)), op_(model) {
+  if (!(settings_.duration > 0.0) || !std::isfinite(settings_.duration))
+    throw Error("duration = " + std::to_string(settings_.duration) + " s: must be > 0");
+  if (!(settings_.safety_factor > 0.0) || !std::isfinite(settings_.safety_factor))
+    throw Error("safety_factor = " + std::to_string(settings_.safety_factor) + ": must be > 0");
+  if (settings_.dt_update_interval < 1) throw Error("dt_update_interval must be >= 1");
+  if (!(settings_.energy_guard > 0.0)) throw Error("energy_guard must be > 0");
+  for (const ConstrainedDof& c : model_.constraints)
+    if (c.dof < 0 || c.dof > 2 || c.node < 0 || c.node >= static_cast<int>(model_.nodes.size()))
+      throw Error("constraint on node " + std::to_string(c.node) + " dof " + std::to_string(c.dof) +
+                  ": out of range");
+}
+
+double ExplicitSolver::StableTimeIncrement(RunResult* r) const {
+  double dt = std::numeric_limits<double>::infinity();
+  for (const TrussGroup& g : model_.trusses) {
+    const StableIncrement s = g.ComputeStableIncrement(model_.nodes);
+    if (s.dt < dt) {
+      dt = s.dt;
+      if (r) {
+        r->critical_element = g.name() + "[" + std::to_string(s.element) + "]";
+        r->critical_dt = s.dt;
+      }
+    }
+  }
+  for (const ForceContributor* c : op_.contributors()) {
+    const double dc = c->StableIncrement(model_);
+    if (dc < dt) {
+      dt = dc;
+      if (r) {
+        r->critical_element = "force contributor";
+        r->critical_dt = dc;
+      }
+    }
+  }
+  return settings_.safety_factor * dt;
+}
+
+void ExplicitSolver::StartVelocities(double dt_next) {
+  // v_(-1/2) = v_0 - dt_1/2 a_0, so that the first regular update gives v_(1/2) = v_0 + dt_1/2 a_0
+  // and v at t_0 (the average) is v_0.
+  Nodes& n = model_.nodes;
+  std::vector<double> constrained_v0;
+  for (const ConstrainedDof& c : model_.constraints) constrained_v0.push_back(n.v[c.dof][c.node]);
+  const double alpha = model_.damping_alpha;
+  for (int d = 0; d < 3; ++d) {
+    const double g = model_.gravity[d];
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const double a = n.f[d][i] * n.inv_mass[i] + g - alpha * n.v[d][i];
+      n.v[d][i] -= 0.5 * dt_next * a;
+    }
+  }
+  // Constrained DOFs keep v_0: ApplyConstraints imposes their motion.
+  for (std::size_t k = 0; k < model_.constraints.size(); ++k)
+    n.v[model_.constraints[k].dof][model_.constraints[k].node] = constrained_v0[k];
+}
+
+double ExplicitSolver::ApplyConstraints(double t, double dt_avg, double half_prev, double dt_next) {
+  Nodes& n = model_.nodes;
+  const double alpha = model_.damping_alpha;
+  double power = 0.0;
+  reactions_.resize(model_.constraints.size());
+  for (std::size_t k = 0; k < model_.constraints.size(); ++k) {
+    const ConstrainedDof& c = model_.constraints[k];
+    const int i = c.node, d = c.dof;
+    double v_target = 0.0;
+    if (c.prescribed)
+      v_target = c.magnitude * (c.amplitude.Value(t + dt_next) - c.amplitude.Value(t)) / dt_next;
+    const double vm = n.v[d][i];
+    const double a_req = (v_target - vm) / dt_avg;
+    const double m = n.mass[i];
+    const double f_free = n.f[d][i] + m * (model_.gravity[d] - alpha * vm);
+    const double r = m * a_req - f_free;
+    n.f[d][i] += r;
+    reactions_[k] = r;
+    power += r * (vm + half_prev * a_req);
+  }
+  return power;
+}
+
+void ExplicitSolver::EnforceConstrainedPositions(double t_next) {
+  Nodes& n = model_.nodes;
+  for (const ConstrainedDof& c : model_.constraints) {
+    const double a1 = c.prescribed ? c.amplitude.Value(t_next) : 0.0;
+    n.u[c.dof][c.node] = c.u_initial + c.magnitude * a1;
+  }
+}
+
+double ExplicitSolver::LoadPower(double half_prev) const {
+  // v_n at a loaded node, from the same formula the update uses.
+  const Nodes& n = model_.nodes;
+  double p = 0.0;
+  for (std::size_t k = 0; k < model_.loads.size(); ++k) {
+    const int i = model_.loads[k].node;
+    for (int d = 0; d < 3; ++d) {
+      const double vm = n.v[d][i];
+      const double a = n.f[d][i] * n.inv_mass[i] + model_.gravity[d] - model_.damping_alpha * vm;
+      p += op_.load_forces()[k][d] * (vm + half_prev * a);
+    }
+  }
+  return p;
+}
+
+void ExplicitSolver::UpdateNodes(double dt_avg, double half_prev, double dt_next,
+                                 bool advance_positions, double* kinetic2, double* gravity_power,
+                                 double* damping_power) {
+  Nodes& n = model_.nodes;
+  const std::size_t count = n.size();
+  const double alpha = model_.damping_alpha;
+  const double* __restrict m = n.mass.data();
+  const double* __restrict im = n.inv_mass.data();
+  double ke2 = 0.0, pg = 0.0, pd = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    const double g = model_.gravity[d];
+    const double* __restrict f = n.f[d].data();
+    double* __restrict v = n.v[d].data();
+    double* __restrict u = n.u[d].data();
+    if (advance_positions) {
+#pragma omp simd reduction(+ : ke2, pg, pd)
+      for (std::size_t i = 0; i < count; ++i) {
+        const double vm = v[i];
+        const double a = f[i] * im[i] + g - alpha * vm;
+        const double vp = vm + dt_avg * a;
+        const double vn = vm + half_prev * a;
+        ke2 += m[i] * vn * vn;
+        pg += m[i] * g * vn;
+        pd += alpha * m[i] * vm * vn;
+        v[i] = vp;
+        u[i] += dt_next * vp;
+      }
+    } else {
+      double* __restrict vo = v_output_[d].data();
+#pragma omp simd reduction(+ : ke2, pg, pd)
+      for (std::size_t i = 0; i < count; ++i) {
+        const double vm = v[i];
+        const double a = f[i] * im[i] + g - alpha * vm;
+        const double vp = vm + dt_avg * a;
+        const double vn = vm + half_prev * a;
+        ke2 += m[i] * vn * vn;
+        pg += m[i] * g * vn;
+        pd += alpha * m[i] * vm * vn;
+        v[i] = vp;
+        vo[i] = vn;
+      }
+    }
+  }
+  *kinetic2 = ke2;
+  *gravity_power = pg;
+  *damping_power = pd;
+}
+
+void ExplicitSolver::AdvancePositions(double dt_next) {
+  Nodes& n = model_.nodes;
+  for (int d = 0; d < 3; ++d) {
+    double* __restrict u = n.u[d].data();
+    const double* __restrict v = n.v[d].data();
+#pragma omp simd
+    for (std::size_t i = 0; i < n.size(); ++i) u[i] += dt_next * v[i];
+  }
+}
+
+RunResult ExplicitSolver::Run() {
+  using Clock = std::chrono::steady_clock;
+  const auto wall_start = Clock::now();
+  RunResult r;
+  Nodes& n = model_.nodes;
+  if (n.size() == 0) throw Error("the model has no nodes");
+  for (std::size_t i = 0; i < n.size(); ++i)
+    if (!(n.mass[i] > 0.0))
+      throw Error("node " + std::to_string(i) + " has no mass: every node needs an element");
+  if (settings_.safety_factor > 1.0) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "safety_factor = %g > 1: the increment exceeds the element stable limit; the "
+                  "energy guard will stop the run if it goes unstable",
+                  settings_.safety_factor);
+    r.warnings.push_back(buf);
+  }
+  for (ConstrainedDof& c : model_.constraints) c.u_initial = n.u[c.dof][c.node];
+  for (int d = 0; d < 3; ++d) v_output_[d].assign(n.size(), 0.0);
+
+  double dt_next = StableTimeIncrement(&r);
+  if (!(dt_next > 0.0) || !std::isfinite(dt_next))
+    throw Error("no finite stable increment: the model has no elements");
+  r.dt_initial = dt_next;
+  r.dt_min = r.dt_max = dt_next;
+
+  EnergyLedger L;
+  double e0 = 0.0;  // E_total at t = 0
+  double p_ext_prev = 0.0, p_vis_prev = 0.0;
+  double t = 0.0, dt_prev = 0.0;
+  double next_output = 0.0;
+  long step = 0;
+  constexpr int kGuardLag = 5;
+  double rel_history[kGuardLag];  // relative errors of the last kGuardLag steps
+  std::fill(rel_history, rel_history + kGuardLag, 0.0);
+  auto last_progress = wall_start;
+  const double t_end = settings_.duration;
+
+  while (true) {
+    const bool last = t >= t_end * (1.0 - 1e-14);
+    if (last) dt_next = dt_prev;  // the final "update" only yields v_n for the ledger
+    if (!last && t + dt_next > t_end) dt_next = t_end - t;
+
+    const SemiDiscreteOperator::Energies e = op_.Assemble(t);
+    const bool first = step == 0;
+    if (first) StartVelocities(dt_next);
+    const double dt_avg = first ? dt_next : 0.5 * (dt_prev + dt_next);
+    // v_n = v_(n-1/2) + dt_n/2 a_n, the velocity at t_n also when the increment changes.
+    const double half_prev = 0.5 * (first ? dt_next : dt_prev);
+    const double p_react = ApplyConstraints(t, dt_avg, half_prev, dt_next);
+    const double p_load = LoadPower(half_prev);
+    const bool output = first || last || (settings_.output_interval > 0.0 && t >= next_output);
+    double ke2, p_grav, p_damp;
+    UpdateNodes(dt_avg, half_prev, dt_next, !output, &ke2, &p_grav, &p_damp);
+
+    // Ledger at t_n.
+    const double p_ext = p_react + p_load + p_grav;
+    if (!first) {
+      L.external_work += 0.5 * dt_prev * (p_ext_prev + p_ext);
+      L.viscous += 0.5 * dt_prev * (p_vis_prev + p_damp);
+    }
+    p_ext_prev = p_ext;
+    p_vis_prev = p_damp;
+    L.internal = e.internal;
+    L.contact = e.contributor;
+    L.kinetic = 0.5 * ke2;
+    L.frictional = 0.0;
+    for (const ForceContributor* c : op_.contributors()) L.frictional += c->DissipatedEnergy();
+    L.total = L.internal + L.kinetic + L.viscous + L.frictional + L.contact - L.external_work;
+    if (first) e0 = L.total;
+    L.balance_error = L.total - e0;
+    L.largest = std::max({L.largest, std::abs(L.internal), L.kinetic, std::abs(L.viscous),
+                          std::abs(L.frictional), std::abs(L.contact), std::abs(L.external_work)});
+    r.max_relative_error = std::max(r.max_relative_error, L.relative_error());
+
+    if (output) {
+      StepInfo info{step, t, dt_next, &L, &reactions_, &v_output_, last};
+      for (auto& obs : observers_) obs(info);
+      if (settings_.output_interval > 0.0) {
+        next_output += settings_.output_interval;
+        if (next_output <= t) next_output = t + settings_.output_interval;
+      }
+    }
+
+    // Guard: a non-finite state, or a balance error above the guard that is still growing
+    // (more than twice what it was kGuardLag steps before; an exact 0 then, as at t = 0, is no
+    // reference). An instability grows geometrically
+    // (at least x1.7 a step in energy once dt is 1 % above the limit), while the start of a
+    // ramp from rest has a large relative error on tiny energies that then falls, so it is not
+    // mistaken for one.
+    const double rel = L.relative_error();
+    const double rel_before = rel_history[step % kGuardLag];
+    rel_history[step % kGuardLag] = rel;
+    if (!std::isfinite(L.kinetic) || !std::isfinite(L.internal) || !std::isfinite(L.total)) {
+      r.status = RunStatus::kNonFinite;
+    } else if (settings_.guard_enabled && rel > settings_.energy_guard && rel_before > 0.0 &&
+               rel > 2.0 * rel_before) {
+      r.status = RunStatus::kUnstable;
+    }
+    if (r.status != RunStatus::kCompleted) {
+      char buf[600];
+      std::snprintf(buf, sizeof buf,
+                    "%s at step %ld, t = %.6e s: energy balance error %.3e of the largest energy "
+                    "%.3e J (guard %.3g); dt = %.4e s = %.3g x the smallest element limit %.4e s "
+                    "of element %s",
+                    r.status == RunStatus::kNonFinite ? "non-finite energy (NaN or Inf)"
+                                                      : "energy balance error grew past the guard",
+                    step, t, L.relative_error(), L.largest, settings_.energy_guard, dt_prev,
+                    settings_.safety_factor, r.critical_dt, r.critical_element.c_str());
+      r.message = buf;
+      break;  // the state has advanced past t_n: the last output written stays the last valid one
+    }
+    if (last) break;
+    if (settings_.max_steps > 0 && step + 1 >= settings_.max_steps) {
+      r.status = RunStatus::kStepLimit;
+      r.message = "stopped at the step limit " + std::to_string(settings_.max_steps);
+      break;
+    }
+
+    if (output) AdvancePositions(dt_next);
+    EnforceConstrainedPositions(t + dt_next);
+    t += dt_next;
+    dt_prev = dt_next;
+    ++step;
+    if (step % settings_.dt_update_interval == 0) {
+      dt_next = StableTimeIncrement(&r);
+      r.dt_min = std::min(r.dt_min, dt_next);
+      r.dt_max = std::max(r.dt_max, dt_next);
+    }
+
+    if (settings_.progress && (step & 1023) == 0) {
+      const auto now = Clock::now();
+      if (std::chrono::duration<double>(now - last_progress).count() >=
+          settings_.progress_seconds) {
+        last_progress = now;
+        const double wall = std::chrono::duration<double>(now - wall_start).count();
+        char buf[300];
+        std::snprintf(buf, sizeof buf,
+                      "step %ld  t = %.4e s (%.1f %%)  dt = %.3e s  balance %.2e  wall %.1f s, "
+                      "about %.0f s to go",
+                      step, t, 100.0 * t / t_end, dt_prev, L.relative_error(), wall,
+                      wall * (t_end - t) / std::max(t, 1e-300));
+        settings_.progress(buf);
+      }
+    }
+  }
+  if (r.status == RunStatus::kCompleted)
+    for (int d = 0; d < 3; ++d) n.v[d] = v_output_[d];  // leave v at t_end, not the half step
+  r.steps = step;
+  r.end_time = t;
+  r.ledger = L;
+  r.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  return r;
+}
+
+}  // namespace stitchsim

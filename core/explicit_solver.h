@@ -1,0 +1,106 @@
+#ifndef STITCHSIM_CORE_EXPLICIT_SOLVER_H_
+#define STITCHSIM_CORE_EXPLICIT_SOLVER_H_
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/energy.h"
+#include "core/model.h"
+#include "core/operator.h"
+
+namespace stitchsim {
+
+// Central-difference integration of M a = f_ext - f_int with lumped mass (ABAQUS/Explicit):
+//   v_(n+1/2) = v_(n-1/2) + (dt_n + dt_(n+1))/2 a_n,   u_(n+1) = u_n + dt_(n+1) v_(n+1/2),
+//   a_n = M^-1 (f_ext - f_int)(t_n, u_n) + g - alpha v_(n-1/2),
+// started with v_(1/2) = v_0 + dt_1/2 a_0. The increment is safety_factor times the smallest
+// element estimate (see TrussGroup), recomputed every dt_update_interval steps.
+struct ExplicitSettings {
+  double duration = 0.0;         // simulated time [s], > 0
+  double safety_factor = 0.9;    // dt = safety_factor * min_e dt_e; > 1 allowed with a warning
+  int dt_update_interval = 100;  // steps between recomputations of the stable increment
+  double energy_guard = 0.05;    // stop when |balance error| > energy_guard * largest energy
+                                 // and still growing (see Run)
+  bool guard_enabled = true;     // false: run on through instability (tests of the guard only)
+  double output_interval = 0.0;  // [s] between observer calls; 0 = only first and last step
+  long max_steps = 0;            // stop after this many steps; 0 = no limit
+  // Called on a long run about every progress_seconds of wall time.
+  std::function<void(const std::string&)> progress;
+  double progress_seconds = 2.0;
+};
+
+enum class RunStatus { kCompleted, kUnstable, kNonFinite, kStepLimit };
+
+// What the solver hands an observer at an output time t_n: model.nodes.u holds u_n while the
+// observer runs; the velocity at t_n (not the half step in nodes.v) is in *velocity.
+struct StepInfo {
+  long step = 0;
+  double time = 0.0;  // [s]
+  double dt = 0.0;    // increment about to be taken [s]
+  const EnergyLedger* ledger = nullptr;
+  // Reaction force of every model.constraints entry at t_n [N].
+  const std::vector<double>* reactions = nullptr;
+  const std::array<std::vector<double>, 3>* velocity = nullptr;  // v_n [m/s]
+  bool final = false;
+};
+
+struct RunResult {
+  RunStatus status = RunStatus::kCompleted;
+  std::string message;  // why the run stopped, when it did not complete
+  std::vector<std::string> warnings;
+  long steps = 0;
+  double end_time = 0.0;    // [s]
+  double dt_initial = 0.0;  // first increment [s]
+  // Smallest and largest stable increment chosen [s] (a last step shortened to end exactly at
+  // the duration is not counted).
+  double dt_min = 0.0, dt_max = 0.0;
+  std::string critical_element;     // "<group>[<element>]" with the smallest dt_e
+  double critical_dt = 0.0;         // its dt_e [s]
+  EnergyLedger ledger;              // at end_time
+  double max_relative_error = 0.0;  // largest |balance error| / largest energy over the run
+  double wall_seconds = 0.0;
+};
+
+class ExplicitSolver {
+ public:
+  ExplicitSolver(Model& model, ExplicitSettings settings);
+
+  void AddContributor(ForceContributor* c) { op_.AddContributor(c); }
+  void AddObserver(std::function<void(const StepInfo&)> f) { observers_.push_back(std::move(f)); }
+
+  // Integrates from t = 0 (the state in the model) to settings.duration, or until the guard
+  // stops it. Observers see t = 0, every output interval, and the last step taken.
+  RunResult Run();
+
+  // safety_factor * smallest element (and contributor) increment for the current state [s];
+  // fills result.critical_* with the element that sets it.
+  double StableTimeIncrement(RunResult* result) const;
+
+ private:
+  // One fused pass over the nodes: velocity update, kinetic energy and the powers of gravity
+  // and damping; positions advance by dt_next unless advance_positions is false.
+  void UpdateNodes(double dt_avg, double half_prev, double dt_next, bool advance_positions,
+                   double* kinetic2, double* gravity_power, double* damping_power);
+  void AdvancePositions(double dt_next);
+  // Constrained DOFs: sets nodes.f so the update gives the prescribed motion, stores the
+  // reactions and returns their power R . v_n.
+  double ApplyConstraints(double t, double dt_avg, double half_prev, double dt_next);
+  void EnforceConstrainedPositions(double t_next);
+  double LoadPower(double half_prev) const;
+  void StartVelocities(double dt_next);
+
+  Model& model_;
+  ExplicitSettings settings_;
+  SemiDiscreteOperator op_;
+  std::vector<std::function<void(const StepInfo&)>> observers_;
+  std::vector<double> reactions_;
+  std::array<std::vector<double>, 3> v_output_;  // v_n at output steps
+};
+
+const char* ToString(RunStatus s);
+
+}  // namespace stitchsim
+
+#endif  // STITCHSIM_CORE_EXPLICIT_SOLVER_H_

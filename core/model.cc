@@ -1,0 +1,32 @@
+#include "core/model.h"
+
+#include <algorithm>
+
+#include "core/error.h"
+
+namespace stitchsim {
+
+void Model::AssembleMass() {
+  std::fill(nodes.mass.begin(), nodes.mass.end(), 0.0);
+  for (const TrussGroup& g : trusses) g.AddLumpedMass(nodes);
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    nodes.inv_mass[i] = nodes.mass[i] > 0.0 ? 1.0 / nodes.mass[i] : 0.0;
+}
+
+double Model::TotalMass() const {
+  double m = 0.0;
+  for (double mi : nodes.mass) m += mi;
+  return m;
+}
+
+const std::vector<int>& Model::NodeSet(const std::string& name) const {
+  auto it = node_sets.find(name);
+  if (it == node_sets.end()) {
+    std::string known;
+    for (const auto& [k, v] : node_sets) known += (known.empty() ? "" : ", ") + k;
+    throw Error("unknown node set '" + name + "'; known sets: " + known);
+  }
+  return it->second;
+}
+
+}  // namespace stitchsim

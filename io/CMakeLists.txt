@@ -1,0 +1,7 @@
+# io: scene files (TOML) in, run outputs (CSV, JSON, VTK) out.
+add_library(stitchsim_io
+  json.cc
+  run_output.cc
+  scene_reader.cc
+)
+target_link_libraries(stitchsim_io PUBLIC stitchsim_core tomlplusplus::tomlplusplus)

@@ -1,0 +1,186 @@
+#include "io/run_output.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "core/error.h"
+#include "io/json.h"
+
+namespace stitchsim {
+
+namespace fs = std::filesystem;
+
+RunOutput::RunOutput(const std::string& dir, const Model& model, const SceneSpec& scene)
+    : dir_(dir), model_(model), scene_(scene) {
+  std::error_code ec;
+  fs::create_directories(fs::path(dir) / "vtk", ec);
+  if (ec) throw Error("cannot create output folder '" + dir + "': " + ec.message());
+  for (const std::string& set : scene.output.probes) {
+    for (int node : model.NodeSet(set)) {
+      probe_nodes_.push_back(node);
+      probe_names_.push_back(set + "[" + std::to_string(node) + "]");
+    }
+  }
+  const std::string path = (fs::path(dir) / "history.csv").string();
+  history_ = std::fopen(path.c_str(), "w");
+  if (!history_) throw Error("cannot write '" + path + "'");
+  std::fprintf(history_,
+               "time_s,step,dt_s,E_internal_J,E_kinetic_J,E_viscous_J,E_frictional_J,"
+               "E_contact_J,E_external_work_J,E_total_J,balance_error_J,balance_error_rel");
+  for (const std::string& label : model.constraint_labels)
+    std::fprintf(history_, ",R_%s_N", label.c_str());
+  for (const std::string& p : probe_names_)
+    std::fprintf(history_, ",%s_ux_m,%s_uy_m,%s_uz_m,%s_vx_m_s,%s_vy_m_s,%s_vz_m_s", p.c_str(),
+                 p.c_str(), p.c_str(), p.c_str(), p.c_str(), p.c_str());
+  std::fprintf(history_, "\n");
+  std::fflush(history_);
+  if (scene.output.vtk_frames > 0) vtk_interval_ = scene.solver.duration / scene.output.vtk_frames;
+}
+
+RunOutput::~RunOutput() {
+  if (history_) std::fclose(history_);
+}
+
+void RunOutput::Observe(const StepInfo& s) {
+  const EnergyLedger& L = *s.ledger;
+  std::fprintf(history_, "%.10e,%ld,%.6e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.6e,%.6e",
+               s.time, s.step, s.dt, L.internal, L.kinetic, L.viscous, L.frictional, L.contact,
+               L.external_work, L.total, L.balance_error, L.relative_error());
+  std::vector<double> sums(model_.constraint_labels.size(), 0.0);
+  for (std::size_t k = 0; k < model_.constraints.size() && k < s.reactions->size(); ++k)
+    if (model_.constraints[k].label >= 0) sums[model_.constraints[k].label] += (*s.reactions)[k];
+  for (double r : sums) std::fprintf(history_, ",%.10e", r);
+  const Nodes& n = model_.nodes;
+  for (int node : probe_nodes_)
+    std::fprintf(history_, ",%.12e,%.12e,%.12e,%.10e,%.10e,%.10e", n.u[0][node], n.u[1][node],
+                 n.u[2][node], (*s.velocity)[0][node], (*s.velocity)[1][node],
+                 (*s.velocity)[2][node]);
+  std::fprintf(history_, "\n");
+  std::fflush(history_);
+  ++history_lines_;
+  if (vtk_interval_ > 0.0 && (s.time >= next_vtk_ * (1.0 - 1e-12) || s.final)) {
+    WriteVtkFrame(s);
+    next_vtk_ += vtk_interval_;
+    if (next_vtk_ <= s.time) next_vtk_ = s.time + vtk_interval_;
+  }
+}
+
+void RunOutput::WriteVtkFrame(const StepInfo& s) {
+  const Nodes& n = model_.nodes;
+  std::ostringstream o;
+  o.precision(12);
+  int num_points = 0, num_lines = 0;
+  for (const TrussGroup& g : model_.trusses) {
+    for (const TrussGroup::Chain& c : g.chains()) {
+      num_points += c.num_elements + 1;
+      num_lines += c.num_elements;
+    }
+  }
+  o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
+       "byte_order=\"LittleEndian\">\n<PolyData>\n<Piece NumberOfPoints=\""
+    << num_points << "\" NumberOfLines=\"" << num_lines << "\">\n";
+  std::vector<int> nodes;
+  std::vector<int> conn;
+  std::vector<double> force, stress;
+  for (const TrussGroup& g : model_.trusses) {
+    const std::vector<double> N = g.AxialForces(n);
+    for (const TrussGroup::Chain& c : g.chains()) {
+      const int base = static_cast<int>(nodes.size());
+      for (int j = 0; j <= c.num_elements; ++j) nodes.push_back(c.first_node + j);
+      for (int j = 0; j < c.num_elements; ++j) {
+        conn.push_back(base + j);
+        conn.push_back(base + j + 1);
+        force.push_back(N[c.first_element + j]);
+        stress.push_back(N[c.first_element + j] / g.material().area);
+      }
+    }
+  }
+  auto vec_array = [&](const char* name, auto get) {
+    o << "<DataArray type=\"Float64\" Name=\"" << name
+      << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+    for (int i : nodes) o << get(0, i) << ' ' << get(1, i) << ' ' << get(2, i) << '\n';
+    o << "</DataArray>\n";
+  };
+  o << "<PointData Vectors=\"displacement_m\">\n";
+  vec_array("displacement_m", [&](int d, int i) { return n.u[d][i]; });
+  vec_array("velocity_m_s", [&](int d, int i) { return (*s.velocity)[d][i]; });
+  o << "</PointData>\n<CellData Scalars=\"axial_force_N\">\n";
+  auto cell_array = [&](const char* name, const std::vector<double>& v) {
+    o << "<DataArray type=\"Float64\" Name=\"" << name << "\" format=\"ascii\">\n";
+    for (double x : v) o << x << '\n';
+    o << "</DataArray>\n";
+  };
+  cell_array("axial_force_N", force);
+  cell_array("axial_stress_Pa", stress);
+  o << "</CellData>\n<Points>\n";
+  vec_array("position_m", [&](int d, int i) { return n.X[d][i] + n.u[d][i]; });
+  o << "</Points>\n<Lines>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (std::size_t k = 0; k < conn.size(); ++k) o << conn[k] << (k % 2 ? '\n' : ' ');
+  o << "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n";
+  for (int k = 1; k <= num_lines; ++k) o << 2 * k << '\n';
+  o << "</DataArray>\n</Lines>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+
+  char name[64];
+  std::snprintf(name, sizeof name, "chain_%06d.vtp", static_cast<int>(frame_times_.size()));
+  WriteFileAtomic((fs::path(dir_) / "vtk" / name).string(), o.str());
+  frame_times_.push_back(s.time);
+  std::ostringstream p;
+  p.precision(12);
+  p << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+  for (std::size_t k = 0; k < frame_times_.size(); ++k) {
+    std::snprintf(name, sizeof name, "vtk/chain_%06d.vtp", static_cast<int>(k));
+    p << "<DataSet timestep=\"" << frame_times_[k] << "\" file=\"" << name << "\"/>\n";
+  }
+  p << "</Collection>\n</VTKFile>\n";
+  WriteFileAtomic((fs::path(dir_) / "chain.pvd").string(), p.str());
+}
+
+void RunOutput::Finish(const RunResult& r, const MassScalingReport& mass) {
+  if (history_) {
+    std::fclose(history_);
+    history_ = nullptr;
+  }
+  long element_count = 0;
+  for (const TrussGroup& g : model_.trusses) element_count += g.num_elements();
+  const EnergyLedger& L = r.ledger;
+  JsonWriter j;
+  j.BeginObject();
+  j.Field("scene", scene_.name).Field("source", scene_.source);
+  j.Field("status", ToString(r.status)).Field("message", r.message);
+  j.Key("warnings").BeginArray();
+  for (const std::string& w : r.warnings) j.Value(w);
+  j.EndArray();
+  j.Field("units", "SI: m, kg, s, N, Pa, J");
+  j.Field("steps", r.steps).Field("end_time_s", r.end_time);
+  j.Field("duration_s", scene_.solver.duration);
+  j.Field("safety_factor", scene_.solver.safety_factor);
+  j.Field("dt_initial_s", r.dt_initial).Field("dt_min_s", r.dt_min).Field("dt_max_s", r.dt_max);
+  j.Field("critical_element", r.critical_element).Field("critical_element_dt_s", r.critical_dt);
+  j.Field("nodes", static_cast<long>(model_.nodes.size())).Field("elements", element_count);
+  j.Key("mass").BeginObject();
+  j.Field("before_scaling_kg", mass.mass_before).Field("total_kg", mass.mass_after);
+  j.Field("added_kg", mass.added_mass).Field("added_fraction", mass.added_fraction);
+  j.Field("elements_scaled", mass.elements_scaled);
+  j.EndObject();
+  j.Key("energy_J").BeginObject();
+  j.Field("internal", L.internal).Field("kinetic", L.kinetic).Field("viscous", L.viscous);
+  j.Field("frictional", L.frictional).Field("contact", L.contact);
+  j.Field("external_work", L.external_work).Field("total", L.total);
+  j.Field("balance_error", L.balance_error).Field("largest", L.largest);
+  j.EndObject();
+  j.Field("balance_error_rel_final", L.relative_error());
+  j.Field("balance_error_rel_max", r.max_relative_error);
+  j.Key("quasi_static").BeginObject();
+  j.Field("kinetic_over_internal", L.internal != 0.0 ? L.kinetic / L.internal : NAN);
+  j.Field("viscous_over_work", L.external_work != 0.0 ? L.viscous / L.external_work : NAN);
+  j.EndObject();
+  j.Field("history_lines", history_lines_).Field("vtk_frames", vtk_frames_written());
+  j.Field("wall_s", r.wall_seconds);
+  const double el_steps = static_cast<double>(element_count) * std::max<long>(r.steps, 1);
+  j.Field("ns_per_element_step", 1e9 * r.wall_seconds / el_steps);
+  j.EndObject();
+  WriteFileAtomic((fs::path(dir_) / "summary.json").string(), j.str() + "\n");
+}
+
+}  // namespace stitchsim

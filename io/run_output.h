@@ -1,0 +1,56 @@
+#ifndef STITCHSIM_IO_RUN_OUTPUT_H_
+#define STITCHSIM_IO_RUN_OUTPUT_H_
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "core/explicit_solver.h"
+#include "core/mass_scaling.h"
+#include "core/scene.h"
+
+namespace stitchsim {
+
+// Writes what a run produces into one folder:
+//   history.csv   one line per output step, flushed line by line (a run that stops early leaves
+//                 every line written so far complete): time, step, increment, the energy ledger
+//                 [J], the relative balance error, the reaction force of each constraint label
+//                 [N], and u [m], v [m/s] of every probe node;
+//   vtk/chain_NNNNNN.vtp + chain.pvd   ParaView snapshots of every chain (displacement and
+//                 velocity per node, axial force [N] and stress [Pa] per element); the .pvd
+//                 collection is rewritten atomically after each frame, so it lists only
+//                 complete frames;
+//   summary.json  the run's status, message, increments, added mass, final ledger, quasi-static
+//                 ratios and timings, written atomically at the end (also after an early stop).
+class RunOutput {
+ public:
+  RunOutput(const std::string& dir, const Model& model, const SceneSpec& scene);
+  ~RunOutput();
+  RunOutput(const RunOutput&) = delete;
+  RunOutput& operator=(const RunOutput&) = delete;
+
+  // Observer for ExplicitSolver::AddObserver.
+  void Observe(const StepInfo& s);
+  void Finish(const RunResult& result, const MassScalingReport& mass);
+
+  const std::string& dir() const { return dir_; }
+  int vtk_frames_written() const { return static_cast<int>(frame_times_.size()); }
+
+ private:
+  void WriteVtkFrame(const StepInfo& s);
+
+  std::string dir_;
+  const Model& model_;
+  const SceneSpec& scene_;
+  std::FILE* history_ = nullptr;
+  std::vector<int> probe_nodes_;
+  std::vector<std::string> probe_names_;
+  double vtk_interval_ = 0.0;
+  double next_vtk_ = 0.0;
+  std::vector<double> frame_times_;
+  long history_lines_ = 0;
+};
+
+}  // namespace stitchsim
+
+#endif  // STITCHSIM_IO_RUN_OUTPUT_H_

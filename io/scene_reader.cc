@@ -1,0 +1,790 @@
+#include "io/scene_reader.h"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "core/error.h"
+
+namespace stitchsim {
+
+namespace {
+
+using Keys = std::vector<std::string_view>;
+
+// One unit variant of a quantity: its key and the factor that converts its value to SI.
+struct Unit {
+  std::string_view key;
+  double to_si;
+};
+using Units = std::vector<Unit>;
+
+const Units kStartUnits = {{"start_mm", 1e-3}, {"start_m", 1.0}};
+const Units kEndUnits = {{"end_mm", 1e-3}, {"end_m", 1.0}};
+const Units kAreaUnits = {{"area_mm2", 1e-6}, {"area_m2", 1.0}};
+const Units kModulusUnits = {
+    {"youngs_modulus_gpa", 1e9}, {"youngs_modulus_mpa", 1e6}, {"youngs_modulus_pa", 1.0}};
+const Units kDensityUnits = {{"density_kg_m3", 1.0}};
+const Units kDisplacementUnits = {{"displacement_mm", 1e-3}, {"displacement_m", 1.0}};
+const Units kForceUnits = {{"force_n", 1.0}, {"force_mn", 1e-3}};
+const Units kInitialDisplacementUnits = {{"amplitude_mm", 1e-3}, {"amplitude_m", 1.0}};
+const Units kInitialVelocityUnits = {{"amplitude_m_s", 1.0}};
+const Units kWidthUnits = {{"width_mm", 1e-3}, {"width_m", 1.0}};
+
+const Keys kDofNames = {"x", "y", "z"};
+
+std::string Str(std::string_view s) { return std::string(s); }
+
+// "a, b, c" with each item wrapped in quote.
+std::string Join(const Keys& items, std::string_view quote, std::string_view last = ", ") {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) out += (i + 1 == items.size()) ? Str(last) : ", ";
+    out += Str(quote) + Str(items[i]) + Str(quote);
+  }
+  return out;
+}
+
+// "'area_mm2' or 'area_m2'".
+std::string Alternatives(const Units& units) {
+  Keys keys;
+  for (const Unit& u : units) keys.push_back(u.key);
+  return Join(keys, "'", " or ");
+}
+
+// "one of "x", "y", "z"".
+std::string OneOf(const Keys& values) { return "must be one of " + Join(values, "\""); }
+
+std::size_t EditDistance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The allowed key closest to an unknown one, if it is close enough to be a likely typo.
+std::optional<std::string_view> Closest(std::string_view key, const Keys& allowed) {
+  std::optional<std::string_view> best;
+  std::size_t best_distance = 3;  // suggest only for at most 2 edits
+  for (std::string_view a : allowed) {
+    const std::size_t d = EditDistance(key, a);
+    if (d < best_distance) {
+      best = a;
+      best_distance = d;
+    }
+  }
+  return best;
+}
+
+std::string_view TypeName(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    default:
+      return "nothing";
+  }
+}
+
+bool IsChainName(std::string_view s) {
+  if (s.empty()) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  });
+}
+
+// The scene text and its name, to quote values as written in messages.
+class Source {
+ public:
+  Source(std::string_view text, std::string name) : name_(std::move(name)) {
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 byte order mark
+    while (true) {
+      const std::size_t eol = text.find('\n');
+      std::string_view line = text.substr(0, eol);
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+      lines_.push_back(line);
+      if (eol == std::string_view::npos) break;
+      text.remove_prefix(eol + 1);
+    }
+  }
+
+  const std::string& name() const { return name_; }
+
+  // A value as written in the file: scalars verbatim from the text, arrays entry by entry.
+  std::string Show(const toml::node& node) const {
+    if (const toml::array* a = node.as_array()) {
+      std::string out = "[";
+      for (std::size_t i = 0; i < a->size(); ++i) out += (i > 0 ? ", " : "") + Show((*a)[i]);
+      return out + "]";
+    }
+    if (!node.is_table()) {
+      if (std::optional<std::string_view> raw = Raw(node.source())) return Str(*raw);
+    }
+    std::ostringstream os;
+    node.visit([&os](const auto& v) { os << v; });
+    return os.str();
+  }
+
+ private:
+  // Byte offset of the 1-based column (counted in code points, as toml++ does) in line.
+  static std::size_t ByteOffset(std::string_view line, std::size_t column) {
+    std::size_t code_point = 1;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      if ((static_cast<unsigned char>(line[i]) & 0xC0) == 0x80) continue;  // continuation byte
+      if (code_point == column) return i;
+      ++code_point;
+    }
+    return line.size();
+  }
+
+  std::optional<std::string_view> Raw(const toml::source_region& r) const {
+    if (r.begin.line == 0 || r.begin.line != r.end.line || r.begin.line > lines_.size())
+      return std::nullopt;
+    const std::string_view line = lines_[r.begin.line - 1];
+    const std::size_t b = ByteOffset(line, r.begin.column);
+    const std::size_t e = ByteOffset(line, r.end.column);
+    if (e <= b) return std::nullopt;
+    return line.substr(b, e - b);
+  }
+
+  std::string name_;
+  std::vector<std::string_view> lines_;
+};
+
+// A value given under one of a quantity's unit variants: the key used, the value as given and
+// the value in SI.
+template <typename T>
+struct Given {
+  std::string_view key;
+  T value;
+  T si;
+};
+
+// Reads the keys of one TOML table with type, unit and range checks; every error names the
+// file, the table (label), the key, the value and what is allowed. Unknown keys are reported
+// when the reader is constructed; Finish() checks that every key present was read.
+class Table {
+ public:
+  Table(const Source& source, const toml::table& table, std::string label, Keys allowed)
+      : source_(source), table_(table), label_(std::move(label)), allowed_(std::move(allowed)) {
+    for (auto&& [key, value] : table_) {
+      const std::string_view k = key.str();
+      if (std::find(allowed_.begin(), allowed_.end(), k) != allowed_.end()) continue;
+      std::string message = "unknown key '" + Str(k) + "'";
+      if (!value.is_table()) message += " = " + source_.Show(value);
+      if (std::optional<std::string_view> hint = Closest(k, allowed_))
+        message += " (did you mean '" + Str(*hint) + "'?)";
+      Fail(message + "; allowed keys: " + Join(allowed_, ""));
+    }
+  }
+
+  [[noreturn]] void Fail(const std::string& message) const {
+    throw Error(source_.name() + ": " + label_ + ": " + message);
+  }
+
+  // "key 'k' = <value as written>: message".
+  [[noreturn]] void FailKey(std::string_view key, const std::string& message) const {
+    std::string text = "key '" + Str(key) + "'";
+    if (const toml::node* n = table_.get(key)) text += " = " + source_.Show(*n);
+    Fail(text + ": " + message);
+  }
+
+  void Require(bool ok, std::string_view key, const std::string& message) const {
+    if (!ok) FailKey(key, message);
+  }
+
+  [[noreturn]] void WrongType(std::string_view key, const toml::node& n,
+                              const std::string& expected) const {
+    std::string got = Str(TypeName(n));
+    if (const toml::array* a = n.as_array()) got += " of " + std::to_string(a->size()) + " entries";
+    FailKey(key, "wrong type: expected " + expected + ", got " + got);
+  }
+
+  bool Has(std::string_view key) const { return table_.contains(key); }
+
+  // The value of key (nullptr if absent), marked as read.
+  const toml::node* Take(std::string_view key) {
+    const toml::node* n = table_.get(key);
+    if (n != nullptr) read_.insert(Str(key));
+    return n;
+  }
+
+  // The value as written, for messages ("0.1"), or fallback if the key is absent.
+  std::string Shown(std::string_view key, const std::string& fallback) const {
+    const toml::node* n = table_.get(key);
+    return n != nullptr ? source_.Show(*n) : fallback;
+  }
+
+  std::optional<std::string> String(std::string_view key) {
+    const toml::node* n = Take(key);
+    if (n == nullptr) return std::nullopt;
+    if (!n->is_string()) WrongType(key, *n, "a string");
+    return n->as_string()->get();
+  }
+
+  std::string RequiredString(std::string_view key, const std::string& what) {
+    std::optional<std::string> s = String(key);
+    if (!s) Fail("missing key '" + Str(key) + "' (" + what + ")");
+    return *s;
+  }
+
+  // A finite number; integers are accepted.
+  std::optional<double> Number(std::string_view key) {
+    const toml::node* n = Take(key);
+    if (n == nullptr) return std::nullopt;
+    if (!n->is_number()) WrongType(key, *n, "a number");
+    const double v = n->is_integer() ? static_cast<double>(n->as_integer()->get())
+                                     : n->as_floating_point()->get();
+    Require(std::isfinite(v), key, "must be a finite number");
+    return v;
+  }
+
+  double RequiredNumber(std::string_view key, const std::string& what) {
+    std::optional<double> v = Number(key);
+    if (!v) Fail("missing key '" + Str(key) + "' (" + what + ")");
+    return *v;
+  }
+
+  std::optional<int> Integer(std::string_view key) {
+    const toml::node* n = Take(key);
+    if (n == nullptr) return std::nullopt;
+    if (!n->is_integer()) WrongType(key, *n, "an integer");
+    const std::int64_t v = n->as_integer()->get();
+    Require(v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max(), key,
+            "out of range: must fit a 32-bit integer");
+    return static_cast<int>(v);
+  }
+
+  int RequiredInteger(std::string_view key, const std::string& what) {
+    std::optional<int> v = Integer(key);
+    if (!v) Fail("missing key '" + Str(key) + "' (" + what + ")");
+    return *v;
+  }
+
+  // An array of 3 finite numbers.
+  std::optional<Vec3> Vector(std::string_view key) {
+    const toml::node* n = Take(key);
+    if (n == nullptr) return std::nullopt;
+    const toml::array* a = n->as_array();
+    const std::string expected = "an array of 3 numbers [x, y, z]";
+    if (a == nullptr || a->size() != 3) WrongType(key, *n, expected);
+    Vec3 v{};
+    for (std::size_t i = 0; i < 3; ++i) {
+      const toml::node& e = (*a)[i];
+      const std::string entry = "entry " + std::to_string(i + 1) + " ";
+      if (!e.is_number())
+        FailKey(key, "wrong type: " + entry + "is " + Str(TypeName(e)) + "; expected " + expected);
+      v[i] = e.is_integer() ? static_cast<double>(e.as_integer()->get())
+                            : e.as_floating_point()->get();
+      Require(std::isfinite(v[i]), key, entry + "is not finite; must be finite numbers");
+    }
+    return v;
+  }
+
+  // The index in values of the string given for key.
+  std::optional<int> Enum(std::string_view key, const Keys& values) {
+    std::optional<std::string> s = String(key);
+    if (!s) return std::nullopt;
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (*s == values[i]) return static_cast<int>(i);
+    FailKey(key, OneOf(values));
+  }
+
+  int RequiredEnum(std::string_view key, const Keys& values, const std::string& what) {
+    std::optional<int> v = Enum(key, values);
+    if (!v) Fail("missing key '" + Str(key) + "' (" + what + "; " + OneOf(values) + ")");
+    return *v;
+  }
+
+  std::optional<std::vector<std::string>> StringArray(std::string_view key) {
+    const toml::node* n = Take(key);
+    if (n == nullptr) return std::nullopt;
+    const toml::array* a = n->as_array();
+    if (a == nullptr) WrongType(key, *n, "an array of strings");
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::node& e = (*a)[i];
+      if (!e.is_string())
+        FailKey(key, "wrong type: entry " + std::to_string(i + 1) + " is " + Str(TypeName(e)) +
+                         "; expected an array of strings");
+      out.push_back(e.as_string()->get());
+    }
+    return out;
+  }
+
+  // The unit variant given (at most one may be), or nullptr.
+  const Unit* FindUnit(const Units& units) const {
+    const Unit* found = nullptr;
+    for (const Unit& u : units) {
+      if (!Has(u.key)) continue;
+      if (found != nullptr)
+        Fail("keys '" + Str(found->key) + "' = " + Shown(found->key, "") + " and '" + Str(u.key) +
+             "' = " + Shown(u.key, "") + " are both given: give exactly one of " +
+             Alternatives(units));
+      found = &u;
+    }
+    return found;
+  }
+
+  std::optional<Given<double>> Quantity(const Units& units) {
+    const Unit* u = FindUnit(units);
+    if (u == nullptr) return std::nullopt;
+    const double v = *Number(u->key);
+    return Given<double>{u->key, v, v * u->to_si};
+  }
+
+  Given<double> RequiredQuantity(const Units& units, const std::string& what) {
+    std::optional<Given<double>> q = Quantity(units);
+    if (!q) Fail("missing key " + Alternatives(units) + " (" + what + ")");
+    return *q;
+  }
+
+  std::optional<Given<Vec3>> VectorQuantity(const Units& units) {
+    const Unit* u = FindUnit(units);
+    if (u == nullptr) return std::nullopt;
+    const Vec3 v = *Vector(u->key);
+    return Given<Vec3>{u->key, v, {v[0] * u->to_si, v[1] * u->to_si, v[2] * u->to_si}};
+  }
+
+  Given<Vec3> RequiredVectorQuantity(const Units& units, const std::string& what) {
+    std::optional<Given<Vec3>> q = VectorQuantity(units);
+    if (!q) Fail("missing key " + Alternatives(units) + " (" + what + ")");
+    return *q;
+  }
+
+  // Keys that are allowed in the table but not with the other values given.
+  void Forbid(const Units& units, const std::string& reason) const {
+    for (const Unit& u : units)
+      if (Has(u.key)) FailKey(u.key, reason);
+  }
+
+  // Every key present must have been read (a safety net: keys that are allowed in the table but
+  // do not apply are reported where they are read, with the reason).
+  void Finish() const {
+    for (auto&& [key, value] : table_) {
+      (void)value;
+      if (read_.count(Str(key.str())) == 0)
+        FailKey(key.str(),
+                "not used with the other keys given; allowed keys: " + Join(allowed_, ""));
+    }
+  }
+
+ private:
+  const Source& source_;
+  const toml::table& table_;
+  std::string label_;
+  Keys allowed_;
+  std::set<std::string> read_;
+};
+
+std::string Label(std::string_view table, std::size_t index) {
+  return "[[" + Str(table) + "]] #" + std::to_string(index + 1);
+}
+
+std::string NodeSet(Table& t) {
+  std::string s = t.RequiredString("node_set", "name of a node set, e.g. \"yarn.start\"");
+  t.Require(!s.empty(), "node_set", "must be a non-empty node-set name, e.g. \"yarn.start\"");
+  return s;
+}
+
+// start_s and end_s of an amplitude; ramp: end_s is required and > start_s.
+void ReadTimeWindow(Table& t, bool ramp, const std::string& amplitude, Amplitude* a) {
+  a->t_start = t.Number("start_s").value_or(0.0);
+  t.Require(a->t_start >= 0.0, "start_s", "must be >= 0 (start time of the amplitude [s])");
+  std::optional<double> end = t.Number("end_s");
+  if (ramp) {
+    if (!end)
+      t.Fail("missing key 'end_s' (end time [s] of the amplitude = \"" + amplitude +
+             "\"; must be > start_s)");
+    t.Require(*end > a->t_start, "end_s",
+              "must be > start_s = " + t.Shown("start_s", "0 (default)") +
+                  " (end time of the amplitude = \"" + amplitude + "\")");
+  } else if (end) {
+    t.Require(*end >= 0.0, "end_s", "must be >= 0 (unused by amplitude = \"constant\")");
+  }
+  a->t_end = end.value_or(0.0);
+}
+
+void ReadSceneTable(const Source& src, const toml::table& tt, SceneSpec* scene) {
+  Table t(src, tt, "[scene]", {"name", "description"});
+  scene->name = t.RequiredString("name", "name of the scene");
+  t.Require(!scene->name.empty(), "name", "must be a non-empty string (name of the scene)");
+  scene->description = t.String("description").value_or("");
+  t.Finish();
+}
+
+ChainSpec ReadChain(const Source& src, const toml::table& tt, std::size_t index,
+                    const std::vector<ChainSpec>& previous) {
+  std::string label = Label("chain", index);
+  if (const toml::value<std::string>* n = tt.get_as<std::string>("name"))
+    label += " '" + n->get() + "'";
+  Table t(src, tt, label,
+          {"name", "start_mm", "start_m", "end_mm", "end_m", "elements", "area_mm2", "area_m2",
+           "youngs_modulus_gpa", "youngs_modulus_mpa", "youngs_modulus_pa", "density_kg_m3",
+           "prestrain"});
+  ChainSpec c;
+  c.name = t.RequiredString("name", "chain name of letters, digits and '_'");
+  t.Require(IsChainName(c.name), "name",
+            "must be a non-empty name of letters, digits and '_' ([A-Za-z0-9_]+)");
+  for (std::size_t i = 0; i < previous.size(); ++i)
+    t.Require(previous[i].name != c.name, "name",
+              "duplicate chain name (also " + Label("chain", i) + "); chain names must be unique");
+
+  const Given<Vec3> start = t.RequiredVectorQuantity(kStartUnits, "start point of the chain");
+  const Given<Vec3> end = t.RequiredVectorQuantity(kEndUnits, "end point of the chain");
+  c.start = start.si;
+  c.end = end.si;
+  const double dx = c.end[0] - c.start[0], dy = c.end[1] - c.start[1], dz = c.end[2] - c.start[2];
+  t.Require(std::sqrt(dx * dx + dy * dy + dz * dz) > 0.0, end.key,
+            "non-positive length: |end - start| = 0 with '" + Str(start.key) +
+                "' = " + t.Shown(start.key, "") + "; the chain length must be > 0");
+
+  c.elements = t.RequiredInteger("elements", "number of elements, an integer >= 1");
+  t.Require(c.elements >= 1, "elements", "must be >= 1 (number of elements)");
+
+  const Given<double> area = t.RequiredQuantity(kAreaUnits, "cross-section area");
+  t.Require(area.value > 0.0, area.key, "must be > 0 (cross-section area)");
+  const Given<double> modulus = t.RequiredQuantity(kModulusUnits, "Young's modulus");
+  t.Require(modulus.value > 0.0, modulus.key, "must be > 0 (Young's modulus)");
+  const Given<double> density = t.RequiredQuantity(kDensityUnits, "density");
+  t.Require(density.value > 0.0, density.key, "must be > 0 (density)");
+  c.material.area = area.si;
+  c.material.youngs_modulus = modulus.si;
+  c.material.density = density.si;
+
+  c.prestrain = t.Number("prestrain").value_or(0.0);
+  t.Require(c.prestrain > -1.0, "prestrain",
+            "must be > -1 (prestrain: the stress-free length is |end - start| / (1 + prestrain))");
+  t.Finish();
+  return c;
+}
+
+BoundarySpec ReadBoundary(const Source& src, const toml::table& tt, std::size_t index) {
+  Table t(src, tt, Label("boundary", index), {"node_set", "fix"});
+  BoundarySpec b;
+  b.node_set = NodeSet(t);
+  const std::string allowed = "entries must be distinct and each one of " + Join(kDofNames, "\"");
+  const toml::node* n = t.Take("fix");
+  if (n == nullptr) t.Fail("missing key 'fix' (the fixed directions, e.g. [\"x\", \"y\", \"z\"])");
+  const toml::array* a = n->as_array();
+  if (a == nullptr) t.WrongType("fix", *n, "an array of \"x\", \"y\", \"z\"");
+  t.Require(!a->empty(), "fix", "must be a non-empty array; " + allowed);
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = (*a)[i];
+    const std::string entry = "entry " + std::to_string(i + 1);
+    if (!e.is_string())
+      t.FailKey("fix", "wrong type: " + entry + " is " + Str(TypeName(e)) + "; " + allowed);
+    const std::string& s = e.as_string()->get();
+    const auto it = std::find(kDofNames.begin(), kDofNames.end(), s);
+    t.Require(it != kDofNames.end(), "fix", entry + " \"" + s + "\" is not allowed; " + allowed);
+    const std::size_t dof = static_cast<std::size_t>(it - kDofNames.begin());
+    t.Require(!b.fixed[dof], "fix", entry + " \"" + s + "\" is repeated; " + allowed);
+    b.fixed[dof] = true;
+  }
+  t.Finish();
+  return b;
+}
+
+PrescribedSpec ReadPrescribed(const Source& src, const toml::table& tt, std::size_t index) {
+  Table t(
+      src, tt, Label("prescribed", index),
+      {"node_set", "dof", "displacement_mm", "displacement_m", "amplitude", "start_s", "end_s"});
+  PrescribedSpec p;
+  p.node_set = NodeSet(t);
+  p.dof = t.RequiredEnum("dof", kDofNames, "direction of the prescribed displacement");
+  p.displacement = t.RequiredQuantity(kDisplacementUnits, "final prescribed displacement").si;
+  const Keys shapes = {"linear", "smooth_step"};
+  const int shape = t.RequiredEnum("amplitude", shapes, "time history of the displacement");
+  p.amplitude.shape = shape == 0 ? AmplitudeShape::kLinear : AmplitudeShape::kSmoothStep;
+  ReadTimeWindow(t, true, Str(shapes[shape]), &p.amplitude);
+  t.Finish();
+  return p;
+}
+
+LoadSpec ReadLoad(const Source& src, const toml::table& tt, std::size_t index) {
+  Table t(src, tt, Label("load", index),
+          {"node_set", "force_n", "force_mn", "amplitude", "start_s", "end_s"});
+  LoadSpec l;
+  l.node_set = NodeSet(t);
+  l.force = t.RequiredVectorQuantity(kForceUnits, "force on each node of the set, [x, y, z]").si;
+  const Keys shapes = {"constant", "linear", "smooth_step"};
+  const int shape = t.Enum("amplitude", shapes).value_or(0);
+  const AmplitudeShape kShapes[] = {AmplitudeShape::kConstant, AmplitudeShape::kLinear,
+                                    AmplitudeShape::kSmoothStep};
+  l.amplitude.shape = kShapes[shape];
+  ReadTimeWindow(t, shape != 0, Str(shapes[shape]), &l.amplitude);
+  t.Finish();
+  return l;
+}
+
+InitialFieldSpec ReadInitial(const Source& src, const toml::table& tt, std::size_t index,
+                             const std::vector<ChainSpec>& chains) {
+  Table t(src, tt, Label("initial", index),
+          {"quantity", "chain", "shape", "mode", "direction", "amplitude_mm", "amplitude_m",
+           "amplitude_m_s", "width_mm", "width_m"});
+  using Spec = InitialFieldSpec;
+  Spec f;
+  const Keys quantities = {"displacement", "velocity"};
+  f.quantity = t.RequiredEnum("quantity", quantities, "which initial field") == 0
+                   ? Spec::Quantity::kDisplacement
+                   : Spec::Quantity::kVelocity;
+
+  f.chain = t.RequiredString("chain", "name of the [[chain]] the field is on");
+  Keys names;
+  for (const ChainSpec& c : chains) names.push_back(c.name);
+  t.Require(
+      std::find(names.begin(), names.end(), f.chain) != names.end(), "chain",
+      "no [[chain]] of that name is defined; must name a defined chain: " + Join(names, "\""));
+
+  const Keys shapes = {"uniform", "sine", "half_sine_pulse"};
+  const Spec::Shape kShapes[] = {Spec::Shape::kUniform, Spec::Shape::kSine,
+                                 Spec::Shape::kHalfSinePulse};
+  const int shape = t.RequiredEnum("shape", shapes, "shape of the field along the chain");
+  f.shape = kShapes[shape];
+  const std::string shape_text = " (shape = \"" + Str(shapes[shape]) + "\")";
+
+  if (f.shape == Spec::Shape::kSine) {
+    f.mode = t.Integer("mode").value_or(1);
+    t.Require(f.mode >= 1, "mode", "must be >= 1 (number of half waves of the sine)");
+  } else if (t.Has("mode")) {
+    t.FailKey("mode", "only allowed with shape = \"sine\"" + shape_text);
+  }
+
+  if (std::optional<Vec3> d = t.Vector("direction")) {
+    t.Require((*d)[0] != 0.0 || (*d)[1] != 0.0 || (*d)[2] != 0.0, "direction",
+              "must be a non-zero vector");
+    f.direction = *d;
+  }
+
+  if (f.quantity == Spec::Quantity::kDisplacement) {
+    t.Forbid(kInitialVelocityUnits,
+             "only allowed with quantity = \"velocity\"; a displacement "
+             "amplitude is given as " +
+                 Alternatives(kInitialDisplacementUnits));
+    f.value = t.RequiredQuantity(kInitialDisplacementUnits, "amplitude of the displacement").si;
+  } else {
+    t.Forbid(kInitialDisplacementUnits,
+             "only allowed with quantity = \"displacement\"; a "
+             "velocity amplitude is given as " +
+                 Alternatives(kInitialVelocityUnits));
+    f.value = t.RequiredQuantity(kInitialVelocityUnits, "amplitude of the velocity").si;
+  }
+
+  if (f.shape == Spec::Shape::kHalfSinePulse) {
+    const Given<double> w = t.RequiredQuantity(kWidthUnits, "width of the half-sine pulse");
+    t.Require(w.value > 0.0, w.key, "must be > 0 (width of the half-sine pulse)");
+    f.width = w.si;
+  } else {
+    t.Forbid(kWidthUnits, "only allowed with shape = \"half_sine_pulse\"" + shape_text);
+  }
+  t.Finish();
+  return f;
+}
+
+void ReadBody(const Source& src, const toml::table& tt, SceneSpec* scene) {
+  Table t(src, tt, "[body]", {"gravity_m_s2", "damping_alpha_1_s"});
+  if (std::optional<Vec3> g = t.Vector("gravity_m_s2")) scene->gravity = *g;
+  scene->damping_alpha = t.Number("damping_alpha_1_s").value_or(0.0);
+  t.Require(scene->damping_alpha >= 0.0, "damping_alpha_1_s",
+            "must be >= 0 (mass-proportional damping [1/s])");
+  t.Finish();
+}
+
+void ReadSolver(const Source& src, const toml::table& tt, SceneSpec* scene) {
+  Table t(src, tt, "[solver]",
+          {"duration_s", "safety_factor", "dt_update_interval", "energy_guard",
+           "mass_scaling_factor", "mass_scaling_target_dt_s"});
+  ExplicitSettings& s = scene->solver;
+  s.duration = t.RequiredNumber("duration_s", "simulated time [s], > 0");
+  t.Require(s.duration > 0.0, "duration_s", "must be > 0 (simulated time [s])");
+  s.safety_factor = t.Number("safety_factor").value_or(s.safety_factor);
+  t.Require(s.safety_factor > 0.0, "safety_factor",
+            "must be > 0 (fraction of the stable increment; above 1 the solver warns)");
+  s.dt_update_interval = t.Integer("dt_update_interval").value_or(s.dt_update_interval);
+  t.Require(s.dt_update_interval >= 1, "dt_update_interval",
+            "must be >= 1 (steps between recomputations of the stable increment)");
+  s.energy_guard = t.Number("energy_guard").value_or(s.energy_guard);
+  t.Require(s.energy_guard > 0.0, "energy_guard",
+            "must be > 0 (largest energy balance error, relative to the largest energy)");
+  MassScalingSettings& m = scene->mass_scaling;
+  m.factor = t.Number("mass_scaling_factor").value_or(m.factor);
+  t.Require(m.factor >= 1.0, "mass_scaling_factor", "must be >= 1 (density multiplier)");
+  m.target_dt = t.Number("mass_scaling_target_dt_s").value_or(m.target_dt);
+  t.Require(m.target_dt >= 0.0, "mass_scaling_target_dt_s",
+            "must be >= 0 (target element increment [s]; 0 = off)");
+  t.Finish();
+}
+
+void ReadOutput(const Source& src, const toml::table& tt, SceneSpec* scene) {
+  Table t(src, tt, "[output]", {"history_interval_s", "vtk_frames", "probes"});
+  OutputSpec& o = scene->output;
+  o.history_interval = t.Number("history_interval_s").value_or(o.history_interval);
+  t.Require(o.history_interval >= 0.0, "history_interval_s",
+            "must be >= 0 (time between history rows [s]; 0 = default)");
+  o.vtk_frames = t.Integer("vtk_frames").value_or(o.vtk_frames);
+  t.Require(o.vtk_frames >= 0, "vtk_frames", "must be >= 0 (number of VTK snapshots; 0 = none)");
+  if (std::optional<std::vector<std::string>> p = t.StringArray("probes")) o.probes = *p;
+  t.Finish();
+}
+
+// The top level: which tables there are.
+const Keys kSingleTables = {"scene", "body", "solver", "output"};
+const Keys kArrayTables = {"chain", "boundary", "prescribed", "load", "initial"};
+
+std::string AllowedTables() {
+  return "allowed tables: [scene], [[chain]], [[boundary]], [[prescribed]], [[load]], "
+         "[[initial]], [body], [solver], [output]";
+}
+
+void CheckTopLevel(const Source& src, const toml::table& root) {
+  for (auto&& [key, value] : root) {
+    const std::string_view k = key.str();
+    if (std::find(kSingleTables.begin(), kSingleTables.end(), k) != kSingleTables.end()) {
+      if (!value.is_table())
+        throw Error(src.name() + ": top level: key '" + Str(k) + "' = " + src.Show(value) +
+                    ": must be a table, written [" + Str(k) + "]");
+      continue;
+    }
+    if (std::find(kArrayTables.begin(), kArrayTables.end(), k) != kArrayTables.end()) {
+      const toml::array* a = value.as_array();
+      if (a == nullptr || !(a->empty() || a->is_array_of_tables()))
+        throw Error(src.name() + ": top level: '" + Str(k) + "' is " + Str(TypeName(value)) +
+                    ": must be an array of tables, written [[" + Str(k) + "]]");
+      continue;
+    }
+    std::string what;
+    if (value.is_table())
+      what = "unknown table [" + Str(k) + "]";
+    else if (value.is_array_of_tables())
+      what = "unknown table [[" + Str(k) + "]]";
+    else
+      what = "unknown key '" + Str(k) + "' = " + src.Show(value);
+    Keys all = kSingleTables;
+    all.insert(all.end(), kArrayTables.begin(), kArrayTables.end());
+    if (std::optional<std::string_view> hint = Closest(k, all))
+      what += " (did you mean '" + Str(*hint) + "'?)";
+    throw Error(src.name() + ": top level: " + what + "; " + AllowedTables());
+  }
+}
+
+std::vector<const toml::table*> TableArray(const toml::table& root, std::string_view key) {
+  std::vector<const toml::table*> out;
+  if (const toml::array* a = root.get_as<toml::array>(key))
+    for (const toml::node& n : *a) out.push_back(n.as_table());
+  return out;
+}
+
+Error SyntaxError(const std::string& name, const toml::parse_error& e) {
+  const toml::source_position& p = e.source().begin;
+  return Error(name + ":" + std::to_string(p.line) + ":" + std::to_string(p.column) +
+               ": TOML syntax error: " + Str(e.description()));
+}
+
+toml::table ParseToml(std::string_view text, const std::string& name) {
+#if TOML_EXCEPTIONS
+  try {
+    return toml::parse(text, std::string_view(name));
+  } catch (const toml::parse_error& e) {
+    throw SyntaxError(name, e);
+  }
+#else
+  toml::parse_result result = toml::parse(text, std::string_view(name));
+  if (!result) throw SyntaxError(name, result.error());
+  return std::move(result).table();
+#endif
+}
+
+}  // namespace
+
+SceneSpec ParseScene(std::string_view toml_text, const std::string& source_name) {
+  const toml::table root = ParseToml(toml_text, source_name);
+  const Source src(toml_text, source_name);
+  CheckTopLevel(src, root);
+
+  SceneSpec scene;
+  scene.source = source_name;
+  const toml::table* scene_table = root.get_as<toml::table>("scene");
+  if (scene_table == nullptr)
+    throw Error(source_name + ": missing table [scene] (required, with key 'name')");
+  ReadSceneTable(src, *scene_table, &scene);
+
+  const std::vector<const toml::table*> chains = TableArray(root, "chain");
+  if (chains.empty())
+    throw Error(source_name + ": missing table [[chain]]: at least one [[chain]] is required");
+  for (std::size_t i = 0; i < chains.size(); ++i)
+    scene.chains.push_back(ReadChain(src, *chains[i], i, scene.chains));
+
+  const std::vector<const toml::table*> boundaries = TableArray(root, "boundary");
+  for (std::size_t i = 0; i < boundaries.size(); ++i)
+    scene.boundaries.push_back(ReadBoundary(src, *boundaries[i], i));
+  const std::vector<const toml::table*> prescribed = TableArray(root, "prescribed");
+  for (std::size_t i = 0; i < prescribed.size(); ++i)
+    scene.prescribed.push_back(ReadPrescribed(src, *prescribed[i], i));
+  const std::vector<const toml::table*> loads = TableArray(root, "load");
+  for (std::size_t i = 0; i < loads.size(); ++i) scene.loads.push_back(ReadLoad(src, *loads[i], i));
+  const std::vector<const toml::table*> initial = TableArray(root, "initial");
+  for (std::size_t i = 0; i < initial.size(); ++i)
+    scene.initial.push_back(ReadInitial(src, *initial[i], i, scene.chains));
+
+  if (const toml::table* body = root.get_as<toml::table>("body")) ReadBody(src, *body, &scene);
+  const toml::table* solver = root.get_as<toml::table>("solver");
+  if (solver == nullptr)
+    throw Error(source_name + ": missing table [solver] (required, with key 'duration_s')");
+  ReadSolver(src, *solver, &scene);
+  if (const toml::table* output = root.get_as<toml::table>("output"))
+    ReadOutput(src, *output, &scene);
+  return scene;
+}
+
+SceneSpec ReadScene(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw Error(path + ": cannot read scene file: it is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open scene file: " + std::string(std::strerror(errno)));
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad())
+    throw Error(path + ": cannot read scene file: " + std::string(std::strerror(errno)));
+  return ParseScene(text, path);
+}
+
+}  // namespace stitchsim

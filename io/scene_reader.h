@@ -1,0 +1,33 @@
+#ifndef STITCHSIM_IO_SCENE_READER_H_
+#define STITCHSIM_IO_SCENE_READER_H_
+
+#include <string>
+#include <string_view>
+
+#include "core/scene.h"
+
+namespace stitchsim {
+
+// Scene files are TOML. Every key carries its unit in its name (start_mm or start_m,
+// youngs_modulus_gpa / _mpa / _pa, force_n or force_mn, ...); the reader converts to SI.
+// Tables: [scene] (required), [[chain]] (at least one), [[boundary]], [[prescribed]], [[load]],
+// [[initial]], [body], [solver] (required), [output]. Node-set names are not checked here
+// (BuildModel does that); chain names are (unique, [A-Za-z0-9_]+, and [[initial]].chain must
+// name one).
+//
+// Every user error throws Error with a message of the form
+//   <file>: <table>: key '<key>' = <value as written>: <what is allowed>
+// e.g. "scenes/a.toml: [[chain]] #1 'yarn': key 'area_mm2' = -0.5: must be > 0 (cross-section
+// area)". Detected: TOML syntax errors (with line:column), unknown keys and tables (listing the
+// allowed ones), missing required keys, two unit variants of one quantity, wrong types,
+// out-of-range and non-finite values, invalid enumeration strings (listing the allowed values).
+
+// Reads a scene file (TOML). Throws Error naming the file, key, value and what is allowed.
+SceneSpec ReadScene(const std::string& path);
+
+// Same, from text; source_name is used in messages and stored in SceneSpec::source.
+SceneSpec ParseScene(std::string_view toml_text, const std::string& source_name);
+
+}  // namespace stitchsim
+
+#endif  // STITCHSIM_IO_SCENE_READER_H_

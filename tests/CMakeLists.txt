@@ -1,0 +1,51 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# stitchsim_add_test(NAME SOURCES ... LABELS ...): one GoogleTest program, its tests discovered
+# into ctest with the given labels (unit, verification, slow).
+function(stitchsim_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE stitchsim_verification GTest::gtest_main GTest::gmock)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+stitchsim_add_test(core_test
+  SOURCES
+    core/amplitude_test.cc
+    core/truss_test.cc
+    core/explicit_solver_test.cc
+    core/mass_scaling_test.cc
+    core/modal_test.cc
+    core/stability_guard_test.cc
+  LABELS unit)
+stitchsim_add_test(io_test
+  SOURCES
+    io/scene_reader_test.cc
+    io/run_output_test.cc
+  LABELS unit)
+stitchsim_add_test(verification_test
+  SOURCES
+    verification/oracles_test.cc
+    verification/frequency_test.cc
+    verification/check_test.cc
+  LABELS unit)
+
+# The verification suite, one ctest per case, through the same command users run.
+foreach(case table_5_6 fig_5_16 energy_balance bar_wave)
+  add_test(NAME verify.${case} COMMAND stitchsim verify --case ${case})
+  set_tests_properties(verify.${case} PROPERTIES LABELS verification)
+endforeach()
+
+# The command line: exit codes and messages.
+add_test(NAME app.help COMMAND stitchsim --help)
+add_test(NAME app.unknown_command COMMAND stitchsim frobnicate)
+set_tests_properties(app.unknown_command PROPERTIES WILL_FAIL TRUE LABELS unit)
+add_test(NAME app.verify_unknown_case COMMAND stitchsim verify --case nope)
+set_tests_properties(app.verify_unknown_case PROPERTIES WILL_FAIL TRUE LABELS unit)
+add_test(NAME app.run_scene
+  COMMAND ${CMAKE_COMMAND} -DSTITCHSIM=$<TARGET_FILE:stitchsim>
+          -DSCENE=${PROJECT_SOURCE_DIR}/data/scenes/free_chain_pulse.toml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/app_run_out
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/app/run_scene_test.cmake)
+set_tests_properties(app.help app.run_scene PROPERTIES LABELS unit)

@@ -1,0 +1,16 @@
+# ctest helper: `stitchsim run SCENE --out OUT` must exit 0 and leave its three outputs.
+file(REMOVE_RECURSE "${OUT}")
+execute_process(COMMAND "${STITCHSIM}" run "${SCENE}" --out "${OUT}" --quiet
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "stitchsim run exited ${rc}\n${out}\n${err}")
+endif()
+foreach(f history.csv summary.json chain.pvd vtk/chain_000000.vtp)
+  if(NOT EXISTS "${OUT}/${f}")
+    message(FATAL_ERROR "missing output ${OUT}/${f}")
+  endif()
+endforeach()
+file(READ "${OUT}/summary.json" summary)
+if(NOT summary MATCHES "\"status\":\"completed\"")
+  message(FATAL_ERROR "summary.json does not say completed: ${summary}")
+endif()

@@ -1,0 +1,134 @@
+#include "core/explicit_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/scene.h"
+#include "tests/core/test_models.h"
+
+namespace stitchsim {
+namespace {
+
+// A free two-node element; both nodes carry the same force, so it translates rigidly.
+Model FreeElement() {
+  SceneSpec s;
+  ChainSpec c;
+  c.name = "e";
+  c.end = {0.01, 0.0, 0.0};
+  c.elements = 1;
+  c.material = {1e9, 1000.0, 1e-6};
+  s.chains.push_back(c);
+  return BuildModel(s);
+}
+
+TEST(ExplicitSolver, ConstantForceOnAFreeMassIsIntegratedExactly) {
+  Model m = FreeElement();
+  const double F = 2.5e-3;
+  for (int i = 0; i < 2; ++i) m.loads.push_back({i, {0.0, F, 0.0}, {}});
+  ExplicitSettings s;
+  s.duration = 2e-5;
+  ExplicitSolver solver(m, s);
+  const RunResult r = solver.Run();
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  const double a = F / m.nodes.mass[0];
+  const double t = r.end_time;
+  // Central differences integrate constant acceleration exactly: u = a t^2 / 2, v = a t.
+  EXPECT_NEAR(m.nodes.u[1][0], 0.5 * a * t * t, 1e-12 * 0.5 * a * t * t);
+  EXPECT_NEAR(m.nodes.v[1][1], a * t, 1e-12 * a * t);
+  // The trapezoidal external work equals the kinetic energy to round-off.
+  EXPECT_NEAR(r.ledger.external_work, r.ledger.kinetic, 1e-12 * r.ledger.kinetic);
+  EXPECT_LT(r.max_relative_error, 1e-12);
+}
+
+TEST(ExplicitSolver, GravityDoesWorkEqualToKineticEnergy) {
+  Model m = FreeElement();
+  m.gravity = {0.0, 0.0, -9.81};
+  ExplicitSettings s;
+  s.duration = 1e-4;
+  ExplicitSolver solver(m, s);
+  const RunResult r = solver.Run();
+  ASSERT_EQ(r.status, RunStatus::kCompleted);
+  const double t = r.end_time;
+  EXPECT_NEAR(m.nodes.u[2][0], -0.5 * 9.81 * t * t, 1e-12 * 9.81 * t * t);
+  EXPECT_NEAR(r.ledger.external_work, r.ledger.kinetic, 1e-12 * r.ledger.kinetic);
+}
+
+TEST(ExplicitSolver, SlowPrescribedStretchGivesHookesLawAndClosesTheBalance) {
+  // One end fixed, the other pulled 10 um along x with a smooth step over 200 axial periods:
+  // quasi-static, so the reaction is E A u / L and the work is the stored energy.
+  SceneSpec sc = testing::StringScene(10, 0.0);
+  sc.boundaries.pop_back();
+  sc.boundaries.push_back({"yarn.end", {false, true, true}});
+  sc.boundaries.push_back({"yarn.interior", {false, true, true}});
+  const double u = 1e-5, L = 0.1, E = 73e9, A = 0.785e-6;
+  const double c = std::sqrt(E / 1153.0);
+  const double t_ramp = 200.0 * 2.0 * L / c;
+  sc.prescribed.push_back({"yarn.end", 0, u, {AmplitudeShape::kSmoothStep, 0.0, t_ramp}});
+  Model m = BuildModel(sc);
+  ExplicitSettings s;
+  s.duration = t_ramp;
+  double reaction = 0.0;
+  s.output_interval = t_ramp / 10;
+  ExplicitSolver solver(m, s);
+  solver.AddObserver([&](const StepInfo& i) {
+    if (i.final) reaction = i.reactions->back();
+  });
+  const RunResult r = solver.Run();
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_DOUBLE_EQ(m.nodes.u[0][10], u);
+  const double N = E * A * u / L;
+  // Quasi-static error: the smooth step excites the axial modes by ~(T1/t_ramp)^3 ~ 1e-7.
+  EXPECT_NEAR(reaction, N, 1e-4 * N);
+  EXPECT_NEAR(r.ledger.internal, 0.5 * N * u, 1e-4 * 0.5 * N * u);
+  // The final balance; over the first few steps the relative error of the trapezoidal work is
+  // O(1) on energies of 1e-20 J (power ~ t^5 at the start of a smooth step), so the maximum
+  // over the run is not the measure here.
+  EXPECT_LT(r.ledger.relative_error(), 1e-6);
+}
+
+TEST(ExplicitSolver, DampedVibrationBooksTheDissipatedEnergy) {
+  SceneSpec sc = testing::StringScene(20, 1e-3);
+  sc.initial.push_back({InitialFieldSpec::Quantity::kDisplacement,
+                        InitialFieldSpec::Shape::kSine,
+                        "yarn",
+                        {0, 1, 0},
+                        1e-4,
+                        1,
+                        0.0});
+  sc.damping_alpha = 2000.0;  // [1/s]: the first mode (1257 Hz) decays over a few periods
+  Model m = BuildModel(sc);
+  // The prestress energy stays; the vibration energy on top of it is what damping removes.
+  SceneSpec at_rest = sc;
+  at_rest.initial.clear();
+  Model rest = BuildModel(at_rest);
+  const double e_static = rest.trusses[0].AddInternalForces(rest.nodes);
+  const double e_vibration = m.trusses[0].AddInternalForces(m.nodes) - e_static;
+  ExplicitSettings s;
+  s.duration = 3e-3;  // amplitude decays as exp(-alpha t / 2): energy left ~ exp(-6) = 0.25 %
+  ExplicitSolver solver(m, s);
+  const RunResult r = solver.Run();
+  ASSERT_EQ(r.status, RunStatus::kCompleted);
+  const double left = r.ledger.kinetic + r.ledger.internal - e_static;
+  EXPECT_LT(left, 0.01 * e_vibration);
+  // The ledger's own discretisation error is O((omega dt)^2) of the vibration energy:
+  // omega_1 dt = 2 pi 1257 Hz * 5.7e-7 s = 4.5e-3, squared 2e-5.
+  EXPECT_NEAR(r.ledger.viscous, e_vibration - left, 1e-4 * e_vibration);
+  EXPECT_LT(r.max_relative_error, 1e-5);
+}
+
+TEST(ExplicitSolver, RejectsBadSettingsWithAClearMessage) {
+  Model m = FreeElement();
+  ExplicitSettings s;
+  s.duration = 0.0;
+  try {
+    ExplicitSolver solver(m, s);
+    FAIL() << "no error for duration 0";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("duration"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace stitchsim

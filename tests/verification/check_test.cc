@@ -1,0 +1,45 @@
+#include "verification/check.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace stitchsim {
+namespace {
+
+TEST(Check, RelativeErrorAndTolerance) {
+  const CheckRow r = MakeRow("c", "q", 100.0, 100.5, 1e-2, 0.0);
+  EXPECT_DOUBLE_EQ(r.rel_error, 0.005);
+  EXPECT_TRUE(r.pass);
+  EXPECT_FALSE(MakeRow("c", "q", 100.0, 102.0, 1e-2, 0.0).pass);
+}
+
+TEST(Check, NanAndInfAlwaysFail) {
+  EXPECT_FALSE(MakeRow("c", "q", 1.0, NAN, 1e9, 0.0).pass);
+  EXPECT_FALSE(MakeRow("c", "q", INFINITY, 1.0, 1e9, 0.0).pass);
+  EXPECT_FALSE(MakeAtLeastRow("c", "q", 1.9, NAN, 0.0).pass);
+}
+
+TEST(Check, ZeroExpectedUsesTheGivenScale) {
+  const CheckRow r = MakeRow("c", "balance", 0.0, 3e-7, 1e-6, 0.0, 1.0);
+  EXPECT_DOUBLE_EQ(r.rel_error, 3e-7);
+  EXPECT_TRUE(r.pass);
+}
+
+TEST(Check, JsonHasTheDocumentedKeys) {
+  const std::string j = RowsToJson({MakeRow("c", "q\"x", 1.0, 1.0, 0.1, 0.5)});
+  for (const char* key : {"\"case\":", "\"quantity\":", "\"expected\":", "\"got\":",
+                          "\"rel_error\":", "\"tolerance\":", "\"pass\":true", "\"wall_s\":"})
+    EXPECT_NE(j.find(key), std::string::npos) << key;
+  EXPECT_NE(j.find("q\\\"x"), std::string::npos);
+}
+
+TEST(Check, TableEndsWithTheCounts) {
+  const std::string t =
+      FormatTable({MakeRow("c", "q", 1.0, 1.0, 0.1, 0.0), MakeRow("c", "q2", 1.0, 2.0, 0.1, 0.0)});
+  EXPECT_NE(t.find("2 checks: 1 passed, 1 failed"), std::string::npos);
+  EXPECT_NE(t.find("FAIL"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace stitchsim

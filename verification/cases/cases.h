@@ -1,0 +1,19 @@
+#ifndef STITCHSIM_VERIFICATION_CASES_CASES_H_
+#define STITCHSIM_VERIFICATION_CASES_CASES_H_
+
+#include <vector>
+
+#include "verification/check.h"
+
+// One function per verification case; each case's source file states its scene, oracle and
+// the reason for each tolerance.
+namespace stitchsim::cases {
+
+std::vector<CheckRow> RunTable56();        // cases/table_5_6.cc
+std::vector<CheckRow> RunFig516();         // cases/fig_5_16.cc
+std::vector<CheckRow> RunEnergyBalance();  // cases/energy_balance.cc
+std::vector<CheckRow> RunBarWave();        // cases/bar_wave.cc
+
+}  // namespace stitchsim::cases
+
+#endif  // STITCHSIM_VERIFICATION_CASES_CASES_H_

@@ -1,0 +1,32 @@
+#include "verification/suite.h"
+
+#include <cstdlib>
+
+#include "verification/cases/cases.h"
+
+#ifndef STITCHSIM_DATA_DIR
+#error "STITCHSIM_DATA_DIR must be defined by the build"
+#endif
+
+namespace stitchsim {
+
+const std::vector<VerificationCase>& DefaultSuite() {
+  static const std::vector<VerificationCase> suite = {
+      {"table_5_6", "Table 5.6: n = 4 frequency of the Table 5.5 string, strains 1e-7 .. 1e-3",
+       cases::RunTable56},
+      {"fig_5_16", "Figure 5.16: frequency against element length, observed order",
+       cases::RunFig516},
+      {"energy_balance", "undamped prestressed string, 1e5 steps: energy balance",
+       cases::RunEnergyBalance},
+      {"bar_wave", "axial pulse arrival at L/c in a free bar", cases::RunBarWave},
+  };
+  return suite;
+}
+
+std::string DataPath(const std::string& relative) {
+  const char* env = std::getenv("STITCHSIM_DATA_DIR");
+  const std::string base = env && *env ? env : STITCHSIM_DATA_DIR;
+  return base + "/" + relative;
+}
+
+}  // namespace stitchsim
