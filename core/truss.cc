@@ -153,25 +153,24 @@ void TrussGroup::ElementTangent(const Nodes& nodes, int e, double n[3], double* 
   *k_geometric = ea * eps / l;
 }
 
-double TrussGroup::ElementIncrement(const Nodes& nodes, int e) const {
+double TrussGroup::Increment(const Nodes& nodes, int a, int e) const {
   double p[3], l;
-  ElementStrain(nodes, NodeA(e), e, p, &l);
+  ElementStrain(nodes, a, e, p, &l);
   const double wave_speed =
       std::sqrt(material_.youngs_modulus / (material_.density * density_scale_[e]));
   return std::min(l, rest_length_[e]) / wave_speed;
+}
+
+double TrussGroup::ElementIncrement(const Nodes& nodes, int e) const {
+  return Increment(nodes, NodeA(e), e);
 }
 
 StableIncrement TrussGroup::ComputeStableIncrement(const Nodes& nodes) const {
   StableIncrement best{std::numeric_limits<double>::infinity(), -1};
   for (const Chain& c : chains_) {
     for (int j = 0; j < c.num_elements; ++j) {
-      const int e = c.first_element + j;
-      double p[3], l;
-      ElementStrain(nodes, c.first_node + j, e, p, &l);
-      const double wave_speed =
-          std::sqrt(material_.youngs_modulus / (material_.density * density_scale_[e]));
-      const double dt = std::min(l, rest_length_[e]) / wave_speed;
-      if (dt < best.dt) best = {dt, e};
+      const double dt = Increment(nodes, c.first_node + j, c.first_element + j);
+      if (dt < best.dt) best = {dt, c.first_element + j};
     }
   }
   return best;

@@ -84,6 +84,8 @@ class TrussGroup {
  private:
   // Engineering strain of element e (first node a); p = current element vector, l = |p|.
   double ElementStrain(const Nodes& nodes, int a, int e, double p[3], double* l) const;
+  // Stable increment of element e (first node a).
+  double Increment(const Nodes& nodes, int a, int e) const;
 
   std::string name_;
   TrussMaterial material_;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/operator.h"
 #include "core/scene.h"
 #include "tests/core/test_models.h"
 
@@ -128,6 +129,31 @@ TEST(ExplicitSolver, RejectsBadSettingsWithAClearMessage) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("duration"), std::string::npos);
   }
+}
+
+}  // namespace
+}  // namespace stitchsim
+
+namespace stitchsim {
+namespace {
+
+TEST(SemiDiscreteOperator, EvaluateIsTheWholeRightHandSide) {
+  // M a = f_ext - f_int + M g - alpha M v, for the SUNDIALS adapter: check each term on a
+  // stretched free element with a velocity, gravity, damping and a point load.
+  Model m = FreeElement();
+  m.nodes.u[0][1] = 1e-5;  // strain 1e-3: N = E A eps = 1 N
+  m.nodes.v[1][0] = 0.2;
+  m.gravity = {0.0, -9.81, 0.0};
+  m.damping_alpha = 50.0;
+  m.loads.push_back({0, {0.0, 0.0, 3e-3}, {}});
+  SemiDiscreteOperator op(m);
+  const SemiDiscreteOperator::Energies e = op.Evaluate(0.0);
+  const double mass = m.nodes.mass[0], N = 1e9 * 1e-6 * 1e-3;
+  EXPECT_NEAR(m.nodes.f[0][0], N, 1e-12);
+  EXPECT_NEAR(m.nodes.f[0][1], -N, 1e-12);
+  EXPECT_NEAR(m.nodes.f[1][0], mass * (-9.81 - 50.0 * 0.2), 1e-15);
+  EXPECT_NEAR(m.nodes.f[2][0], 3e-3, 1e-15);
+  EXPECT_NEAR(e.internal, 0.5 * N * 1e-5, 1e-15);
 }
 
 }  // namespace
