@@ -2,8 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <set>
 
 #include "core/error.h"
 #include "core/explicit_solver.h"
@@ -25,10 +28,45 @@ bool WantsHelp(const Args& a) {
   return false;
 }
 
-// Value of option `name` at position i (advances i); UsageError when missing.
-std::string OptionValue(const Args& a, std::size_t* i, const std::string& name) {
-  if (*i + 1 >= a.size()) throw UsageError{"option " + name + " needs a value"};
-  return a[++*i];
+// A command line split into at most one positional argument (a scene) and options: those in
+// `valued` take the next argument as value (and may repeat), those in `flags` take none.
+struct ParsedArgs {
+  std::string positional;
+  std::multimap<std::string, std::string> values;
+  std::set<std::string> flags;
+  std::vector<std::string> All(const std::string& option) const {
+    std::vector<std::string> out;
+    for (auto [it, end] = values.equal_range(option); it != end; ++it) out.push_back(it->second);
+    return out;
+  }
+  std::string Last(const std::string& option) const {
+    const std::vector<std::string> all = All(option);
+    return all.empty() ? std::string() : all.back();
+  }
+};
+
+ParsedArgs Parse(const Args& a, const std::set<std::string>& valued,
+                 const std::set<std::string>& flags, bool takes_positional) {
+  ParsedArgs p;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (valued.count(a[i])) {
+      if (i + 1 >= a.size()) throw UsageError{"option " + a[i] + " needs a value"};
+      p.values.emplace(a[i], a[i + 1]);
+      ++i;
+    } else if (flags.count(a[i])) {
+      p.flags.insert(a[i]);
+    } else if (!a[i].empty() && a[i][0] == '-') {
+      throw UsageError{"unknown option '" + a[i] + "'"};
+    } else if (!takes_positional) {
+      throw UsageError{"unexpected argument '" + a[i] + "'"};
+    } else if (!p.positional.empty()) {
+      throw UsageError{"more than one scene given"};
+    } else {
+      p.positional = a[i];
+    }
+  }
+  if (takes_positional && p.positional.empty()) throw UsageError{"no scene file given"};
+  return p;
 }
 
 }  // namespace
@@ -44,21 +82,14 @@ int Verify(const Args& args) {
         "Exit code 1 when any check fails.");
     return kOk;
   }
-  std::vector<std::string> only;
-  std::string json;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--case") {
-      only.push_back(OptionValue(args, &i, "--case"));
-    } else if (args[i] == "--json") {
-      json = OptionValue(args, &i, "--json");
-    } else if (args[i] == "--list") {
-      for (const VerificationCase& c : DefaultSuite())
-        std::printf("%-16s %s\n", c.name.c_str(), c.summary.c_str());
-      return kOk;
-    } else {
-      throw UsageError{"unknown argument '" + args[i] + "'"};
-    }
+  const ParsedArgs p = Parse(args, {"--case", "--json"}, {"--list"}, false);
+  if (p.flags.count("--list")) {
+    for (const VerificationCase& c : DefaultSuite())
+      std::printf("%-16s %s\n", c.name.c_str(), c.summary.c_str());
+    return kOk;
   }
+  const std::vector<std::string> only = p.All("--case");
+  const std::string json = p.Last("--json");
   for (const std::string& name : only) {
     bool found = false;
     for (const VerificationCase& c : DefaultSuite()) found = found || c.name == name;
@@ -94,28 +125,17 @@ int Modes(const Args& args) {
         "transverse directions) counts once. --json writes {scene, dofs, transverse_hz: [...]}.");
     return kOk;
   }
-  std::string scene_path, json;
+  const ParsedArgs p = Parse(args, {"--count", "--json"}, {}, true);
+  const std::string scene_path = p.positional, json = p.Last("--json");
   int count = 10;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--count") {
-      const std::string v = OptionValue(args, &i, "--count");
-      try {
-        count = std::stoi(v);
-      } catch (...) {
-        count = 0;
-      }
-      if (count < 1) throw UsageError{"--count " + v + ": must be an integer >= 1"};
-    } else if (args[i] == "--json") {
-      json = OptionValue(args, &i, "--json");
-    } else if (!args[i].empty() && args[i][0] == '-') {
-      throw UsageError{"unknown option '" + args[i] + "'"};
-    } else if (scene_path.empty()) {
-      scene_path = args[i];
-    } else {
-      throw UsageError{"more than one scene given"};
-    }
+  if (p.values.count("--count")) {
+    const std::string v = p.Last("--count");
+    char* end = nullptr;
+    const long c = std::strtol(v.c_str(), &end, 10);
+    if (end == v.c_str() || *end != '\0' || c < 1 || c > 1000000)
+      throw UsageError{"--count " + v + ": must be an integer >= 1"};
+    count = static_cast<int>(c);
   }
-  if (scene_path.empty()) throw UsageError{"no scene file given"};
   SceneSpec scene = ReadScene(scene_path);
   scene.initial.clear();
   const Model model = BuildModel(scene);
@@ -149,22 +169,9 @@ int Run(const Args& args) {
         "stopped early (unstable, non-finite); the outputs written so far stay valid.");
     return kOk;
   }
-  std::string scene_path, out;
-  bool quiet = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--out") {
-      out = OptionValue(args, &i, "--out");
-    } else if (args[i] == "--quiet") {
-      quiet = true;
-    } else if (!args[i].empty() && args[i][0] == '-') {
-      throw UsageError{"unknown option '" + args[i] + "'"};
-    } else if (scene_path.empty()) {
-      scene_path = args[i];
-    } else {
-      throw UsageError{"more than one scene given"};
-    }
-  }
-  if (scene_path.empty()) throw UsageError{"no scene file given"};
+  const ParsedArgs p = Parse(args, {"--out"}, {"--quiet"}, true);
+  const std::string scene_path = p.positional, out = p.Last("--out");
+  const bool quiet = p.flags.count("--quiet") > 0;
   if (out.empty()) throw UsageError{"--out DIR is required"};
   SceneSpec scene = ReadScene(scene_path);
   Model model = BuildModel(scene);

@@ -128,52 +128,49 @@ double ExplicitSolver::LoadPower(double half_prev) const {
   return p;
 }
 
+namespace {
+
+// The fused node pass for one component. kOutput: keep u_n (the observer needs it) and store
+// v_n in vo instead of advancing the positions.
+template <bool kOutput>
+void UpdateComponent(std::size_t count, const double* __restrict m, const double* __restrict im,
+                     const double* __restrict f, double* __restrict v, double* __restrict u,
+                     double* __restrict vo, double g, double alpha, double dt_avg, double half_prev,
+                     double dt_next, double* ke2, double* pg, double* pd) {
+  double k = 0.0, wg = 0.0, wd = 0.0;
+#pragma omp simd reduction(+ : k, wg, wd)
+  for (std::size_t i = 0; i < count; ++i) {
+    const double vm = v[i];
+    const double a = f[i] * im[i] + g - alpha * vm;
+    const double vp = vm + dt_avg * a;
+    const double vn = vm + half_prev * a;
+    k += m[i] * vn * vn;
+    wg += m[i] * g * vn;
+    wd += alpha * m[i] * vm * vn;
+    v[i] = vp;
+    if constexpr (kOutput)
+      vo[i] = vn;
+    else
+      u[i] += dt_next * vp;
+  }
+  *ke2 += k;
+  *pg += wg;
+  *pd += wd;
+}
+
+}  // namespace
+
 void ExplicitSolver::UpdateNodes(double dt_avg, double half_prev, double dt_next,
                                  bool advance_positions, double* kinetic2, double* gravity_power,
                                  double* damping_power) {
   Nodes& n = model_.nodes;
-  const std::size_t count = n.size();
-  const double alpha = model_.damping_alpha;
-  const double* __restrict m = n.mass.data();
-  const double* __restrict im = n.inv_mass.data();
-  double ke2 = 0.0, pg = 0.0, pd = 0.0;
+  *kinetic2 = *gravity_power = *damping_power = 0.0;
   for (int d = 0; d < 3; ++d) {
-    const double g = model_.gravity[d];
-    const double* __restrict f = n.f[d].data();
-    double* __restrict v = n.v[d].data();
-    double* __restrict u = n.u[d].data();
-    if (advance_positions) {
-#pragma omp simd reduction(+ : ke2, pg, pd)
-      for (std::size_t i = 0; i < count; ++i) {
-        const double vm = v[i];
-        const double a = f[i] * im[i] + g - alpha * vm;
-        const double vp = vm + dt_avg * a;
-        const double vn = vm + half_prev * a;
-        ke2 += m[i] * vn * vn;
-        pg += m[i] * g * vn;
-        pd += alpha * m[i] * vm * vn;
-        v[i] = vp;
-        u[i] += dt_next * vp;
-      }
-    } else {
-      double* __restrict vo = v_output_[d].data();
-#pragma omp simd reduction(+ : ke2, pg, pd)
-      for (std::size_t i = 0; i < count; ++i) {
-        const double vm = v[i];
-        const double a = f[i] * im[i] + g - alpha * vm;
-        const double vp = vm + dt_avg * a;
-        const double vn = vm + half_prev * a;
-        ke2 += m[i] * vn * vn;
-        pg += m[i] * g * vn;
-        pd += alpha * m[i] * vm * vn;
-        v[i] = vp;
-        vo[i] = vn;
-      }
-    }
+    auto* pass = advance_positions ? &UpdateComponent<false> : &UpdateComponent<true>;
+    pass(n.size(), n.mass.data(), n.inv_mass.data(), n.f[d].data(), n.v[d].data(), n.u[d].data(),
+         v_output_[d].data(), model_.gravity[d], model_.damping_alpha, dt_avg, half_prev, dt_next,
+         kinetic2, gravity_power, damping_power);
   }
-  *kinetic2 = ke2;
-  *gravity_power = pg;
-  *damping_power = pd;
 }
 
 void ExplicitSolver::AdvancePositions(double dt_next) {

@@ -91,13 +91,7 @@ TEST(ExplicitSolver, SlowPrescribedStretchGivesHookesLawAndClosesTheBalance) {
 
 TEST(ExplicitSolver, DampedVibrationBooksTheDissipatedEnergy) {
   SceneSpec sc = testing::StringScene(20, 1e-3);
-  sc.initial.push_back({InitialFieldSpec::Quantity::kDisplacement,
-                        InitialFieldSpec::Shape::kSine,
-                        "yarn",
-                        {0, 1, 0},
-                        1e-4,
-                        1,
-                        0.0});
+  sc.initial.push_back(testing::SineDisplacement(1, 1e-4));
   sc.damping_alpha = 2000.0;  // [1/s]: the first mode (1257 Hz) decays over a few periods
   Model m = BuildModel(sc);
   // The prestress energy stays; the vibration energy on top of it is what damping removes.

@@ -14,13 +14,7 @@ namespace {
 // The Table 5.5 string at prestrain 1e-3 vibrating in mode 1.
 Model VibratingString() {
   SceneSpec sc = testing::StringScene(100, 1e-3);
-  sc.initial.push_back({InitialFieldSpec::Quantity::kDisplacement,
-                        InitialFieldSpec::Shape::kSine,
-                        "yarn",
-                        {0, 1, 0},
-                        1e-4,
-                        1,
-                        0.0});
+  sc.initial.push_back(testing::SineDisplacement(1, 1e-4));
   return BuildModel(sc);
 }
 

@@ -23,6 +23,17 @@ inline SceneSpec StringScene(int elements, double prestrain) {
   return s;
 }
 
+// A transverse (y) initial displacement in the exact discrete shape of mode `mode` [m].
+inline InitialFieldSpec SineDisplacement(int mode, double amplitude) {
+  return {InitialFieldSpec::Quantity::kDisplacement,
+          InitialFieldSpec::Shape::kSine,
+          "yarn",
+          {0.0, 1.0, 0.0},
+          amplitude,
+          mode,
+          0.0};
+}
+
 }  // namespace stitchsim::testing
 
 #endif  // STITCHSIM_TESTS_CORE_TEST_MODELS_H_

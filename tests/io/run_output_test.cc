@@ -32,13 +32,7 @@ struct StringRun {
 StringRun RunString(double safety, const std::string& tag) {
   StringRun r;
   r.scene = testing::StringScene(20, 1e-3);
-  r.scene.initial.push_back({InitialFieldSpec::Quantity::kDisplacement,
-                             InitialFieldSpec::Shape::kSine,
-                             "yarn",
-                             {0, 1, 0},
-                             1e-4,
-                             1,
-                             0.0});
+  r.scene.initial.push_back(testing::SineDisplacement(1, 1e-4));
   r.scene.solver.duration = 2e-4;
   r.scene.solver.safety_factor = safety;
   r.scene.output.probes = {"yarn.10"};
