@@ -17,6 +17,7 @@
 #include "io/run_output.h"
 #include "io/scene_reader.h"
 #include "verification/suite.h"
+#include "verification/time_domain.h"
 
 namespace stitchsim::app {
 
@@ -118,14 +119,19 @@ int Verify(const Args& args) {
 int Modes(const Args& args) {
   if (WantsHelp(args)) {
     std::puts(
-        "usage: stitchsim modes SCENE [--count K] [--json FILE]\n"
+        "usage: stitchsim modes SCENE [--count K] [--explicit] [--json FILE]\n"
         "Small-vibration modes about the scene's prestressed initial state (tangent stiffness\n"
         "with material and geometric parts, lumped mass, constrained DOFs removed). Prints the\n"
         "first K (default 10) distinct transverse frequencies [Hz]; a degenerate pair (two\n"
-        "transverse directions) counts once. --json writes {scene, dofs, transverse_hz: [...]}.");
+        "transverse directions) counts once.\n"
+        "--explicit  also measures each from an explicit run of the first chain started in the\n"
+        "            exact discrete mode shape (6 periods, probe at the first antinode, GSL FFT\n"
+        "            refined by a least-squares fit)\n"
+        "--json      writes {scene, dofs, transverse_hz: [...], explicit_hz: [...]}.");
     return kOk;
   }
-  const ParsedArgs p = Parse(args, {"--count", "--json"}, {}, true);
+  const ParsedArgs p = Parse(args, {"--count", "--json"}, {"--explicit"}, true);
+  const bool explicit_runs = p.flags.count("--explicit") > 0;
   const std::string scene_path = p.positional, json = p.Last("--json");
   int count = 10;
   if (p.values.count("--count")) {
@@ -142,14 +148,26 @@ int Modes(const Args& args) {
   const ModalResult m = ComputeModes(model);
   std::printf("scene %s: %d free DOFs in %d independent blocks\n", scene.name.c_str(), m.num_dofs,
               m.num_blocks);
-  std::printf("%4s  %18s\n", "n", "frequency_Hz");
   const int shown = std::min<int>(count, static_cast<int>(m.transverse_frequencies.size()));
-  for (int k = 0; k < shown; ++k) std::printf("%4d  %18.10g\n", k + 1, m.transverse_frequencies[k]);
+  std::vector<double> explicit_hz;
+  std::printf("%4s  %18s%s\n", "n", "modal_Hz", explicit_runs ? "         explicit_Hz" : "");
+  for (int k = 0; k < shown; ++k) {
+    std::printf("%4d  %18.10g", k + 1, m.transverse_frequencies[k]);
+    if (explicit_runs) {
+      explicit_hz.push_back(ExplicitModeFrequency(scene, k + 1, m.transverse_frequencies[k]).fit);
+      std::printf("  %18.10g", explicit_hz.back());
+    }
+    std::printf("\n");
+    std::fflush(stdout);
+  }
   if (!json.empty()) {
     JsonWriter j;
     j.BeginObject().Field("scene", scene.name).Field("dofs", m.num_dofs);
     j.Key("transverse_hz").BeginArray();
     for (int k = 0; k < shown; ++k) j.Value(m.transverse_frequencies[k]);
+    j.EndArray();
+    j.Key("explicit_hz").BeginArray();
+    for (double f : explicit_hz) j.Value(f);
     j.EndArray().EndObject();
     WriteFileAtomic(json, j.str() + "\n");
   }

@@ -9,6 +9,7 @@ add_library(stitchsim_verification
   check.cc
   signal/frequency.cc
   suite.cc
+  time_domain.cc
 )
 target_link_libraries(stitchsim_verification PUBLIC stitchsim_io GSL::gsl)
 target_compile_definitions(stitchsim_verification PRIVATE

@@ -6,21 +6,12 @@
 #include <vector>
 
 #include "core/scene.h"
-#include "verification/signal/frequency.h"
+#include "verification/time_domain.h"
 
 namespace stitchsim::cases {
 
 // Reads data/scenes/<file>.
 SceneSpec LoadDataScene(const std::string& file);
-
-// Distinct transverse eigenfrequencies of the scene's model about its initial state [Hz].
-std::vector<double> ModalTransverseFrequencies(const SceneSpec& scene);
-
-// Runs the scene explicitly for `duration` and estimates the dominant frequency of the dof
-// component of the displacement of the (single) node in probe_set, sampled about every
-// sample_interval [s].
-FrequencyEstimate TimeDomainFrequency(SceneSpec scene, const std::string& probe_set, int dof,
-                                      double duration, double sample_interval);
 
 class Stopwatch {
  public:

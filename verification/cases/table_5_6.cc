@@ -88,11 +88,9 @@ std::vector<CheckRow> RunTable56() {
     rows.push_back(MakeRow(name, std::string("thesis simulated f4, log strain [Hz]") + tag,
                            t.simulated, f_thesis_sim, 0.5 * t.simulated_unit / t.simulated, 0.0));
 
-    // Time domain: about 6 periods, 64 samples a period.
+    // Time domain: 6 periods, 64 samples a period, started in the exact mode-4 shape.
     w.Restart();
-    const double period = 1.0 / f_chain;
-    const FrequencyEstimate est =
-        TimeDomainFrequency(s, s.output.probes.at(0), 1, 6.0 * period, period / 64.0);
+    const FrequencyEstimate est = ExplicitModeFrequency(s, n, f_chain);
     rows.push_back(MakeRow(name, std::string("f4 time-domain vs modal [Hz]") + tag, f_modal,
                            est.fit, 2e-5, w.Seconds()));
   }
