@@ -1,10 +1,13 @@
 # core: the explicit solver library; depends on Eigen only.
 add_library(stitchsim_core
+  chain_path.cc
   explicit_solver.cc
   mass_scaling.cc
   modal.cc
   model.cc
   operator.cc
+  rigid_contact.cc
+  rigid_surface.cc
   scene.cc
   truss.cc
 )

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/operator.h"
 
 namespace stitchsim {
 
@@ -50,12 +51,12 @@ double ExplicitSolver::StableTimeIncrement(RunResult* r) const {
       }
     }
   }
-  for (const ForceContributor* c : op_.contributors()) {
+  for (const auto& c : model_.contributors) {
     const double dc = c->StableIncrement(model_);
     if (dc < dt) {
       dt = dc;
       if (r) {
-        r->critical_element = "force contributor";
+        r->critical_element = c->name();
         r->critical_dt = dc;
       }
     }
@@ -212,12 +213,16 @@ RunResult ExplicitSolver::Run() {
   EnergyLedger L;
   double e0 = 0.0;  // E_total at t = 0
   double p_ext_prev = 0.0, p_vis_prev = 0.0;
+  double solver_work = 0.0;     // of loads, gravity and constrained DOFs [J]
+  double solver_viscous = 0.0;  // of mass-proportional damping [J]
   double t = 0.0, dt_prev = 0.0;
   double next_output = 0.0;
   long step = 0;
   constexpr int kGuardLag = 5;
-  double rel_history[kGuardLag];  // relative errors of the last kGuardLag steps
-  std::fill(rel_history, rel_history + kGuardLag, 0.0);
+  // |balance error| of the last 2 kGuardLag steps: step m is in slot (m + kGuardLag) mod 10, so
+  // at step n slot n mod 10 holds step n - 5 and slot (n + 5) mod 10 step n - 10.
+  double err_history[2 * kGuardLag];
+  std::fill(err_history, err_history + 2 * kGuardLag, 0.0);
   auto last_progress = wall_start;
   const double t_end = settings_.duration;
 
@@ -241,8 +246,8 @@ RunResult ExplicitSolver::Run() {
     // Ledger at t_n.
     const double p_ext = p_react + p_load + p_grav;
     if (!first) {
-      L.external_work += 0.5 * dt_prev * (p_ext_prev + p_ext);
-      L.viscous += 0.5 * dt_prev * (p_vis_prev + p_damp);
+      solver_work += 0.5 * dt_prev * (p_ext_prev + p_ext);
+      solver_viscous += 0.5 * dt_prev * (p_vis_prev + p_damp);
     }
     p_ext_prev = p_ext;
     p_vis_prev = p_damp;
@@ -250,7 +255,15 @@ RunResult ExplicitSolver::Run() {
     L.contact = e.contributor;
     L.kinetic = 0.5 * ke2;
     L.frictional = 0.0;
-    for (const ForceContributor* c : op_.contributors()) L.frictional += c->DissipatedEnergy();
+    double contributor_work = 0.0;
+    double contributor_viscous = 0.0;
+    for (const auto& c : model_.contributors) {
+      L.frictional += c->DissipatedEnergy();
+      contributor_viscous += c->ViscousEnergy();
+      contributor_work += c->ExternalWork();
+    }
+    L.viscous = solver_viscous + contributor_viscous;
+    L.external_work = solver_work + contributor_work;
     L.total = L.internal + L.kinetic + L.viscous + L.frictional + L.contact - L.external_work;
     if (first) e0 = L.total;
     L.balance_error = L.total - e0;
@@ -267,19 +280,21 @@ RunResult ExplicitSolver::Run() {
       }
     }
 
-    // Guard: a non-finite state, or a balance error above the guard that is still growing
-    // (more than twice what it was kGuardLag steps before; an exact 0 then, as at t = 0, is no
-    // reference). An instability grows geometrically
-    // (at least x1.7 a step in energy once dt is 1 % above the limit), while the start of a
-    // ramp from rest has a large relative error on tiny energies that then falls, so it is not
-    // mistaken for one.
+    // Guard: a non-finite state, or a balance error above the guard that grows geometrically:
+    // more than 4 times over each of the last two spans of kGuardLag steps. An instability does
+    // (its energy grows at least x1.7 a step once dt is 1 % above the limit), while the start of
+    // a ramp from rest, or the first touch of a contact, gives a large relative error on tiny
+    // energies once, which is not mistaken for one. (An instability too slow for this, under
+    // x1.3 a step, still ends in a non-finite state, which stops the run.)
     const double rel = L.relative_error();
-    const double rel_before = rel_history[step % kGuardLag];
-    rel_history[step % kGuardLag] = rel;
+    const double err = std::abs(L.balance_error);
+    const double err_5 = err_history[step % (2 * kGuardLag)];
+    const double err_10 = err_history[(step + kGuardLag) % (2 * kGuardLag)];
+    err_history[(step + kGuardLag) % (2 * kGuardLag)] = err;
     if (!std::isfinite(L.kinetic) || !std::isfinite(L.internal) || !std::isfinite(L.total)) {
       r.status = RunStatus::kNonFinite;
-    } else if (settings_.guard_enabled && rel > settings_.energy_guard && rel_before > 0.0 &&
-               rel > 2.0 * rel_before) {
+    } else if (settings_.guard_enabled && rel > settings_.energy_guard && err_10 > 0.0 &&
+               err_5 > 4.0 * err_10 && err > 4.0 * err_5) {
       r.status = RunStatus::kUnstable;
     }
     if (r.status != RunStatus::kCompleted) {

@@ -67,7 +67,6 @@ class ExplicitSolver {
  public:
   ExplicitSolver(Model& model, ExplicitSettings settings);
 
-  void AddContributor(ForceContributor* c) { op_.AddContributor(c); }
   void AddObserver(std::function<void(const StepInfo&)> f) { observers_.push_back(std::move(f)); }
 
   // Integrates from t = 0 (the state in the model) to settings.duration, or until the guard

@@ -3,8 +3,14 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "core/operator.h"
 
 namespace stitchsim {
+
+Model::Model() = default;
+Model::~Model() = default;
+Model::Model(Model&&) noexcept = default;
+Model& Model::operator=(Model&&) noexcept = default;
 
 void Model::AssembleMass() {
   std::fill(nodes.mass.begin(), nodes.mass.end(), 0.0);

@@ -3,11 +3,13 @@
 
 #include <array>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/amplitude.h"
 #include "core/nodes.h"
+#include "core/rigid_surface.h"
 #include "core/truss.h"
 
 namespace stitchsim {
@@ -31,6 +33,8 @@ struct PointLoad {
   Amplitude amplitude;
 };
 
+class ForceContributor;  // core/operator.h
+
 // Everything a run needs that is geometry, material, loading and constraint: SI units.
 // Solver settings (duration, safety factor, mass scaling) live in ExplicitSettings.
 struct Model {
@@ -42,6 +46,13 @@ struct Model {
   double damping_alpha = 0.0;  // mass-proportional damping: f_d = -alpha M v [1/s]
   std::map<std::string, std::vector<int>> node_sets;  // "<chain>.start", "<chain>.end", ...
   std::vector<std::string> constraint_labels;         // "<node set>.<dof>", e.g. "yarn.start.x"
+  std::vector<std::shared_ptr<const RigidSurface>> rigids;
+  std::vector<std::unique_ptr<ForceContributor>> contributors;  // contact, say
+
+  Model();
+  ~Model();
+  Model(Model&&) noexcept;
+  Model& operator=(Model&&) noexcept;
 
   // Recomputes nodes.mass and nodes.inv_mass from the element groups (after mass scaling too).
   void AssembleMass();

@@ -18,7 +18,7 @@ SemiDiscreteOperator::Energies SemiDiscreteOperator::Assemble(double t) {
   }
   Energies e;
   for (const TrussGroup& g : model_.trusses) e.internal += g.AddInternalForces(n);
-  for (ForceContributor* c : contributors_) e.contributor += c->AddForces(t, model_);
+  for (const auto& c : model_.contributors) e.contributor += c->AddForces(t, model_);
   return e;
 }
 

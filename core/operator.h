@@ -3,26 +3,38 @@
 
 #include <array>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "core/model.h"
 
 namespace stitchsim {
 
-// A source of nodal forces beyond the element groups of the Model (contact, for instance).
-// It adds to nodes.f for the state in nodes (u at time t, v) and keeps its own energy books.
+// A source of nodal forces beyond the element groups of the Model (contact, for instance),
+// owned by the Model. It adds to nodes.f for the state in nodes (u at time t, v = v_(n-1/2))
+// and keeps its own energy books, so that the ledger closes:
+//   stored (penalty) energy + dissipated energy - external work = the work of its forces on
+//   the nodes, up to the integrator's O(dt^2).
 class ForceContributor {
  public:
   virtual ~ForceContributor() = default;
-  // Adds its forces to model.nodes.f; returns the energy it stores at this state [J]
-  // (a penalty spring's energy, say).
+  // Adds its forces to model.nodes.f; returns the energy it stores at this state [J].
   virtual double AddForces(double t, Model& model) = 0;
-  // Energy it has dissipated since t = 0 [J] (friction, say).
+  // Energy it has dissipated since t = 0 by friction [J] (ledger: E_FD).
   virtual double DissipatedEnergy() const { return 0.0; }
+  // Energy it has dissipated since t = 0 by viscous damping [J] (ledger: E_VD).
+  virtual double ViscousEnergy() const { return 0.0; }
+  // Work done on the model by what it represents since t = 0 [J] (a moving rigid body).
+  virtual double ExternalWork() const { return 0.0; }
   // Its own stable-increment limit [s] (a penalty spring's, say).
   virtual double StableIncrement(const Model&) const {
     return std::numeric_limits<double>::infinity();
   }
+  // Name for messages and output columns.
+  virtual std::string name() const = 0;
+  // Extra history columns (name with unit) and their values at the last AddForces.
+  virtual std::vector<std::string> HistoryNames() const { return {}; }
+  virtual std::vector<double> HistoryValues() const { return {}; }
 };
 
 // The semi-discrete equations of motion M a = f_ext(t) - f_int(u, v) (+ M g - alpha M v).
@@ -32,15 +44,12 @@ class SemiDiscreteOperator {
  public:
   explicit SemiDiscreteOperator(Model& model) : model_(model) {}
 
-  void AddContributor(ForceContributor* c) { contributors_.push_back(c); }
-  const std::vector<ForceContributor*>& contributors() const { return contributors_; }
-
   struct Energies {
     double internal = 0.0;     // stored in the element groups [J]
     double contributor = 0.0;  // stored in the contributors [J]
   };
 
-  // nodes.f = sum of point loads at t - internal forces + contributors' forces.
+  // nodes.f = sum of point loads at t - internal forces + the model's contributors' forces.
   Energies Assemble(double t);
 
   // nodes.f = the full right-hand side M a: Assemble plus M g - alpha M v.
@@ -53,7 +62,6 @@ class SemiDiscreteOperator {
 
  private:
   Model& model_;
-  std::vector<ForceContributor*> contributors_;
   std::vector<std::array<double, 3>> load_forces_;
 };
 

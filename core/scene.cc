@@ -1,8 +1,13 @@
 #include "core/scene.h"
 
 #include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
 
+#include "core/chain_path.h"
 #include "core/error.h"
+#include "core/rigid_contact.h"
 
 namespace stitchsim {
 
@@ -12,6 +17,54 @@ Vec3 Normalised(const Vec3& v, const std::string& where) {
   const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
   if (!(n > 0.0)) throw Error(where + ": direction must be a non-zero vector");
   return {v[0] / n, v[1] / n, v[2] / n};
+}
+
+void AddContacts(const SceneSpec& scene, const std::string& src, Model* model) {
+  std::map<std::string, std::shared_ptr<const RigidSurface>> rigids;
+  for (const RigidSpec& r : scene.rigids) {
+    const std::string where = src + ": [[rigid]] '" + r.name + "'";
+    if (rigids.count(r.name)) throw Error(where + ": the name is used twice");
+    std::shared_ptr<const RigidSurface> surface;
+    if (r.shape == RigidSpec::Shape::kPlane) {
+      surface = std::make_shared<PlaneSurface>(r.name, r.point, Normalised(r.normal, where),
+                                               r.displacement, r.amplitude);
+    } else {
+      if (!(r.radius > 0.0)) throw Error(where + ": radius must be > 0");
+      surface = std::make_shared<CapsuleSurface>(r.name, r.axis_start, r.axis_end, r.radius,
+                                                 r.displacement, r.amplitude);
+    }
+    rigids[r.name] = surface;
+    model->rigids.push_back(surface);
+  }
+  for (const ContactSpec& c : scene.contacts) {
+    const std::string where = src + ": [[contact]] '" + c.chain + "'-'" + c.rigid + "'";
+    int group = -1;
+    for (std::size_t g = 0; g < model->trusses.size(); ++g)
+      if (model->trusses[g].name() == c.chain) group = static_cast<int>(g);
+    if (group < 0) throw Error(where + ": no chain named '" + c.chain + "'");
+    auto it = rigids.find(c.rigid);
+    if (it == rigids.end()) throw Error(where + ": no [[rigid]] named '" + c.rigid + "'");
+    RigidContact::Settings s;
+    s.variant = c.variant == ContactSpec::Variant::kNode ? RigidContact::Variant::kNode
+                                                         : RigidContact::Variant::kSegment;
+    s.fibre_radius = c.fibre_radius;
+    s.friction = c.friction;
+    s.penalty_factor = c.penalty_factor;
+    s.stick_factor = c.stick_factor;
+    s.damping_ratio = c.damping_ratio;
+    auto contact = std::make_unique<RigidContact>(*model, group, it->second, s);
+    // A yarn that starts inside a surface would be shot out by the penalty force: refuse it.
+    const double gap = contact->SmallestGap(*model);
+    if (gap < -0.01 * c.fibre_radius) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    ": the chain starts %.4g mm inside the surface (more than 1 %% of the fibre "
+                    "radius %.4g mm); move it out",
+                    -gap * 1e3, c.fibre_radius * 1e3);
+      throw Error(where + buf);
+    }
+    model->contributors.push_back(std::move(contact));
+  }
 }
 
 }  // namespace
@@ -28,12 +81,7 @@ Model BuildModel(const SceneSpec& scene) {
   for (const ChainSpec& c : scene.chains) {
     if (c.elements < 1) throw Error(src + ": chain '" + c.name + "' needs >= 1 element");
     const int first = static_cast<int>(model.nodes.size());
-    for (int i = 0; i <= c.elements; ++i) {
-      const double s = static_cast<double>(i) / c.elements;
-      model.nodes.Add(c.start[0] + s * (c.end[0] - c.start[0]),
-                      c.start[1] + s * (c.end[1] - c.start[1]),
-                      c.start[2] + s * (c.end[2] - c.start[2]));
-    }
+    for (const Vec3& x : PathPoints(c, src)) model.nodes.Add(x[0], x[1], x[2]);
     TrussGroup g(c.name, c.material);
     g.AddChain(model.nodes, first, c.elements, c.prestrain);
     model.trusses.push_back(std::move(g));
@@ -47,8 +95,7 @@ Model BuildModel(const SceneSpec& scene) {
     model.node_sets[c.name + ".end"] = {first + c.elements};
     model.node_sets[c.name + ".all"] = all;
     model.node_sets[c.name + ".interior"] = interior;
-    const double dx = c.end[0] - c.start[0], dy = c.end[1] - c.start[1], dz = c.end[2] - c.start[2];
-    info.push_back({first, c.elements, std::sqrt(dx * dx + dy * dy + dz * dz)});
+    info.push_back({first, c.elements, PathLength(c)});
   }
   auto node_set = [&](const std::string& name, const std::string& where) {
     auto it = model.node_sets.find(name);
@@ -105,6 +152,7 @@ Model BuildModel(const SceneSpec& scene) {
     if (!c.prescribed) model.nodes.u[c.dof][c.node] = 0.0;
   }
   model.AssembleMass();
+  AddContacts(scene, src, &model);
   return model;
 }
 

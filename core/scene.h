@@ -16,16 +16,32 @@ namespace stitchsim {
 // verification cases build or modify in code. BuildModel turns it into a Model.
 using Vec3 = std::array<double, 3>;
 
-// A straight chain of equal truss elements from start to end (the meshed, prestrained state).
+// One piece of a chain's path, continuing from where the previous piece (or start) ended:
+//   kLine: a straight line to `to`;
+//   kArc:  a circular arc about the line through `center` along `axis` (normalised by the
+//          builder), turning by `angle` > 0 by the right-hand rule; its radius is the distance
+//          of the current point from that line.
+struct PathSegment {
+  enum class Kind { kLine, kArc };
+  Kind kind = Kind::kLine;
+  Vec3 to{0.0, 0.0, 0.0};      // [m], kLine
+  Vec3 center{0.0, 0.0, 0.0};  // [m], kArc
+  Vec3 axis{0.0, 0.0, 1.0};    // kArc
+  double angle = 0.0;          // [rad], kArc
+};
+
+// A chain of truss elements of equal length along its path (the meshed, prestrained state):
+// straight from start to end when path is empty, else along the path from start.
 // Node sets "<name>.start", "<name>.end", "<name>.all", "<name>.interior" and "<name>.<i>"
 // (node i along the chain, 0 = start) are defined.
 struct ChainSpec {
   std::string name;
   Vec3 start{0.0, 0.0, 0.0};  // [m]
-  Vec3 end{0.0, 0.0, 0.0};    // [m]
+  Vec3 end{0.0, 0.0, 0.0};    // [m], when path is empty
+  std::vector<PathSegment> path;
   int elements = 0;
   TrussMaterial material;  // E [Pa], rho [kg/m^3], A [m^2]
-  double prestrain = 0.0;  // eps0: the stress-free length is |end - start| / (1 + eps0)
+  double prestrain = 0.0;  // eps0: each element's stress-free length is its length / (1 + eps0)
 };
 
 struct BoundarySpec {
@@ -63,6 +79,41 @@ struct InitialFieldSpec {
   double width = 0.0;  // kHalfSinePulse [m]
 };
 
+// An analytical rigid surface. Its reference point moves by u(t) = displacement * a(t).
+//   kPlane:    through `point` with unit `normal` (normalised by the builder) pointing to the
+//              free side;
+//   kCylinder: the die: radius `radius` about the segment axis_start -> axis_end, with rounded
+//              (hemispherical) ends, so that it has no edge.
+struct RigidSpec {
+  enum class Shape { kPlane, kCylinder };
+  std::string name;
+  Shape shape = Shape::kPlane;
+  Vec3 point{0.0, 0.0, 0.0};         // [m], kPlane
+  Vec3 normal{0.0, 1.0, 0.0};        // kPlane
+  Vec3 axis_start{0.0, 0.0, 0.0};    // [m], kCylinder
+  Vec3 axis_end{0.0, 0.0, 0.0};      // [m], kCylinder
+  double radius = 0.0;               // [m], kCylinder, > 0
+  Vec3 displacement{0.0, 0.0, 0.0};  // [m]
+  Amplitude amplitude;
+};
+
+// Contact of one chain with one rigid surface (see core/rigid_contact.h):
+//   kNode:    a sphere of the fibre radius on every node;
+//   kSegment: a capsule on every truss segment (the contact point slides along it).
+// Penalty k_n = penalty_factor * max_e E A / L0_e of the chain; friction: Coulomb with an
+// elastic stick stiffness k_t = stick_factor * k_n.
+struct ContactSpec {
+  enum class Variant { kNode, kSegment };
+  std::string chain;
+  std::string rigid;
+  Variant variant = Variant::kSegment;
+  double fibre_radius = 0.0;    // [m], > 0
+  double friction = 0.0;        // Coulomb coefficient mu, >= 0
+  double penalty_factor = 1.0;  // > 0
+  double stick_factor = 1.0;    // > 0
+  double damping_ratio = 0.2;   // normal contact damping, fraction of critical, >= 0
+};
+
 struct OutputSpec {
   double history_interval = 0.0;    // [s]; 0 = every 1/1000 of the duration
   int vtk_frames = 20;              // VTK snapshots over the run (plus t = 0); 0 = none
@@ -78,6 +129,8 @@ struct SceneSpec {
   std::vector<PrescribedSpec> prescribed;
   std::vector<LoadSpec> loads;
   std::vector<InitialFieldSpec> initial;
+  std::vector<RigidSpec> rigids;
+  std::vector<ContactSpec> contacts;
   Vec3 gravity{0.0, 0.0, 0.0};  // [m/s^2]
   double damping_alpha = 0.0;   // mass-proportional damping [1/s]
   ExplicitSettings solver;      // duration, safety factor, guard

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/operator.h"
 #include "io/json.h"
 
 namespace stitchsim {
@@ -33,6 +34,8 @@ RunOutput::RunOutput(const std::string& dir, const Model& model, const SceneSpec
   for (const std::string& p : probe_names_)
     std::fprintf(history_, ",%s_ux_m,%s_uy_m,%s_uz_m,%s_vx_m_s,%s_vy_m_s,%s_vz_m_s", p.c_str(),
                  p.c_str(), p.c_str(), p.c_str(), p.c_str(), p.c_str());
+  for (const auto& c : model.contributors)
+    for (const std::string& name : c->HistoryNames()) std::fprintf(history_, ",%s", name.c_str());
   std::fprintf(history_, "\n");
   std::fflush(history_);
   if (scene.output.vtk_frames > 0) vtk_interval_ = scene.solver.duration / scene.output.vtk_frames;
@@ -56,6 +59,8 @@ void RunOutput::Observe(const StepInfo& s) {
     std::fprintf(history_, ",%.12e,%.12e,%.12e,%.10e,%.10e,%.10e", n.u[0][node], n.u[1][node],
                  n.u[2][node], (*s.velocity)[0][node], (*s.velocity)[1][node],
                  (*s.velocity)[2][node]);
+  for (const auto& c : model_.contributors)
+    for (double v : c->HistoryValues()) std::fprintf(history_, ",%.10e", v);
   std::fprintf(history_, "\n");
   std::fflush(history_);
   ++history_lines_;

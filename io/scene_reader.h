@@ -11,9 +11,19 @@ namespace stitchsim {
 // Scene files are TOML. Every key carries its unit in its name (start_mm or start_m,
 // youngs_modulus_gpa / _mpa / _pa, force_n or force_mn, ...); the reader converts to SI.
 // Tables: [scene] (required), [[chain]] (at least one), [[boundary]], [[prescribed]], [[load]],
-// [[initial]], [body], [solver] (required), [output]. Node-set names are not checked here
-// (BuildModel does that); chain names are (unique, [A-Za-z0-9_]+, and [[initial]].chain must
-// name one).
+// [[initial]], [[rigid]], [[contact]], [body], [solver] (required), [output].
+//
+// A [[chain]] is straight (end_mm) or follows a path of [[chain.path]] pieces written after it,
+// each a line (line_to_mm) or an arc (arc_center_mm, arc_axis, arc_angle_deg: right-hand rule
+// about the axis); the path is walked to reject zero-length lines and arcs of zero radius.
+// A [[rigid]] is a plane (point_mm, normal) or a cylinder (axis_start_mm, axis_end_mm, radius_mm;
+// a sphere when the axis ends coincide), optionally moving (displacement_mm, amplitude, start_s,
+// end_s as in [[prescribed]]). A [[contact]] joins one chain and one rigid (variant,
+// fibre_radius_mm, friction, penalty_factor, stick_factor); each (chain, rigid) pair at most once.
+//
+// Node-set names are not checked here (BuildModel does that); chain and rigid names are (unique,
+// [A-Za-z0-9_]+), and so are the chains named by [[initial]] and [[contact]] and the rigids named
+// by [[contact]].
 //
 // Every user error throws Error with a message of the form
 //   <file>: <table>: key '<key>' = <value as written>: <what is allowed>

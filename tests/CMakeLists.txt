@@ -17,6 +17,8 @@ stitchsim_add_test(core_test
     core/explicit_solver_test.cc
     core/mass_scaling_test.cc
     core/modal_test.cc
+    core/rigid_contact_test.cc
+    core/rigid_surface_test.cc
     core/stability_guard_test.cc
   LABELS unit)
 stitchsim_add_test(io_test
@@ -32,7 +34,7 @@ stitchsim_add_test(verification_test
   LABELS unit)
 
 # The verification suite, one ctest per case, through the same command users run.
-foreach(case table_5_6 fig_5_16 energy_balance bar_wave)
+foreach(case table_5_6 fig_5_16 energy_balance bar_wave capstan)
   add_test(NAME verify.${case} COMMAND stitchsim verify --case ${case})
   set_tests_properties(verify.${case} PROPERTIES LABELS verification)
 endforeach()

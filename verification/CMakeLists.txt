@@ -2,7 +2,9 @@
 # suite that `stitchsim verify` runs.
 add_library(stitchsim_verification
   cases/bar_wave.cc
+  cases/capstan.cc
   cases/common.cc
+  cases/die_scene.cc
   cases/energy_balance.cc
   cases/fig_5_16.cc
   cases/table_5_6.cc

@@ -19,6 +19,8 @@ const std::vector<VerificationCase>& DefaultSuite() {
       {"energy_balance", "undamped prestressed string, 1e5 steps: energy balance",
        cases::RunEnergyBalance},
       {"bar_wave", "axial pulse arrival at L/c in a free bar", cases::RunBarWave},
+      {"capstan", "die benchmark: capstan ratio, distribution and Hooke's law",
+       cases::RunCapstan},
   };
   return suite;
 }

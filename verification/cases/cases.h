@@ -13,6 +13,7 @@ std::vector<CheckRow> RunTable56();        // cases/table_5_6.cc
 std::vector<CheckRow> RunFig516();         // cases/fig_5_16.cc
 std::vector<CheckRow> RunEnergyBalance();  // cases/energy_balance.cc
 std::vector<CheckRow> RunBarWave();        // cases/bar_wave.cc
+std::vector<CheckRow> RunCapstan();        // cases/capstan.cc
 
 }  // namespace stitchsim::cases
 

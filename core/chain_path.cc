@@ -1,0 +1,103 @@
+#include "core/chain_path.h"
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace stitchsim {
+
+namespace {
+
+double Dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 Sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 Cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+// One piece resolved: a line from p to `to`, or an arc about center + h k with radial vector r.
+struct Piece {
+  PathSegment::Kind kind;
+  Vec3 p, to;        // line
+  Vec3 base, r, kr;  // arc: point(phi) = base + cos(phi) r + sin(phi) kr
+  double angle = 0.0;
+  double length = 0.0;
+  Vec3 At(double s) const {  // s = distance from the piece's start
+    if (kind == PathSegment::Kind::kLine) {
+      const double f = s / length;
+      return {p[0] + f * (to[0] - p[0]), p[1] + f * (to[1] - p[1]), p[2] + f * (to[2] - p[2])};
+    }
+    const double phi = angle * s / length, c = std::cos(phi), sn = std::sin(phi);
+    return {base[0] + c * r[0] + sn * kr[0], base[1] + c * r[1] + sn * kr[1],
+            base[2] + c * r[2] + sn * kr[2]};
+  }
+};
+
+std::vector<Piece> Resolve(const ChainSpec& chain, const std::string& source) {
+  std::vector<Piece> pieces;
+  const std::string where = source + ": chain '" + chain.name + "'";
+  if (chain.path.empty()) {
+    Piece line{PathSegment::Kind::kLine, chain.start, chain.end, {}, {}, {}, 0.0, 0.0};
+    const Vec3 d = Sub(chain.end, chain.start);
+    line.length = std::sqrt(Dot(d, d));
+    if (!(line.length > 0.0)) throw Error(where + ": start and end coincide (zero length)");
+    pieces.push_back(line);
+    return pieces;
+  }
+  Vec3 p = chain.start;
+  for (std::size_t k = 0; k < chain.path.size(); ++k) {
+    const PathSegment& seg = chain.path[k];
+    Piece pc{seg.kind, p, seg.to, {}, {}, {}, seg.angle, 0.0};
+    if (seg.kind == PathSegment::Kind::kLine) {
+      const Vec3 d = Sub(seg.to, p);
+      pc.length = std::sqrt(Dot(d, d));
+      if (!(pc.length > 0.0))
+        throw Error(where + ": path piece " + std::to_string(k + 1) + " is a zero-length line");
+      p = seg.to;
+    } else {
+      const double kl = std::sqrt(Dot(seg.axis, seg.axis));
+      if (!(kl > 0.0) || !(seg.angle > 0.0))
+        throw Error(where + ": path piece " + std::to_string(k + 1) +
+                    ": an arc needs a non-zero axis and an angle > 0");
+      const Vec3 kv{seg.axis[0] / kl, seg.axis[1] / kl, seg.axis[2] / kl};
+      const Vec3 pc0 = Sub(p, seg.center);
+      const double h = Dot(pc0, kv);
+      pc.base = {seg.center[0] + h * kv[0], seg.center[1] + h * kv[1], seg.center[2] + h * kv[2]};
+      pc.r = Sub(p, pc.base);
+      const double radius = std::sqrt(Dot(pc.r, pc.r));
+      if (!(radius > 0.0))
+        throw Error(where + ": path piece " + std::to_string(k + 1) +
+                    ": the arc starts on its axis (zero radius)");
+      pc.kr = Cross(kv, pc.r);
+      pc.length = radius * seg.angle;
+      p = pc.At(pc.length);
+    }
+    pieces.push_back(pc);
+  }
+  return pieces;
+}
+
+}  // namespace
+
+double PathLength(const ChainSpec& chain) {
+  double total = 0.0;
+  for (const Piece& p : Resolve(chain, "")) total += p.length;
+  return total;
+}
+
+std::vector<Vec3> PathPoints(const ChainSpec& chain, const std::string& source) {
+  const std::vector<Piece> pieces = Resolve(chain, source);
+  double total = 0.0;
+  for (const Piece& p : pieces) total += p.length;
+  std::vector<Vec3> points;
+  std::size_t k = 0;
+  double before = 0.0;  // path length before piece k
+  for (int i = 0; i <= chain.elements; ++i) {
+    const double s = total * i / chain.elements;
+    while (k + 1 < pieces.size() && s > before + pieces[k].length) before += pieces[k++].length;
+    points.push_back(i == chain.elements ? pieces.back().At(pieces.back().length)
+                                         : pieces[k].At(std::min(s - before, pieces[k].length)));
+  }
+  return points;
+}
+
+}  // namespace stitchsim

@@ -1,0 +1,21 @@
+#ifndef STITCHSIM_CORE_CHAIN_PATH_H_
+#define STITCHSIM_CORE_CHAIN_PATH_H_
+
+#include <vector>
+
+#include "core/scene.h"
+
+namespace stitchsim {
+
+// Length of a chain's path [m]: |end - start| when the path is empty, else the sum of its line
+// lengths and arc lengths (radius * angle).
+double PathLength(const ChainSpec& chain);
+
+// The chain's elements + 1 node positions, equally spaced in arc length along the path, the
+// first at start [m]. Arc nodes lie on the arc. Throws Error for a zero-length piece or an arc
+// whose start lies on its axis.
+std::vector<Vec3> PathPoints(const ChainSpec& chain, const std::string& source);
+
+}  // namespace stitchsim
+
+#endif  // STITCHSIM_CORE_CHAIN_PATH_H_

@@ -1,0 +1,199 @@
+#include "core/rigid_contact.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+#include "core/model.h"
+
+namespace stitchsim {
+
+namespace {
+
+using Vec = RigidSurface::Vec;
+
+double Dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+Vec Position(const Nodes& n, int i, const Vec& offset) {
+  return {n.X[0][i] + n.u[0][i] - offset[0], n.X[1][i] + n.u[1][i] - offset[1],
+          n.X[2][i] + n.u[2][i] - offset[2]};
+}
+
+}  // namespace
+
+RigidContact::RigidContact(const Model& model, int truss_group,
+                           std::shared_ptr<const RigidSurface> surface, const Settings& settings)
+    : group_(truss_group), surface_(std::move(surface)), settings_(settings) {
+  if (truss_group < 0 || truss_group >= static_cast<int>(model.trusses.size()))
+    throw Error("contact: truss group out of range");
+  const TrussGroup& g = model.trusses[truss_group];
+  name_ = "contact " + g.name() + "-" + surface_->name();
+  prefix_ = "contact_" + g.name() + "_" + surface_->name();
+  if (!(settings.fibre_radius > 0.0)) throw Error(name_ + ": fibre radius must be > 0");
+  if (!(settings.friction >= 0.0) || !std::isfinite(settings.friction))
+    throw Error(name_ + ": friction must be >= 0");
+  if (!(settings.penalty_factor > 0.0) || !(settings.stick_factor > 0.0))
+    throw Error(name_ + ": penalty and stick factors must be > 0");
+  const double ea = g.material().youngs_modulus * g.material().area;
+  for (int e = 0; e < g.num_elements(); ++e)
+    ea_over_l0_ = std::max(ea_over_l0_, ea / g.rest_length(e));
+  kn_ = settings.penalty_factor * ea_over_l0_;
+  kt_ = settings.stick_factor * kn_;
+  node_state_.resize(model.nodes.size());
+  segment_state_.resize(g.num_elements());
+  seg_s_.resize(g.num_elements());
+  seg_gap_.resize(g.num_elements());
+  seg_n_.resize(g.num_elements());
+}
+
+void RigidContact::Apply(Model& model, int a, int b, double s, double gap, const Vec& n,
+                         PointState* st, double dt_prev, const Vec& dr, double* stored) {
+  Nodes& nd = model.nodes;
+  const double wa = 1.0 - s, wb = s;
+  // Displacement of the contact point relative to the surface over the last step
+  // (u_n - u_(n-1) = dt v_(n-1/2)).
+  Vec du;
+  for (int d = 0; d < 3; ++d) du[d] = dt_prev * (wa * nd.v[d][a] + wb * nd.v[d][b]) - dr[d];
+  const double dun = Dot(du, n);
+  const double f_elastic = -kn_ * gap;
+  double fn = f_elastic;
+  if (settings_.damping_ratio > 0.0 && dt_prev > 0.0) {
+    const double mass = wa * nd.mass[a] + wb * nd.mass[b];
+    const double c = 2.0 * settings_.damping_ratio * std::sqrt(kn_ * mass);
+    fn = std::max(0.0, f_elastic - c * dun / dt_prev);
+    viscous_ += -(fn - f_elastic) * dun;
+  }
+  const double ftn = st->ft[0] * n[0] + st->ft[1] * n[1] + st->ft[2] * n[2];
+  double trial[3];
+  for (int d = 0; d < 3; ++d) trial[d] = (st->ft[d] - ftn * n[d]) - kt_ * (du[d] - dun * n[d]);
+  const double tmag = std::sqrt(trial[0] * trial[0] + trial[1] * trial[1] + trial[2] * trial[2]);
+  const double limit = settings_.friction * fn;
+  if (tmag > limit) {
+    const double scale = tmag > 0.0 ? limit / tmag : 0.0;
+    for (int d = 0; d < 3; ++d) st->ft[d] = trial[d] * scale;
+    dissipated_ += limit * (tmag - limit) / kt_;
+  } else {
+    for (int d = 0; d < 3; ++d) st->ft[d] = trial[d];
+  }
+  double ft2 = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    const double f = fn * n[d] + st->ft[d];
+    nd.f[d][a] += wa * f;
+    if (wb != 0.0) nd.f[d][b] += wb * f;
+    force_[d] += f;
+    ft2 += st->ft[d] * st->ft[d];
+  }
+  *stored += 0.5 * kn_ * gap * gap + 0.5 * ft2 / kt_;
+  normal_sum_ += fn;
+  ++active_;
+}
+
+double RigidContact::AddForces(double t, Model& model) {
+  const TrussGroup& g = model.trusses[group_];
+  const Nodes& nd = model.nodes;
+  const Vec offset = surface_->Offset(t);
+  const double dt_prev = started_ ? t - t_prev_ : 0.0;
+  const Vec dr{offset[0] - offset_prev_[0], offset[1] - offset_prev_[1],
+               offset[2] - offset_prev_[2]};
+  force_prev_ = force_;
+  force_ = {0.0, 0.0, 0.0};
+  normal_sum_ = 0.0;
+  active_ = 0;
+  double stored = 0.0;
+  const double rf = settings_.fibre_radius;
+  for (const TrussGroup::Chain& c : g.chains()) {
+    const int last = c.first_node + c.num_elements;
+    if (settings_.variant == Variant::kNode) {
+      for (int i = c.first_node; i <= last; ++i) {
+        Vec n;
+        const double gap = surface_->Distance(Position(nd, i, offset), &n) - rf;
+        if (gap < 0.0)
+          Apply(model, i, i, 0.0, gap, n, &node_state_[i], dt_prev, dr, &stored);
+        else
+          node_state_[i] = {};
+      }
+      continue;
+    }
+    for (int j = 0; j < c.num_elements; ++j) {
+      const int e = c.first_element + j, a = c.first_node + j;
+      seg_gap_[e] = surface_->SegmentDistance(Position(nd, a, offset), Position(nd, a + 1, offset),
+                                              &seg_s_[e], &seg_n_[e]) -
+                    rf;
+    }
+    for (int j = 0; j < c.num_elements; ++j) {
+      const int e = c.first_element + j, a = c.first_node + j;
+      const double s = seg_s_[e];
+      if (seg_gap_[e] < 0.0 && s > 0.0 && s < 1.0)
+        Apply(model, a, a + 1, s, seg_gap_[e], seg_n_[e], &segment_state_[e], dt_prev, dr, &stored);
+      else
+        segment_state_[e] = {};
+    }
+    // Nodes: every penetrating node unless a neighbouring segment already has an interior
+    // contact point (which then stands for that stretch of the yarn).
+    for (int i = c.first_node; i <= last; ++i) {
+      const int j = i - c.first_node;
+      const int left = c.first_element + j - 1, right = c.first_element + j;
+      auto interior = [&](int e) {
+        return seg_gap_[e] < 0.0 && seg_s_[e] > 0.0 && seg_s_[e] < 1.0;
+      };
+      Vec n;
+      const double gap = surface_->Distance(Position(nd, i, offset), &n) - rf;
+      if (gap >= 0.0 || (j > 0 && interior(left)) || (j < c.num_elements && interior(right))) {
+        node_state_[i] = {};
+        continue;
+      }
+      Apply(model, i, i, 0.0, gap, n, &node_state_[i], dt_prev, dr, &stored);
+    }
+  }
+  // Work of the moving surface on the yarn: trapezoidal F . dr over the last step.
+  if (started_)
+    for (int d = 0; d < 3; ++d) work_ += 0.5 * (force_prev_[d] + force_[d]) * dr[d];
+  offset_prev_ = offset;
+  t_prev_ = t;
+  started_ = true;
+  return stored;
+}
+
+double RigidContact::StableIncrement(const Model& model) const {
+  const TrussGroup& g = model.trusses[group_];
+  double m = std::numeric_limits<double>::infinity();
+  for (const TrussGroup::Chain& c : g.chains())
+    for (int j = 1; j < c.num_elements; ++j) m = std::min(m, model.nodes.mass[c.first_node + j]);
+  if (!std::isfinite(m))  // one-element chains: the end nodes only
+    for (const TrussGroup::Chain& c : g.chains())
+      m = std::min(m, 2.0 * model.nodes.mass[c.first_node]);
+  return 2.0 * std::sqrt(m / (4.0 * ea_over_l0_ + 2.0 * kn_));
+}
+
+double RigidContact::SmallestGap(const Model& model) const {
+  const TrussGroup& g = model.trusses[group_];
+  const Vec offset = surface_->Offset(0.0);
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const TrussGroup::Chain& c : g.chains()) {
+    for (int j = 0; j <= c.num_elements; ++j) {
+      Vec n;
+      const int i = c.first_node + j;
+      smallest = std::min(smallest, surface_->Distance(Position(model.nodes, i, offset), &n));
+      if (settings_.variant == Variant::kSegment && j < c.num_elements) {
+        double s;
+        smallest = std::min(
+            smallest, surface_->SegmentDistance(Position(model.nodes, i, offset),
+                                                Position(model.nodes, i + 1, offset), &s, &n));
+      }
+    }
+  }
+  return smallest - settings_.fibre_radius;
+}
+
+std::vector<std::string> RigidContact::HistoryNames() const {
+  const std::string& p = prefix_;
+  return {p + "_normal_force_N", p + "_rigid_fx_N", p + "_rigid_fy_N", p + "_rigid_fz_N",
+          p + "_points"};
+}
+
+std::vector<double> RigidContact::HistoryValues() const {
+  return {normal_sum_, -force_[0], -force_[1], -force_[2], static_cast<double>(active_)};
+}
+
+}  // namespace stitchsim

@@ -1,0 +1,99 @@
+#ifndef STITCHSIM_CORE_RIGID_CONTACT_H_
+#define STITCHSIM_CORE_RIGID_CONTACT_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/operator.h"
+#include "core/rigid_surface.h"
+
+namespace stitchsim {
+
+// Contact of the chains of one truss group (a yarn of fibre radius r_f) with one analytical
+// rigid surface, by penalty with Coulomb friction.
+//
+// Where: kNode puts a sphere of radius r_f on every node (gap g = d(x) - r_f); kSegment a capsule
+// on every segment: its contact point is the segment's deepest point p + s (q - p), found by
+// the surface (RigidSurface::SegmentDistance), so it slides along the segment and a polygonal
+// yarn does not catch on a convex surface at its nodes ("truss element locking", thesis 8.3.1).
+// A segment contributes when its deepest point is interior (0 < s < 1); a penetrating node
+// contributes unless a neighbouring segment does, so a convex die is touched by the segments
+// and a flat surface (where a segment's deepest point is an end) by the nodes.
+// Normal: f_n = k_n <-g> along the outward normal, stored energy 0.5 k_n g^2;
+// k_n = penalty_factor * max_e E A / L0_e (the stiffest element's axial stiffness).
+// Friction: elastic slip (return mapping); with du_t the tangential relative displacement of
+// the contact point over the last step, trial f_t* = f_t - k_t du_t, and if |f_t*| > mu f_n then
+// f_t = mu f_n f_t*/|f_t*| with dissipation mu f_n (|f_t*| - mu f_n) / k_t; the stick stiffness
+// is k_t = stick_factor * k_n and the elastic tangential energy 0.5 |f_t|^2 / k_t is stored.
+// Normal contact damping: f_n = max(0, k_n <-g> - c v_n), v_n the normal velocity of the
+// contact point relative to the surface and c = 2 damping_ratio sqrt(k_n m), m the mass at the
+// contact point ((1 - s) m_a + s m_b); it removes the undamped rattling of a node on its penalty
+// spring, which would otherwise lower the mean friction force (the friction limit follows the
+// oscillating normal force). Its dissipation is booked as viscous energy (ABAQUS's contact
+// damping goes into ALLVD too).
+// A moving surface does work (F . dr, trapezoidal in time) on the yarn: ExternalWork.
+// The weights (1 - s, s) carry a segment contact's force to its nodes.
+class RigidContact : public ForceContributor {
+ public:
+  enum class Variant { kNode, kSegment };
+  struct Settings {
+    Variant variant = Variant::kSegment;
+    double fibre_radius = 0.0;    // r_f [m], > 0
+    double friction = 0.0;        // mu, >= 0
+    double penalty_factor = 1.0;  // > 0
+    double stick_factor = 1.0;    // > 0
+    double damping_ratio = 0.2;   // normal contact damping, fraction of critical, >= 0
+  };
+
+  RigidContact(const Model& model, int truss_group, std::shared_ptr<const RigidSurface> surface,
+               const Settings& settings);
+
+  double AddForces(double t, Model& model) override;
+  double DissipatedEnergy() const override { return dissipated_; }
+  double ViscousEnergy() const override { return viscous_; }
+  double ExternalWork() const override { return work_; }
+  // 2 sqrt(m / (4 k_e + 2 k_n)) with m the smallest interior nodal mass: the Gershgorin bound of
+  // a chain node held by two elements and a penalty spring (an end node has half the mass and
+  // one element, which the 2 k_n covers).
+  double StableIncrement(const Model& model) const override;
+  std::string name() const override { return name_; }
+  // normal force sum [N], force on the rigid surface x, y, z [N], active contact points.
+  std::vector<std::string> HistoryNames() const override;
+  std::vector<double> HistoryValues() const override;
+
+  double normal_stiffness() const { return kn_; }
+  double tangential_stiffness() const { return kt_; }
+  // Smallest gap of any node or segment in the current state with the surface placed as at
+  // t = 0 [m] (< 0: the yarn starts inside the surface).
+  double SmallestGap(const Model& model) const;
+
+ private:
+  struct PointState {
+    double ft[3] = {0.0, 0.0, 0.0};  // tangential force on the yarn [N]
+  };
+  // One contact point: node weights and indices, its state, the gap and the normal.
+  void Apply(Model& model, int a, int b, double s, double gap, const RigidSurface::Vec& n,
+             PointState* state, double dt_prev, const RigidSurface::Vec& dr, double* stored);
+
+  int group_;
+  std::shared_ptr<const RigidSurface> surface_;
+  Settings settings_;
+  std::string name_, prefix_;
+  double kn_ = 0.0, kt_ = 0.0;
+  double ea_over_l0_ = 0.0;
+  std::vector<PointState> node_state_, segment_state_;
+  std::vector<double> seg_s_, seg_gap_;
+  std::vector<RigidSurface::Vec> seg_n_;
+  double t_prev_ = 0.0;
+  bool started_ = false;
+  RigidSurface::Vec offset_prev_{0.0, 0.0, 0.0};
+  RigidSurface::Vec force_{0.0, 0.0, 0.0}, force_prev_{0.0, 0.0, 0.0};  // on the yarn [N]
+  double normal_sum_ = 0.0;
+  int active_ = 0;
+  double dissipated_ = 0.0, viscous_ = 0.0, work_ = 0.0;
+};
+
+}  // namespace stitchsim
+
+#endif  // STITCHSIM_CORE_RIGID_CONTACT_H_

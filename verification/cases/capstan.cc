@@ -1,0 +1,118 @@
+// Verification case capstan: the die benchmark (thesis Sections 4.2, 4.5.2 and 5.2) against
+// the capstan relation. A yarn (fibre radius 0.5 mm, E = 3 GPa, rho = 1153 kg/m^3) wraps a
+// rigid die of radius 5 mm by alpha = pi/2, clamped on the lead-in side and pulled out on the
+// lead-out side by 0.1 % of its length with a smooth step over 0.01 s (800 axial transit times:
+// quasi-static; tripling the pull time changes the ratio by < 2e-4 at 60 elements and 1e-5 at
+// 120). Segment (capsule) contact, penalty k_n = E A / L0, stick stiffness k_t = k_n, contact
+// damping 0.2 of critical. Geometry and oracle: verification/cases/die_scene.cc and
+// verification/oracles/capstan.h.
+// Rows, and why each tolerance:
+//  - frictionless (mu = 0): T_high / T_low = 1 and T_low against Hooke's law over the path,
+//    T = E A delta / L (our version of the thesis's Eq. 4.4, 51.1 MPa Hooke against 49.1 MPa
+//    simulated). Both at 120 elements (L_e = 0.1675 mm). The tension tolerance 2e-3 covers the
+//    penalty penetration f_n/k_n, which shortens the wrapped path: its share of the pull is
+//    about alpha a^2 / (R L) = 2e-4 at this mesh, and the small geometric change of the wrap as
+//    the yarn tightens onto the die; the ratio tolerance 2e-4 is the quasi-static error above.
+//  - with friction, mu in {0.1, 0.3, 0.5}: the ratio at 120 elements against exp(mu alpha);
+//    tolerance 1e-3, ten times the chord-discretisation estimate mu alpha (a/R)^2 / 12 = 1e-4
+//    (the polygon's kinks, O(a^2)) plus the quasi-static 2e-4; and the observed order of the
+//    ratio error between 30 and 120 elements (a = 0.67 and 0.1675 mm), asserted >= 1.9 (the
+//    chord error is second order).
+//  - the distribution T(theta) = T_low exp(mu theta) over the wrap at 120 elements (elements
+//    whose midpoint lies on the wrap, one element in from each end): largest relative error,
+//    tolerance 2e-3 (the ratio's 1e-3 plus the O(a / R) uncertainty of an element's angle:
+//    its tension is constant over a chord spanning a / R = 0.03 rad, mu times half of which
+//    is 5e-3 for mu = 0.3; measured against the chord's midpoint angle, that first-order part
+//    cancels to O((a / R)^2)).
+#include "verification/cases/capstan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/explicit_solver.h"
+#include "verification/cases/cases.h"
+#include "verification/cases/common.h"
+#include "verification/oracles/capstan.h"
+
+namespace stitchsim::cases {
+
+namespace {
+
+struct CapstanRun {
+  double t_low = 0.0, t_high = 0.0;
+  double worst_distribution = 0.0;  // max |T_e / (T_low exp(mu theta_e)) - 1| on the wrap
+  DieGeometry geometry;
+  bool completed = false;
+  double wall = 0.0;
+};
+
+CapstanRun Run(const DieSetup& d) {
+  CapstanRun out;
+  const SceneSpec s = DieScene(d, &out.geometry);
+  Model m = BuildModel(s);
+  Stopwatch w;
+  ExplicitSolver solver(m, s.solver);
+  const RunResult r = solver.Run();
+  out.wall = w.Seconds();
+  out.completed = r.status == RunStatus::kCompleted;
+  const std::vector<double> N = m.trusses[0].AxialForces(m.nodes);
+  out.t_low = N.front();
+  out.t_high = N.back();
+  const double dtheta = d.element_length / (d.die_radius + d.fibre_radius);
+  for (int e = 0; e < static_cast<int>(N.size()); ++e) {
+    const double x = 0.5 * (m.nodes.Position(e, 0) + m.nodes.Position(e + 1, 0));
+    const double y = 0.5 * (m.nodes.Position(e, 1) + m.nodes.Position(e + 1, 1));
+    double theta = std::atan2(x, y);  // clockwise from the top of the die
+    if (theta < -0.5 * dtheta) theta += 2.0 * M_PI;
+    if (theta < dtheta || theta > d.alpha - dtheta) continue;
+    const double expected = oracles::CapstanTension(out.t_low, d.mu, theta);
+    out.worst_distribution = std::max(out.worst_distribution, std::abs(N[e] / expected - 1.0));
+  }
+  return out;
+}
+
+DieSetup Setup(double mu, int refine) {
+  DieSetup d;
+  d.mu = mu;
+  d.elements = 30 * refine;
+  d.element_length = 0.67e-3 / refine;
+  return d;
+}
+
+}  // namespace
+
+std::vector<CheckRow> RunCapstan() {
+  const std::string name = "capstan";
+  std::vector<CheckRow> rows;
+  char q[128];
+  {  // Frictionless: Hooke's law and a uniform tension.
+    const DieSetup d = Setup(0.0, 4);
+    const CapstanRun r = Run(d);
+    const double ea = 3e9 * M_PI * d.fibre_radius * d.fibre_radius;
+    const double hooke = ea * r.geometry.delta / r.geometry.length;
+    rows.push_back(MakeRow(name, "mu=0: T_high/T_low (uniform tension), N=120", 1.0,
+                           r.completed ? r.t_high / r.t_low : NAN, 2e-4, r.wall));
+    rows.push_back(MakeRow(name, "mu=0: stress vs Hooke E delta/L [MPa], N=120",
+                           1e-6 * hooke / (M_PI * d.fibre_radius * d.fibre_radius),
+                           1e-6 * r.t_low / (M_PI * d.fibre_radius * d.fibre_radius), 2e-3, 0.0));
+  }
+  for (double mu : {0.1, 0.3, 0.5}) {
+    const DieSetup coarse = Setup(mu, 1), fine = Setup(mu, 4);
+    const CapstanRun rc = Run(coarse), rf = Run(fine);
+    const double ratio = oracles::CapstanRatio(mu, fine.alpha);
+    const double e_coarse = std::abs(rc.t_high / rc.t_low / ratio - 1.0);
+    const double e_fine = std::abs(rf.t_high / rf.t_low / ratio - 1.0);
+    std::snprintf(q, sizeof q, "mu=%.1f: T_high/T_low vs exp(mu alpha), N=120", mu);
+    rows.push_back(MakeRow(name, q, ratio, rf.completed ? rf.t_high / rf.t_low : NAN, 1e-3,
+                           rc.wall + rf.wall));
+    std::snprintf(q, sizeof q, "mu=%.1f: observed order of the ratio error, N=30->120", mu);
+    rows.push_back(MakeAtLeastRow(name, q, 1.9, std::log(e_coarse / e_fine) / std::log(4.0), 0.0));
+    std::snprintf(q, sizeof q, "mu=%.1f: max |T(theta)/(T_low e^(mu theta)) - 1|, N=120", mu);
+    rows.push_back(
+        MakeRow(name, q, 0.0, rf.completed ? rf.worst_distribution : NAN, 2e-3, 0.0, 1.0));
+  }
+  return rows;
+}
+
+}  // namespace stitchsim::cases

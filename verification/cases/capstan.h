@@ -1,0 +1,40 @@
+#ifndef STITCHSIM_VERIFICATION_CASES_CAPSTAN_H_
+#define STITCHSIM_VERIFICATION_CASES_CAPSTAN_H_
+
+#include <vector>
+
+#include "core/scene.h"
+
+namespace stitchsim::cases {
+
+// The die benchmark's geometry in code (thesis Section 5.2 one-fibre settings): a rigid die of
+// radius 5 mm (a capsule along z), a yarn of fibre radius 0.5 mm, E = 3 GPa,
+// rho = 1153 kg/m^3, that comes in horizontally over the top of the die, wraps it clockwise
+// by alpha and leaves along the tangent; clamped at the lead-in end, pulled out along the
+// lead-out by delta with a smooth step over pull_time, z fixed (planar).
+struct DieSetup {
+  double alpha = 1.5707963267948966;  // wrap angle [rad]
+  double mu = 0.3;
+  int elements = 30;                // over the whole yarn
+  double element_length = 0.67e-3;  // [m]
+  double die_radius = 5e-3;         // [m]
+  double fibre_radius = 0.5e-3;     // [m]
+  double strain = 1e-3;             // delta = strain * yarn length
+  double pull_time = 0.01;          // [s]
+  ContactSpec::Variant variant = ContactSpec::Variant::kSegment;
+};
+
+// Geometry that the oracle needs, from the same numbers.
+struct DieGeometry {
+  double path_radius = 0.0;  // radius of the yarn's meshed arc [m]
+  double lead_in = 0.0;      // [m]
+  double lead_out = 0.0;     // [m]
+  double length = 0.0;       // total yarn length [m]
+  double delta = 0.0;        // pull [m]
+};
+
+SceneSpec DieScene(const DieSetup& setup, DieGeometry* geometry);
+
+}  // namespace stitchsim::cases
+
+#endif  // STITCHSIM_VERIFICATION_CASES_CAPSTAN_H_
