@@ -12,6 +12,7 @@
 #include "core/explicit_solver.h"
 #include "core/mass_scaling.h"
 #include "core/modal.h"
+#include "core/quasi_static.h"
 #include "core/scene.h"
 #include "io/json.h"
 #include "io/run_output.h"
@@ -215,14 +216,10 @@ int Run(const Args& args) {
               L.internal, L.kinetic, L.viscous, L.external_work);
   std::printf("balance error: final %.3e, max %.3e of the largest energy %.6e J\n",
               L.relative_error(), r.max_relative_error, L.largest);
-  // The thesis's quasi-static criteria (Section 5.3.2), on the final state.
-  if (L.internal > 0.0)
-    std::printf("quasi-static check: KE/IE = %.3g (%s the 5 %% criterion)\n",
-                L.kinetic / L.internal, L.kinetic < 0.05 * L.internal ? "meets" : "exceeds");
-  if (L.external_work > 0.0)
-    std::printf("quasi-static check: VD/W = %.3g (%s the 10 %% criterion)\n",
-                L.viscous / L.external_work,
-                L.viscous < 0.1 * L.external_work ? "meets" : "exceeds");
+  // The thesis's quasi-static criteria (Section 5.3.2).
+  for (const QuasiStaticCheck& q : QuasiStaticChecks(r))
+    std::printf("quasi-static %-10s = %9.3e (limit %.3g)  %s\n", q.name.c_str(), q.value, q.limit,
+                q.pass ? "PASS" : "WARN");
   std::printf("wall %.3f s; outputs in %s\n", r.wall_seconds, out.c_str());
   if (r.status != RunStatus::kCompleted) {
     std::fprintf(stderr, "stitchsim run: %s\n", r.message.c_str());

@@ -2,3 +2,5 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_truss bench_truss.cc)
 target_link_libraries(bench_truss PRIVATE stitchsim_core benchmark::benchmark)
+add_executable(bench_contact bench_contact.cc)
+target_link_libraries(bench_contact PRIVATE stitchsim_core benchmark::benchmark benchmark::benchmark_main)

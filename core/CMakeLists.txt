@@ -6,6 +6,7 @@ add_library(stitchsim_core
   modal.cc
   model.cc
   operator.cc
+  quasi_static.cc
   rigid_contact.cc
   rigid_surface.cc
   scene.cc

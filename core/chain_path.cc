@@ -18,7 +18,8 @@ Vec3 Cross(const Vec3& a, const Vec3& b) {
 struct Piece {
   PathSegment::Kind kind;
   Vec3 p, to;        // line
-  Vec3 base, r, kr;  // arc: point(phi) = base + cos(phi) r + sin(phi) kr
+  Vec3 base, r, kr;  // arc: point(phi) = base + cos(phi) r + sin(phi) kr + (phi/angle) adv
+  Vec3 adv{0.0, 0.0, 0.0};
   double angle = 0.0;
   double length = 0.0;
   Vec3 At(double s) const {  // s = distance from the piece's start
@@ -26,9 +27,10 @@ struct Piece {
       const double f = s / length;
       return {p[0] + f * (to[0] - p[0]), p[1] + f * (to[1] - p[1]), p[2] + f * (to[2] - p[2])};
     }
-    const double phi = angle * s / length, c = std::cos(phi), sn = std::sin(phi);
-    return {base[0] + c * r[0] + sn * kr[0], base[1] + c * r[1] + sn * kr[1],
-            base[2] + c * r[2] + sn * kr[2]};
+    const double f = s / length, phi = angle * f, c = std::cos(phi), sn = std::sin(phi);
+    return {base[0] + c * r[0] + sn * kr[0] + f * adv[0],
+            base[1] + c * r[1] + sn * kr[1] + f * adv[1],
+            base[2] + c * r[2] + sn * kr[2] + f * adv[2]};
   }
 };
 
@@ -36,7 +38,7 @@ std::vector<Piece> Resolve(const ChainSpec& chain, const std::string& source) {
   std::vector<Piece> pieces;
   const std::string where = source + ": chain '" + chain.name + "'";
   if (chain.path.empty()) {
-    Piece line{PathSegment::Kind::kLine, chain.start, chain.end, {}, {}, {}, 0.0, 0.0};
+    Piece line{PathSegment::Kind::kLine, chain.start, chain.end, {}, {}, {}, {}, 0.0, 0.0};
     const Vec3 d = Sub(chain.end, chain.start);
     line.length = std::sqrt(Dot(d, d));
     if (!(line.length > 0.0)) throw Error(where + ": start and end coincide (zero length)");
@@ -46,7 +48,7 @@ std::vector<Piece> Resolve(const ChainSpec& chain, const std::string& source) {
   Vec3 p = chain.start;
   for (std::size_t k = 0; k < chain.path.size(); ++k) {
     const PathSegment& seg = chain.path[k];
-    Piece pc{seg.kind, p, seg.to, {}, {}, {}, seg.angle, 0.0};
+    Piece pc{seg.kind, p, seg.to, {}, {}, {}, {}, seg.angle, 0.0};
     if (seg.kind == PathSegment::Kind::kLine) {
       const Vec3 d = Sub(seg.to, p);
       pc.length = std::sqrt(Dot(d, d));
@@ -68,7 +70,8 @@ std::vector<Piece> Resolve(const ChainSpec& chain, const std::string& source) {
         throw Error(where + ": path piece " + std::to_string(k + 1) +
                     ": the arc starts on its axis (zero radius)");
       pc.kr = Cross(kv, pc.r);
-      pc.length = radius * seg.angle;
+      pc.adv = {seg.advance * kv[0], seg.advance * kv[1], seg.advance * kv[2]};
+      pc.length = std::hypot(radius * seg.angle, seg.advance);  // a helix has constant speed
       p = pc.At(pc.length);
     }
     pieces.push_back(pc);

@@ -8,7 +8,7 @@
 namespace stitchsim {
 
 // Length of a chain's path [m]: |end - start| when the path is empty, else the sum of its line
-// lengths and arc lengths (radius * angle).
+// lengths and arc lengths (radius * angle, or hypot(radius * angle, advance) for a helix).
 double PathLength(const ChainSpec& chain);
 
 // The chain's elements + 1 node positions, equally spaced in arc length along the path, the

@@ -270,6 +270,8 @@ RunResult ExplicitSolver::Run() {
     L.largest = std::max({L.largest, std::abs(L.internal), L.kinetic, std::abs(L.viscous),
                           std::abs(L.frictional), std::abs(L.contact), std::abs(L.external_work)});
     r.max_relative_error = std::max(r.max_relative_error, L.relative_error());
+    if (t >= 0.5 * t_end && L.internal > 0.0)
+      r.kinetic_over_internal_late = std::max(r.kinetic_over_internal_late, L.kinetic / L.internal);
 
     if (output) {
       StepInfo info{step, t, dt_next, &L, &reactions_, &v_output_, last};

@@ -60,6 +60,8 @@ struct RunResult {
   double critical_dt = 0.0;         // its dt_e [s]
   EnergyLedger ledger;              // at end_time
   double max_relative_error = 0.0;  // largest |balance error| / largest energy over the run
+  // Largest E_KE / E_I over the second half of the run (the quasi-static check).
+  double kinetic_over_internal_late = 0.0;
   double wall_seconds = 0.0;
 };
 

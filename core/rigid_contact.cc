@@ -103,43 +103,90 @@ double RigidContact::AddForces(double t, Model& model) {
   double stored = 0.0;
   const double rf = settings_.fibre_radius;
   for (const TrussGroup::Chain& c : g.chains()) {
-    const int last = c.first_node + c.num_elements;
+    const int count = c.num_elements + 1;
+    // Broad phase: the positions of the chain's nodes relative to the surface, then one
+    // batched distance call, for the nodes or for the segment midpoints.
+    px_.resize(count);
+    py_.resize(count);
+    pz_.resize(count);
+    bound_.resize(count);
+    {
+      const int f = c.first_node;
+      const double *X = nd.X[0].data() + f, *Y = nd.X[1].data() + f, *Z = nd.X[2].data() + f;
+      const double *ux = nd.u[0].data() + f, *uy = nd.u[1].data() + f, *uz = nd.u[2].data() + f;
+      double *px = px_.data(), *py = py_.data(), *pz = pz_.data();
+#pragma omp simd
+      for (int i = 0; i < count; ++i) {
+        px[i] = X[i] + ux[i] - offset[0];
+        py[i] = Y[i] + uy[i] - offset[1];
+        pz[i] = Z[i] + uz[i] - offset[2];
+      }
+    }
     if (settings_.variant == Variant::kNode) {
-      for (int i = c.first_node; i <= last; ++i) {
-        Vec n;
-        const double gap = surface_->Distance(Position(nd, i, offset), &n) - rf;
-        if (gap < 0.0)
-          Apply(model, i, i, 0.0, gap, n, &node_state_[i], dt_prev, dr, &stored);
-        else
+      surface_->Distances(px_.data(), py_.data(), pz_.data(), count, bound_.data());
+      for (int j = 0; j < count; ++j) {
+        const int i = c.first_node + j;
+        if (bound_[j] - rf >= 0.0) {
           node_state_[i] = {};
+          continue;
+        }
+        Vec n;
+        const double gap = surface_->Distance({px_[j], py_[j], pz_[j]}, &n) - rf;
+        Apply(model, i, i, 0.0, gap, n, &node_state_[i], dt_prev, dr, &stored);
       }
       continue;
     }
+    // Segments: a segment's points are no nearer than its midpoint's distance less half its
+    // length, so only segments whose bound is below the fibre radius get the exact query.
+    mx_.resize(c.num_elements);
+    my_.resize(c.num_elements);
+    mz_.resize(c.num_elements);
+    half_.resize(c.num_elements);
     for (int j = 0; j < c.num_elements; ++j) {
-      const int e = c.first_element + j, a = c.first_node + j;
-      seg_gap_[e] = surface_->SegmentDistance(Position(nd, a, offset), Position(nd, a + 1, offset),
-                                              &seg_s_[e], &seg_n_[e]) -
-                    rf;
+      const double dx = px_[j + 1] - px_[j], dy = py_[j + 1] - py_[j], dz = pz_[j + 1] - pz_[j];
+      mx_[j] = 0.5 * (px_[j] + px_[j + 1]);
+      my_[j] = 0.5 * (py_[j] + py_[j + 1]);
+      mz_[j] = 0.5 * (pz_[j] + pz_[j + 1]);
+      half_[j] = 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz);
     }
+    surface_->Distances(mx_.data(), my_.data(), mz_.data(), c.num_elements, bound_.data());
     for (int j = 0; j < c.num_elements; ++j) {
-      const int e = c.first_element + j, a = c.first_node + j;
+      const int e = c.first_element + j;
+      bound_[j] -= half_[j] + rf;
+      if (bound_[j] >= 0.0) {
+        seg_gap_[e] = bound_[j];
+        seg_s_[e] = 0.5;
+        segment_state_[e] = {};
+        continue;
+      }
+      seg_gap_[e] =
+          surface_->SegmentDistance({px_[j], py_[j], pz_[j]}, {px_[j + 1], py_[j + 1], pz_[j + 1]},
+                                    &seg_s_[e], &seg_n_[e]) -
+          rf;
       const double s = seg_s_[e];
       if (seg_gap_[e] < 0.0 && s > 0.0 && s < 1.0)
-        Apply(model, a, a + 1, s, seg_gap_[e], seg_n_[e], &segment_state_[e], dt_prev, dr, &stored);
+        Apply(model, c.first_node + j, c.first_node + j + 1, s, seg_gap_[e], seg_n_[e],
+              &segment_state_[e], dt_prev, dr, &stored);
       else
         segment_state_[e] = {};
     }
     // Nodes: every penetrating node unless a neighbouring segment already has an interior
-    // contact point (which then stands for that stretch of the yarn).
-    for (int i = c.first_node; i <= last; ++i) {
-      const int j = i - c.first_node;
+    // contact point (which then stands for that stretch of the yarn). A node can penetrate only
+    // if a neighbouring segment's bound is negative.
+    for (int j = 0; j <= c.num_elements; ++j) {
+      const int i = c.first_node + j;
       const int left = c.first_element + j - 1, right = c.first_element + j;
+      const bool near = (j > 0 && bound_[j - 1] < 0.0) || (j < c.num_elements && bound_[j] < 0.0);
       auto interior = [&](int e) {
         return seg_gap_[e] < 0.0 && seg_s_[e] > 0.0 && seg_s_[e] < 1.0;
       };
+      if (!near || (j > 0 && interior(left)) || (j < c.num_elements && interior(right))) {
+        node_state_[i] = {};
+        continue;
+      }
       Vec n;
-      const double gap = surface_->Distance(Position(nd, i, offset), &n) - rf;
-      if (gap >= 0.0 || (j > 0 && interior(left)) || (j < c.num_elements && interior(right))) {
+      const double gap = surface_->Distance({px_[j], py_[j], pz_[j]}, &n) - rf;
+      if (gap >= 0.0) {
         node_state_[i] = {};
         continue;
       }
@@ -163,7 +210,7 @@ double RigidContact::StableIncrement(const Model& model) const {
   if (!std::isfinite(m))  // one-element chains: the end nodes only
     for (const TrussGroup::Chain& c : g.chains())
       m = std::min(m, 2.0 * model.nodes.mass[c.first_node]);
-  return 2.0 * std::sqrt(m / (4.0 * ea_over_l0_ + 2.0 * kn_));
+  return 2.0 * std::sqrt(m / (4.0 * ea_over_l0_ + 2.0 * std::max(kn_, kt_)));
 }
 
 double RigidContact::SmallestGap(const Model& model) const {

@@ -53,9 +53,12 @@ class RigidContact : public ForceContributor {
   double DissipatedEnergy() const override { return dissipated_; }
   double ViscousEnergy() const override { return viscous_; }
   double ExternalWork() const override { return work_; }
-  // 2 sqrt(m / (4 k_e + 2 k_n)) with m the smallest interior nodal mass: the Gershgorin bound of
-  // a chain node held by two elements and a penalty spring (an end node has half the mass and
-  // one element, which the 2 k_n covers).
+  // 2 sqrt(m / (4 k_e + 2 max(k_n, k_t))) with m the smallest interior nodal mass: the
+  // Gershgorin bound of a chain node held by two elements and a contact spring (normal k_n,
+  // tangential k_t while sticking); an end node has half the mass and one element, which the
+  // factor 2 on the contact spring covers. Contact damping (0.2 of critical) lowers the limit by
+  // sqrt(1 + 0.2^2) - 0.2 = 0.82 for that spring alone, which the default safety factor 0.9
+  // and the Gershgorin bound's margin (the element springs are not all in phase) absorb.
   double StableIncrement(const Model& model) const override;
   std::string name() const override { return name_; }
   // normal force sum [N], force on the rigid surface x, y, z [N], active contact points.
@@ -84,6 +87,8 @@ class RigidContact : public ForceContributor {
   double ea_over_l0_ = 0.0;
   std::vector<PointState> node_state_, segment_state_;
   std::vector<double> seg_s_, seg_gap_;
+  // Per-chain scratch of the broad phase (kept to avoid allocation per step).
+  std::vector<double> px_, py_, pz_, mx_, my_, mz_, half_, bound_;
   std::vector<RigidSurface::Vec> seg_n_;
   double t_prev_ = 0.0;
   bool started_ = false;

@@ -37,6 +37,20 @@ double CapsuleGap(const Vec& c1, const Vec& c2, const Vec& axis, double radius, 
 
 }  // namespace
 
+void RigidSurface::Distances(const double* x, const double* y, const double* z, int count,
+                             double* d) const {
+  Vec n;
+  for (int i = 0; i < count; ++i) d[i] = Distance({x[i], y[i], z[i]}, &n);
+}
+
+void PlaneSurface::Distances(const double* x, const double* y, const double* z, int count,
+                             double* d) const {
+  const double nx = normal_[0], ny = normal_[1], nz = normal_[2];
+  const double c = Dot(point_, normal_);
+#pragma omp simd
+  for (int i = 0; i < count; ++i) d[i] = x[i] * nx + y[i] * ny + z[i] * nz - c;
+}
+
 PlaneSurface::PlaneSurface(std::string name, const Vec& point, const Vec& normal,
                            const Vec& displacement, const Amplitude& amplitude)
     : RigidSurface(std::move(name), displacement, amplitude), point_(point) {
@@ -68,6 +82,22 @@ double CapsuleSurface::Distance(const Vec& x, Vec* n) const {
   const double l2 = Dot(ab, ab);
   const double t = l2 > 0.0 ? Clamp01(Dot(Sub(x, a_), ab) / l2) : 0.0;
   return CapsuleGap(x, Axpy(a_, t, ab), ab, radius_, n);
+}
+
+void CapsuleSurface::Distances(const double* x, const double* y, const double* z, int count,
+                               double* d) const {
+  const double ax = a_[0], ay = a_[1], az = a_[2];
+  const double ex = b_[0] - ax, ey = b_[1] - ay, ez = b_[2] - az;
+  const double l2 = ex * ex + ey * ey + ez * ez;
+  const double inv = l2 > 0.0 ? 1.0 / l2 : 0.0;
+  const double r = radius_;
+#pragma omp simd
+  for (int i = 0; i < count; ++i) {
+    const double px = x[i] - ax, py = y[i] - ay, pz = z[i] - az;
+    const double t = std::min(1.0, std::max(0.0, (px * ex + py * ey + pz * ez) * inv));
+    const double qx = px - t * ex, qy = py - t * ey, qz = pz - t * ez;
+    d[i] = std::sqrt(qx * qx + qy * qy + qz * qz) - r;
+  }
 }
 
 double CapsuleSurface::SegmentDistance(const Vec& p, const Vec& q, double* s, Vec* n) const {

@@ -29,6 +29,12 @@ class RigidSurface {
   // returns that distance [m], s and the outward normal there.
   virtual double SegmentDistance(const Vec& p, const Vec& q, double* s, Vec* n) const = 0;
 
+  // Signed distances d[i] of the points (x[i], y[i], z[i]), i < count, without normals: the
+  // contact's broad phase, one call per chain (the plane and the capsule override it with a
+  // loop that vectorises).
+  virtual void Distances(const double* x, const double* y, const double* z, int count,
+                         double* d) const;
+
   // Translation of the reference point at time t [m].
   Vec Offset(double t) const {
     const double a = amplitude_.Value(t);
@@ -52,6 +58,8 @@ class PlaneSurface : public RigidSurface {
   // A segment's deepest point is an end (s = 0 or 1; s = 0 when parallel): a yarn lying on a
   // plane touches it along its length, which node contact represents, not one point.
   double SegmentDistance(const Vec& p, const Vec& q, double* s, Vec* n) const override;
+  void Distances(const double* x, const double* y, const double* z, int count,
+                 double* d) const override;
 
  private:
   Vec point_, normal_;
@@ -66,6 +74,8 @@ class CapsuleSurface : public RigidSurface {
   double Distance(const Vec& x, Vec* n) const override;
   // Closest points of two segments (Ericson, Real-Time Collision Detection, 5.1.9).
   double SegmentDistance(const Vec& p, const Vec& q, double* s, Vec* n) const override;
+  void Distances(const double* x, const double* y, const double* z, int count,
+                 double* d) const override;
   double radius() const { return radius_; }
 
  private:

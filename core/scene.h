@@ -20,7 +20,8 @@ using Vec3 = std::array<double, 3>;
 //   kLine: a straight line to `to`;
 //   kArc:  a circular arc about the line through `center` along `axis` (normalised by the
 //          builder), turning by `angle` > 0 by the right-hand rule; its radius is the distance
-//          of the current point from that line.
+//          of the current point from that line. With `advance` != 0 it is a helix: the point
+//          also moves by `advance` along the axis, in proportion to the angle turned.
 struct PathSegment {
   enum class Kind { kLine, kArc };
   Kind kind = Kind::kLine;
@@ -28,6 +29,7 @@ struct PathSegment {
   Vec3 center{0.0, 0.0, 0.0};  // [m], kArc
   Vec3 axis{0.0, 0.0, 1.0};    // kArc
   double angle = 0.0;          // [rad], kArc
+  double advance = 0.0;        // [m], kArc: axial advance over the whole arc (a helix)
 };
 
 // A chain of truss elements of equal length along its path (the meshed, prestrained state):

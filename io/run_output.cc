@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/operator.h"
+#include "core/quasi_static.h"
 #include "io/json.h"
 
 namespace stitchsim {
@@ -176,10 +177,12 @@ void RunOutput::Finish(const RunResult& r, const MassScalingReport& mass) {
   j.EndObject();
   j.Field("balance_error_rel_final", L.relative_error());
   j.Field("balance_error_rel_max", r.max_relative_error);
-  j.Key("quasi_static").BeginObject();
-  j.Field("kinetic_over_internal", L.internal != 0.0 ? L.kinetic / L.internal : NAN);
-  j.Field("viscous_over_work", L.external_work != 0.0 ? L.viscous / L.external_work : NAN);
-  j.EndObject();
+  j.Key("quasi_static").BeginArray();
+  for (const QuasiStaticCheck& q : QuasiStaticChecks(r)) {
+    j.BeginObject().Field("check", q.name).Field("value", q.value).Field("limit", q.limit);
+    j.Field("result", q.pass ? "PASS" : "WARN").EndObject();
+  }
+  j.EndArray();
   j.Field("history_lines", history_lines_).Field("vtk_frames", vtk_frames_written());
   j.Field("wall_s", r.wall_seconds);
   const double el_steps = static_cast<double>(element_count) * std::max<long>(r.steps, 1);

@@ -40,6 +40,7 @@ const Units kWidthUnits = {{"width_mm", 1e-3}, {"width_m", 1.0}};
 const Units kLineToUnits = {{"line_to_mm", 1e-3}, {"line_to_m", 1.0}};
 const Units kArcCenterUnits = {{"arc_center_mm", 1e-3}, {"arc_center_m", 1.0}};
 const Units kArcAngleUnits = {{"arc_angle_deg", std::numbers::pi / 180.0}, {"arc_angle_rad", 1.0}};
+const Units kArcAdvanceUnits = {{"arc_advance_mm", 1e-3}, {"arc_advance_m", 1.0}};
 const Units kPointUnits = {{"point_mm", 1e-3}, {"point_m", 1.0}};
 const Units kNormalUnits = {{"normal", 1.0}};
 const Units kAxisStartUnits = {{"axis_start_mm", 1e-3}, {"axis_start_m", 1.0}};
@@ -176,7 +177,7 @@ std::vector<PathSegment> ReadPath(const Source& src, const Table& chain, const t
 
   const Keys line_keys = {"line_to_mm", "line_to_m"};
   const Keys arc_keys = {"arc_center_mm", "arc_center_m", "arc_axis", "arc_angle_deg",
-                         "arc_angle_rad"};
+                         "arc_angle_rad", "arc_advance_mm", "arc_advance_m"};
   const std::string kinds = "a path piece is either a line, with " + Alternatives(kLineToUnits) +
                             ", or an arc, with " + Alternatives(kArcCenterUnits) +
                             ", 'arc_axis' and " + Alternatives(kArcAngleUnits);
@@ -240,6 +241,11 @@ std::vector<PathSegment> ReadPath(const Source& src, const Table& chain, const t
                     Str(center.key) + "' along 'arc_axis' = " + t.Shown("arc_axis", "") +
                     "; the distance of the start of the arc from its axis must be > 0");
       p = Rotate(p, s.center, s.axis, s.angle);
+      // Optional axial advance over the arc: a helix.
+      if (const std::optional<Given<double>> adv = t.Quantity(kArcAdvanceUnits)) {
+        s.advance = adv->si;
+        for (int d = 0; d < 3; ++d) p[d] += s.advance * s.axis[d] / Norm(s.axis);
+      }
     }
     t.Finish();
     out.push_back(s);

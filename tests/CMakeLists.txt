@@ -17,6 +17,7 @@ stitchsim_add_test(core_test
     core/explicit_solver_test.cc
     core/mass_scaling_test.cc
     core/modal_test.cc
+    core/quasi_static_test.cc
     core/rigid_contact_test.cc
     core/rigid_surface_test.cc
     core/stability_guard_test.cc

@@ -1012,3 +1012,34 @@ fibre_radius_mm = 0.5
 
 }  // namespace
 }  // namespace stitchsim
+
+namespace stitchsim {
+namespace {
+
+TEST(SceneReaderHelix, ArcAdvanceMakesAHelix) {
+  const SceneSpec s = ParseScene(R"(
+[scene]
+name = "h"
+[[chain]]
+name = "yarn"
+start_mm = [0.0, 5.0, 0.0]
+elements = 40
+area_mm2 = 0.785
+youngs_modulus_gpa = 3.0
+density_kg_m3 = 1153.0
+[[chain.path]]
+arc_center_mm = [0.0, 0.0, 0.0]
+arc_axis = [0.0, 0.0, -1.0]
+arc_angle_deg = 270.0
+arc_advance_mm = 2.0
+[solver]
+duration_s = 1.0
+)",
+                                 "h.toml");
+  ASSERT_EQ(s.chains[0].path.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.chains[0].path[0].advance, 2e-3);
+  EXPECT_NEAR(s.chains[0].path[0].angle, 1.5 * M_PI, 1e-15);
+}
+
+}  // namespace
+}  // namespace stitchsim

@@ -112,6 +112,31 @@ std::vector<CheckRow> RunCapstan() {
     rows.push_back(
         MakeRow(name, q, 0.0, rf.completed ? rf.worst_distribution : NAN, 2e-3, 0.0, 1.0));
   }
+  // Larger wraps at mu = 0.3: alpha = pi (planar, 45 -> 180 elements) and a helix of 3 pi / 2
+  // advancing 2 mm along the die (60 -> 240 elements; helix angle 4.4 deg, oracle
+  // exp(mu alpha cos psi), 0.4 % below the planar exp(mu alpha), which the tolerance resolves).
+  // Same tolerances and reasons as above.
+  for (int helix = 0; helix < 2; ++helix) {
+    DieSetup coarse = Setup(0.3, 1);
+    coarse.alpha = helix ? 1.5 * M_PI : M_PI;
+    coarse.elements = helix ? 60 : 45;
+    coarse.helix_advance = helix ? 2e-3 : 0.0;
+    DieSetup fine = coarse;
+    fine.elements *= 4;
+    fine.element_length /= 4;
+    const CapstanRun rc = Run(coarse), rf = Run(fine);
+    const double ratio_c = oracles::CapstanRatioHelix(0.3, coarse.alpha, rc.geometry.helix_angle);
+    const double ratio_f = oracles::CapstanRatioHelix(0.3, fine.alpha, rf.geometry.helix_angle);
+    const double e_coarse = std::abs(rc.t_high / rc.t_low / ratio_c - 1.0);
+    const double e_fine = std::abs(rf.t_high / rf.t_low / ratio_f - 1.0);
+    const char* what = helix ? "helix 3pi/2" : "alpha=pi";
+    std::snprintf(q, sizeof q, "mu=0.3 %s: T_high/T_low vs capstan, N=%d", what, fine.elements);
+    rows.push_back(MakeRow(name, q, ratio_f, rf.completed ? rf.t_high / rf.t_low : NAN, 1e-3,
+                           rc.wall + rf.wall));
+    std::snprintf(q, sizeof q, "mu=0.3 %s: observed order of the ratio error, N=%d->%d", what,
+                  coarse.elements, fine.elements);
+    rows.push_back(MakeAtLeastRow(name, q, 1.9, std::log(e_coarse / e_fine) / std::log(4.0), 0.0));
+  }
   return rows;
 }
 

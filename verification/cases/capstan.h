@@ -11,7 +11,9 @@ namespace stitchsim::cases {
 // radius 5 mm (a capsule along z), a yarn of fibre radius 0.5 mm, E = 3 GPa,
 // rho = 1153 kg/m^3, that comes in horizontally over the top of the die, wraps it clockwise
 // by alpha and leaves along the tangent; clamped at the lead-in end, pulled out along the
-// lead-out by delta with a smooth step over pull_time, z fixed (planar).
+// lead-out by delta with a smooth step over pull_time, z fixed (planar). With helix_advance
+// != 0 the wrap is a helix that advances that much along the die axis (-z) over alpha, the
+// leads follow its end tangents and z is free (a 3D wrap).
 struct DieSetup {
   double alpha = 1.5707963267948966;  // wrap angle [rad]
   double mu = 0.3;
@@ -22,6 +24,7 @@ struct DieSetup {
   double strain = 1e-3;             // delta = strain * yarn length
   double pull_time = 0.01;          // [s]
   ContactSpec::Variant variant = ContactSpec::Variant::kSegment;
+  double helix_advance = 0.0;  // [m]
 };
 
 // Geometry that the oracle needs, from the same numbers.
@@ -31,6 +34,7 @@ struct DieGeometry {
   double lead_out = 0.0;     // [m]
   double length = 0.0;       // total yarn length [m]
   double delta = 0.0;        // pull [m]
+  double helix_angle = 0.0;  // of the helix to the circumferential direction [rad]
 };
 
 SceneSpec DieScene(const DieSetup& setup, DieGeometry* geometry);

@@ -14,39 +14,51 @@ SceneSpec DieScene(const DieSetup& d, DieGeometry* geo) {
     for (int it = 0; it < 50; ++it) rp = rc / std::cos(0.5 * d.element_length / rp);
   geo->path_radius = rp;
   geo->length = d.elements * d.element_length;
-  geo->lead_in = geo->lead_out = 0.5 * (geo->length - rp * d.alpha);
+  const double arc = std::hypot(rp * d.alpha, d.helix_advance);
+  geo->lead_in = geo->lead_out = 0.5 * (geo->length - arc);
   geo->delta = d.strain * geo->length;
+  geo->helix_angle = std::atan2(d.helix_advance, rp * d.alpha);
+
+  // The wrap starts at the top of the die, (0, r_p, 0), and turns clockwise about -z: the
+  // point at angle phi is (r_p sin phi, r_p cos phi, -phi/alpha advance), its unit tangent
+  // (cos phi, -sin phi, -advance/(r_p alpha)) / |.|.
+  const double lift = d.helix_advance / (rp * d.alpha);
+  const double tn = std::sqrt(1.0 + lift * lift);
+  const double ca = std::cos(d.alpha), sa = std::sin(d.alpha);
+  const Vec3 t_in{1.0 / tn, 0.0, -lift / tn}, t_out{ca / tn, -sa / tn, -lift / tn};
+  const Vec3 top{0.0, rp, 0.0}, wrap_end{rp * sa, rp * ca, -d.helix_advance};
 
   SceneSpec s;
   s.name = "die";
   s.source = "die benchmark (verification/cases/die_scene.cc)";
   ChainSpec c;
   c.name = "yarn";
-  c.start = {-geo->lead_in, rp, 0.0};
+  c.start = {top[0] - geo->lead_in * t_in[0], top[1], top[2] - geo->lead_in * t_in[2]};
   c.elements = d.elements;
   c.material = {3e9, 1153.0, M_PI * d.fibre_radius * d.fibre_radius};
-  PathSegment in, arc, out;
+  PathSegment in, wrap, out;
   in.kind = PathSegment::Kind::kLine;
-  in.to = {0.0, rp, 0.0};
-  arc.kind = PathSegment::Kind::kArc;
-  arc.center = {0.0, 0.0, 0.0};
-  arc.axis = {0.0, 0.0, -1.0};  // clockwise seen from +z: from the top towards +x
-  arc.angle = d.alpha;
-  const double ca = std::cos(d.alpha), sa = std::sin(d.alpha);
+  in.to = top;
+  wrap.kind = PathSegment::Kind::kArc;
+  wrap.center = {0.0, 0.0, 0.0};
+  wrap.axis = {0.0, 0.0, -1.0};  // clockwise seen from +z: from the top towards +x
+  wrap.angle = d.alpha;
+  wrap.advance = d.helix_advance;
   out.kind = PathSegment::Kind::kLine;
-  out.to = {rp * sa + geo->lead_out * ca, rp * ca - geo->lead_out * sa, 0.0};
-  c.path = {in, arc, out};
+  for (int k = 0; k < 3; ++k) out.to[k] = wrap_end[k] + geo->lead_out * t_out[k];
+  c.path = {in, wrap, out};
   s.chains.push_back(c);
   s.boundaries.push_back({"yarn.start", {true, true, true}});
-  s.boundaries.push_back({"yarn.all", {false, false, true}});
+  if (d.helix_advance == 0.0) s.boundaries.push_back({"yarn.all", {false, false, true}});
   const Amplitude ramp{AmplitudeShape::kSmoothStep, 0.0, d.pull_time};
-  s.prescribed.push_back({"yarn.end", 0, geo->delta * ca, ramp});
-  s.prescribed.push_back({"yarn.end", 1, -geo->delta * sa, ramp});
+  for (int k = 0; k < 3; ++k)
+    if (k < 2 || d.helix_advance != 0.0)
+      s.prescribed.push_back({"yarn.end", k, geo->delta * t_out[k], ramp});
   RigidSpec die;
   die.name = "die";
   die.shape = RigidSpec::Shape::kCylinder;
-  die.axis_start = {0.0, 0.0, -5e-3};
-  die.axis_end = {0.0, 0.0, 5e-3};
+  die.axis_start = {0.0, 0.0, 5e-3};
+  die.axis_end = {0.0, 0.0, -5e-3 - std::abs(d.helix_advance)};
   die.radius = d.die_radius;
   s.rigids.push_back(die);
   ContactSpec k;

@@ -12,6 +12,14 @@ namespace stitchsim::oracles {
 // slides everywhere on the wrap (a monotonic pull), with negligible inertia (quasi-static).
 inline double CapstanRatio(double mu, double alpha) { return std::exp(mu * alpha); }
 
+// A helical wrap at helix angle psi to the circumferential direction (a geodesic of the
+// cylinder, so the yarn does not slip sideways): its curvature cos^2(psi)/r is all normal to
+// the surface and ds = r dtheta / cos(psi), so dT/dtheta = mu T cos(psi) and
+//   T_high / T_low = exp(mu alpha cos(psi)),  alpha the angle turned about the axis.
+inline double CapstanRatioHelix(double mu, double alpha, double psi) {
+  return std::exp(mu * alpha * std::cos(psi));
+}
+
 inline double CapstanTension(double t_low, double mu, double theta) {
   return t_low * std::exp(mu * theta);
 }
