@@ -40,15 +40,17 @@ RigidContact::RigidContact(const Model& model, int truss_group,
     ea_over_l0_ = std::max(ea_over_l0_, ea / g.rest_length(e));
   kn_ = settings.penalty_factor * ea_over_l0_;
   kt_ = settings.stick_factor * kn_;
+  if (settings.samples_per_segment < 1 || settings.samples_per_segment > 64)
+    throw Error(name_ + ": samples_per_segment must be 1 .. 64");
   node_state_.resize(model.nodes.size());
-  segment_state_.resize(g.num_elements());
-  seg_s_.resize(g.num_elements());
-  seg_gap_.resize(g.num_elements());
-  seg_n_.resize(g.num_elements());
+  sample_state_.resize(static_cast<std::size_t>(g.num_elements()) *
+                       (settings.samples_per_segment + 1));
 }
 
 void RigidContact::Apply(Model& model, int a, int b, double s, double gap, const Vec& n,
-                         PointState* st, double dt_prev, const Vec& dr, double* stored) {
+                         double weight, PointState* st, double dt_prev, const Vec& dr,
+                         double* stored) {
+  const double kn = weight * kn_, kt = weight * kt_;
   Nodes& nd = model.nodes;
   const double wa = 1.0 - s, wb = s;
   // Displacement of the contact point relative to the surface over the last step
@@ -56,23 +58,23 @@ void RigidContact::Apply(Model& model, int a, int b, double s, double gap, const
   Vec du;
   for (int d = 0; d < 3; ++d) du[d] = dt_prev * (wa * nd.v[d][a] + wb * nd.v[d][b]) - dr[d];
   const double dun = Dot(du, n);
-  const double f_elastic = -kn_ * gap;
+  const double f_elastic = -kn * gap;
   double fn = f_elastic;
   if (settings_.damping_ratio > 0.0 && dt_prev > 0.0) {
-    const double mass = wa * nd.mass[a] + wb * nd.mass[b];
-    const double c = 2.0 * settings_.damping_ratio * std::sqrt(kn_ * mass);
+    const double mass = weight * (wa * nd.mass[a] + wb * nd.mass[b]);
+    const double c = 2.0 * settings_.damping_ratio * std::sqrt(kn * mass);
     fn = std::max(0.0, f_elastic - c * dun / dt_prev);
     viscous_ += -(fn - f_elastic) * dun;
   }
   const double ftn = st->ft[0] * n[0] + st->ft[1] * n[1] + st->ft[2] * n[2];
   double trial[3];
-  for (int d = 0; d < 3; ++d) trial[d] = (st->ft[d] - ftn * n[d]) - kt_ * (du[d] - dun * n[d]);
+  for (int d = 0; d < 3; ++d) trial[d] = (st->ft[d] - ftn * n[d]) - kt * (du[d] - dun * n[d]);
   const double tmag = std::sqrt(trial[0] * trial[0] + trial[1] * trial[1] + trial[2] * trial[2]);
   const double limit = settings_.friction * fn;
   if (tmag > limit) {
     const double scale = tmag > 0.0 ? limit / tmag : 0.0;
     for (int d = 0; d < 3; ++d) st->ft[d] = trial[d] * scale;
-    dissipated_ += limit * (tmag - limit) / kt_;
+    dissipated_ += limit * (tmag - limit) / kt;
   } else {
     for (int d = 0; d < 3; ++d) st->ft[d] = trial[d];
   }
@@ -84,7 +86,7 @@ void RigidContact::Apply(Model& model, int a, int b, double s, double gap, const
     force_[d] += f;
     ft2 += st->ft[d] * st->ft[d];
   }
-  *stored += 0.5 * kn_ * gap * gap + 0.5 * ft2 / kt_;
+  *stored += 0.5 * kn * gap * gap + 0.5 * ft2 / kt;
   normal_sum_ += fn;
   ++active_;
 }
@@ -132,12 +134,15 @@ double RigidContact::AddForces(double t, Model& model) {
         }
         Vec n;
         const double gap = surface_->Distance({px_[j], py_[j], pz_[j]}, &n) - rf;
-        Apply(model, i, i, 0.0, gap, n, &node_state_[i], dt_prev, dr, &stored);
+        Apply(model, i, i, 0.0, gap, n, 1.0, &node_state_[i], dt_prev, dr, &stored);
       }
       continue;
     }
-    // Segments: a segment's points are no nearer than its midpoint's distance less half its
-    // length, so only segments whose bound is below the fibre radius get the exact query.
+    // Segments: sample points p = (1 - xi) x_a + xi x_b, xi = q / Q, q = 0 .. Q - 1 (the last
+    // segment also q = Q, the chain's end node), each a sphere of the fibre radius with the
+    // penalty k_n / Q. A segment's points are no nearer than its midpoint's distance less half
+    // its length, so only segments whose bound is below the fibre radius are sampled.
+    const int Q = settings_.samples_per_segment;
     mx_.resize(c.num_elements);
     my_.resize(c.num_elements);
     mz_.resize(c.num_elements);
@@ -151,46 +156,25 @@ double RigidContact::AddForces(double t, Model& model) {
     }
     surface_->Distances(mx_.data(), my_.data(), mz_.data(), c.num_elements, bound_.data());
     for (int j = 0; j < c.num_elements; ++j) {
-      const int e = c.first_element + j;
-      bound_[j] -= half_[j] + rf;
-      if (bound_[j] >= 0.0) {
-        seg_gap_[e] = bound_[j];
-        seg_s_[e] = 0.5;
-        segment_state_[e] = {};
+      const int e = c.first_element + j, a = c.first_node + j;
+      const int last_q = j + 1 == c.num_elements ? Q : Q - 1;
+      PointState* states = &sample_state_[static_cast<std::size_t>(e) * (Q + 1)];
+      if (bound_[j] - half_[j] - rf >= 0.0) {
+        for (int q = 0; q <= last_q; ++q) states[q] = {};
         continue;
       }
-      seg_gap_[e] =
-          surface_->SegmentDistance({px_[j], py_[j], pz_[j]}, {px_[j + 1], py_[j + 1], pz_[j + 1]},
-                                    &seg_s_[e], &seg_n_[e]) -
-          rf;
-      const double s = seg_s_[e];
-      if (seg_gap_[e] < 0.0 && s > 0.0 && s < 1.0)
-        Apply(model, c.first_node + j, c.first_node + j + 1, s, seg_gap_[e], seg_n_[e],
-              &segment_state_[e], dt_prev, dr, &stored);
-      else
-        segment_state_[e] = {};
-    }
-    // Nodes: every penetrating node unless a neighbouring segment already has an interior
-    // contact point (which then stands for that stretch of the yarn). A node can penetrate only
-    // if a neighbouring segment's bound is negative.
-    for (int j = 0; j <= c.num_elements; ++j) {
-      const int i = c.first_node + j;
-      const int left = c.first_element + j - 1, right = c.first_element + j;
-      const bool near = (j > 0 && bound_[j - 1] < 0.0) || (j < c.num_elements && bound_[j] < 0.0);
-      auto interior = [&](int e) {
-        return seg_gap_[e] < 0.0 && seg_s_[e] > 0.0 && seg_s_[e] < 1.0;
-      };
-      if (!near || (j > 0 && interior(left)) || (j < c.num_elements && interior(right))) {
-        node_state_[i] = {};
-        continue;
+      for (int q = 0; q <= last_q; ++q) {
+        const double xi = static_cast<double>(q) / Q;
+        const Vec x{px_[j] + xi * (px_[j + 1] - px_[j]), py_[j] + xi * (py_[j + 1] - py_[j]),
+                    pz_[j] + xi * (pz_[j + 1] - pz_[j])};
+        Vec n;
+        const double gap = surface_->Distance(x, &n) - rf;
+        if (gap >= 0.0) {
+          states[q] = {};
+          continue;
+        }
+        Apply(model, a, a + 1, xi, gap, n, 1.0 / Q, &states[q], dt_prev, dr, &stored);
       }
-      Vec n;
-      const double gap = surface_->Distance({px_[j], py_[j], pz_[j]}, &n) - rf;
-      if (gap >= 0.0) {
-        node_state_[i] = {};
-        continue;
-      }
-      Apply(model, i, i, 0.0, gap, n, &node_state_[i], dt_prev, dr, &stored);
     }
   }
   // Work of the moving surface on the yarn: trapezoidal F . dr over the last step.

@@ -13,13 +13,15 @@ namespace stitchsim {
 // Contact of the chains of one truss group (a yarn of fibre radius r_f) with one analytical
 // rigid surface, by penalty with Coulomb friction.
 //
-// Where: kNode puts a sphere of radius r_f on every node (gap g = d(x) - r_f); kSegment a capsule
-// on every segment: its contact point is the segment's deepest point p + s (q - p), found by
-// the surface (RigidSurface::SegmentDistance), so it slides along the segment and a polygonal
-// yarn does not catch on a convex surface at its nodes ("truss element locking", thesis 8.3.1).
-// A segment contributes when its deepest point is interior (0 < s < 1); a penetrating node
-// contributes unless a neighbouring segment does, so a convex die is touched by the segments
-// and a flat surface (where a segment's deepest point is an end) by the nodes.
+// Where: kNode puts a sphere of radius r_f on every node (gap g = d(x) - r_f); kSegment samples
+// every segment as a capsule: Q = samples_per_segment spheres per segment at
+// p = (1 - xi) x_a + xi x_b, xi = q / Q, each with 1/Q of the penalty, their forces carried to
+// the nodes by the weights (1 - xi, xi). The yarn's contact surface is then a capsule to within
+// r_f - sqrt(r_f^2 - (a / 2Q)^2) (7 um for a = 0.67 mm, Q = 4, r_f = 0.5 mm, against 0.13 mm for
+// node spheres), so a polygonal yarn does not catch on a convex surface at its nodes ("truss
+// element locking", thesis 8.3.1), and the contact energy stays a smooth function of the node
+// positions, so it is conservative. (A single closest point per segment is not: where two
+// segments' closest points meet at their shared node the contact count jumps from two to one.)
 // Normal: f_n = k_n <-g> along the outward normal, stored energy 0.5 k_n g^2;
 // k_n = penalty_factor * max_e E A / L0_e (the stiffest element's axial stiffness).
 // Friction: elastic slip (return mapping); with du_t the tangential relative displacement of
@@ -44,6 +46,7 @@ class RigidContact : public ForceContributor {
     double penalty_factor = 1.0;  // > 0
     double stick_factor = 1.0;    // > 0
     double damping_ratio = 0.2;   // normal contact damping, fraction of critical, >= 0
+    int samples_per_segment = 4;  // Q, kSegment
   };
 
   RigidContact(const Model& model, int truss_group, std::shared_ptr<const RigidSurface> surface,
@@ -76,8 +79,10 @@ class RigidContact : public ForceContributor {
     double ft[3] = {0.0, 0.0, 0.0};  // tangential force on the yarn [N]
   };
   // One contact point: node weights and indices, its state, the gap and the normal.
+  // weight scales the penalty, stick stiffness and damping of this point (1 / Q for a sample).
   void Apply(Model& model, int a, int b, double s, double gap, const RigidSurface::Vec& n,
-             PointState* state, double dt_prev, const RigidSurface::Vec& dr, double* stored);
+             double weight, PointState* state, double dt_prev, const RigidSurface::Vec& dr,
+             double* stored);
 
   int group_;
   std::shared_ptr<const RigidSurface> surface_;
@@ -85,11 +90,10 @@ class RigidContact : public ForceContributor {
   std::string name_, prefix_;
   double kn_ = 0.0, kt_ = 0.0;
   double ea_over_l0_ = 0.0;
-  std::vector<PointState> node_state_, segment_state_;
-  std::vector<double> seg_s_, seg_gap_;
+  std::vector<PointState> node_state_;
+  std::vector<PointState> sample_state_;  // (Q + 1) per element, kSegment
   // Per-chain scratch of the broad phase (kept to avoid allocation per step).
   std::vector<double> px_, py_, pz_, mx_, my_, mz_, half_, bound_;
-  std::vector<RigidSurface::Vec> seg_n_;
   double t_prev_ = 0.0;
   bool started_ = false;
   RigidSurface::Vec offset_prev_{0.0, 0.0, 0.0};

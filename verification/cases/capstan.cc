@@ -3,16 +3,18 @@
 // rigid die of radius 5 mm by alpha = pi/2, clamped on the lead-in side and pulled out on the
 // lead-out side by 0.1 % of its length with a smooth step over 0.01 s (800 axial transit times:
 // quasi-static; tripling the pull time changes the ratio by < 2e-4 at 60 elements and 1e-5 at
-// 120). Segment (capsule) contact, penalty k_n = E A / L0, stick stiffness k_t = k_n, contact
-// damping 0.2 of critical. Geometry and oracle: verification/cases/die_scene.cc and
+// 120). Segment (capsule) contact with 4 samples per segment, penalty k_n = E A / L0, stick
+// stiffness k_t = k_n, contact damping 0.2 of critical. Geometry and oracle: verification/cases/die_scene.cc and
 // verification/oracles/capstan.h.
 // Rows, and why each tolerance:
 //  - frictionless (mu = 0): T_high / T_low = 1 and T_low against Hooke's law over the path,
 //    T = E A delta / L (our version of the thesis's Eq. 4.4, 51.1 MPa Hooke against 49.1 MPa
-//    simulated). Both at 120 elements (L_e = 0.1675 mm). The tension tolerance 2e-3 covers the
-//    penalty penetration f_n/k_n, which shortens the wrapped path: its share of the pull is
-//    about alpha a^2 / (R L) = 2e-4 at this mesh, and the small geometric change of the wrap as
-//    the yarn tightens onto the die; the ratio tolerance 2e-4 is the quasi-static error above.
+//    simulated). Both at 120 elements (L_e = 0.1675 mm). The tension falls short of Hooke's
+//    law by the penalty penetration, which shrinks the wrap and so the path: the die is touched
+//    by one or two of a chord's four samples (k_n / 4 each), so the wrap radius drops by about
+//    4 T a / (R k_n) and the path by alpha times that, 4 alpha a^2 / (R L) = 1.6e-3 of the pull
+//    at this mesh (measured 1.6e-3; 3.9e-4 with penalty_factor 4, 4.2e-5 with 16, and it falls
+//    as a^2). Tolerance 2e-3. The ratio tolerance 2e-4 is the quasi-static error above.
 //  - with friction, mu in {0.1, 0.3, 0.5}: the ratio at 120 elements against exp(mu alpha);
 //    tolerance 1e-3, ten times the chord-discretisation estimate mu alpha (a/R)^2 / 12 = 1e-4
 //    (the polygon's kinks, O(a^2)) plus the quasi-static 2e-4; and the observed order of the
