@@ -52,6 +52,7 @@ void AddContacts(const SceneSpec& scene, const std::string& src, Model* model) {
     s.penalty_factor = c.penalty_factor;
     s.stick_factor = c.stick_factor;
     s.damping_ratio = c.damping_ratio;
+    s.samples_per_segment = c.samples_per_segment;
     auto contact = std::make_unique<RigidContact>(*model, group, it->second, s);
     // A yarn that starts inside a surface would be shot out by the penalty force: refuse it.
     const double gap = contact->SmallestGap(*model);

@@ -101,7 +101,7 @@ struct RigidSpec {
 
 // Contact of one chain with one rigid surface (see core/rigid_contact.h):
 //   kNode:    a sphere of the fibre radius on every node;
-//   kSegment: a capsule on every truss segment (the contact point slides along it).
+//   kSegment: a capsule on every truss segment, sampled by samples_per_segment spheres.
 // Penalty k_n = penalty_factor * max_e E A / L0_e of the chain; friction: Coulomb with an
 // elastic stick stiffness k_t = stick_factor * k_n.
 struct ContactSpec {
@@ -114,6 +114,7 @@ struct ContactSpec {
   double penalty_factor = 1.0;  // > 0
   double stick_factor = 1.0;    // > 0
   double damping_ratio = 0.2;   // normal contact damping, fraction of critical, >= 0
+  int samples_per_segment = 4;  // kSegment: capsule samples per segment, 1 .. 64
 };
 
 struct OutputSpec {

@@ -176,7 +176,7 @@ std::vector<PathSegment> ReadPath(const Source& src, const Table& chain, const t
   if (!pieces->is_array_of_tables()) chain.WrongType("path", path, written);
 
   const Keys line_keys = {"line_to_mm", "line_to_m"};
-  const Keys arc_keys = {"arc_center_mm", "arc_center_m", "arc_axis", "arc_angle_deg",
+  const Keys arc_keys = {"arc_center_mm", "arc_center_m",   "arc_axis",     "arc_angle_deg",
                          "arc_angle_rad", "arc_advance_mm", "arc_advance_m"};
   const std::string kinds = "a path piece is either a line, with " + Alternatives(kLineToUnits) +
                             ", or an arc, with " + Alternatives(kArcCenterUnits) +
@@ -509,7 +509,7 @@ ContactSpec ReadContact(const Source& src, const toml::table& tt, std::size_t in
                         const SceneSpec& scene) {
   Table t(src, tt, Label("contact", index),
           {"chain", "rigid", "variant", "fibre_radius_mm", "fibre_radius_m", "friction",
-           "penalty_factor", "stick_factor", "damping_ratio"});
+           "penalty_factor", "stick_factor", "damping_ratio", "samples_per_segment"});
   ContactSpec c;
   c.chain = t.RequiredString("chain", "name of the [[chain]] in contact");
   Keys chains;
@@ -542,6 +542,9 @@ ContactSpec ReadContact(const Source& src, const toml::table& tt, std::size_t in
   c.damping_ratio = t.Number("damping_ratio").value_or(c.damping_ratio);
   t.Require(c.damping_ratio >= 0.0 && c.damping_ratio < 1.0, "damping_ratio",
             "must be >= 0 and < 1 (normal contact damping as a fraction of critical)");
+  c.samples_per_segment = t.Integer("samples_per_segment").value_or(c.samples_per_segment);
+  t.Require(c.samples_per_segment >= 1 && c.samples_per_segment <= 64, "samples_per_segment",
+            "must be an integer 1 .. 64 (capsule samples per segment, variant \"segment\")");
   t.Finish();
   return c;
 }
