@@ -60,11 +60,16 @@ void RigidContact::Apply(Model& model, int a, int b, double s, double gap, const
   const double dun = Dot(du, n);
   const double f_elastic = -kn * gap;
   double fn = f_elastic;
+  // The second half of the last step's damping work, with the displacement that followed it.
+  viscous_ -= 0.5 * st->fd * (st->nd[0] * du[0] + st->nd[1] * du[1] + st->nd[2] * du[2]);
+  st->fd = 0.0;
   if (settings_.damping_ratio > 0.0 && dt_prev > 0.0) {
     const double mass = weight * (wa * nd.mass[a] + wb * nd.mass[b]);
     const double c = 2.0 * settings_.damping_ratio * std::sqrt(kn * mass);
     fn = std::max(0.0, f_elastic - c * dun / dt_prev);
-    viscous_ += -(fn - f_elastic) * dun;
+    st->fd = fn - f_elastic;
+    for (int d = 0; d < 3; ++d) st->nd[d] = n[d];
+    viscous_ -= 0.5 * st->fd * dun;
   }
   const double ftn = st->ft[0] * n[0] + st->ft[1] * n[1] + st->ft[2] * n[2];
   double trial[3];

@@ -20,8 +20,11 @@ namespace stitchsim {
 // r_f - sqrt(r_f^2 - (a / 2Q)^2) (7 um for a = 0.67 mm, Q = 4, r_f = 0.5 mm, against 0.13 mm for
 // node spheres), so a polygonal yarn does not catch on a convex surface at its nodes ("truss
 // element locking", thesis 8.3.1), and the contact energy stays a smooth function of the node
-// positions, so it is conservative. (A single closest point per segment is not: where two
-// segments' closest points meet at their shared node the contact count jumps from two to one.)
+// positions, so it is conservative.
+// The damping force of step n acts over the half steps on either side of t_n, as the
+// integrator sees it: half its work is booked with the displacement up to t_n, half at the
+// next step with the displacement that follows. (A single closest point per segment is not: where
+// two segments' closest points meet at their shared node the contact count jumps from two to one.)
 // Normal: f_n = k_n <-g> along the outward normal, stored energy 0.5 k_n g^2;
 // k_n = penalty_factor * max_e E A / L0_e (the stiffest element's axial stiffness).
 // Friction: elastic slip (return mapping); with du_t the tangential relative displacement of
@@ -77,6 +80,8 @@ class RigidContact : public ForceContributor {
  private:
   struct PointState {
     double ft[3] = {0.0, 0.0, 0.0};  // tangential force on the yarn [N]
+    double fd = 0.0;                 // damping part of the normal force at the last step [N]
+    double nd[3] = {0.0, 0.0, 0.0};  // its direction
   };
   // One contact point: node weights and indices, its state, the gap and the normal.
   // weight scales the penalty, stick stiffness and damping of this point (1 / Q for a sample).

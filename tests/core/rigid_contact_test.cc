@@ -86,3 +86,36 @@ TEST(RigidContact, AYarnStartingInsideTheSurfaceIsRejected) {
 
 }  // namespace
 }  // namespace stitchsim
+
+namespace stitchsim {
+namespace {
+
+TEST(RigidContact, AMovingSurfaceDoesTheWorkTheLedgerBooks) {
+  // A plane rises 0.2 mm (smooth step over 1 ms) under a free, resting yarn with friction and
+  // throws it up: the work of the plane on the yarn must equal what the yarn gains plus what
+  // contact dissipates (the balance error of the ledger, relative to the largest energy).
+  SceneSpec s = YarnOnFloor(ContactSpec::Variant::kSegment, 0.3);
+  s.loads.clear();
+  s.prescribed.clear();
+  s.boundaries.clear();
+  s.chains[0].end = {20e-3, 1.5e-3, 0.0};  // tilted: touches first at the start node
+  s.rigids[0].displacement = {0.0, 0.2e-3, 0.0};
+  s.rigids[0].amplitude = {AmplitudeShape::kSmoothStep, 0.0, 1e-3};
+  s.solver.duration = 1.5e-3;
+  Model m = BuildModel(s);
+  ExplicitSolver solver(m, s.solver);
+  const RunResult r = solver.Run();
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_GT(r.ledger.external_work, 0.0);
+  EXPECT_GT(r.ledger.kinetic, 0.1 * r.ledger.external_work);
+  // The final balance (the maximum over the run is dominated by the first touch, where relative
+  // errors are large on energies of 1e-15 J). Tolerance 2e-2: the throw is an impact on the
+  // penalty springs at omega dt up to 0.8, whose energy central differences track to
+  // O((omega dt)^2 / 8) ~ 8 %, and what the springs hold when the yarn leaves the plane stays in
+  // the balance; measured 1.1e-3 without contact damping, 2.3e-3 at 0.05, 1.0e-2 at the default
+  // 0.2 (the damped impact is shorter and harder).
+  EXPECT_LT(r.ledger.relative_error(), 2e-2);
+}
+
+}  // namespace
+}  // namespace stitchsim
