@@ -21,6 +21,8 @@ const std::vector<VerificationCase>& DefaultSuite() {
       {"bar_wave", "axial pulse arrival at L/c in a free bar", cases::RunBarWave},
       {"capstan", "die benchmark: capstan ratio, distribution and Hooke's law",
        cases::RunCapstan},
+      {"pull_speed", "die benchmark pulled fast and slow: the stress wave rho c v",
+       cases::RunPullSpeed},
   };
   return suite;
 }

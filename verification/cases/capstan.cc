@@ -4,9 +4,8 @@
 // lead-out side by 0.1 % of its length with a smooth step over 0.01 s (800 axial transit times:
 // quasi-static; tripling the pull time changes the ratio by < 2e-4 at 60 elements and 1e-5 at
 // 120). Segment (capsule) contact with 4 samples per segment, penalty k_n = E A / L0, stick
-// stiffness k_t = k_n, contact damping 0.2 of critical. Geometry and oracle: verification/cases/die_scene.cc and
-// verification/oracles/capstan.h.
-// Rows, and why each tolerance:
+// stiffness k_t = k_n, contact damping 0.2 of critical. Geometry and oracle:
+// verification/cases/die_scene.cc and verification/oracles/capstan.h. Rows, and why each tolerance:
 //  - frictionless (mu = 0): T_high / T_low = 1 and T_low against Hooke's law over the path,
 //    T = E A delta / L (our version of the thesis's Eq. 4.4, 51.1 MPa Hooke against 49.1 MPa
 //    simulated). Both at 120 elements (L_e = 0.1675 mm). The tension falls short of Hooke's

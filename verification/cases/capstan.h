@@ -25,6 +25,12 @@ struct DieSetup {
   double pull_time = 0.01;          // [s]
   ContactSpec::Variant variant = ContactSpec::Variant::kSegment;
   double helix_advance = 0.0;  // [m]
+  // Yarn feed instead of a clamp: the lead-in end is free along the lead-in and held back by
+  // this force (and the whole yarn prestressed by it, the thesis's preload) [N]; 0 = clamped.
+  double feed_tension = 0.0;
+  double pull_distance = 0.0;   // [m]; 0 = strain * length
+  bool constant_speed = false;  // linear pull from t = 0 (a velocity step) instead of smooth
+  double lead_out = 0.0;        // [m]; 0 = the two leads equal
 };
 
 // Geometry that the oracle needs, from the same numbers.

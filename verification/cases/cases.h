@@ -14,6 +14,7 @@ std::vector<CheckRow> RunFig516();         // cases/fig_5_16.cc
 std::vector<CheckRow> RunEnergyBalance();  // cases/energy_balance.cc
 std::vector<CheckRow> RunBarWave();        // cases/bar_wave.cc
 std::vector<CheckRow> RunCapstan();        // cases/capstan.cc
+std::vector<CheckRow> RunPullSpeed();      // cases/pull_speed.cc
 
 }  // namespace stitchsim::cases
 

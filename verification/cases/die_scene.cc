@@ -15,8 +15,9 @@ SceneSpec DieScene(const DieSetup& d, DieGeometry* geo) {
   geo->path_radius = rp;
   geo->length = d.elements * d.element_length;
   const double arc = std::hypot(rp * d.alpha, d.helix_advance);
-  geo->lead_in = geo->lead_out = 0.5 * (geo->length - arc);
-  geo->delta = d.strain * geo->length;
+  geo->lead_out = d.lead_out > 0.0 ? d.lead_out : 0.5 * (geo->length - arc);
+  geo->lead_in = geo->length - arc - geo->lead_out;
+  geo->delta = d.pull_distance > 0.0 ? d.pull_distance : d.strain * geo->length;
   geo->helix_angle = std::atan2(d.helix_advance, rp * d.alpha);
 
   // The wrap starts at the top of the die, (0, r_p, 0), and turns clockwise about -z: the
@@ -48,9 +49,18 @@ SceneSpec DieScene(const DieSetup& d, DieGeometry* geo) {
   for (int k = 0; k < 3; ++k) out.to[k] = wrap_end[k] + geo->lead_out * t_out[k];
   c.path = {in, wrap, out};
   s.chains.push_back(c);
-  s.boundaries.push_back({"yarn.start", {true, true, true}});
+  const double area = M_PI * d.fibre_radius * d.fibre_radius;
+  if (d.feed_tension > 0.0) {
+    // Free along the lead-in (x) and pulled back; the preload as a prestrain T / (E A).
+    s.boundaries.push_back({"yarn.start", {false, true, true}});
+    s.loads.push_back({"yarn.start", {-d.feed_tension, 0.0, 0.0}, {}});
+    s.chains[0].prestrain = d.feed_tension / (3e9 * area);
+  } else {
+    s.boundaries.push_back({"yarn.start", {true, true, true}});
+  }
   if (d.helix_advance == 0.0) s.boundaries.push_back({"yarn.all", {false, false, true}});
-  const Amplitude ramp{AmplitudeShape::kSmoothStep, 0.0, d.pull_time};
+  const Amplitude ramp{d.constant_speed ? AmplitudeShape::kLinear : AmplitudeShape::kSmoothStep,
+                       0.0, d.pull_time};
   for (int k = 0; k < 3; ++k)
     if (k < 2 || d.helix_advance != 0.0)
       s.prescribed.push_back({"yarn.end", k, geo->delta * t_out[k], ramp});
