@@ -3,6 +3,7 @@ add_library(stitchsim_io
   json.cc
   run_output.cc
   scene_reader.cc
+  scene_reader_contact.cc
   toml_table.cc
 )
 target_link_libraries(stitchsim_io PUBLIC stitchsim_core tomlplusplus::tomlplusplus)

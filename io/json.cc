@@ -109,6 +109,9 @@ JsonWriter& JsonWriter::Value(std::string_view v) {
 }
 
 void WriteFileAtomic(const std::string& path, std::string_view text) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  std::error_code mk;
+  if (!parent.empty()) std::filesystem::create_directories(parent, mk);
   const std::string tmp = path + ".tmp";
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);

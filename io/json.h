@@ -39,7 +39,7 @@ class JsonWriter {
 };
 
 // Writes text to path atomically (a temporary file renamed over it), so a reader never sees a
-// half-written file. Throws Error naming the path on failure.
+// half-written file; creates the parent folders. Throws Error naming the path on failure.
 void WriteFileAtomic(const std::string& path, std::string_view text);
 
 }  // namespace stitchsim

@@ -1,0 +1,294 @@
+// The readers of the geometry and contact tables of a scene file: the [[chain.path]] pieces of a
+// chain (walked to reject degenerate pieces), [[rigid]] and [[contact]].
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/scene.h"
+#include "io/scene_reader_internal.h"
+#include "io/toml_table.h"
+
+namespace stitchsim::scene_reader_internal {
+
+namespace {
+
+const Units kLineToUnits = {{"line_to_mm", 1e-3}, {"line_to_m", 1.0}};
+const Units kArcCenterUnits = {{"arc_center_mm", 1e-3}, {"arc_center_m", 1.0}};
+const Units kArcAngleUnits = {{"arc_angle_deg", std::numbers::pi / 180.0}, {"arc_angle_rad", 1.0}};
+const Units kArcAdvanceUnits = {{"arc_advance_mm", 1e-3}, {"arc_advance_m", 1.0}};
+const Units kPointUnits = {{"point_mm", 1e-3}, {"point_m", 1.0}};
+const Units kNormalUnits = {{"normal", 1.0}};
+const Units kAxisStartUnits = {{"axis_start_mm", 1e-3}, {"axis_start_m", 1.0}};
+const Units kAxisEndUnits = {{"axis_end_mm", 1e-3}, {"axis_end_m", 1.0}};
+const Units kRadiusUnits = {{"radius_mm", 1e-3}, {"radius_m", 1.0}};
+const Units kFibreRadiusUnits = {{"fibre_radius_mm", 1e-3}, {"fibre_radius_m", 1.0}};
+
+// Vector arithmetic for walking chain paths.
+Vec3 Sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double Dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double Norm(const Vec3& a) { return std::sqrt(Dot(a, a)); }
+Vec3 Cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+// Relative tolerance of the degeneracy checks of paths: the points walked along a path carry
+// rounding errors of the arcs' rotations, so "equal" and "on the axis" mean up to this.
+constexpr double kPathTolerance = 1e-12;
+
+// a == b up to rounding.
+bool Coincide(const Vec3& a, const Vec3& b) {
+  return Norm(Sub(a, b)) <= kPathTolerance * std::max(Norm(a), Norm(b));
+}
+
+// A point in SI, in the unit of key (whose name ends in "_mm" or "_m"), for messages:
+// "[100, 0, 0] mm".
+std::string ShowPoint(const Vec3& p, const Units& units, std::string_view key) {
+  double to_si = 1.0;
+  for (const Unit& u : units)
+    if (u.key == key) to_si = u.to_si;
+  const double scale = Norm(p);
+  std::ostringstream os;
+  os.precision(9);
+  os << "[";
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double v = std::abs(p[i]) <= kPathTolerance * scale ? 0.0 : p[i] / to_si;
+    os << (i > 0 ? ", " : "") << v;
+  }
+  os << "] " << key.substr(key.rfind('_') + 1);
+  return os.str();
+}
+
+// p rotated by angle about the line through center along axis (right-hand rule; Rodrigues).
+Vec3 Rotate(const Vec3& p, const Vec3& center, const Vec3& axis, double angle) {
+  const double n = Norm(axis);
+  const Vec3 k{axis[0] / n, axis[1] / n, axis[2] / n};
+  const Vec3 v = Sub(p, center);
+  const Vec3 kv = Cross(k, v);
+  const double c = std::cos(angle), s = std::sin(angle), kd = Dot(k, v) * (1.0 - c);
+  Vec3 out{};
+  for (std::size_t i = 0; i < 3; ++i) out[i] = center[i] + v[i] * c + kv[i] * s + k[i] * kd;
+  return out;
+}
+
+}  // namespace
+
+std::vector<PathSegment> ReadPath(const Source& src, const Table& chain, const toml::node& path,
+                                  const std::string& chain_label, const Given<Vec3>& start) {
+  const toml::array* pieces = path.as_array();
+  const std::string written = "an array of tables, written [[chain.path]] after its [[chain]]";
+  if (path.is_table())
+    chain.Fail("key 'path' is a table, written [chain.path]: must be " + written);
+  if (pieces == nullptr) chain.WrongType("path", path, written);
+  chain.Require(!pieces->empty(), "path",
+                "must be a non-empty path of [[chain.path]] pieces (or give " +
+                    Alternatives(kEndUnits) + " for a straight chain)");
+  if (!pieces->is_array_of_tables()) chain.WrongType("path", path, written);
+
+  const Keys line_keys = {"line_to_mm", "line_to_m"};
+  const Keys arc_keys = {"arc_center_mm", "arc_center_m",   "arc_axis",     "arc_angle_deg",
+                         "arc_angle_rad", "arc_advance_mm", "arc_advance_m"};
+  const std::string kinds = "a path piece is either a line, with " + Alternatives(kLineToUnits) +
+                            ", or an arc, with " + Alternatives(kArcCenterUnits) +
+                            ", 'arc_axis' and " + Alternatives(kArcAngleUnits);
+  std::vector<PathSegment> out;
+  Vec3 p = start.si;  // the current point
+  for (std::size_t i = 0; i < pieces->size(); ++i) {
+    const std::string piece = "[[chain.path]] #" + std::to_string(i + 1);
+    Keys allowed = line_keys;
+    allowed.insert(allowed.end(), arc_keys.begin(), arc_keys.end());
+    Table t(src, *(*pieces)[i].as_table(), chain_label + ": " + piece, allowed);
+    const auto first_of = [&t](const Keys& keys) -> std::optional<std::string_view> {
+      for (std::string_view k : keys)
+        if (t.Has(k)) return k;
+      return std::nullopt;
+    };
+    const std::optional<std::string_view> line = first_of(line_keys);
+    const std::optional<std::string_view> arc = first_of(arc_keys);
+    if (line && arc)
+      t.FailKey(*arc, "not allowed together with '" + Str(*line) + "' = " + t.Shown(*line, "") +
+                          ": " + kinds + ", not both");
+    if (!line && !arc) t.Fail("missing keys: " + kinds);
+    const std::string here =
+        i == 0 ? "the chain start '" + Str(start.key) + "' = " + chain.Shown(start.key, "")
+               : "the end of [[chain.path]] #" + std::to_string(i);
+
+    PathSegment s;
+    if (line) {
+      s.kind = PathSegment::Kind::kLine;
+      const Given<Vec3> to = t.RequiredVectorQuantity(kLineToUnits, "end point of the line");
+      s.to = to.si;
+      t.Require(!Coincide(s.to, p), to.key,
+                "zero-length line: it ends where it starts, at " +
+                    ShowPoint(p, kLineToUnits, to.key) + " (" + here +
+                    "); a line must have length > 0");
+      p = s.to;
+    } else {
+      s.kind = PathSegment::Kind::kArc;
+      const Given<Vec3> center =
+          t.RequiredVectorQuantity(kArcCenterUnits, "a point on the axis of the arc");
+      s.center = center.si;
+      const std::optional<Vec3> axis = t.Vector("arc_axis");
+      if (!axis)
+        t.Fail("missing key 'arc_axis' (direction of the axis of the arc, [x, y, z], non-zero)");
+      t.Require(Norm(*axis) > 0.0, "arc_axis",
+                "must be a non-zero vector (direction of the axis of the arc)");
+      s.axis = *axis;
+      const Given<double> angle = t.RequiredQuantity(
+          kArcAngleUnits, "angle of the arc, > 0, right-hand rule about 'arc_axis'");
+      const bool degrees = angle.key == "arc_angle_deg";
+      t.Require(angle.value > 0.0 && angle.value <= (degrees ? 3600.0 : 20.0 * std::numbers::pi),
+                angle.key,
+                degrees ? "must be > 0 and <= 3600 (angle of the arc [deg], at most 10 turns)"
+                        : "must be > 0 and <= 20 pi = 62.83185307 (angle of the arc [rad], at "
+                          "most 10 turns)");
+      s.angle = angle.si;
+      const Vec3 d = Sub(p, s.center);
+      const double radius = Norm(Cross(d, s.axis)) / Norm(s.axis);
+      t.Require(radius > kPathTolerance * Norm(d), center.key,
+                "zero radius: the arc starts at " + ShowPoint(p, kArcCenterUnits, center.key) +
+                    " (" + here + "), which lies on its axis, the line through '" +
+                    Str(center.key) + "' along 'arc_axis' = " + t.Shown("arc_axis", "") +
+                    "; the distance of the start of the arc from its axis must be > 0");
+      p = Rotate(p, s.center, s.axis, s.angle);
+      // Optional axial advance over the arc: a helix.
+      if (const std::optional<Given<double>> adv = t.Quantity(kArcAdvanceUnits)) {
+        s.advance = adv->si;
+        for (int d = 0; d < 3; ++d) p[d] += s.advance * s.axis[d] / Norm(s.axis);
+      }
+    }
+    t.Finish();
+    out.push_back(s);
+  }
+  return out;
+}
+
+RigidSpec ReadRigid(const Source& src, const toml::table& tt, std::size_t index,
+                    const std::vector<RigidSpec>& previous) {
+  Table t(src, tt, NamedLabel(tt, "rigid", index),
+          {"name", "shape", "point_mm", "point_m", "normal", "axis_start_mm", "axis_start_m",
+           "axis_end_mm", "axis_end_m", "radius_mm", "radius_m", "displacement_mm",
+           "displacement_m", "amplitude", "start_s", "end_s"});
+  RigidSpec r;
+  r.name = t.RequiredString("name", "rigid surface name of letters, digits and '_'");
+  t.Require(IsChainName(r.name), "name",
+            "must be a non-empty name of letters, digits and '_' ([A-Za-z0-9_]+)");
+  for (std::size_t i = 0; i < previous.size(); ++i)
+    t.Require(previous[i].name != r.name, "name",
+              "duplicate rigid name (also " + Label("rigid", i) + "); rigid names must be unique");
+
+  const Keys shapes = {"plane", "cylinder"};
+  const int shape = t.RequiredEnum("shape", shapes, "kind of rigid surface");
+  if (shape == 0) {
+    r.shape = RigidSpec::Shape::kPlane;
+    const std::string reason =
+        "only allowed with shape = \"cylinder\" (shape = \"plane\": a plane has " +
+        Alternatives(kPointUnits) + " and 'normal')";
+    t.Forbid(kAxisStartUnits, reason);
+    t.Forbid(kAxisEndUnits, reason);
+    t.Forbid(kRadiusUnits, reason);
+    r.point = t.RequiredVectorQuantity(kPointUnits, "a point of the plane").si;
+    const std::optional<Vec3> normal = t.Vector("normal");
+    if (!normal)
+      t.Fail(
+          "missing key 'normal' (normal of the plane, pointing to the free side, [x, y, z], "
+          "non-zero)");
+    t.Require(Norm(*normal) > 0.0, "normal",
+              "must be a non-zero vector (normal of the plane, pointing to the free side)");
+    r.normal = *normal;
+  } else {
+    r.shape = RigidSpec::Shape::kCylinder;
+    const std::string reason =
+        "only allowed with shape = \"plane\" (shape = \"cylinder\": a cylinder has " +
+        Alternatives(kAxisStartUnits) + ", " + Alternatives(kAxisEndUnits) + " and " +
+        Alternatives(kRadiusUnits) + ")";
+    t.Forbid(kPointUnits, reason);
+    t.Forbid(kNormalUnits, reason);
+    r.axis_start = t.RequiredVectorQuantity(kAxisStartUnits, "start point of the axis").si;
+    r.axis_end = t.RequiredVectorQuantity(kAxisEndUnits,
+                                          "end point of the axis; equal to its start for a sphere")
+                     .si;
+    const Given<double> radius = t.RequiredQuantity(kRadiusUnits, "radius of the cylinder");
+    t.Require(radius.value > 0.0, radius.key, "must be > 0 (radius of the cylinder)");
+    r.radius = radius.si;
+  }
+
+  // The motion, as for [[prescribed]]: u(t) = displacement * a(t).
+  const std::optional<Given<Vec3>> displacement = t.VectorQuantity(kDisplacementUnits);
+  if (displacement) r.displacement = displacement->si;
+  const Keys amplitudes = {"linear", "smooth_step"};
+  std::optional<int> amplitude;
+  if (displacement && Norm(displacement->si) > 0.0)
+    amplitude = t.RequiredEnum("amplitude", amplitudes,
+                               "time history of the displacement of the rigid surface, required "
+                               "with a non-zero '" +
+                                   Str(displacement->key) + "'");
+  else
+    amplitude = t.Enum("amplitude", amplitudes);
+  if (amplitude) {
+    r.amplitude.shape = *amplitude == 0 ? AmplitudeShape::kLinear : AmplitudeShape::kSmoothStep;
+    ReadTimeWindow(t, true, Str(amplitudes[*amplitude]), &r.amplitude);
+  } else {
+    for (std::string_view key : {"start_s", "end_s"})
+      if (t.Has(key))
+        t.FailKey(key,
+                  "only allowed with key 'amplitude' (the time window of the motion given by " +
+                      Alternatives(kDisplacementUnits) + ")");
+  }
+  t.Finish();
+  return r;
+}
+
+ContactSpec ReadContact(const Source& src, const toml::table& tt, std::size_t index,
+                        const SceneSpec& scene) {
+  Table t(src, tt, Label("contact", index),
+          {"chain", "rigid", "variant", "fibre_radius_mm", "fibre_radius_m", "friction",
+           "penalty_factor", "stick_factor", "damping_ratio", "samples_per_segment"});
+  ContactSpec c;
+  c.chain = t.RequiredString("chain", "name of the [[chain]] in contact");
+  Keys chains;
+  for (const ChainSpec& s : scene.chains) chains.push_back(s.name);
+  RequireDefined(t, "chain", c.chain, chains, "chain");
+  c.rigid = t.RequiredString("rigid", "name of the [[rigid]] surface the chain touches");
+  Keys rigids;
+  for (const RigidSpec& s : scene.rigids) rigids.push_back(s.name);
+  RequireDefined(t, "rigid", c.rigid, rigids, "rigid");
+  for (std::size_t i = 0; i < scene.contacts.size(); ++i)
+    t.Require(scene.contacts[i].chain != c.chain || scene.contacts[i].rigid != c.rigid, "rigid",
+              "duplicate contact: " + Label("contact", i) + " is also between chain \"" + c.chain +
+                  "\" and rigid \"" + c.rigid +
+                  "\"; each (chain, rigid) pair may have one [[contact]] only");
+
+  const Keys variants = {"segment", "node"};
+  c.variant = t.Enum("variant", variants).value_or(0) == 0 ? ContactSpec::Variant::kSegment
+                                                           : ContactSpec::Variant::kNode;
+  const Given<double> radius = t.RequiredQuantity(kFibreRadiusUnits, "radius of the fibre");
+  t.Require(radius.value > 0.0, radius.key, "must be > 0 (radius of the fibre)");
+  c.fibre_radius = radius.si;
+  c.friction = t.Number("friction").value_or(c.friction);
+  t.Require(c.friction >= 0.0, "friction", "must be >= 0 (Coulomb friction coefficient)");
+  c.penalty_factor = t.Number("penalty_factor").value_or(c.penalty_factor);
+  t.Require(c.penalty_factor > 0.0, "penalty_factor",
+            "must be > 0 (normal penalty stiffness = penalty_factor * max E A / L0 of the chain)");
+  c.stick_factor = t.Number("stick_factor").value_or(c.stick_factor);
+  t.Require(c.stick_factor > 0.0, "stick_factor",
+            "must be > 0 (tangential stick stiffness = stick_factor * normal penalty stiffness)");
+  c.damping_ratio = t.Number("damping_ratio").value_or(c.damping_ratio);
+  t.Require(c.damping_ratio >= 0.0 && c.damping_ratio < 1.0, "damping_ratio",
+            "must be >= 0 and < 1 (normal contact damping as a fraction of critical)");
+  c.samples_per_segment = t.Integer("samples_per_segment").value_or(c.samples_per_segment);
+  t.Require(c.samples_per_segment >= 1 && c.samples_per_segment <= 64, "samples_per_segment",
+            "must be an integer 1 .. 64 (capsule samples per segment, variant \"segment\")");
+  t.Finish();
+  return c;
+}
+
+}  // namespace stitchsim::scene_reader_internal

@@ -1,0 +1,64 @@
+// Internal to io/scene_reader.cc and io/scene_reader_contact.cc, not part of the public API
+// (io/scene_reader.h): what the readers of the general scene tables (scene_reader.cc) and of the
+// geometry and contact tables ([[chain.path]], [[rigid]], [[contact]]; scene_reader_contact.cc)
+// share. Include it from no other file.
+
+#ifndef STITCHSIM_IO_SCENE_READER_INTERNAL_H_
+#define STITCHSIM_IO_SCENE_READER_INTERNAL_H_
+
+#include <toml++/toml.h>
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/scene.h"
+#include "io/toml_table.h"
+
+namespace stitchsim::scene_reader_internal {
+
+// Defined in scene_reader.cc.
+
+// The end point of a straight [[chain]] (end_mm, end_m).
+extern const Units kEndUnits;
+// The displacement of a [[prescribed]] node set or of a moving [[rigid]] (displacement_mm, _m).
+extern const Units kDisplacementUnits;
+
+std::string Str(std::string_view s);
+
+// A chain or rigid name: non-empty, [A-Za-z0-9_]+.
+bool IsChainName(std::string_view s);
+
+// The label of an entry of an array of tables: "[[chain]] #1" (index counts from 0).
+std::string Label(std::string_view table, std::size_t index);
+
+// The label of an entry of a named table: "[[chain]] #1 'yarn'" (the name only when it is a
+// string, so that the label can be made before the name is checked).
+std::string NamedLabel(const toml::table& tt, std::string_view table, std::size_t index);
+
+// value (of key) must be one of names, the names of the [[table]] entries.
+void RequireDefined(const Table& t, std::string_view key, const std::string& value,
+                    const Keys& names, std::string_view table);
+
+// start_s and end_s of an amplitude; ramp: end_s is required and > start_s.
+void ReadTimeWindow(Table& t, bool ramp, const std::string& amplitude, Amplitude* a);
+
+// Defined in scene_reader_contact.cc.
+
+// The pieces of a chain's path (the key 'path' of its table chain, written [[chain.path]]), walked
+// from start to check that no piece is degenerate.
+std::vector<PathSegment> ReadPath(const Source& src, const Table& chain, const toml::node& path,
+                                  const std::string& chain_label, const Given<Vec3>& start);
+
+// [[rigid]] entry index; previous are the rigids read before it (names must be unique).
+RigidSpec ReadRigid(const Source& src, const toml::table& tt, std::size_t index,
+                    const std::vector<RigidSpec>& previous);
+
+// [[contact]] entry index; scene holds the chains, the rigids and the contacts read before it.
+ContactSpec ReadContact(const Source& src, const toml::table& tt, std::size_t index,
+                        const SceneSpec& scene);
+
+}  // namespace stitchsim::scene_reader_internal
+
+#endif  // STITCHSIM_IO_SCENE_READER_INTERNAL_H_
