@@ -2,6 +2,7 @@
 add_library(stitchsim_core
   chain_path.cc
   explicit_solver.cc
+  fibre_contact.cc
   mass_scaling.cc
   modal.cc
   model.cc

@@ -7,6 +7,7 @@
 
 #include "core/chain_path.h"
 #include "core/error.h"
+#include "core/fibre_contact.h"
 #include "core/rigid_contact.h"
 
 namespace stitchsim {
@@ -61,6 +62,34 @@ void AddContacts(const SceneSpec& scene, const std::string& src, Model* model) {
       std::snprintf(buf, sizeof buf,
                     ": the chain starts %.4g mm inside the surface (more than 1 %% of the fibre "
                     "radius %.4g mm); move it out",
+                    -gap * 1e3, c.fibre_radius * 1e3);
+      throw Error(where + buf);
+    }
+    model->contributors.push_back(std::move(contact));
+  }
+  for (const FibreContactSpec& c : scene.fibre_contacts) {
+    const std::string where = src + ": [[fibre_contact]]";
+    std::vector<int> groups;
+    for (const std::string& name : c.chains) {
+      int group = -1;
+      for (std::size_t g = 0; g < model->trusses.size(); ++g)
+        if (model->trusses[g].name() == name) group = static_cast<int>(g);
+      if (group < 0) throw Error(where + ": no chain named '" + name + "'");
+      groups.push_back(group);
+    }
+    FibreContact::Settings s;
+    s.fibre_radius = c.fibre_radius;
+    s.friction = c.friction;
+    s.penalty_factor = c.penalty_factor;
+    s.stick_factor = c.stick_factor;
+    s.damping_ratio = c.damping_ratio;
+    auto contact = std::make_unique<FibreContact>(*model, groups, s);
+    const double gap = contact->SmallestGap(*model);
+    if (gap < -0.01 * c.fibre_radius) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    ": fibres overlap by %.4g mm at the start (more than 1 %% of the fibre radius "
+                    "%.4g mm); space them out",
                     -gap * 1e3, c.fibre_radius * 1e3);
       throw Error(where + buf);
     }

@@ -117,6 +117,16 @@ struct ContactSpec {
   int samples_per_segment = 4;  // kSegment: capsule samples per segment, 1 .. 64
 };
 
+// Contact among the fibres (chains) listed, and of each with itself (core/fibre_contact.h).
+struct FibreContactSpec {
+  std::vector<std::string> chains;
+  double fibre_radius = 0.0;     // [m], > 0
+  double friction = 0.0;         // >= 0
+  double penalty_factor = 0.25;  // > 0: k_n = factor * max E A / L0
+  double stick_factor = 1.0;     // > 0
+  double damping_ratio = 0.2;    // >= 0
+};
+
 struct OutputSpec {
   double history_interval = 0.0;    // [s]; 0 = every 1/1000 of the duration
   int vtk_frames = 20;              // VTK snapshots over the run (plus t = 0); 0 = none
@@ -134,6 +144,7 @@ struct SceneSpec {
   std::vector<InitialFieldSpec> initial;
   std::vector<RigidSpec> rigids;
   std::vector<ContactSpec> contacts;
+  std::vector<FibreContactSpec> fibre_contacts;
   Vec3 gravity{0.0, 0.0, 0.0};  // [m/s^2]
   double damping_alpha = 0.0;   // mass-proportional damping [1/s]
   ExplicitSettings solver;      // duration, safety factor, guard

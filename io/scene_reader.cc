@@ -84,6 +84,7 @@ using scene_reader_internal::kEndUnits;
 using scene_reader_internal::Label;
 using scene_reader_internal::NamedLabel;
 using scene_reader_internal::ReadContact;
+using scene_reader_internal::ReadFibreContact;
 using scene_reader_internal::ReadPath;
 using scene_reader_internal::ReadRigid;
 using scene_reader_internal::ReadTimeWindow;
@@ -341,11 +342,11 @@ void ReadOutput(const Source& src, const toml::table& tt, SceneSpec* scene) {
 // The top level: which tables there are.
 const Keys kSingleTables = {"scene", "body", "solver", "output"};
 const Keys kArrayTables = {"chain",   "boundary", "prescribed", "load",
-                           "initial", "rigid",    "contact"};
+                           "initial", "rigid",    "contact",    "fibre_contact"};
 
 std::string AllowedTables() {
   return "allowed tables: [scene], [[chain]], [[boundary]], [[prescribed]], [[load]], "
-         "[[initial]], [[rigid]], [[contact]], [body], [solver], [output]";
+         "[[initial]], [[rigid]], [[contact]], [[fibre_contact]], [body], [solver], [output]";
 }
 
 void CheckTopLevel(const Source& src, const toml::table& root) {
@@ -443,6 +444,9 @@ SceneSpec ParseScene(std::string_view toml_text, const std::string& source_name)
   const std::vector<const toml::table*> contacts = TableArray(root, "contact");
   for (std::size_t i = 0; i < contacts.size(); ++i)
     scene.contacts.push_back(ReadContact(src, *contacts[i], i, scene));
+  const std::vector<const toml::table*> fibre = TableArray(root, "fibre_contact");
+  for (std::size_t i = 0; i < fibre.size(); ++i)
+    scene.fibre_contacts.push_back(ReadFibreContact(src, *fibre[i], i, scene));
 
   if (const toml::table* body = root.get_as<toml::table>("body")) ReadBody(src, *body, &scene);
   const toml::table* solver = root.get_as<toml::table>("solver");

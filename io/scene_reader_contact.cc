@@ -291,4 +291,36 @@ ContactSpec ReadContact(const Source& src, const toml::table& tt, std::size_t in
   return c;
 }
 
+FibreContactSpec ReadFibreContact(const Source& src, const toml::table& tt, std::size_t index,
+                                  const SceneSpec& scene) {
+  Table t(src, tt, Label("fibre_contact", index),
+          {"chains", "fibre_radius_mm", "fibre_radius_m", "friction", "penalty_factor",
+           "stick_factor", "damping_ratio"});
+  FibreContactSpec c;
+  const std::optional<std::vector<std::string>> chains = t.StringArray("chains");
+  if (!chains)
+    t.Fail("missing key 'chains' (names of the [[chain]] fibres in contact with each other)");
+  t.Require(!chains->empty(), "chains", "must name at least one [[chain]]");
+  Keys defined;
+  for (const ChainSpec& s : scene.chains) defined.push_back(s.name);
+  for (const std::string& name : *chains) RequireDefined(t, "chains", name, defined, "chain");
+  c.chains = *chains;
+  const Given<double> radius = t.RequiredQuantity(kFibreRadiusUnits, "radius of the fibres");
+  t.Require(radius.value > 0.0, radius.key, "must be > 0 (radius of the fibres)");
+  c.fibre_radius = radius.si;
+  c.friction = t.Number("friction").value_or(c.friction);
+  t.Require(c.friction >= 0.0, "friction", "must be >= 0 (Coulomb friction coefficient)");
+  c.penalty_factor = t.Number("penalty_factor").value_or(c.penalty_factor);
+  t.Require(c.penalty_factor > 0.0, "penalty_factor",
+            "must be > 0 (normal penalty stiffness = penalty_factor * max E A / L0)");
+  c.stick_factor = t.Number("stick_factor").value_or(c.stick_factor);
+  t.Require(c.stick_factor > 0.0, "stick_factor",
+            "must be > 0 (tangential stick stiffness = stick_factor * normal penalty stiffness)");
+  c.damping_ratio = t.Number("damping_ratio").value_or(c.damping_ratio);
+  t.Require(c.damping_ratio >= 0.0 && c.damping_ratio < 1.0, "damping_ratio",
+            "must be >= 0 and < 1 (normal contact damping as a fraction of critical)");
+  t.Finish();
+  return c;
+}
+
 }  // namespace stitchsim::scene_reader_internal

@@ -58,6 +58,9 @@ RigidSpec ReadRigid(const Source& src, const toml::table& tt, std::size_t index,
 // [[contact]] entry index; scene holds the chains, the rigids and the contacts read before it.
 ContactSpec ReadContact(const Source& src, const toml::table& tt, std::size_t index,
                         const SceneSpec& scene);
+// [[fibre_contact]] entry index; scene holds the chains read before it.
+FibreContactSpec ReadFibreContact(const Source& src, const toml::table& tt, std::size_t index,
+                                  const SceneSpec& scene);
 
 }  // namespace stitchsim::scene_reader_internal
 

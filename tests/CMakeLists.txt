@@ -15,6 +15,7 @@ stitchsim_add_test(core_test
     core/amplitude_test.cc
     core/truss_test.cc
     core/explicit_solver_test.cc
+    core/fibre_contact_test.cc
     core/mass_scaling_test.cc
     core/modal_test.cc
     core/quasi_static_test.cc

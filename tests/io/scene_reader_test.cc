@@ -1043,3 +1043,57 @@ duration_s = 1.0
 
 }  // namespace
 }  // namespace stitchsim
+
+namespace stitchsim {
+namespace {
+
+const char* kTwoFibres = R"(
+[scene]
+name = "f"
+[[chain]]
+name = "a"
+start_mm = [0.0, 0.0, 0.0]
+end_mm = [4.0, 0.0, 0.0]
+elements = 10
+area_mm2 = 0.0314
+youngs_modulus_gpa = 3.0
+density_kg_m3 = 1153.0
+[[chain]]
+name = "b"
+start_mm = [0.0, 0.2, 0.0]
+end_mm = [4.0, 0.2, 0.0]
+elements = 10
+area_mm2 = 0.0314
+youngs_modulus_gpa = 3.0
+density_kg_m3 = 1153.0
+[solver]
+duration_s = 1.0
+)";
+
+TEST(SceneReaderFibreContact, ReadsTheChainsAndDefaults) {
+  const SceneSpec s = ParseScene(std::string(kTwoFibres) +
+                                     "[[fibre_contact]]\nchains = [\"a\", \"b\"]\n"
+                                     "fibre_radius_mm = 0.1\nfriction = 0.3\n",
+                                 "f.toml");
+  ASSERT_EQ(s.fibre_contacts.size(), 1u);
+  EXPECT_EQ(s.fibre_contacts[0].chains.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.fibre_contacts[0].fibre_radius, 1e-4);
+  EXPECT_DOUBLE_EQ(s.fibre_contacts[0].penalty_factor, 0.25);
+}
+
+TEST(SceneReaderFibreContact, UnknownChainIsAnError) {
+  try {
+    ParseScene(std::string(kTwoFibres) +
+                   "[[fibre_contact]]\nchains = [\"a\", \"c\"]\nfibre_radius_mm = 0.1\n",
+               "f.toml");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("f.toml"), std::string::npos) << m;
+    EXPECT_NE(m.find("chains"), std::string::npos) << m;
+    EXPECT_NE(m.find("\"c\""), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace stitchsim

@@ -1,0 +1,229 @@
+#include "core/fibre_contact.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+#include "core/model.h"
+
+namespace stitchsim {
+
+namespace {
+
+constexpr long long kOffset = 1 << 20;
+
+long long CellKey(long long ix, long long iy, long long iz) {
+  return (ix + kOffset) | ((iy + kOffset) << 21) | ((iz + kOffset) << 42);
+}
+
+}  // namespace
+
+FibreContact::FibreContact(const Model& model, const std::vector<int>& groups, const Settings& s)
+    : settings_(s) {
+  if (!(s.fibre_radius > 0.0)) throw Error("fibre contact: fibre radius must be > 0");
+  if (!(s.friction >= 0.0) || !std::isfinite(s.friction))
+    throw Error("fibre contact: friction must be >= 0");
+  if (!(s.penalty_factor > 0.0) || !(s.stick_factor > 0.0) || !(s.damping_ratio >= 0.0))
+    throw Error("fibre contact: penalty and stick factors must be > 0, damping >= 0");
+  node_fibre_.assign(model.nodes.size(), -1);
+  node_index_.assign(model.nodes.size(), -1);
+  for (int gi : groups) {
+    if (gi < 0 || gi >= static_cast<int>(model.trusses.size()))
+      throw Error("fibre contact: truss group out of range");
+    const TrussGroup& g = model.trusses[gi];
+    const double ea = g.material().youngs_modulus * g.material().area;
+    for (int e = 0; e < g.num_elements(); ++e)
+      ea_over_l0_ = std::max(ea_over_l0_, ea / g.rest_length(e));
+    for (const TrussGroup::Chain& c : g.chains()) {
+      const int f = static_cast<int>(fibres_.size());
+      fibres_.push_back({c.first_node, c.num_elements, static_cast<int>(segments_.size())});
+      for (int j = 0; j < c.num_elements; ++j) segments_.push_back({c.first_node + j, f, j});
+      for (int j = 0; j <= c.num_elements; ++j) {
+        node_fibre_[c.first_node + j] = f;
+        node_index_[c.first_node + j] = j;
+      }
+    }
+  }
+  // Along its own fibre a node ignores its two segments and those within 2.5 fibre diameters of
+  // arc length beyond them (with elements shorter than the diameter, the next segments of a
+  // straight fibre are within reach but are no contact).
+  double shortest = std::numeric_limits<double>::infinity();
+  for (int gi : groups)
+    for (int e = 0; e < model.trusses[gi].num_elements(); ++e)
+      shortest = std::min(shortest, model.trusses[gi].rest_length(e));
+  exclude_ = 1 + static_cast<int>(std::ceil(5.0 * s.fibre_radius / shortest));
+  kn_ = s.penalty_factor * ea_over_l0_;
+  kt_ = s.stick_factor * kn_;
+  slots_.resize(model.nodes.size());
+}
+
+void FibreContact::BuildGrid(const Model& model) {
+  const Nodes& n = model.nodes;
+  double longest = 0.0;
+  for (const Segment& s : segments_) {
+    double l2 = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const double dx = n.Position(s.a + 1, d) - n.Position(s.a, d);
+      l2 += dx * dx;
+    }
+    longest = std::max(longest, std::sqrt(l2));
+  }
+  cell_ = 0.5 * longest + 2.0 * settings_.fibre_radius;
+  for (auto& [key, list] : grid_) list.clear();
+  for (int k = 0; k < static_cast<int>(segments_.size()); ++k) {
+    const int a = segments_[k].a;
+    long long c[3];
+    for (int d = 0; d < 3; ++d)
+      c[d] = static_cast<long long>(
+          std::floor(0.5 * (n.Position(a, d) + n.Position(a + 1, d)) / cell_));
+    grid_[CellKey(c[0], c[1], c[2])].push_back(k);
+  }
+}
+
+void FibreContact::Candidates(const Model& model, int i, int f, int k,
+                              std::vector<Best>* best) const {
+  const Nodes& n = model.nodes;
+  const double x[3] = {n.Position(i, 0), n.Position(i, 1), n.Position(i, 2)};
+  const double reach = 2.0 * settings_.fibre_radius;
+  long long c[3];
+  for (int d = 0; d < 3; ++d) c[d] = static_cast<long long>(std::floor(x[d] / cell_));
+  best->clear();
+  for (long long dx = -1; dx <= 1; ++dx)
+    for (long long dy = -1; dy <= 1; ++dy)
+      for (long long dz = -1; dz <= 1; ++dz) {
+        auto it = grid_.find(CellKey(c[0] + dx, c[1] + dy, c[2] + dz));
+        if (it == grid_.end()) continue;
+        for (int sk : it->second) {
+          const Segment& s = segments_[sk];
+          if (s.fibre == f && s.index >= k - 1 - exclude_ && s.index <= k + exclude_)
+            continue;  // its own segments and the next ones along the fibre
+          double p[3], e[3], l2 = 0.0, dot = 0.0;
+          for (int d = 0; d < 3; ++d) {
+            p[d] = n.Position(s.a, d);
+            e[d] = n.Position(s.a + 1, d) - p[d];
+            l2 += e[d] * e[d];
+            dot += (x[d] - p[d]) * e[d];
+          }
+          const double t = l2 > 0.0 ? std::min(1.0, std::max(0.0, dot / l2)) : 0.0;
+          double d2 = 0.0;
+          for (int d = 0; d < 3; ++d) {
+            const double r = x[d] - p[d] - t * e[d];
+            d2 += r * r;
+          }
+          const double dist = std::sqrt(d2);
+          if (dist >= reach) continue;
+          auto b = std::find_if(best->begin(), best->end(),
+                                [&](const Best& q) { return q.fibre == s.fibre; });
+          if (b == best->end())
+            best->push_back({s.fibre, sk, dist, t});
+          else if (dist < b->dist)
+            *b = {s.fibre, sk, dist, t};
+        }
+      }
+}
+
+double FibreContact::AddForces(double t, Model& model) {
+  Nodes& nd = model.nodes;
+  const double dt_prev = started_ ? t - t_prev_ : 0.0;
+  BuildGrid(model);
+  normal_sum_ = 0.0;
+  active_ = 0;
+  double stored = 0.0;
+  std::vector<Best> best;
+  for (int i = 0; i < static_cast<int>(node_fibre_.size()); ++i) {
+    const int f = node_fibre_[i];
+    if (f < 0) continue;
+    Candidates(model, i, f, node_index_[i], &best);
+    std::array<Slot, kSlots>& slots = slots_[i];
+    for (Slot& sl : slots)  // forget polylines no longer touched
+      if (sl.fibre >= 0 && std::none_of(best.begin(), best.end(),
+                                        [&](const Best& b) { return b.fibre == sl.fibre; }))
+        sl = Slot{};
+    for (const Best& b : best) {
+      if (!(b.dist > 0.0)) continue;  // coincident centre lines: no normal
+      Slot* sl = nullptr;
+      for (Slot& q : slots)
+        if (q.fibre == b.fibre) sl = &q;
+      for (Slot& q : slots)
+        if (!sl && q.fibre < 0) sl = &q;
+      if (!sl) continue;  // more than kSlots polylines at one node
+      sl->fibre = b.fibre;
+      const int a = segments_[b.segment].a;
+      const double wa = 1.0 - b.t, wb = b.t;
+      double n[3], du[3];
+      for (int d = 0; d < 3; ++d) {
+        n[d] = (nd.Position(i, d) - (wa * nd.Position(a, d) + wb * nd.Position(a + 1, d))) / b.dist;
+        du[d] = dt_prev * (nd.v[d][i] - (wa * nd.v[d][a] + wb * nd.v[d][a + 1]));
+      }
+      const double gap = b.dist - 2.0 * settings_.fibre_radius;
+      const double dun = n[0] * du[0] + n[1] * du[1] + n[2] * du[2];
+      const double f_el = -kn_ * gap;
+      double fn = f_el;
+      viscous_ -= 0.5 * sl->fd * (sl->nd[0] * du[0] + sl->nd[1] * du[1] + sl->nd[2] * du[2]);
+      sl->fd = 0.0;
+      if (settings_.damping_ratio > 0.0 && dt_prev > 0.0) {
+        const double m1 = nd.mass[i], m2 = wa * nd.mass[a] + wb * nd.mass[a + 1];
+        const double c = 2.0 * settings_.damping_ratio * std::sqrt(kn_ * m1 * m2 / (m1 + m2));
+        fn = std::max(0.0, f_el - c * dun / dt_prev);
+        sl->fd = fn - f_el;
+        for (int d = 0; d < 3; ++d) sl->nd[d] = n[d];
+        viscous_ -= 0.5 * sl->fd * dun;
+      }
+      const double ftn = sl->ft[0] * n[0] + sl->ft[1] * n[1] + sl->ft[2] * n[2];
+      double trial[3];
+      for (int d = 0; d < 3; ++d) trial[d] = (sl->ft[d] - ftn * n[d]) - kt_ * (du[d] - dun * n[d]);
+      const double tmag =
+          std::sqrt(trial[0] * trial[0] + trial[1] * trial[1] + trial[2] * trial[2]);
+      const double limit = settings_.friction * fn;
+      const double scale = tmag > limit ? (tmag > 0.0 ? limit / tmag : 0.0) : 1.0;
+      if (tmag > limit) dissipated_ += limit * (tmag - limit) / kt_;
+      double ft2 = 0.0;
+      for (int d = 0; d < 3; ++d) {
+        sl->ft[d] = trial[d] * scale;
+        const double F = fn * n[d] + sl->ft[d];
+        nd.f[d][i] += F;
+        nd.f[d][a] -= wa * F;
+        nd.f[d][a + 1] -= wb * F;
+        ft2 += sl->ft[d] * sl->ft[d];
+      }
+      stored += 0.5 * kn_ * gap * gap + 0.5 * ft2 / kt_;
+      normal_sum_ += fn;
+      ++active_;
+    }
+  }
+  t_prev_ = t;
+  started_ = true;
+  return stored;
+}
+
+double FibreContact::StableIncrement(const Model& model) const {
+  double m = std::numeric_limits<double>::infinity();
+  for (const auto& f : fibres_)
+    for (int j = 1; j < f[1]; ++j) m = std::min(m, model.nodes.mass[f[0] + j]);
+  if (!std::isfinite(m))
+    for (const auto& f : fibres_) m = std::min(m, 2.0 * model.nodes.mass[f[0]]);
+  return 2.0 * std::sqrt(m / (4.0 * ea_over_l0_ + 24.0 * std::max(kn_, kt_)));
+}
+
+double FibreContact::SmallestGap(const Model& model) {
+  BuildGrid(model);
+  double smallest = std::numeric_limits<double>::infinity();
+  std::vector<Best> best;
+  for (int i = 0; i < static_cast<int>(node_fibre_.size()); ++i) {
+    if (node_fibre_[i] < 0) continue;
+    Candidates(model, i, node_fibre_[i], node_index_[i], &best);
+    for (const Best& b : best) smallest = std::min(smallest, b.dist - 2.0 * settings_.fibre_radius);
+  }
+  return smallest;
+}
+
+std::vector<std::string> FibreContact::HistoryNames() const {
+  return {"fibre_contact_normal_force_N", "fibre_contact_points"};
+}
+
+std::vector<double> FibreContact::HistoryValues() const {
+  return {normal_sum_, static_cast<double>(active_)};
+}
+
+}  // namespace stitchsim

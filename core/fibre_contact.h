@@ -1,0 +1,95 @@
+#ifndef STITCHSIM_CORE_FIBRE_CONTACT_H_
+#define STITCHSIM_CORE_FIBRE_CONTACT_H_
+
+#include <array>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/operator.h"
+
+namespace stitchsim {
+
+// Contact between fibres (truss chains of radius r_f) and of a fibre with itself, by penalty
+// with Coulomb friction: every node against the nearest point of each polyline (another fibre,
+// or its own fibre beyond the node's two segments and those within 2.5 fibre diameters of arc
+// length, so that only a fibre folded back on itself touches itself), gap
+// g = |x_node - x_seg(t)| - 2 r_f, the force F = k_n <-g> n on the node and -F on the segment
+// point, carried to the segment's nodes by the weights (1 - t, t).
+// One contact per node and polyline, at the polyline's nearest point: the distance to a polyline
+// is continuous in the node positions (unlike one contact per segment, which doubles where two
+// segments' nearest points meet at their node), so the contact energy 0.5 k_n g^2 is
+// conservative. Each pair of touching fibres is seen from both sides (A's nodes against B and
+// B's nodes against A), which the penalty k_n = penalty_factor * max E A / L0 accounts for.
+// Friction, damping and energy books as in RigidContact; a node keeps up to kSlots contact
+// states, one per polyline (in a closed hexagonal bundle an inner fibre has six neighbours).
+// Broad phase: a uniform grid of segment midpoints rebuilt every step, cell size half the
+// longest segment plus 2 r_f, searched over the 27 cells around each node.
+class FibreContact : public ForceContributor {
+ public:
+  struct Settings {
+    double fibre_radius = 0.0;     // r_f [m], > 0, the same for all fibres
+    double friction = 0.0;         // mu, >= 0
+    double penalty_factor = 0.25;  // > 0
+    double stick_factor = 1.0;     // > 0
+    double damping_ratio = 0.2;    // >= 0
+  };
+  static constexpr int kSlots = 8;
+
+  // All chains of the given truss groups take part.
+  FibreContact(const Model& model, const std::vector<int>& truss_groups, const Settings& s);
+
+  double AddForces(double t, Model& model) override;
+  double DissipatedEnergy() const override { return dissipated_; }
+  double ViscousEnergy() const override { return viscous_; }
+  // 2 sqrt(m / (4 k_e + 2 * 12 max(k_n, k_t))): a node may touch six fibres and carry, through
+  // its segments, the reactions of about as many nodes of others.
+  double StableIncrement(const Model& model) const override;
+  std::string name() const override { return "fibre contact"; }
+  std::vector<std::string> HistoryNames() const override;
+  std::vector<double> HistoryValues() const override;
+
+  // Smallest gap over all node-polyline pairs in the current state [m] (< 0: overlap).
+  double SmallestGap(const Model& model);
+  double normal_stiffness() const { return kn_; }
+
+ private:
+  struct Segment {
+    int a;      // first node (the second is a + 1)
+    int fibre;  // index into fibres_
+    int index;  // position along its fibre
+  };
+  struct Slot {
+    int fibre = -1;
+    double ft[3] = {0.0, 0.0, 0.0};
+    double fd = 0.0;
+    double nd[3] = {0.0, 0.0, 0.0};
+  };
+  struct Best {
+    int fibre = -1;
+    int segment = -1;
+    double dist = 0.0, t = 0.0;
+  };
+  // Nearest point of each polyline within reach of node i (fibre f, position k).
+  void Candidates(const Model& model, int i, int f, int k, std::vector<Best>* best) const;
+  void BuildGrid(const Model& model);
+
+  std::vector<std::array<int, 3>> fibres_;  // first node, elements, first segment index
+  std::vector<Segment> segments_;
+  std::vector<int> node_fibre_, node_index_;  // per model node: fibre (-1: none), position
+  Settings settings_;
+  double kn_ = 0.0, kt_ = 0.0, ea_over_l0_ = 0.0;
+  double cell_ = 0.0;
+  int exclude_ = 1;  // segments ignored on each side along a node's own fibre
+  std::unordered_map<long long, std::vector<int>> grid_;  // cell key -> segments
+  std::vector<std::array<Slot, kSlots>> slots_;           // per model node
+  double t_prev_ = 0.0;
+  bool started_ = false;
+  double dissipated_ = 0.0, viscous_ = 0.0;
+  double normal_sum_ = 0.0;
+  int active_ = 0;
+};
+
+}  // namespace stitchsim
+
+#endif  // STITCHSIM_CORE_FIBRE_CONTACT_H_
