@@ -53,6 +53,7 @@ FibreContact::FibreContact(const Model& model, const std::vector<int>& groups, c
     for (int e = 0; e < model.trusses[gi].num_elements(); ++e)
       shortest = std::min(shortest, model.trusses[gi].rest_length(e));
   exclude_ = 1 + static_cast<int>(std::ceil(5.0 * s.fibre_radius / shortest));
+  skin_ = 0.5 * s.fibre_radius;
   kn_ = s.penalty_factor * ea_over_l0_;
   kt_ = s.stick_factor * kn_;
   slots_.resize(model.nodes.size());
@@ -81,52 +82,100 @@ void FibreContact::BuildGrid(const Model& model) {
   }
 }
 
-void FibreContact::Candidates(const Model& model, int i, int f, int k,
-                              std::vector<Best>* best) const {
+void FibreContact::UpdateLists(const Model& model) {
+  const Nodes& n = model.nodes;
+  const int count = static_cast<int>(node_fibre_.size());
+  bool rebuild = list_start_.empty();
+  const double limit2 = (0.25 * skin_) * (0.25 * skin_);
+  for (int i = 0; i < count && !rebuild; ++i) {
+    if (node_fibre_[i] < 0) continue;
+    double d2 = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const double dx = n.Position(i, d) - built_at_[3 * i + d];
+      d2 += dx * dx;
+    }
+    rebuild = d2 > limit2;
+  }
+  if (!rebuild) return;
+  ++builds_;
+  BuildGrid(model);
+  built_at_.resize(3 * count);
+  list_start_.assign(count + 1, 0);
+  list_.clear();
+  const double reach = 2.0 * settings_.fibre_radius + skin_;
+  for (int i = 0; i < count; ++i) {
+    list_start_[i] = static_cast<int>(list_.size());
+    for (int d = 0; d < 3; ++d) built_at_[3 * i + d] = n.Position(i, d);
+    const int f = node_fibre_[i];
+    if (f < 0) continue;
+    const int k = node_index_[i];
+    const double x[3] = {n.Position(i, 0), n.Position(i, 1), n.Position(i, 2)};
+    long long c[3];
+    for (int d = 0; d < 3; ++d) c[d] = static_cast<long long>(std::floor(x[d] / cell_));
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz) {
+          auto it = grid_.find(CellKey(c[0] + dx, c[1] + dy, c[2] + dz));
+          if (it == grid_.end()) continue;
+          for (int sk : it->second) {
+            const Segment& s = segments_[sk];
+            if (s.fibre == f && s.index >= k - 1 - exclude_ && s.index <= k + exclude_)
+              continue;  // its own segments and the next ones along the fibre
+            double d2 = 0.0, t, p[3], e[3], l2 = 0.0, dot = 0.0;
+            for (int d = 0; d < 3; ++d) {
+              p[d] = n.Position(s.a, d);
+              e[d] = n.Position(s.a + 1, d) - p[d];
+              l2 += e[d] * e[d];
+              dot += (x[d] - p[d]) * e[d];
+            }
+            t = l2 > 0.0 ? std::min(1.0, std::max(0.0, dot / l2)) : 0.0;
+            for (int d = 0; d < 3; ++d) {
+              const double r = x[d] - p[d] - t * e[d];
+              d2 += r * r;
+            }
+            if (d2 < reach * reach) list_.push_back(sk);
+          }
+        }
+  }
+  list_start_[count] = static_cast<int>(list_.size());
+}
+
+void FibreContact::Candidates(const Model& model, int i, std::vector<Best>* best) const {
   const Nodes& n = model.nodes;
   const double x[3] = {n.Position(i, 0), n.Position(i, 1), n.Position(i, 2)};
   const double reach = 2.0 * settings_.fibre_radius;
-  long long c[3];
-  for (int d = 0; d < 3; ++d) c[d] = static_cast<long long>(std::floor(x[d] / cell_));
   best->clear();
-  for (long long dx = -1; dx <= 1; ++dx)
-    for (long long dy = -1; dy <= 1; ++dy)
-      for (long long dz = -1; dz <= 1; ++dz) {
-        auto it = grid_.find(CellKey(c[0] + dx, c[1] + dy, c[2] + dz));
-        if (it == grid_.end()) continue;
-        for (int sk : it->second) {
-          const Segment& s = segments_[sk];
-          if (s.fibre == f && s.index >= k - 1 - exclude_ && s.index <= k + exclude_)
-            continue;  // its own segments and the next ones along the fibre
-          double p[3], e[3], l2 = 0.0, dot = 0.0;
-          for (int d = 0; d < 3; ++d) {
-            p[d] = n.Position(s.a, d);
-            e[d] = n.Position(s.a + 1, d) - p[d];
-            l2 += e[d] * e[d];
-            dot += (x[d] - p[d]) * e[d];
-          }
-          const double t = l2 > 0.0 ? std::min(1.0, std::max(0.0, dot / l2)) : 0.0;
-          double d2 = 0.0;
-          for (int d = 0; d < 3; ++d) {
-            const double r = x[d] - p[d] - t * e[d];
-            d2 += r * r;
-          }
-          const double dist = std::sqrt(d2);
-          if (dist >= reach) continue;
-          auto b = std::find_if(best->begin(), best->end(),
-                                [&](const Best& q) { return q.fibre == s.fibre; });
-          if (b == best->end())
-            best->push_back({s.fibre, sk, dist, t});
-          else if (dist < b->dist)
-            *b = {s.fibre, sk, dist, t};
-        }
-      }
+  for (int li = list_start_[i]; li < list_start_[i + 1]; ++li) {
+    const int sk = list_[li];
+    const Segment& s = segments_[sk];
+    double p[3], e[3], l2 = 0.0, dot = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      p[d] = n.Position(s.a, d);
+      e[d] = n.Position(s.a + 1, d) - p[d];
+      l2 += e[d] * e[d];
+      dot += (x[d] - p[d]) * e[d];
+    }
+    const double t = l2 > 0.0 ? std::min(1.0, std::max(0.0, dot / l2)) : 0.0;
+    double d2 = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const double r = x[d] - p[d] - t * e[d];
+      d2 += r * r;
+    }
+    if (d2 >= reach * reach) continue;
+    const double dist = std::sqrt(d2);
+    auto b =
+        std::find_if(best->begin(), best->end(), [&](const Best& q) { return q.fibre == s.fibre; });
+    if (b == best->end())
+      best->push_back({s.fibre, sk, dist, t});
+    else if (dist < b->dist)
+      *b = {s.fibre, sk, dist, t};
+  }
 }
 
 double FibreContact::AddForces(double t, Model& model) {
   Nodes& nd = model.nodes;
   const double dt_prev = started_ ? t - t_prev_ : 0.0;
-  BuildGrid(model);
+  UpdateLists(model);
   normal_sum_ = 0.0;
   active_ = 0;
   double stored = 0.0;
@@ -134,7 +183,7 @@ double FibreContact::AddForces(double t, Model& model) {
   for (int i = 0; i < static_cast<int>(node_fibre_.size()); ++i) {
     const int f = node_fibre_[i];
     if (f < 0) continue;
-    Candidates(model, i, f, node_index_[i], &best);
+    Candidates(model, i, &best);
     std::array<Slot, kSlots>& slots = slots_[i];
     for (Slot& sl : slots)  // forget polylines no longer touched
       if (sl.fibre >= 0 && std::none_of(best.begin(), best.end(),
@@ -207,12 +256,13 @@ double FibreContact::StableIncrement(const Model& model) const {
 }
 
 double FibreContact::SmallestGap(const Model& model) {
-  BuildGrid(model);
+  list_start_.clear();  // a fresh build for this state
+  UpdateLists(model);
   double smallest = std::numeric_limits<double>::infinity();
   std::vector<Best> best;
   for (int i = 0; i < static_cast<int>(node_fibre_.size()); ++i) {
     if (node_fibre_[i] < 0) continue;
-    Candidates(model, i, node_fibre_[i], node_index_[i], &best);
+    Candidates(model, i, &best);
     for (const Best& b : best) smallest = std::min(smallest, b.dist - 2.0 * settings_.fibre_radius);
   }
   return smallest;

@@ -23,8 +23,11 @@ namespace stitchsim {
 // B's nodes against A), which the penalty k_n = penalty_factor * max E A / L0 accounts for.
 // Friction, damping and energy books as in RigidContact; a node keeps up to kSlots contact
 // states, one per polyline (in a closed hexagonal bundle an inner fibre has six neighbours).
-// Broad phase: a uniform grid of segment midpoints rebuilt every step, cell size half the
-// longest segment plus 2 r_f, searched over the 27 cells around each node.
+// Broad phase: a Verlet list. Each node keeps the segments within 2 r_f plus a skin of r_f / 2,
+// found through a uniform grid of segment midpoints (cell size half the longest segment plus
+// the reach, 27 cells searched); the list is rebuilt when any fibre node has moved more than a
+// quarter of the skin since the last build (then no segment can have come within reach unseen:
+// a node and a segment's points each moved less than skin / 4).
 class FibreContact : public ForceContributor {
  public:
   struct Settings {
@@ -70,9 +73,11 @@ class FibreContact : public ForceContributor {
     int segment = -1;
     double dist = 0.0, t = 0.0;
   };
-  // Nearest point of each polyline within reach of node i (fibre f, position k).
-  void Candidates(const Model& model, int i, int f, int k, std::vector<Best>* best) const;
+  // Nearest point of each polyline within reach of node i (fibre f), over its Verlet list.
+  void Candidates(const Model& model, int i, std::vector<Best>* best) const;
   void BuildGrid(const Model& model);
+  // Rebuilds the Verlet lists if a node has moved more than skin / 4 since the last build.
+  void UpdateLists(const Model& model);
 
   std::vector<std::array<int, 3>> fibres_;  // first node, elements, first segment index
   std::vector<Segment> segments_;
@@ -82,7 +87,11 @@ class FibreContact : public ForceContributor {
   double cell_ = 0.0;
   int exclude_ = 1;  // segments ignored on each side along a node's own fibre
   std::unordered_map<long long, std::vector<int>> grid_;  // cell key -> segments
-  std::vector<std::array<Slot, kSlots>> slots_;           // per model node
+  std::vector<int> list_start_, list_;  // Verlet lists: node i's segments in list_[start..]
+  std::vector<double> built_at_;        // node positions (x, y, z) at the last build
+  double skin_ = 0.0;
+  long builds_ = 0;
+  std::vector<std::array<Slot, kSlots>> slots_;  // per model node
   double t_prev_ = 0.0;
   bool started_ = false;
   double dissipated_ = 0.0, viscous_ = 0.0;

@@ -2,6 +2,7 @@
 # suite that `stitchsim verify` runs.
 add_library(stitchsim_verification
   cases/bar_wave.cc
+  cases/bundle.cc
   cases/capstan.cc
   cases/common.cc
   cases/die_scene.cc

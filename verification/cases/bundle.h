@@ -1,0 +1,27 @@
+#ifndef STITCHSIM_VERIFICATION_CASES_BUNDLE_H_
+#define STITCHSIM_VERIFICATION_CASES_BUNDLE_H_
+
+#include <vector>
+
+#include "core/scene.h"
+#include "verification/cases/capstan.h"
+
+namespace stitchsim::cases {
+
+// Centres of a hexagonal bundle of 1, 7, 19 or 37 fibres (rings k = 0 .. 3) in its cross-section,
+// spacing times the fibre diameter apart (about 1: closed packing; more: open packing). On the
+// wrap a polygonal fibre's chords sag inwards by a^2 / (8 R) (10 um for a = 0.67 mm at 5.5 mm),
+// so touching fibres would overlap there: closed packing uses spacing 1.05.
+// Coordinates (across, out): `across` along the die axis, `out` away from the die [m].
+std::vector<std::array<double, 2>> HexBundle(int fibres, double fibre_radius, double spacing);
+
+// The die benchmark (DieScene geometry) with the yarn as a bundle of fibres of radius
+// R / (2 rings + 1), R = setup.fibre_radius (closed hexagonal packing fills a yarn of radius R,
+// the thesis's 19 fibres of 0.2 mm in a 1 mm yarn); every fibre follows the yarn's path at its
+// offset, touches the die (segment contact) and the other fibres ([[fibre_contact]]), is
+// clamped on the lead-in and pulled on the lead-out like the one-fibre yarn.
+SceneSpec DieBundleScene(const DieSetup& setup, int fibres, double spacing);
+
+}  // namespace stitchsim::cases
+
+#endif  // STITCHSIM_VERIFICATION_CASES_BUNDLE_H_
