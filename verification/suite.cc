@@ -23,6 +23,8 @@ const std::vector<VerificationCase>& DefaultSuite() {
        cases::RunCapstan},
       {"pull_speed", "die benchmark pulled fast and slow: the stress wave rho c v",
        cases::RunPullSpeed},
+      {"bundle", "die benchmark with 7 and 19 fibres: the bundle's capstan ratio",
+       cases::RunBundle},
   };
   return suite;
 }

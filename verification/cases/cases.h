@@ -15,6 +15,7 @@ std::vector<CheckRow> RunEnergyBalance();  // cases/energy_balance.cc
 std::vector<CheckRow> RunBarWave();        // cases/bar_wave.cc
 std::vector<CheckRow> RunCapstan();        // cases/capstan.cc
 std::vector<CheckRow> RunPullSpeed();      // cases/pull_speed.cc
+std::vector<CheckRow> RunBundle();         // cases/bundle_case.cc
 
 }  // namespace stitchsim::cases
 
