@@ -1,6 +1,7 @@
 # core: the explicit solver library; depends on Eigen only.
 add_library(stitchsim_core
   chain_path.cc
+  contact_law.cc
   explicit_solver.cc
   fibre_contact.cc
   mass_scaling.cc

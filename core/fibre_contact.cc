@@ -206,37 +206,17 @@ double FibreContact::AddForces(double t, Model& model) {
         du[d] = dt_prev * (nd.v[d][i] - (wa * nd.v[d][a] + wb * nd.v[d][a + 1]));
       }
       const double gap = b.dist - 2.0 * settings_.fibre_radius;
-      const double dun = n[0] * du[0] + n[1] * du[1] + n[2] * du[2];
-      const double f_el = -kn_ * gap;
-      double fn = f_el;
-      viscous_ -= 0.5 * sl->fd * (sl->nd[0] * du[0] + sl->nd[1] * du[1] + sl->nd[2] * du[2]);
-      sl->fd = 0.0;
-      if (settings_.damping_ratio > 0.0 && dt_prev > 0.0) {
-        const double m1 = nd.mass[i], m2 = wa * nd.mass[a] + wb * nd.mass[a + 1];
-        const double c = 2.0 * settings_.damping_ratio * std::sqrt(kn_ * m1 * m2 / (m1 + m2));
-        fn = std::max(0.0, f_el - c * dun / dt_prev);
-        sl->fd = fn - f_el;
-        for (int d = 0; d < 3; ++d) sl->nd[d] = n[d];
-        viscous_ -= 0.5 * sl->fd * dun;
-      }
-      const double ftn = sl->ft[0] * n[0] + sl->ft[1] * n[1] + sl->ft[2] * n[2];
-      double trial[3];
-      for (int d = 0; d < 3; ++d) trial[d] = (sl->ft[d] - ftn * n[d]) - kt_ * (du[d] - dun * n[d]);
-      const double tmag =
-          std::sqrt(trial[0] * trial[0] + trial[1] * trial[1] + trial[2] * trial[2]);
-      const double limit = settings_.friction * fn;
-      const double scale = tmag > limit ? (tmag > 0.0 ? limit / tmag : 0.0) : 1.0;
-      if (tmag > limit) dissipated_ += limit * (tmag - limit) / kt_;
-      double ft2 = 0.0;
+      const double m1 = nd.mass[i], m2 = wa * nd.mass[a] + wb * nd.mass[a + 1];
+      const ContactLaw law{kn_, kt_, settings_.friction, settings_.damping_ratio};
+      const ContactForce cf = EvaluateContact(law, gap, n, du, m1 * m2 / (m1 + m2), dt_prev,
+                                              &sl->point, &dissipated_, &viscous_);
       for (int d = 0; d < 3; ++d) {
-        sl->ft[d] = trial[d] * scale;
-        const double F = fn * n[d] + sl->ft[d];
-        nd.f[d][i] += F;
-        nd.f[d][a] -= wa * F;
-        nd.f[d][a + 1] -= wb * F;
-        ft2 += sl->ft[d] * sl->ft[d];
+        nd.f[d][i] += cf.f[d];
+        nd.f[d][a] -= wa * cf.f[d];
+        nd.f[d][a + 1] -= wb * cf.f[d];
       }
-      stored += 0.5 * kn_ * gap * gap + 0.5 * ft2 / kt_;
+      stored += cf.stored;
+      const double fn = cf.fn;
       normal_sum_ += fn;
       ++active_;
     }

@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/contact_law.h"
 #include "core/operator.h"
 
 namespace stitchsim {
@@ -63,10 +64,8 @@ class FibreContact : public ForceContributor {
     int index;  // position along its fibre
   };
   struct Slot {
-    int fibre = -1;
-    double ft[3] = {0.0, 0.0, 0.0};
-    double fd = 0.0;
-    double nd[3] = {0.0, 0.0, 0.0};
+    int fibre = -1;  // the polyline this state belongs to, -1 = free
+    ContactPointState point;
   };
   struct Best {
     int fibre = -1;

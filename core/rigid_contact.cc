@@ -13,8 +13,6 @@ namespace {
 
 using Vec = RigidSurface::Vec;
 
-double Dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
 Vec Position(const Nodes& n, int i, const Vec& offset) {
   return {n.X[0][i] + n.u[0][i] - offset[0], n.X[1][i] + n.u[1][i] - offset[1],
           n.X[2][i] + n.u[2][i] - offset[2]};
@@ -50,49 +48,23 @@ RigidContact::RigidContact(const Model& model, int truss_group,
 void RigidContact::Apply(Model& model, int a, int b, double s, double gap, const Vec& n,
                          double weight, PointState* st, double dt_prev, const Vec& dr,
                          double* stored) {
-  const double kn = weight * kn_, kt = weight * kt_;
   Nodes& nd = model.nodes;
   const double wa = 1.0 - s, wb = s;
   // Displacement of the contact point relative to the surface over the last step
   // (u_n - u_(n-1) = dt v_(n-1/2)).
-  Vec du;
+  double du[3];
   for (int d = 0; d < 3; ++d) du[d] = dt_prev * (wa * nd.v[d][a] + wb * nd.v[d][b]) - dr[d];
-  const double dun = Dot(du, n);
-  const double f_elastic = -kn * gap;
-  double fn = f_elastic;
-  // The second half of the last step's damping work, with the displacement that followed it.
-  viscous_ -= 0.5 * st->fd * (st->nd[0] * du[0] + st->nd[1] * du[1] + st->nd[2] * du[2]);
-  st->fd = 0.0;
-  if (settings_.damping_ratio > 0.0 && dt_prev > 0.0) {
-    const double mass = weight * (wa * nd.mass[a] + wb * nd.mass[b]);
-    const double c = 2.0 * settings_.damping_ratio * std::sqrt(kn * mass);
-    fn = std::max(0.0, f_elastic - c * dun / dt_prev);
-    st->fd = fn - f_elastic;
-    for (int d = 0; d < 3; ++d) st->nd[d] = n[d];
-    viscous_ -= 0.5 * st->fd * dun;
-  }
-  const double ftn = st->ft[0] * n[0] + st->ft[1] * n[1] + st->ft[2] * n[2];
-  double trial[3];
-  for (int d = 0; d < 3; ++d) trial[d] = (st->ft[d] - ftn * n[d]) - kt * (du[d] - dun * n[d]);
-  const double tmag = std::sqrt(trial[0] * trial[0] + trial[1] * trial[1] + trial[2] * trial[2]);
-  const double limit = settings_.friction * fn;
-  if (tmag > limit) {
-    const double scale = tmag > 0.0 ? limit / tmag : 0.0;
-    for (int d = 0; d < 3; ++d) st->ft[d] = trial[d] * scale;
-    dissipated_ += limit * (tmag - limit) / kt;
-  } else {
-    for (int d = 0; d < 3; ++d) st->ft[d] = trial[d];
-  }
-  double ft2 = 0.0;
+  const ContactLaw law{weight * kn_, weight * kt_, settings_.friction, settings_.damping_ratio};
+  const double mass = weight * (wa * nd.mass[a] + wb * nd.mass[b]);
+  const ContactForce c =
+      EvaluateContact(law, gap, n.data(), du, mass, dt_prev, st, &dissipated_, &viscous_);
   for (int d = 0; d < 3; ++d) {
-    const double f = fn * n[d] + st->ft[d];
-    nd.f[d][a] += wa * f;
-    if (wb != 0.0) nd.f[d][b] += wb * f;
-    force_[d] += f;
-    ft2 += st->ft[d] * st->ft[d];
+    nd.f[d][a] += wa * c.f[d];
+    if (wb != 0.0) nd.f[d][b] += wb * c.f[d];
+    force_[d] += c.f[d];
   }
-  *stored += 0.5 * kn * gap * gap + 0.5 * ft2 / kt;
-  normal_sum_ += fn;
+  *stored += c.stored;
+  normal_sum_ += c.fn;
   ++active_;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/contact_law.h"
 #include "core/operator.h"
 #include "core/rigid_surface.h"
 
@@ -78,12 +79,7 @@ class RigidContact : public ForceContributor {
   double SmallestGap(const Model& model) const;
 
  private:
-  struct PointState {
-    double ft[3] = {0.0, 0.0, 0.0};  // tangential force on the yarn [N]
-    double fd = 0.0;                 // damping part of the normal force at the last step [N]
-    double nd[3] = {0.0, 0.0, 0.0};  // its direction
-  };
-  // One contact point: node weights and indices, its state, the gap and the normal.
+  using PointState = ContactPointState;
   // weight scales the penalty, stick stiffness and damping of this point (1 / Q for a sample).
   void Apply(Model& model, int a, int b, double s, double gap, const RigidSurface::Vec& n,
              double weight, PointState* state, double dt_prev, const RigidSurface::Vec& dr,

@@ -20,6 +20,20 @@ Vec3 Normalised(const Vec3& v, const std::string& where) {
   return {v[0] / n, v[1] / n, v[2] / n};
 }
 
+// A contact that starts with the bodies inside each other by more than 1 % of the fibre
+// radius would shoot them apart with the penalty force: refuse it. what has one %g (the depth
+// in mm).
+void RefuseOverlap(const std::string& where, const char* what, const char* remedy, double gap,
+                   double fibre_radius) {
+  if (gap >= -0.01 * fibre_radius) return;
+  char depth[96];
+  std::snprintf(depth, sizeof depth, what, -gap * 1e3);
+  char buf[256];
+  std::snprintf(buf, sizeof buf, ": %s (more than 1 %% of the fibre radius %.4g mm); %s", depth,
+                fibre_radius * 1e3, remedy);
+  throw Error(where + buf);
+}
+
 void AddContacts(const SceneSpec& scene, const std::string& src, Model* model) {
   std::map<std::string, std::shared_ptr<const RigidSurface>> rigids;
   for (const RigidSpec& r : scene.rigids) {
@@ -55,16 +69,8 @@ void AddContacts(const SceneSpec& scene, const std::string& src, Model* model) {
     s.damping_ratio = c.damping_ratio;
     s.samples_per_segment = c.samples_per_segment;
     auto contact = std::make_unique<RigidContact>(*model, group, it->second, s);
-    // A yarn that starts inside a surface would be shot out by the penalty force: refuse it.
-    const double gap = contact->SmallestGap(*model);
-    if (gap < -0.01 * c.fibre_radius) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf,
-                    ": the chain starts %.4g mm inside the surface (more than 1 %% of the fibre "
-                    "radius %.4g mm); move it out",
-                    -gap * 1e3, c.fibre_radius * 1e3);
-      throw Error(where + buf);
-    }
+    RefuseOverlap(where, "the chain starts %.4g mm inside the surface", "move it out",
+                  contact->SmallestGap(*model), c.fibre_radius);
     model->contributors.push_back(std::move(contact));
   }
   for (const FibreContactSpec& c : scene.fibre_contacts) {
@@ -84,15 +90,8 @@ void AddContacts(const SceneSpec& scene, const std::string& src, Model* model) {
     s.stick_factor = c.stick_factor;
     s.damping_ratio = c.damping_ratio;
     auto contact = std::make_unique<FibreContact>(*model, groups, s);
-    const double gap = contact->SmallestGap(*model);
-    if (gap < -0.01 * c.fibre_radius) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf,
-                    ": fibres overlap by %.4g mm at the start (more than 1 %% of the fibre radius "
-                    "%.4g mm); space them out",
-                    -gap * 1e3, c.fibre_radius * 1e3);
-      throw Error(where + buf);
-    }
+    RefuseOverlap(where, "fibres overlap by %.4g mm at the start", "space them out",
+                  contact->SmallestGap(*model), c.fibre_radius);
     model->contributors.push_back(std::move(contact));
   }
 }

@@ -247,6 +247,23 @@ RigidSpec ReadRigid(const Source& src, const toml::table& tt, std::size_t index,
   return r;
 }
 
+// The keys of the contact law shared by [[contact]] and [[fibre_contact]]; the pointed-to
+// values hold the defaults on entry.
+void ReadContactLaw(Table& t, double* friction, double* penalty_factor, double* stick_factor,
+                    double* damping_ratio) {
+  *friction = t.Number("friction").value_or(*friction);
+  t.Require(*friction >= 0.0, "friction", "must be >= 0 (Coulomb friction coefficient)");
+  *penalty_factor = t.Number("penalty_factor").value_or(*penalty_factor);
+  t.Require(*penalty_factor > 0.0, "penalty_factor",
+            "must be > 0 (normal penalty stiffness = penalty_factor * max E A / L0)");
+  *stick_factor = t.Number("stick_factor").value_or(*stick_factor);
+  t.Require(*stick_factor > 0.0, "stick_factor",
+            "must be > 0 (tangential stick stiffness = stick_factor * normal penalty stiffness)");
+  *damping_ratio = t.Number("damping_ratio").value_or(*damping_ratio);
+  t.Require(*damping_ratio >= 0.0 && *damping_ratio < 1.0, "damping_ratio",
+            "must be >= 0 and < 1 (normal contact damping as a fraction of critical)");
+}
+
 ContactSpec ReadContact(const Source& src, const toml::table& tt, std::size_t index,
                         const SceneSpec& scene) {
   Table t(src, tt, Label("contact", index),
@@ -273,17 +290,7 @@ ContactSpec ReadContact(const Source& src, const toml::table& tt, std::size_t in
   const Given<double> radius = t.RequiredQuantity(kFibreRadiusUnits, "radius of the fibre");
   t.Require(radius.value > 0.0, radius.key, "must be > 0 (radius of the fibre)");
   c.fibre_radius = radius.si;
-  c.friction = t.Number("friction").value_or(c.friction);
-  t.Require(c.friction >= 0.0, "friction", "must be >= 0 (Coulomb friction coefficient)");
-  c.penalty_factor = t.Number("penalty_factor").value_or(c.penalty_factor);
-  t.Require(c.penalty_factor > 0.0, "penalty_factor",
-            "must be > 0 (normal penalty stiffness = penalty_factor * max E A / L0 of the chain)");
-  c.stick_factor = t.Number("stick_factor").value_or(c.stick_factor);
-  t.Require(c.stick_factor > 0.0, "stick_factor",
-            "must be > 0 (tangential stick stiffness = stick_factor * normal penalty stiffness)");
-  c.damping_ratio = t.Number("damping_ratio").value_or(c.damping_ratio);
-  t.Require(c.damping_ratio >= 0.0 && c.damping_ratio < 1.0, "damping_ratio",
-            "must be >= 0 and < 1 (normal contact damping as a fraction of critical)");
+  ReadContactLaw(t, &c.friction, &c.penalty_factor, &c.stick_factor, &c.damping_ratio);
   c.samples_per_segment = t.Integer("samples_per_segment").value_or(c.samples_per_segment);
   t.Require(c.samples_per_segment >= 1 && c.samples_per_segment <= 64, "samples_per_segment",
             "must be an integer 1 .. 64 (capsule samples per segment, variant \"segment\")");
@@ -308,17 +315,7 @@ FibreContactSpec ReadFibreContact(const Source& src, const toml::table& tt, std:
   const Given<double> radius = t.RequiredQuantity(kFibreRadiusUnits, "radius of the fibres");
   t.Require(radius.value > 0.0, radius.key, "must be > 0 (radius of the fibres)");
   c.fibre_radius = radius.si;
-  c.friction = t.Number("friction").value_or(c.friction);
-  t.Require(c.friction >= 0.0, "friction", "must be >= 0 (Coulomb friction coefficient)");
-  c.penalty_factor = t.Number("penalty_factor").value_or(c.penalty_factor);
-  t.Require(c.penalty_factor > 0.0, "penalty_factor",
-            "must be > 0 (normal penalty stiffness = penalty_factor * max E A / L0)");
-  c.stick_factor = t.Number("stick_factor").value_or(c.stick_factor);
-  t.Require(c.stick_factor > 0.0, "stick_factor",
-            "must be > 0 (tangential stick stiffness = stick_factor * normal penalty stiffness)");
-  c.damping_ratio = t.Number("damping_ratio").value_or(c.damping_ratio);
-  t.Require(c.damping_ratio >= 0.0 && c.damping_ratio < 1.0, "damping_ratio",
-            "must be >= 0 and < 1 (normal contact damping as a fraction of critical)");
+  ReadContactLaw(t, &c.friction, &c.penalty_factor, &c.stick_factor, &c.damping_ratio);
   t.Finish();
   return c;
 }
