@@ -140,6 +140,23 @@ void FibreContact::UpdateLists(const Model& model) {
   list_start_[count] = static_cast<int>(list_.size());
 }
 
+void FibreContact::SegmentGeometry(const Model& model) {
+  const Nodes& n = model.nodes;
+  const std::size_t count = segments_.size();
+  seg_geo_.resize(7 * count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const int a = segments_[k].a;
+    double* g = &seg_geo_[7 * k];
+    double l2 = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      g[d] = n.Position(a, d);
+      g[3 + d] = n.Position(a + 1, d) - g[d];
+      l2 += g[3 + d] * g[3 + d];
+    }
+    g[6] = l2 > 0.0 ? 1.0 / l2 : 0.0;
+  }
+}
+
 void FibreContact::Candidates(const Model& model, int i, std::vector<Best>* best) const {
   const Nodes& n = model.nodes;
   const double x[3] = {n.Position(i, 0), n.Position(i, 1), n.Position(i, 2)};
@@ -148,19 +165,12 @@ void FibreContact::Candidates(const Model& model, int i, std::vector<Best>* best
   for (int li = list_start_[i]; li < list_start_[i + 1]; ++li) {
     const int sk = list_[li];
     const Segment& s = segments_[sk];
-    double p[3], e[3], l2 = 0.0, dot = 0.0;
-    for (int d = 0; d < 3; ++d) {
-      p[d] = n.Position(s.a, d);
-      e[d] = n.Position(s.a + 1, d) - p[d];
-      l2 += e[d] * e[d];
-      dot += (x[d] - p[d]) * e[d];
-    }
-    const double t = l2 > 0.0 ? std::min(1.0, std::max(0.0, dot / l2)) : 0.0;
-    double d2 = 0.0;
-    for (int d = 0; d < 3; ++d) {
-      const double r = x[d] - p[d] - t * e[d];
-      d2 += r * r;
-    }
+    const double* g = &seg_geo_[7 * sk];  // start point, edge, 1 / |edge|^2
+    const double dot = (x[0] - g[0]) * g[3] + (x[1] - g[1]) * g[4] + (x[2] - g[2]) * g[5];
+    const double t = std::min(1.0, std::max(0.0, dot * g[6]));
+    const double rx = x[0] - g[0] - t * g[3], ry = x[1] - g[1] - t * g[4],
+                 rz = x[2] - g[2] - t * g[5];
+    const double d2 = rx * rx + ry * ry + rz * rz;
     if (d2 >= reach * reach) continue;
     const double dist = std::sqrt(d2);
     auto b =
@@ -176,6 +186,7 @@ double FibreContact::AddForces(double t, Model& model) {
   Nodes& nd = model.nodes;
   const double dt_prev = started_ ? t - t_prev_ : 0.0;
   UpdateLists(model);
+  SegmentGeometry(model);
   normal_sum_ = 0.0;
   active_ = 0;
   double stored = 0.0;
@@ -238,6 +249,7 @@ double FibreContact::StableIncrement(const Model& model) const {
 double FibreContact::SmallestGap(const Model& model) {
   list_start_.clear();  // a fresh build for this state
   UpdateLists(model);
+  SegmentGeometry(model);
   double smallest = std::numeric_limits<double>::infinity();
   std::vector<Best> best;
   for (int i = 0; i < static_cast<int>(node_fibre_.size()); ++i) {

@@ -32,11 +32,11 @@ namespace stitchsim {
 class FibreContact : public ForceContributor {
  public:
   struct Settings {
-    double fibre_radius = 0.0;     // r_f [m], > 0, the same for all fibres
-    double friction = 0.0;         // mu, >= 0
-    double penalty_factor = 0.25;  // > 0
-    double stick_factor = 1.0;     // > 0
-    double damping_ratio = 0.2;    // >= 0
+    double fibre_radius = 0.0;    // r_f [m], > 0, the same for all fibres
+    double friction = 0.0;        // mu, >= 0
+    double penalty_factor = 0.1;  // > 0; see StableIncrement
+    double stick_factor = 1.0;    // > 0
+    double damping_ratio = 0.2;   // >= 0
   };
   static constexpr int kSlots = 8;
 
@@ -47,7 +47,9 @@ class FibreContact : public ForceContributor {
   double DissipatedEnergy() const override { return dissipated_; }
   double ViscousEnergy() const override { return viscous_; }
   // 2 sqrt(m / (4 k_e + 2 * 12 max(k_n, k_t))): a node may touch six fibres and carry, through
-  // its segments, the reactions of about as many nodes of others.
+  // its segments, the reactions of about as many nodes of others. With the default
+  // penalty_factor 0.1 the contact terms (2.4 k_e) cost no more increment than a rigid contact
+  // at factor 1 (2 k_e); 0.25 took 25 % more steps for the same bundle results.
   double StableIncrement(const Model& model) const override;
   std::string name() const override { return "fibre contact"; }
   std::vector<std::string> HistoryNames() const override;
@@ -75,6 +77,8 @@ class FibreContact : public ForceContributor {
   // Nearest point of each polyline within reach of node i (fibre f), over its Verlet list.
   void Candidates(const Model& model, int i, std::vector<Best>* best) const;
   void BuildGrid(const Model& model);
+  // Per segment, once a step: start point, edge vector and 1 / |edge|^2 (seg_geo_).
+  void SegmentGeometry(const Model& model);
   // Rebuilds the Verlet lists if a node has moved more than skin / 4 since the last build.
   void UpdateLists(const Model& model);
 
@@ -88,6 +92,7 @@ class FibreContact : public ForceContributor {
   std::unordered_map<long long, std::vector<int>> grid_;  // cell key -> segments
   std::vector<int> list_start_, list_;  // Verlet lists: node i's segments in list_[start..]
   std::vector<double> built_at_;        // node positions (x, y, z) at the last build
+  std::vector<double> seg_geo_;         // 7 per segment, see SegmentGeometry
   double skin_ = 0.0;
   long builds_ = 0;
   std::vector<std::array<Slot, kSlots>> slots_;  // per model node

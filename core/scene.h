@@ -120,11 +120,11 @@ struct ContactSpec {
 // Contact among the fibres (chains) listed, and of each with itself (core/fibre_contact.h).
 struct FibreContactSpec {
   std::vector<std::string> chains;
-  double fibre_radius = 0.0;     // [m], > 0
-  double friction = 0.0;         // >= 0
-  double penalty_factor = 0.25;  // > 0: k_n = factor * max E A / L0
-  double stick_factor = 1.0;     // > 0
-  double damping_ratio = 0.2;    // >= 0
+  double fibre_radius = 0.0;    // [m], > 0
+  double friction = 0.0;        // >= 0
+  double penalty_factor = 0.1;  // > 0: k_n = factor * max E A / L0
+  double stick_factor = 1.0;    // > 0
+  double damping_ratio = 0.2;   // >= 0
 };
 
 struct OutputSpec {

@@ -1078,7 +1078,7 @@ TEST(SceneReaderFibreContact, ReadsTheChainsAndDefaults) {
   ASSERT_EQ(s.fibre_contacts.size(), 1u);
   EXPECT_EQ(s.fibre_contacts[0].chains.size(), 2u);
   EXPECT_DOUBLE_EQ(s.fibre_contacts[0].fibre_radius, 1e-4);
-  EXPECT_DOUBLE_EQ(s.fibre_contacts[0].penalty_factor, 0.25);
+  EXPECT_DOUBLE_EQ(s.fibre_contacts[0].penalty_factor, 0.1);
 }
 
 TEST(SceneReaderFibreContact, UnknownChainIsAnError) {
