@@ -3,7 +3,8 @@
 // 0.1 % in 0.01 s and in 0.1 s (the thesis's choice). One run per benchmark; counters: the
 // viscous dissipation over the external work (Table 5.4's E_VD/E_W), the bundle's tension ratio
 // against exp(mu alpha), the cross-section's width / height at the middle of the wrap (1.155
-// before the pull), steps and elements. Run: build/release/bench/bench_bundle
+// before the pull), steps and elements; and 19 fibres stacked in columns against the usual
+// hexagon (the thesis's snagging, Section 5.3.2). Run: build/release/bench/bench_bundle
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -16,13 +17,14 @@ namespace {
 
 void BM_DieBundle(benchmark::State& state) {
   const int fibres = static_cast<int>(state.range(0));
+  const bool stacked = state.range(2) != 0;
   cases::DieSetup d;
   d.mu = 0.3;
   d.pull_time = 1e-3 * static_cast<double>(state.range(1));
   RunResult r;
   Model m;
   for (auto _ : state) {
-    const SceneSpec s = cases::DieBundleScene(d, fibres, 1.05);
+    const SceneSpec s = cases::DieBundleScene(d, fibres, 1.05, stacked);
     m = BuildModel(s);
     ExplicitSolver solver(m, s.solver);
     r = solver.Run();
@@ -51,8 +53,13 @@ void BM_DieBundle(benchmark::State& state) {
   state.counters["steps"] = static_cast<double>(r.steps);
   state.counters["balance"] = r.ledger.relative_error();
 }
+// Arguments: fibres, pull time [ms], stacked (1) or not (0).
 BENCHMARK(BM_DieBundle)
-    ->ArgsProduct({{1, 7, 19, 37}, {10, 100}})
+    ->ArgsProduct({{1, 7, 19, 37}, {10, 100}, {0}})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK(BM_DieBundle)
+    ->ArgsProduct({{19}, {10, 100}, {1}})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "core/error.h"
 
@@ -28,7 +29,7 @@ std::vector<std::array<double, 2>> HexBundle(int fibres, double fibre_radius, do
   return out;
 }
 
-SceneSpec DieBundleScene(const DieSetup& setup, int fibres, double spacing) {
+SceneSpec DieBundleScene(const DieSetup& setup, int fibres, double spacing, bool stacked) {
   const int rings = Rings(fibres);
   const double rf = setup.fibre_radius / (2 * rings + 1);
   DieSetup one = setup;
@@ -46,7 +47,9 @@ SceneSpec DieBundleScene(const DieSetup& setup, int fibres, double spacing) {
   s.contacts.clear();
   // The bundle rests on the die: its lowest fibre centres lie on the one-fibre path.
   double lowest = 0.0;
-  const std::vector<std::array<double, 2>> centres = HexBundle(fibres, rf, spacing);
+  std::vector<std::array<double, 2>> centres = HexBundle(fibres, rf, spacing);
+  if (stacked)
+    for (auto& c : centres) std::swap(c[0], c[1]);
   for (const auto& c : centres) lowest = std::min(lowest, c[1]);
   FibreContactSpec fc;
   fc.fibre_radius = rf;

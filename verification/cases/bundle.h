@@ -20,7 +20,10 @@ std::vector<std::array<double, 2>> HexBundle(int fibres, double fibre_radius, do
 // the thesis's 19 fibres of 0.2 mm in a 1 mm yarn); every fibre follows the yarn's path at its
 // offset, touches the die (segment contact) and the other fibres ([[fibre_contact]]), is
 // clamped on the lead-in and pulled on the lead-out like the one-fibre yarn.
-SceneSpec DieBundleScene(const DieSetup& setup, int fibres, double spacing);
+// stacked: the hexagon turned by 90 degrees, so that its fibres stand in columns straight on top
+// of each other away from the die (the thesis's "stacked" packing that snagged); otherwise its
+// rows lie along the die and each row sits in the grooves of the one below.
+SceneSpec DieBundleScene(const DieSetup& setup, int fibres, double spacing, bool stacked = false);
 
 }  // namespace stitchsim::cases
 
