@@ -4,7 +4,8 @@
 // viscous dissipation over the external work (Table 5.4's E_VD/E_W), the bundle's tension ratio
 // against exp(mu alpha), the cross-section's width / height at the middle of the wrap (1.155
 // before the pull), steps and elements; and 19 fibres stacked in columns against the usual
-// hexagon (the thesis's snagging, Section 5.3.2). Run: build/release/bench/bench_bundle
+// hexagon (the thesis's snagging, Section 5.3.2), and 19 fibres in open packing.
+// Run: build/release/bench/bench_bundle
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -17,14 +18,15 @@ namespace {
 
 void BM_DieBundle(benchmark::State& state) {
   const int fibres = static_cast<int>(state.range(0));
-  const bool stacked = state.range(2) != 0;
+  const bool stacked = state.range(2) == 1;
+  const double spacing = state.range(2) == 2 ? 1.25 : 1.05;  // open packing: 25 % clearance
   cases::DieSetup d;
   d.mu = 0.3;
   d.pull_time = 1e-3 * static_cast<double>(state.range(1));
   RunResult r;
   Model m;
   for (auto _ : state) {
-    const SceneSpec s = cases::DieBundleScene(d, fibres, 1.05, stacked);
+    const SceneSpec s = cases::DieBundleScene(d, fibres, spacing, stacked);
     m = BuildModel(s);
     ExplicitSolver solver(m, s.solver);
     r = solver.Run();
@@ -53,13 +55,14 @@ void BM_DieBundle(benchmark::State& state) {
   state.counters["steps"] = static_cast<double>(r.steps);
   state.counters["balance"] = r.ledger.relative_error();
 }
-// Arguments: fibres, pull time [ms], stacked (1) or not (0).
+// Arguments: fibres, pull time [ms], packing: 0 closed (hexagon, rows along the die, 5 %
+// clearance), 1 closed stacked (the hexagon turned: columns), 2 open (25 % clearance).
 BENCHMARK(BM_DieBundle)
     ->ArgsProduct({{1, 7, 19, 37}, {10, 100}, {0}})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 BENCHMARK(BM_DieBundle)
-    ->ArgsProduct({{19}, {10, 100}, {1}})
+    ->ArgsProduct({{19}, {10, 100}, {1, 2}})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
