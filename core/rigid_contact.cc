@@ -132,8 +132,14 @@ double RigidContact::AddForces(double t, Model& model) {
       half_[j] = 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz);
     }
     surface_->Distances(mx_.data(), my_.data(), mz_.data(), c.num_elements, bound_.data());
+    // The samples of the segments within reach, distances in one batched call; the exact query
+    // with its normal only for the samples that touch.
+    sx_.clear();
+    sy_.clear();
+    sz_.clear();
+    sample_of_.clear();
     for (int j = 0; j < c.num_elements; ++j) {
-      const int e = c.first_element + j, a = c.first_node + j;
+      const int e = c.first_element + j;
       const int last_q = j + 1 == c.num_elements ? Q : Q - 1;
       PointState* states = &sample_state_[static_cast<std::size_t>(e) * (Q + 1)];
       if (bound_[j] - half_[j] - rf >= 0.0) {
@@ -142,16 +148,27 @@ double RigidContact::AddForces(double t, Model& model) {
       }
       for (int q = 0; q <= last_q; ++q) {
         const double xi = static_cast<double>(q) / Q;
-        const Vec x{px_[j] + xi * (px_[j + 1] - px_[j]), py_[j] + xi * (py_[j + 1] - py_[j]),
-                    pz_[j] + xi * (pz_[j + 1] - pz_[j])};
-        Vec n;
-        const double gap = surface_->Distance(x, &n) - rf;
-        if (gap >= 0.0) {
-          states[q] = {};
-          continue;
-        }
-        Apply(model, a, a + 1, xi, gap, n, 1.0 / Q, &states[q], dt_prev, dr, &stored);
+        sx_.push_back(px_[j] + xi * (px_[j + 1] - px_[j]));
+        sy_.push_back(py_[j] + xi * (py_[j + 1] - py_[j]));
+        sz_.push_back(pz_[j] + xi * (pz_[j + 1] - pz_[j]));
+        sample_of_.push_back(j * (Q + 1) + q);
       }
+    }
+    const int samples = static_cast<int>(sx_.size());
+    sample_gap_.resize(samples);
+    surface_->Distances(sx_.data(), sy_.data(), sz_.data(), samples, sample_gap_.data());
+    for (int k = 0; k < samples; ++k) {
+      const int j = sample_of_[k] / (Q + 1), q = sample_of_[k] % (Q + 1);
+      const int e = c.first_element + j, a = c.first_node + j;
+      PointState* state = &sample_state_[static_cast<std::size_t>(e) * (Q + 1) + q];
+      if (sample_gap_[k] - rf >= 0.0) {
+        *state = {};
+        continue;
+      }
+      Vec n;
+      const double gap = surface_->Distance({sx_[k], sy_[k], sz_[k]}, &n) - rf;
+      Apply(model, a, a + 1, static_cast<double>(q) / Q, gap, n, 1.0 / Q, state, dt_prev, dr,
+            &stored);
     }
   }
   // Work of the moving surface on the yarn: trapezoidal F . dr over the last step.

@@ -95,6 +95,8 @@ class RigidContact : public ForceContributor {
   std::vector<PointState> sample_state_;  // (Q + 1) per element, kSegment
   // Per-chain scratch of the broad phase (kept to avoid allocation per step).
   std::vector<double> px_, py_, pz_, mx_, my_, mz_, half_, bound_;
+  std::vector<double> sx_, sy_, sz_, sample_gap_;  // samples of the segments within reach
+  std::vector<int> sample_of_;                     // their j * (Q + 1) + q
   double t_prev_ = 0.0;
   bool started_ = false;
   RigidSurface::Vec offset_prev_{0.0, 0.0, 0.0};
