@@ -26,6 +26,7 @@ stitchsim_add_test(core_test
 stitchsim_add_test(io_test
   SOURCES
     io/scene_reader_test.cc
+    io/scene_reader_contact_test.cc
     io/run_output_test.cc
   LABELS unit)
 stitchsim_add_test(verification_test

@@ -1,0 +1,578 @@
+// Scene reader tests of the geometry and contact tables: [[chain.path]], [[rigid]],
+// [[contact]], [[fibre_contact]] (io/scene_reader_contact.cc).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/error.h"
+#include "core/model.h"
+#include "core/scene.h"
+#include "io/scene_reader.h"
+#include "tests/io/scene_test_util.h"
+
+namespace stitchsim {
+namespace {
+
+using scene_test::ErrorOf;
+using scene_test::ExpectMentions;
+using scene_test::kBase;
+using scene_test::kMinimal;
+using scene_test::kSource;
+using scene_test::With;
+using scene_test::Without;
+using ::testing::HasSubstr;
+
+// --- chain paths ------------------------------------------------------------------------------
+
+// kBase with the chain's end point replaced by a path of the given [[chain.path]] pieces.
+std::string WithPath(std::string_view pieces) {
+  return With(Without(kBase, "end_mm = [100.0, 0.0, 0.0]"), "prestrain = 1.0e-3\n",
+              "prestrain = 1.0e-3\n" + std::string(pieces));
+}
+
+// From the start (0, 0, 0): along x to (50, 0, 0) mm, a half turn about z through (50, 10, 0) mm
+// to (50, 20, 0) mm, back along -x to (0, 20, 0) mm.
+constexpr char kLineArcLine[] = R"(
+[[chain.path]]
+line_to_mm = [50.0, 0.0, 0.0]
+
+[[chain.path]]
+arc_center_mm = [50.0, 10.0, 0.0]
+arc_axis = [0.0, 0.0, 1.0]
+arc_angle_deg = 180.0
+
+[[chain.path]]
+line_to_mm = [0.0, 20.0, 0.0]
+)";
+
+TEST(SceneReaderTest, ChainPathInSiUnits) {
+  const SceneSpec s = ParseScene(WithPath(kLineArcLine), kSource);
+  ASSERT_EQ(s.chains.size(), 1u);
+  const std::vector<PathSegment>& path = s.chains[0].path;
+  ASSERT_EQ(path.size(), 3u);
+  EXPECT_EQ(path[0].kind, PathSegment::Kind::kLine);
+  EXPECT_DOUBLE_EQ(path[0].to[0], 0.05);
+  EXPECT_DOUBLE_EQ(path[0].to[1], 0.0);
+  EXPECT_EQ(path[1].kind, PathSegment::Kind::kArc);
+  EXPECT_DOUBLE_EQ(path[1].center[0], 0.05);
+  EXPECT_DOUBLE_EQ(path[1].center[1], 0.01);
+  EXPECT_DOUBLE_EQ(path[1].center[2], 0.0);
+  EXPECT_EQ(path[1].axis, (Vec3{0.0, 0.0, 1.0}));
+  EXPECT_DOUBLE_EQ(path[1].angle, std::numbers::pi);  // 180 deg
+  EXPECT_EQ(path[2].kind, PathSegment::Kind::kLine);
+  EXPECT_DOUBLE_EQ(path[2].to[0], 0.0);
+  EXPECT_DOUBLE_EQ(path[2].to[1], 0.02);
+  EXPECT_EQ(s.chains[0].elements, 100);  // the rest of the chain is read as before
+  EXPECT_DOUBLE_EQ(s.chains[0].material.area, 7.85e-7);
+}
+
+TEST(SceneReaderTest, ChainPathInMetresAndRadians) {
+  const SceneSpec s = ParseScene(WithPath(R"(
+[[chain.path]]
+arc_center_m = [0.0, 0.01, 0.0]
+arc_axis = [0, 0, -2]
+arc_angle_rad = 1.5
+)"),
+                                 kSource);
+  ASSERT_EQ(s.chains[0].path.size(), 1u);
+  const PathSegment& arc = s.chains[0].path[0];
+  EXPECT_EQ(arc.kind, PathSegment::Kind::kArc);
+  EXPECT_DOUBLE_EQ(arc.center[1], 0.01);
+  EXPECT_EQ(arc.axis, (Vec3{0.0, 0.0, -2.0}));  // the builder normalises it
+  EXPECT_DOUBLE_EQ(arc.angle, 1.5);
+}
+
+TEST(SceneReaderTest, ChainWithBothEndAndPath) {
+  const std::string m = ErrorOf(
+      With(kBase, "prestrain = 1.0e-3\n", "prestrain = 1.0e-3\n" + std::string(kLineArcLine)));
+  ExpectMentions(m, {"[[chain]] #1 'yarn'", "key 'end_mm' = [100.0, 0.0, 0.0]",
+                     "'end_mm' or 'end_m'", "[[chain.path]]", "exactly one", "not both"});
+}
+
+TEST(SceneReaderTest, ChainWithNeitherEndNorPath) {
+  const std::string m = ErrorOf(Without(kBase, "end_mm = [100.0, 0.0, 0.0]"));
+  ExpectMentions(m, {"[[chain]] #1 'yarn'", "missing key 'end_mm' or 'end_m' or [[chain.path]]",
+                     "exactly one"});
+  // An empty path is no path.
+  ExpectMentions(ErrorOf(With(kBase, "end_mm = [100.0, 0.0, 0.0]", "path = []")),
+                 {"key 'path' = []", "non-empty", "'end_mm' or 'end_m'"});
+  ExpectMentions(ErrorOf(WithPath("[chain.path]\nline_to_mm = [50.0, 0.0, 0.0]\n")),
+                 {"[[chain]] #1 'yarn'", "key 'path' is a table, written [chain.path]",
+                  "must be an array of tables, written [[chain.path]]"});
+}
+
+TEST(SceneReaderTest, PathPieceMixingLineAndArc) {
+  const std::string m = ErrorOf(WithPath(R"(
+[[chain.path]]
+line_to_mm = [50.0, 0.0, 0.0]
+arc_angle_deg = 90.0
+)"));
+  ExpectMentions(m, {"[[chain]] #1 'yarn': [[chain.path]] #1", "key 'arc_angle_deg' = 90.0",
+                     "not allowed together with 'line_to_mm' = [50.0, 0.0, 0.0]", "either a line",
+                     "or an arc", "not both"});
+  // Neither kind.
+  ExpectMentions(ErrorOf(WithPath(kLineArcLine + std::string("\n[[chain.path]]\n"))),
+                 {"[[chain.path]] #4", "missing keys",
+                  "either a line, with 'line_to_mm' or "
+                  "'line_to_m', or an arc"});
+}
+
+TEST(SceneReaderTest, ArcAngleRange) {
+  const std::string arc = WithPath(kLineArcLine);
+  ExpectMentions(ErrorOf(With(arc, "arc_angle_deg = 180.0", "arc_angle_deg = 0.0")),
+                 {"[[chain]] #1 'yarn': [[chain.path]] #2", "key 'arc_angle_deg' = 0.0",
+                  "must be > 0 and <= 3600"});
+  ExpectMentions(ErrorOf(With(arc, "arc_angle_deg = 180.0", "arc_angle_deg = 3600.5")),
+                 {"key 'arc_angle_deg' = 3600.5", "must be > 0 and <= 3600"});
+  ExpectMentions(ErrorOf(With(arc, "arc_angle_deg = 180.0", "arc_angle_rad = -1")),
+                 {"key 'arc_angle_rad' = -1", "must be > 0 and <= 20 pi"});
+  EXPECT_EQ(ParseScene(With(arc, "arc_angle_deg = 180.0", "arc_angle_deg = 3600"), kSource)
+                .chains[0]
+                .path.size(),
+            3u);
+}
+
+TEST(SceneReaderTest, ArcWithZeroRadius) {
+  // After the first line the path is at (50, 0, 0) mm, on the x axis through the origin.
+  const std::string m = ErrorOf(WithPath(R"(
+[[chain.path]]
+line_to_mm = [50.0, 0.0, 0.0]
+
+[[chain.path]]
+arc_center_mm = [0.0, 0.0, 0.0]
+arc_axis = [1.0, 0.0, 0.0]
+arc_angle_deg = 90.0
+)"));
+  ExpectMentions(m, {"[[chain]] #1 'yarn': [[chain.path]] #2",
+                     "key 'arc_center_mm' = [0.0, 0.0, 0.0]", "zero radius", "[50, 0, 0] mm",
+                     "the end of [[chain.path]] #1", "lies on its axis", "must be > 0"});
+  // A skewed axis through the start point.
+  ExpectMentions(ErrorOf(WithPath(R"(
+[[chain.path]]
+arc_center_m = [0.1, 0.2, 0.3]
+arc_axis = [1.0, 2.0, 3.0]
+arc_angle_deg = 45.0
+)")),
+                 {"key 'arc_center_m'", "zero radius", "the chain start 'start_mm'"});
+}
+
+TEST(SceneReaderTest, ZeroLengthLineAfterAnArc) {
+  // The half turn ends at (50, 20, 0) mm: walked, up to rounding.
+  const std::string m = ErrorOf(With(WithPath(kLineArcLine), "line_to_mm = [0.0, 20.0, 0.0]",
+                                     "line_to_mm = [50.0, 20.0, 0.0]"));
+  ExpectMentions(m, {"[[chain.path]] #3", "key 'line_to_mm' = [50.0, 20.0, 0.0]",
+                     "zero-length line", "[50, 20, 0] mm", "must have length > 0"});
+  ExpectMentions(
+      ErrorOf(WithPath("[[chain.path]]\nline_to_m = [0, 0, 0]\n")),
+      {"[[chain.path]] #1", "key 'line_to_m' = [0, 0, 0]", "zero-length line", "the chain start"});
+}
+
+TEST(SceneReaderTest, PathPieceKeysAreChecked) {
+  ExpectMentions(ErrorOf(With(WithPath(kLineArcLine), "arc_axis = [0.0, 0.0, 1.0]",
+                              "arc_axis = [0.0, 0.0, 0.0]")),
+                 {"key 'arc_axis' = [0.0, 0.0, 0.0]", "non-zero vector"});
+  ExpectMentions(ErrorOf(Without(WithPath(kLineArcLine), "arc_axis = [0.0, 0.0, 1.0]")),
+                 {"[[chain.path]] #2", "missing key 'arc_axis'"});
+  ExpectMentions(ErrorOf(With(WithPath(kLineArcLine), "arc_axis", "arc_axle")),
+                 {"[[chain.path]] #2", "unknown key 'arc_axle'", "did you mean 'arc_axis'?"});
+}
+
+// --- rigid surfaces and contacts --------------------------------------------------------------
+
+constexpr char kRigids[] = R"(
+[[rigid]]
+name = "floor"
+shape = "plane"
+point_mm = [0.0, -5.0, 0.0]
+normal = [0.0, 2.0, 0.0]
+
+[[rigid]]
+name = "die"
+shape = "cylinder"
+axis_start_mm = [50.0, 10.0, -5.0]
+axis_end_mm = [50.0, 10.0, 5.0]
+radius_mm = 4.0
+
+[[contact]]
+chain = "yarn"
+rigid = "die"
+fibre_radius_mm = 0.25
+)";
+
+std::string WithRigids() { return std::string(kBase) + kRigids; }
+
+TEST(SceneReaderTest, RigidPlaneAndCylinderWithDefaults) {
+  const SceneSpec s = ParseScene(WithRigids(), kSource);
+  ASSERT_EQ(s.rigids.size(), 2u);
+  const RigidSpec& plane = s.rigids[0];
+  EXPECT_EQ(plane.name, "floor");
+  EXPECT_EQ(plane.shape, RigidSpec::Shape::kPlane);
+  EXPECT_DOUBLE_EQ(plane.point[1], -5.0e-3);
+  EXPECT_EQ(plane.normal, (Vec3{0.0, 2.0, 0.0}));  // the builder normalises it
+  EXPECT_EQ(plane.displacement, (Vec3{0.0, 0.0, 0.0}));
+  EXPECT_EQ(plane.amplitude.shape, AmplitudeShape::kConstant);  // does not move
+
+  const RigidSpec& die = s.rigids[1];
+  EXPECT_EQ(die.name, "die");
+  EXPECT_EQ(die.shape, RigidSpec::Shape::kCylinder);
+  EXPECT_DOUBLE_EQ(die.axis_start[0], 0.05);
+  EXPECT_DOUBLE_EQ(die.axis_start[2], -5.0e-3);
+  EXPECT_DOUBLE_EQ(die.axis_end[2], 5.0e-3);
+  EXPECT_DOUBLE_EQ(die.radius, 4.0e-3);
+  EXPECT_EQ(die.displacement, (Vec3{0.0, 0.0, 0.0}));
+  EXPECT_TRUE(ParseScene(kBase, kSource).rigids.empty());
+}
+
+TEST(SceneReaderTest, SphereAndMetreVariants) {
+  std::string text =
+      With(WithRigids(), "axis_end_mm = [50.0, 10.0, 5.0]", "axis_end_m = [0.05, 0.01, -0.005]");
+  text = With(text, "radius_mm = 4.0", "radius_m = 0.002");
+  text = With(text, "point_mm = [0.0, -5.0, 0.0]", "point_m = [0.0, -0.5, 0.0]");
+  const SceneSpec s = ParseScene(text, kSource);
+  EXPECT_DOUBLE_EQ(s.rigids[0].point[1], -0.5);
+  EXPECT_DOUBLE_EQ(s.rigids[1].axis_end[2], -0.005);  // = axis_start: a sphere
+  EXPECT_DOUBLE_EQ(s.rigids[1].radius, 0.002);
+}
+
+TEST(SceneReaderTest, MovingRigid) {
+  const SceneSpec s = ParseScene(
+      With(WithRigids(), "radius_mm = 4.0",
+           "radius_mm = 4.0\ndisplacement_mm = [0.0, -8.0, 0.0]\namplitude = \"smooth_step\"\n"
+           "start_s = 0.002\nend_s = 0.008"),
+      kSource);
+  const RigidSpec& die = s.rigids[1];
+  EXPECT_DOUBLE_EQ(die.displacement[0], 0.0);
+  EXPECT_DOUBLE_EQ(die.displacement[1], -8.0e-3);
+  EXPECT_EQ(die.amplitude.shape, AmplitudeShape::kSmoothStep);
+  EXPECT_DOUBLE_EQ(die.amplitude.t_start, 0.002);
+  EXPECT_DOUBLE_EQ(die.amplitude.t_end, 0.008);
+}
+
+TEST(SceneReaderTest, RigidMotionKeysAreChecked) {
+  const std::string moving =
+      With(WithRigids(), "radius_mm = 4.0", "radius_mm = 4.0\ndisplacement_m = [0.0, -0.008, 0.0]");
+  ExpectMentions(ErrorOf(moving), {"[[rigid]] #2 'die'", "missing key 'amplitude'",
+                                   "non-zero 'displacement_m'", "\"linear\", \"smooth_step\""});
+  ExpectMentions(
+      ErrorOf(With(moving, "]\n\n[[contact]]", "]\namplitude = \"linear\"\n\n[[contact]]")),
+      {"[[rigid]] #2 'die'", "missing key 'end_s'", "> start_s"});
+  ExpectMentions(
+      ErrorOf(With(moving, "]\n\n[[contact]]", "]\namplitude = \"constant\"\n\n[[contact]]")),
+      {"key 'amplitude' = \"constant\"", "must be one of \"linear\", \"smooth_step\""});
+  ExpectMentions(ErrorOf(With(WithRigids(), "radius_mm = 4.0", "radius_mm = 4.0\nend_s = 0.1")),
+                 {"[[rigid]] #2 'die'", "key 'end_s' = 0.1", "only allowed with key 'amplitude'"});
+}
+
+TEST(SceneReaderTest, UnknownRigidShape) {
+  const std::string m = ErrorOf(With(WithRigids(), "shape = \"cylinder\"", "shape = \"cone\""));
+  ExpectMentions(m, {"[[rigid]] #2 'die'", "key 'shape' = \"cone\"",
+                     "must be one of \"plane\", \"cylinder\""});
+  ExpectMentions(ErrorOf(Without(WithRigids(), "shape = \"plane\"")),
+                 {"[[rigid]] #1 'floor'", "missing key 'shape'", "\"plane\", \"cylinder\""});
+}
+
+TEST(SceneReaderTest, RadiusOnAPlane) {
+  const std::string m = ErrorOf(
+      With(WithRigids(), "normal = [0.0, 2.0, 0.0]", "normal = [0.0, 2.0, 0.0]\nradius_mm = 1"));
+  ExpectMentions(
+      m, {"[[rigid]] #1 'floor'", "key 'radius_mm' = 1", "only allowed with shape = \"cylinder\"",
+          "a plane has 'point_mm' or 'point_m' "
+          "and 'normal'"});
+  // And a plane key on a cylinder.
+  ExpectMentions(
+      ErrorOf(With(WithRigids(), "radius_mm = 4.0", "radius_mm = 4.0\nnormal = [1, 0, 0]")),
+      {"[[rigid]] #2 'die'", "key 'normal' = [1, 0, 0]", "only allowed with shape = \"plane\""});
+}
+
+TEST(SceneReaderTest, NonPositiveCylinderRadius) {
+  const std::string m = ErrorOf(With(WithRigids(), "radius_mm = 4.0", "radius_mm = 0.0"));
+  EXPECT_THAT(m, HasSubstr("scenes/test.toml: [[rigid]] #2 'die': key 'radius_mm' = 0.0: must be "
+                           "> 0 (radius of the cylinder)"));
+  ExpectMentions(ErrorOf(Without(WithRigids(), "radius_mm = 4.0")),
+                 {"[[rigid]] #2 'die'", "missing key 'radius_mm' or 'radius_m'"});
+}
+
+TEST(SceneReaderTest, ZeroPlaneNormal) {
+  const std::string m =
+      ErrorOf(With(WithRigids(), "normal = [0.0, 2.0, 0.0]", "normal = [0.0, 0.0, 0.0]"));
+  ExpectMentions(m, {"[[rigid]] #1 'floor'", "key 'normal' = [0.0, 0.0, 0.0]", "non-zero vector"});
+}
+
+TEST(SceneReaderTest, DuplicateRigidName) {
+  const std::string m = ErrorOf(With(WithRigids(), "name = \"die\"", "name = \"floor\""));
+  ExpectMentions(m,
+                 {"[[rigid]] #2 'floor'", "key 'name' = \"floor\"", "also [[rigid]] #1", "unique"});
+  ExpectMentions(ErrorOf(With(WithRigids(), "name = \"die\"", "name = \"the die\"")),
+                 {"key 'name' = \"the die\"", "[A-Za-z0-9_]+"});
+}
+
+TEST(SceneReaderTest, ContactWithDefaults) {
+  const SceneSpec s = ParseScene(WithRigids(), kSource);
+  ASSERT_EQ(s.contacts.size(), 1u);
+  const ContactSpec& c = s.contacts[0];
+  EXPECT_EQ(c.chain, "yarn");
+  EXPECT_EQ(c.rigid, "die");
+  EXPECT_EQ(c.variant, ContactSpec::Variant::kSegment);
+  EXPECT_DOUBLE_EQ(c.fibre_radius, 2.5e-4);
+  EXPECT_DOUBLE_EQ(c.friction, 0.0);
+  EXPECT_DOUBLE_EQ(c.penalty_factor, 1.0);
+  EXPECT_DOUBLE_EQ(c.stick_factor, 1.0);
+}
+
+TEST(SceneReaderTest, ContactWithAllKeys) {
+  const SceneSpec s = ParseScene(WithRigids() + R"(
+[[contact]]
+chain = "yarn"
+rigid = "floor"
+variant = "node"
+fibre_radius_m = 3.0e-4
+friction = 0.3
+penalty_factor = 10
+stick_factor = 0.5
+)",
+                                 kSource);
+  ASSERT_EQ(s.contacts.size(), 2u);
+  const ContactSpec& c = s.contacts[1];
+  EXPECT_EQ(c.chain, "yarn");
+  EXPECT_EQ(c.rigid, "floor");
+  EXPECT_EQ(c.variant, ContactSpec::Variant::kNode);
+  EXPECT_DOUBLE_EQ(c.fibre_radius, 3.0e-4);
+  EXPECT_DOUBLE_EQ(c.friction, 0.3);
+  EXPECT_DOUBLE_EQ(c.penalty_factor, 10.0);
+  EXPECT_DOUBLE_EQ(c.stick_factor, 0.5);
+}
+
+TEST(SceneReaderTest, ContactOnUnknownChain) {
+  const std::string m =
+      ErrorOf(With(WithRigids(), "chain = \"yarn\"\nrigid", "chain = \"yran\"\nrigid"));
+  ExpectMentions(
+      m, {"[[contact]] #1", "key 'chain' = \"yran\"", "must name a defined chain", "\"yarn\""});
+}
+
+TEST(SceneReaderTest, ContactWithUnknownRigid) {
+  const std::string m = ErrorOf(With(WithRigids(), "rigid = \"die\"", "rigid = \"dye\""));
+  ExpectMentions(m, {"[[contact]] #1", "key 'rigid' = \"dye\"", "must name a defined rigid",
+                     "\"floor\", \"die\""});
+  // No [[rigid]] at all.
+  ExpectMentions(ErrorOf(std::string(kBase) + "\n[[contact]]\nchain = \"yarn\"\nrigid = \"die\"\n"
+                                              "fibre_radius_mm = 0.25\n"),
+                 {"[[contact]] #1", "key 'rigid' = \"die\"", "no [[rigid]] is defined"});
+}
+
+TEST(SceneReaderTest, ContactRanges) {
+  ExpectMentions(ErrorOf(With(WithRigids(), "fibre_radius_mm = 0.25",
+                              "fibre_radius_mm = 0.25\nfriction = -0.1")),
+                 {"[[contact]] #1", "key 'friction' = -0.1", "must be >= 0", "friction"});
+  ExpectMentions(ErrorOf(With(WithRigids(), "fibre_radius_mm = 0.25",
+                              "fibre_radius_mm = 0.25\nfriction = inf")),
+                 {"key 'friction' = inf", "finite"});
+  ExpectMentions(ErrorOf(With(WithRigids(), "fibre_radius_mm = 0.25",
+                              "fibre_radius_mm = 0.25\npenalty_factor = 0")),
+                 {"key 'penalty_factor' = 0", "must be > 0"});
+  ExpectMentions(ErrorOf(With(WithRigids(), "fibre_radius_mm = 0.25",
+                              "fibre_radius_mm = 0.25\nstick_factor = -1.0")),
+                 {"key 'stick_factor' = -1.0", "must be > 0"});
+}
+
+TEST(SceneReaderTest, NonPositiveFibreRadius) {
+  const std::string m =
+      ErrorOf(With(WithRigids(), "fibre_radius_mm = 0.25", "fibre_radius_mm = -0.25"));
+  EXPECT_THAT(m, HasSubstr("scenes/test.toml: [[contact]] #1: key 'fibre_radius_mm' = -0.25: "
+                           "must be > 0 (radius of the fibre)"));
+  ExpectMentions(ErrorOf(Without(WithRigids(), "fibre_radius_mm = 0.25")),
+                 {"[[contact]] #1", "missing key 'fibre_radius_mm' or 'fibre_radius_m'"});
+}
+
+TEST(SceneReaderTest, BadContactVariant) {
+  const std::string m = ErrorOf(
+      With(WithRigids(), "fibre_radius_mm = 0.25", "fibre_radius_mm = 0.25\nvariant = \"edge\""));
+  ExpectMentions(
+      m, {"[[contact]] #1", "key 'variant' = \"edge\"", "must be one of \"segment\", \"node\""});
+}
+
+TEST(SceneReaderTest, DuplicateContact) {
+  const std::string m = ErrorOf(
+      WithRigids() + "\n[[contact]]\nchain = \"yarn\"\nrigid = \"die\"\nfibre_radius_mm = 0.3\n");
+  ExpectMentions(m, {"[[contact]] #2", "key 'rigid' = \"die\"", "duplicate contact",
+                     "[[contact]] #1", "(chain, rigid) pair"});
+}
+
+TEST(SceneReaderTest, RigidAndContactAreListedTables) {
+  const std::string m = ErrorOf(std::string(kBase) + "\n[[rigids]]\nname = \"x\"\n");
+  ExpectMentions(m,
+                 {"unknown table [[rigids]]", "did you mean 'rigid'?", "[[rigid]]", "[[contact]]"});
+}
+
+// --- files ------------------------------------------------------------------------------------
+
+TEST(SceneReaderTest, MissingFileNamesThePath) {
+  const std::string path = "/nonexistent/dir/scene_reader_test.toml";
+  try {
+    ReadScene(path);
+    FAIL() << "no Error thrown";
+  } catch (const Error& e) {
+    EXPECT_THAT(std::string(e.what()), HasSubstr(path));
+    EXPECT_THAT(std::string(e.what()), HasSubstr("cannot open"));
+  }
+}
+
+TEST(SceneReaderTest, ReadsAFile) {
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / "stitchsim_scene_reader_test.toml";
+  {
+    std::ofstream out(path);
+    out << kBase;
+  }
+  const SceneSpec s = ReadScene(path.string());
+  EXPECT_EQ(s.source, path.string());
+  EXPECT_EQ(s.name, "string_table_5_5");
+  std::filesystem::remove(path);
+
+  // Errors in a file name the file.
+  {
+    std::ofstream out(path);
+    out << With(kBase, "elements = 100", "elements = 0");
+  }
+  try {
+    ReadScene(path.string());
+    ADD_FAILURE() << "no Error thrown";
+  } catch (const Error& e) {
+    EXPECT_THAT(std::string(e.what()), HasSubstr(path.string() + ": [[chain]] #1 'yarn'"));
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace stitchsim
+
+namespace stitchsim {
+namespace {
+
+TEST(SceneReaderContactDamping, DefaultAndRange) {
+  const std::string base = R"(
+[scene]
+name = "d"
+[[chain]]
+name = "yarn"
+start_mm = [0.0, 1.0, 0.0]
+end_mm = [10.0, 1.0, 0.0]
+elements = 4
+area_mm2 = 0.785
+youngs_modulus_gpa = 3.0
+density_kg_m3 = 1153.0
+[[rigid]]
+name = "floor"
+shape = "plane"
+point_mm = [0.0, 0.0, 0.0]
+normal = [0.0, 1.0, 0.0]
+[[contact]]
+chain = "yarn"
+rigid = "floor"
+fibre_radius_mm = 0.5
+)";
+  EXPECT_DOUBLE_EQ(
+      ParseScene(base + "[solver]\nduration_s = 1.0\n", "d.toml").contacts[0].damping_ratio, 0.2);
+  try {
+    ParseScene(base + "damping_ratio = 1.5\n[solver]\nduration_s = 1.0\n", "d.toml");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("d.toml"), std::string::npos) << m;
+    EXPECT_NE(m.find("damping_ratio"), std::string::npos) << m;
+    EXPECT_NE(m.find("< 1"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace stitchsim
+
+namespace stitchsim {
+namespace {
+
+TEST(SceneReaderHelix, ArcAdvanceMakesAHelix) {
+  const SceneSpec s = ParseScene(R"(
+[scene]
+name = "h"
+[[chain]]
+name = "yarn"
+start_mm = [0.0, 5.0, 0.0]
+elements = 40
+area_mm2 = 0.785
+youngs_modulus_gpa = 3.0
+density_kg_m3 = 1153.0
+[[chain.path]]
+arc_center_mm = [0.0, 0.0, 0.0]
+arc_axis = [0.0, 0.0, -1.0]
+arc_angle_deg = 270.0
+arc_advance_mm = 2.0
+[solver]
+duration_s = 1.0
+)",
+                                 "h.toml");
+  ASSERT_EQ(s.chains[0].path.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.chains[0].path[0].advance, 2e-3);
+  EXPECT_NEAR(s.chains[0].path[0].angle, 1.5 * M_PI, 1e-15);
+}
+
+}  // namespace
+}  // namespace stitchsim
+
+namespace stitchsim {
+namespace {
+
+const char* kTwoFibres = R"(
+[scene]
+name = "f"
+[[chain]]
+name = "a"
+start_mm = [0.0, 0.0, 0.0]
+end_mm = [4.0, 0.0, 0.0]
+elements = 10
+area_mm2 = 0.0314
+youngs_modulus_gpa = 3.0
+density_kg_m3 = 1153.0
+[[chain]]
+name = "b"
+start_mm = [0.0, 0.2, 0.0]
+end_mm = [4.0, 0.2, 0.0]
+elements = 10
+area_mm2 = 0.0314
+youngs_modulus_gpa = 3.0
+density_kg_m3 = 1153.0
+[solver]
+duration_s = 1.0
+)";
+
+TEST(SceneReaderFibreContact, ReadsTheChainsAndDefaults) {
+  const SceneSpec s = ParseScene(std::string(kTwoFibres) +
+                                     "[[fibre_contact]]\nchains = [\"a\", \"b\"]\n"
+                                     "fibre_radius_mm = 0.1\nfriction = 0.3\n",
+                                 "f.toml");
+  ASSERT_EQ(s.fibre_contacts.size(), 1u);
+  EXPECT_EQ(s.fibre_contacts[0].chains.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.fibre_contacts[0].fibre_radius, 1e-4);
+  EXPECT_DOUBLE_EQ(s.fibre_contacts[0].penalty_factor, 0.1);
+}
+
+TEST(SceneReaderFibreContact, UnknownChainIsAnError) {
+  try {
+    ParseScene(std::string(kTwoFibres) +
+                   "[[fibre_contact]]\nchains = [\"a\", \"c\"]\nfibre_radius_mm = 0.1\n",
+               "f.toml");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("f.toml"), std::string::npos) << m;
+    EXPECT_NE(m.find("chains"), std::string::npos) << m;
+    EXPECT_NE(m.find("\"c\""), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace stitchsim
