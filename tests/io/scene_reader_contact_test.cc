@@ -16,17 +16,8 @@
 #include "io/scene_reader.h"
 #include "tests/io/scene_test_util.h"
 
-namespace stitchsim {
+namespace stitchsim::scene_test {
 namespace {
-
-using scene_test::ErrorOf;
-using scene_test::ExpectMentions;
-using scene_test::kBase;
-using scene_test::kMinimal;
-using scene_test::kSource;
-using scene_test::With;
-using scene_test::Without;
-using ::testing::HasSubstr;
 
 // --- chain paths ------------------------------------------------------------------------------
 
@@ -449,7 +440,7 @@ TEST(SceneReaderTest, ReadsAFile) {
 }
 
 }  // namespace
-}  // namespace stitchsim
+}  // namespace stitchsim::scene_test
 
 namespace stitchsim {
 namespace {

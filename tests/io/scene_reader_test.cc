@@ -15,17 +15,8 @@
 #include "core/scene.h"
 #include "tests/io/scene_test_util.h"
 
-namespace stitchsim {
+namespace stitchsim::scene_test {
 namespace {
-
-using scene_test::ErrorOf;
-using scene_test::ExpectMentions;
-using scene_test::kBase;
-using scene_test::kMinimal;
-using scene_test::kSource;
-using scene_test::With;
-using scene_test::Without;
-using ::testing::HasSubstr;
 
 // --- valid scenes -----------------------------------------------------------------------------
 
@@ -444,4 +435,4 @@ TEST(SceneReaderTest, NodeSetNamesAreNotCheckedHere) {
 }
 
 }  // namespace
-}  // namespace stitchsim
+}  // namespace stitchsim::scene_test
