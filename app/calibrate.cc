@@ -34,7 +34,8 @@ constexpr const char* kCalibrationScene = "data/scenes/needle_71rist_calibration
 constexpr const char* kHelp =
     "usage: stitchsim calibrate --data FILE --fit law|damage [--law sharp|blunt]\n"
     "                           [--scene FILE] [--window-mm W] [--threads N] [--scan K] [--quiet]\n"
-    "                           [--params N=V,...]\n"
+    "                           [--params N=V,...] [--bootstrap B] [--bootstrap-seed K]\n"
+    "                           [--truth N=V,...]\n"
     "                           [--hold N=V,...] [--free N,...] [--bounds N=LO:HI,...]\n"
     "                           [--radius-mm R] [--tip-mm L] [--thickness-mm H] [--out DIR]\n"
     "Fits a model to a needle force-displacement curve (CSV: '#' provenance lines, then a\n"
@@ -54,6 +55,10 @@ constexpr const char* kHelp =
     "  over --window-mm (1) at each data point: a coarse scan (--scan values per parameter,\n"
     "  default 4), Ceres with central differences, cost slices; --threads (default: cores)\n"
     "  runs independent simulations in parallel; a progress line per simulation (--quiet).\n"
+    "  --bootstrap B (default 10; 0: none): B refits to curves the fitted model makes plus\n"
+    "  Gaussian noise of the fit's residual deviation (--bootstrap-seed K, default 1): their\n"
+    "  spread is the standard error that includes the deletion jitter (the covariance ones do\n"
+    "  not); --truth N=V,...: known parameters of a synthetic curve, reported against both.\n"
     "--synthesize FILE [--scene S] [--params eps_D=V,log10_G_f_J_m2=V,mu=V] [--d-mm 1:38:1]\n"
     "  [--noise-n SD] [--seed K]: a synthetic curve from the scene at those parameters plus\n"
     "  Gaussian noise [N], its parameters, seed and noise in the file's header.\n"
@@ -253,6 +258,65 @@ int CalibrateLaw(const ParsedArgs& a, const Args& args) {
   return kOk;
 }
 
+// The bootstrap's table (and the round trip against --truth) for the report.
+std::string BootstrapSection(const calibration::DamageFitResult& r,
+                             const std::vector<calibration::FitParameter>& truth, bool have_truth) {
+  using namespace calibration;
+  const DamageBootstrap& b = r.bootstrap;
+  std::ostringstream o;
+  o << "## Bootstrap standard errors\n\n";
+  if (b.requested == 0) {
+    o << "Not run (--bootstrap 0): only the covariance errors above, which leave out the "
+         "deletion jitter.\n\n";
+    return o.str();
+  }
+  o << b.requested << " refits (" << b.values.size() << " converged) to curves F_sim(fitted) + "
+    << "independent Gaussian noise of " << Num(b.noise_sd)
+    << " N (the fit's residual standard deviation; std::mt19937_64 seed " << b.seed
+    << "), each refitted as the data were (scan costs from the stored scan forces, the best "
+       "scan point, the same Ceres settings): "
+    << b.simulations << " more simulations, " << Num(b.wall_s)
+    << " s. The standard deviation of the refits is the standard error that includes where "
+       "the fit ends in the deletion jitter; with B refits it is itself uncertain by about "
+       "1 / sqrt(2 (B - 1)) of itself ("
+    << Num(100.0 / std::sqrt(2.0 * std::max(1, static_cast<int>(b.values.size()) - 1)))
+    << " % here). Mean - fitted: the estimator's bias as the bootstrap sees it (the fit's own "
+       "stop, Ceres's function tolerance of 1 % of the cost, leaves up to sqrt(0.01 (n - p)) "
+       "covariance errors per parameter).\n\n";
+  for (const std::string& f : b.failures) o << "- did not converge: " << f << "\n";
+  if (!b.failures.empty()) o << "\n";
+  o << "| parameter | fitted | covariance error | bootstrap error | bootstrap mean - fitted | "
+       "refits min .. max |";
+  if (have_truth) o << " truth | (fitted - truth) / bootstrap error | within 2 |";
+  o << "\n|---|---|---|---|---|---|" << (have_truth ? "---|---|---|" : "") << "\n";
+  for (std::size_t a = 0; a < r.fit.free.size(); ++a) {
+    const FitParameter& p = r.fit.parameters[r.fit.free[a]];
+    o << "| " << p.name << " | " << Num(p.value) << " | " << Num(p.std_error) << " | "
+      << Num(b.std_error[a]) << " | " << Num(b.mean[a] - p.value) << " | " << Num(b.min[a])
+      << " .. " << Num(b.max[a]) << " |";
+    if (have_truth) {
+      const double t = truth[r.fit.free[a]].value, z = (p.value - t) / b.std_error[a];
+      o << " " << Num(t) << " | " << Num(z) << " | " << (std::abs(z) < 2.0 ? "yes" : "NO") << " |";
+    }
+    o << "\n";
+  }
+  if (r.fit.free.size() == 2)
+    o << "\nCorrelation of the refits: " << Num(b.correlation[0][1])
+      << " (covariance: " << Num(r.fit.correlation[0][1]) << ").\n";
+  o << "\n| refit | ";
+  for (int k : r.fit.free) o << r.fit.parameters[k].name << " | ";
+  o << "\n|---|";
+  for (std::size_t a = 0; a < r.fit.free.size(); ++a) o << "---|";
+  o << "\n";
+  for (std::size_t i = 0; i < b.values.size(); ++i) {
+    o << "| " << i + 1 << " | ";
+    for (int k : r.fit.free) o << Num(b.values[i][k]) << " | ";
+    o << "\n";
+  }
+  o << "\n";
+  return o.str();
+}
+
 int CalibrateDamage(const ParsedArgs& a, const Args& args) {
   using namespace calibration;
   for (const char* opt : {"--law", "--radius-mm", "--tip-mm", "--thickness-mm"})
@@ -283,6 +347,27 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
     if (o.scan_points < 1 || o.scan_points > 20)
       throw UsageError{"--scan: values per parameter, 1 .. 20, got " + v};
   }
+  o.bootstrap = 10;
+  if (const std::string v = a.Last("--bootstrap"); !v.empty()) {
+    o.bootstrap = static_cast<int>(ParseNumber(v, "--bootstrap"));
+    if (o.bootstrap != ParseNumber(v, "--bootstrap") || o.bootstrap == 1 || o.bootstrap < 0 ||
+        o.bootstrap > 1000)
+      throw UsageError{"--bootstrap: replicates, 0 (none) or 2 .. 1000, got " + v};
+  }
+  if (const std::string v = a.Last("--bootstrap-seed"); !v.empty())
+    o.bootstrap_seed = static_cast<unsigned long>(ParseNumber(v, "--bootstrap-seed"));
+  // --truth: the parameters a synthetic curve was made with (its header says them).
+  std::vector<FitParameter> truth = DefaultDamageParameters(sim.scene_parameters());
+  for (FitParameter& t : truth) t.value = std::nan("");
+  bool have_truth = false;
+  for (const std::string& list : a.All("--truth"))
+    for (const auto& [n, v] : SplitAssignments(list, "--truth", false)) {
+      Find(truth, n, "--truth").value = ParseNumber(v, "--truth " + n);
+      have_truth = true;
+    }
+  if (have_truth)
+    for (FitParameter& t : truth)
+      if (std::isnan(t.value)) t.value = t.start;  // not given: the scene's value
   const bool quiet = a.flags.count("--quiet") > 0;
   o.progress = [quiet](const std::string& s) {
     if (!quiet) std::fprintf(stderr, "%s\n", s.c_str());
@@ -315,8 +400,10 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
         << " N. The step is justified when the second is much larger than the first. The "
            "standard errors above assume a smooth residual; this one jumps with the deletion "
            "pattern, so they understate the uncertainty (the synthetic round trip in the README "
-           "found eps_D 5.6 of them off, 1.5 %): read them as a lower bound.\n\n"
-        << "## Coarse scan (" << r.scan.size() << " simulations; the last row is the start)\n\n"
+           "found eps_D 5.6 of them off, 1.5 %): read them as a lower bound; the bootstrap "
+           "below includes the jitter.\n\n"
+        << BootstrapSection(r, truth, have_truth) << "## Coarse scan (" << r.scan.size()
+        << " simulations; the last row is the start)\n\n"
         << "| eps_D | G_f [J/m^2] | mu | cost [N^2] |\n|---|---|---|---|\n";
   for (const CostPoint& c : r.scan)
     extra << "| " << Num(c.p[0]) << " | " << Num(std::pow(10.0, c.p[1])) << " | " << Num(c.p[2])
@@ -340,6 +427,17 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
           std::to_string(r.simulations) + " simulations in " + Num(r.wall_s) + " s"};
   WriteOutputs(a, args, "damage parameters fitted to " + data.source, data, r.fit, model, csv.str(),
                {{"data_N", "data", "o"}, {"fit_N", "simulation, fitted", "-"}}, extra.str());
+  const DamageBootstrap& b = r.bootstrap;
+  for (std::size_t f = 0; f < r.fit.free.size() && b.requested > 0; ++f) {
+    const FitParameter& p = r.fit.parameters[r.fit.free[f]];
+    std::printf("%-18s bootstrap std_error %s (%zu of %d refits converged, %d simulations, %.3g s)",
+                p.name.c_str(), Num(b.std_error[f]).c_str(), b.values.size(), b.requested,
+                b.simulations, b.wall_s);
+    if (have_truth)
+      std::printf("; truth %s: %s bootstrap errors off", Num(truth[r.fit.free[f]].value).c_str(),
+                  Num((p.value - truth[r.fit.free[f]].value) / b.std_error[f]).c_str());
+    std::printf("\n");
+  }
   return kOk;
 }
 
@@ -412,10 +510,11 @@ int Calibrate(const Args& args) {
     return kOk;
   }
   const ParsedArgs a =
-      Parse(args,
-            {"--data", "--fit", "--law", "--params", "--hold", "--free", "--bounds", "--out",
-             "--radius-mm", "--tip-mm", "--thickness-mm", "--scene", "--window-mm", "--threads",
-             "--scan", "--synthesize", "--d-mm", "--noise-n", "--seed"},
+      Parse(args, {"--data",           "--fit",    "--law",       "--params",    "--hold",
+                   "--free",           "--bounds", "--out",       "--radius-mm", "--tip-mm",
+                   "--thickness-mm",   "--scene",  "--window-mm", "--threads",   "--scan",
+                   "--synthesize",     "--d-mm",   "--noise-n",   "--seed",      "--bootstrap",
+                   "--bootstrap-seed", "--truth"},
             {"--quiet"}, false);
   if (!a.Last("--synthesize").empty()) return Synthesize(a, args);
   if (a.Last("--data").empty()) throw UsageError{"--data FILE is required"};

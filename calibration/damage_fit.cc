@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <mutex>
+#include <random>
 
 #include "calibration/least_squares.h"
 #include "core/error.h"
@@ -17,10 +18,79 @@ namespace {
 
 constexpr double kSteps[3] = {0.05, 0.1, 0.02};  // eps_D, log10 G_f, mu (see the header)
 
-double Cost(const std::vector<double>& r) {
+// 0.5 sum (f - data)^2 [N^2]; infinite for a failed run (no forces).
+double CostAgainst(const std::vector<double>& f, const std::vector<double>& data) {
+  if (f.empty()) return std::numeric_limits<double>::infinity();
   double c = 0.0;
-  for (double v : r) c += 0.5 * v * v;
+  for (std::size_t i = 0; i < f.size(); ++i) c += 0.5 * (f[i] - data[i]) * (f[i] - data[i]);
   return c;
+}
+
+// The scan point with the lowest cost against `data` (the first when all failed).
+std::size_t BestScanPoint(const std::vector<std::vector<double>>& scan_force,
+                          const std::vector<double>& data) {
+  std::size_t best = 0;
+  for (std::size_t c = 1; c < scan_force.size(); ++c)
+    if (CostAgainst(scan_force[c], data) < CostAgainst(scan_force[best], data)) best = c;
+  return best;
+}
+
+// The simulation's forces by full parameter vector, each parameter set run once (a simulation is
+// deterministic), safe to call from several threads; counts the runs.
+class ForceMemo {
+ public:
+  ForceMemo(const ForceModel& model, std::size_t points) : model_(model), points_(points) {}
+
+  std::vector<double> operator()(const std::vector<double>& p) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (const auto& [key, value] : cache_)
+        if (key == p) return value;
+    }
+    std::vector<double> f = model_(ToSimParameters(p));
+    if (f.size() != points_)
+      throw Error("damage fit: the model returned " + std::to_string(f.size()) + " forces for " +
+                  std::to_string(points_) + " data points");
+    std::lock_guard<std::mutex> lock(mutex_);
+    cache_.emplace_back(p, f);
+    ++runs_;
+    return f;
+  }
+  int runs() const { return runs_; }
+
+ private:
+  const ForceModel& model_;
+  std::size_t points_;
+  std::mutex mutex_;
+  std::vector<std::pair<std::vector<double>, std::vector<double>>> cache_;
+  std::atomic<int> runs_{0};
+};
+
+// Levenberg-Marquardt from params' start values against the curve `data` (the Ceres settings of
+// the damage fit: central differences with kSteps, loose tolerances for the noisy residual).
+FitResult LocalFit(ForceMemo& forces, const std::vector<double>& data,
+                   const std::vector<FitParameter>& params, int threads, bool covariance,
+                   const std::string& what, std::function<void(int, double)> progress) {
+  LeastSquaresProblem lp;
+  lp.what = what;
+  lp.num_residuals = static_cast<int>(data.size());
+  lp.residual = [&](const std::vector<double>& p, std::vector<double>& r) {
+    const std::vector<double> f = forces(p);
+    r.resize(data.size());
+    for (std::size_t i = 0; i < r.size(); ++i) r[i] = f[i] - data[i];
+  };
+  lp.fd_step.assign(kSteps, kSteps + 3);
+  lp.threads = threads;
+  lp.max_iterations = 25;
+  // Stop when the cost changes by less than 1 % of itself or the step by less than 1e-3 of the
+  // parameters: near the minimum the deletion noise moves the cost by several per cent from
+  // one trial point to the next (measured on the synthetic curve: 12-16 N^2 about a floor of
+  // 12), so a tighter test only makes Levenberg-Marquardt wander (40 iterations at 1e-4).
+  lp.function_tolerance = 1e-2;
+  lp.parameter_tolerance = 1e-3;
+  lp.covariance = covariance;
+  lp.progress = std::move(progress);
+  return SolveLeastSquares(lp, params);
 }
 
 }  // namespace
@@ -63,22 +133,16 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
   if (params.size() != 3)
     throw Error("damage fit: 3 parameters (eps_D, log10_G_f_J_m2, mu) expected");
   CheckParameters(params);
-  std::atomic<int> sims{0};
+  if (options.bootstrap < 0 || options.bootstrap == 1)
+    throw Error("damage fit: bootstrap replicates " + std::to_string(options.bootstrap) +
+                "; allowed: 0 (none) or >= 2 (a standard deviation needs two)");
   std::mutex log_mutex;
   auto say = [&](const std::string& s) {
     if (!options.progress) return;
     std::lock_guard<std::mutex> lock(log_mutex);
     options.progress(s);
   };
-  auto residual = [&](const std::vector<double>& p, std::vector<double>& r) {
-    const std::vector<double> f = model(ToSimParameters(p));
-    if (f.size() != data.force.size())
-      throw Error("damage fit: the model returned " + std::to_string(f.size()) + " forces for " +
-                  std::to_string(data.force.size()) + " data points");
-    r.resize(data.force.size());
-    for (std::size_t i = 0; i < r.size(); ++i) r[i] = f[i] - data.force[i];
-    ++sims;
-  };
+  ForceMemo forces(model, data.force.size());
   std::vector<int> free;
   for (int k = 0; k < 3; ++k)
     if (!params[k].held) free.push_back(k);
@@ -88,7 +152,8 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
 
   DamageFitResult out;
   // (1) Coarse scan: scan_points values per free parameter, inside the bounds (cell centres,
-  // so that no scan point sits on a bound), plus the start.
+  // so that no scan point sits on a bound), plus the start. The forces are kept: the bootstrap
+  // recomputes the scan's costs against its curves.
   const int ns = std::max(1, options.scan_points);
   int combos = 1;
   for (std::size_t k = 0; k < free.size(); ++k) combos *= ns;
@@ -104,49 +169,33 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
     out.scan[c].p = p;
   }
   out.scan[combos].p = start;
+  std::vector<std::vector<double>> scan_force(out.scan.size());  // empty: the run failed
   say("scan: " + std::to_string(combos + 1) + " simulations");
   ParallelFor(combos + 1, options.threads, [&](int c) {
-    std::vector<double> r;
     try {
-      residual(out.scan[c].p, r);
-      out.scan[c].cost = Cost(r);
+      scan_force[c] = forces(out.scan[c].p);
     } catch (const Error& e) {
-      out.scan[c].cost = std::numeric_limits<double>::infinity();  // a run that stops: no fit
       say(std::string("scan point failed: ") + e.what());
     }
+    out.scan[c].cost = CostAgainst(scan_force[c], data.force);
     char b[160];
     std::snprintf(b, sizeof b, "  scan %d/%d: eps_D %.3f, G_f %.3g J/m^2, mu %.3f: cost %.4g N^2",
                   c + 1, combos + 1, out.scan[c].p[0], std::pow(10.0, out.scan[c].p[1]),
                   out.scan[c].p[2], out.scan[c].cost);
     say(b);
   });
-  std::size_t best = 0;
-  for (std::size_t c = 1; c < out.scan.size(); ++c)
-    if (out.scan[c].cost < out.scan[best].cost) best = c;
+  const std::size_t best = BestScanPoint(scan_force, data.force);
   if (!std::isfinite(out.scan[best].cost))
     throw Error("damage fit: every scan simulation failed (see the messages above)");
   for (int k : free) params[k].start = out.scan[best].p[k];
 
   // (2) The local fit.
-  LeastSquaresProblem lp;
-  lp.what = "damage fit to " + data.source;
-  lp.num_residuals = static_cast<int>(data.force.size());
-  lp.residual = residual;
-  lp.fd_step.assign(kSteps, kSteps + 3);
-  lp.threads = options.threads;
-  lp.max_iterations = 25;
-  // Stop when the cost changes by less than 1 % of itself or the step by less than 1e-3 of the
-  // parameters: near the minimum the deletion noise moves the cost by several per cent from
-  // one trial point to the next (measured on the synthetic curve: 12-16 N^2 about a floor of
-  // 12), so a tighter test only makes Levenberg-Marquardt wander (40 iterations at 1e-4).
-  lp.function_tolerance = 1e-2;
-  lp.parameter_tolerance = 1e-3;
-  lp.progress = [&](int n, double cost) {
-    char b[96];
-    std::snprintf(b, sizeof b, "  fit: simulation %d, cost %.5g N^2", n, cost);
-    say(b);
-  };
-  out.fit = SolveLeastSquares(lp, params);
+  out.fit = LocalFit(forces, data.force, params, options.threads, /*covariance=*/true,
+                     "damage fit to " + data.source, [&](int n, double cost) {
+                       char b[96];
+                       std::snprintf(b, sizeof b, "  fit: simulation %d, cost %.5g N^2", n, cost);
+                       say(b);
+                     });
   std::vector<double> x(3);
   for (int k = 0; k < 3; ++k) x[k] = out.fit.parameters[k].value;
 
@@ -166,38 +215,101 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
     runs.push_back(p);
   }
   runs.push_back(x);
-  std::vector<std::vector<double>> res(runs.size());
-  std::vector<double> cost(runs.size(), std::numeric_limits<double>::infinity());
+  std::vector<std::vector<double>> f(runs.size());
   say("slices and noise probe: " + std::to_string(runs.size()) + " simulations");
   ParallelFor(static_cast<int>(runs.size()), options.threads, [&](int j) {
     try {
-      residual(runs[j], res[j]);
-      cost[j] = Cost(res[j]);
+      f[j] = forces(runs[j]);
     } catch (const Error& e) {
       say(std::string("slice point failed: ") + e.what());
     }
   });
   std::size_t j = 0;
-  for (std::size_t f = 0; f < free.size(); ++f) {
+  for (std::size_t q = 0; q < free.size(); ++q) {
     std::vector<CostPoint> slice;
-    for (int i = 0; i < nsl; ++i, ++j) slice.push_back({runs[j], cost[j]});
+    for (int i = 0; i < nsl; ++i, ++j) slice.push_back({runs[j], CostAgainst(f[j], data.force)});
     out.slices.push_back(slice);
   }
   auto rms_diff = [&](std::size_t a, std::size_t b) {
-    if (res[a].empty() || res[b].empty()) return std::nan("");
+    if (f[a].empty() || f[b].empty()) return std::nan("");
     double s = 0.0;
-    for (std::size_t i = 0; i < res[a].size(); ++i) s += std::pow(res[a][i] - res[b][i], 2);
-    return std::sqrt(s / res[a].size());
+    for (std::size_t i = 0; i < f[a].size(); ++i) s += std::pow(f[a][i] - f[b][i], 2);
+    return std::sqrt(s / f[a].size());
   };
   out.noise_rms = rms_diff(j, j + 1);
   out.step_change_rms = rms_diff(j + 2, j + 3);
-  if (res[j + 4].empty()) throw Error("damage fit: the run at the fitted parameters failed");
-  for (std::size_t i = 0; i < data.force.size(); ++i)
-    out.fitted_force.push_back(res[j + 4][i] + data.force[i]);
-  out.simulations = sims;
-  out.fit.evaluations = sims;
-  out.fit.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (f[j + 4].empty()) throw Error("damage fit: the run at the fitted parameters failed");
+  out.fitted_force = f[j + 4];
+  out.simulations = forces.runs();
+  out.fit.evaluations = out.simulations;
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.fit.wall_s = out.wall_s;
+
+  // (5) The parametric bootstrap (see the header).
+  if (options.bootstrap >= 2) {
+    const auto tb = std::chrono::steady_clock::now();
+    DamageBootstrap& b = out.bootstrap;
+    b.requested = options.bootstrap;
+    b.seed = options.bootstrap_seed;
+    b.noise_sd = out.fit.sigma;
+    std::mt19937_64 rng(options.bootstrap_seed);
+    std::normal_distribution<double> noise(0.0, b.noise_sd);
+    std::vector<std::vector<double>> curves(b.requested, out.fitted_force);
+    for (std::vector<double>& c : curves)
+      for (double& v : c) v += noise(rng);
+    std::vector<std::vector<double>> values(b.requested);
+    std::vector<std::string> failed(b.requested);
+    say("bootstrap: " + std::to_string(b.requested) + " refits to curves F_sim(fit) + noise of " +
+        ShowNumber(b.noise_sd) + " N (seed " + std::to_string(b.seed) + ")");
+    ParallelFor(b.requested, options.threads, [&](int i) {
+      try {
+        std::vector<FitParameter> q = options.parameters;
+        const std::size_t s = BestScanPoint(scan_force, curves[i]);
+        for (int k : free) q[k].start = out.scan[s].p[k];
+        const FitResult r = LocalFit(forces, curves[i], q, 1, /*covariance=*/false,
+                                     "bootstrap refit " + std::to_string(i + 1), {});
+        for (const FitParameter& p : r.parameters) values[i].push_back(p.value);
+        char m[160];
+        std::snprintf(m, sizeof m,
+                      "  bootstrap %d/%d: eps_D %.4f, log10 G_f %.3f, mu %.3f, cost %.4g N^2",
+                      i + 1, b.requested, values[i][0], values[i][1], values[i][2], r.cost);
+        say(m);
+      } catch (const Error& e) {
+        failed[i] = "refit " + std::to_string(i + 1) + ": " + e.what();
+        say("  bootstrap " + failed[i]);
+      }
+    });
+    for (int i = 0; i < b.requested; ++i) {
+      if (!values[i].empty()) b.values.push_back(values[i]);
+      if (!failed[i].empty()) b.failures.push_back(failed[i]);
+    }
+    const int nb = static_cast<int>(b.values.size());
+    const int p = static_cast<int>(free.size());
+    b.mean.assign(p, 0.0);
+    b.std_error.assign(p, std::nan(""));
+    b.min.assign(p, std::numeric_limits<double>::infinity());
+    b.max.assign(p, -std::numeric_limits<double>::infinity());
+    b.correlation.assign(p, std::vector<double>(p, std::nan("")));
+    for (int a = 0; a < p; ++a)
+      for (const std::vector<double>& v : b.values) {
+        b.mean[a] += v[free[a]] / nb;
+        b.min[a] = std::min(b.min[a], v[free[a]]);
+        b.max[a] = std::max(b.max[a], v[free[a]]);
+      }
+    if (nb >= 2) {
+      std::vector<std::vector<double>> cov(p, std::vector<double>(p, 0.0));
+      for (int a = 0; a < p; ++a)
+        for (int c = 0; c < p; ++c)
+          for (const std::vector<double>& v : b.values)
+            cov[a][c] += (v[free[a]] - b.mean[a]) * (v[free[c]] - b.mean[c]) / (nb - 1);
+      for (int a = 0; a < p; ++a) b.std_error[a] = std::sqrt(cov[a][a]);
+      for (int a = 0; a < p; ++a)
+        for (int c = 0; c < p; ++c)
+          b.correlation[a][c] = cov[a][c] / std::sqrt(cov[a][a] * cov[c][c]);
+    }
+    b.simulations = forces.runs() - out.simulations;
+    b.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
+  }
   return out;
 }
 

@@ -32,13 +32,47 @@ namespace stitchsim::calibration {
 // Procedure: (1) a coarse scan over the free parameters (scan_points values each, between the
 // bounds, all combinations, run in parallel), (2) Ceres (Levenberg-Marquardt, bounds) from the
 // best scan point, (3) slices of the cost along each free parameter through the solution (the
-// others held at their fitted values: a slice, not a re-optimised profile), (4) the noise probe.
+// others held at their fitted values: a slice, not a re-optimised profile), (4) the noise probe,
+// (5) optionally a parametric bootstrap of the whole estimator (below).
+//
+// Why a bootstrap. The covariance standard errors of (2) assume a residual that is smooth in the
+// parameters with independent noise of equal variance. A deletion residual is not smooth: it
+// jumps whenever one element more or fewer is deleted at a depth, so the cost near the minimum
+// is a smooth bowl plus a rough, deterministic jitter of several per cent, and
+// Levenberg-Marquardt stops in whichever dent of it the scan start and the noise lead to. The
+// covariance sees only the bowl's curvature, not where in the jitter the fit ends (measured on
+// the full synthetic round trip: eps_D 1.280 +- 0.0035 against the truth 1.3). The parametric
+// bootstrap repeats the estimator on curves the fitted model would produce: B curves
+// F_sim(p_hat) + e_b, e_b independent Gaussian with the fit's residual standard deviation (so
+// the jitter of F_sim enters both the curves and their refits), each refitted exactly as the
+// data were (scan costs recomputed from the scan's stored forces, best scan point, the same
+// Ceres settings); the standard deviation of the refitted parameters is the standard error that
+// includes where the fit ends. It inherits the noise model's assumption (independent Gaussian
+// residuals), which a smoothed or reconstructed curve does not meet. Simulations are memoised
+// by parameter vector over the whole procedure (refits from the same scan point share their
+// first evaluations), and the replicates run in parallel, one simulation each at a time.
 struct DamageFitOptions {
   std::vector<FitParameter> parameters;  // DefaultDamageParameters() then the user's changes
   int scan_points = 4;
   int slice_points = 7;
   int threads = 2;
+  int bootstrap = 0;                 // replicates (0: none); >= 2 for a standard deviation
+  unsigned long bootstrap_seed = 1;  // std::mt19937_64, draws in replicate order
   std::function<void(const std::string&)> progress;
+};
+
+// The bootstrap of the damage fit (empty when DamageFitOptions::bootstrap = 0).
+struct DamageBootstrap {
+  int requested = 0;
+  unsigned long seed = 0;
+  double noise_sd = 0.0;                         // of the synthetic curves: the fit's sigma [N]
+  std::vector<std::vector<double>> values;       // full parameter vector of each converged refit
+  std::vector<std::string> failures;             // one message per refit that did not converge
+  std::vector<double> mean, std_error;           // per free parameter (fit.free order)
+  std::vector<double> min, max;                  // per free parameter
+  std::vector<std::vector<double>> correlation;  // between the free parameters
+  int simulations = 0;  // run for the bootstrap (memoised ones not counted)
+  double wall_s = 0.0;
 };
 
 std::vector<FitParameter> DefaultDamageParameters(const NeedleSimParameters& scene);
@@ -57,8 +91,9 @@ struct DamageFitResult {
   // tiny delta (1e-3 of each step, first free parameter), against the same over the
   // finite-difference step [N].
   double noise_rms = 0.0, step_change_rms = 0.0;
-  int simulations = 0;
-  double wall_s = 0.0;
+  DamageBootstrap bootstrap;
+  int simulations = 0;  // of (1)-(4); the bootstrap's are counted in bootstrap.simulations
+  double wall_s = 0.0;  // of (1)-(4)
 };
 
 // The force at the data's displacements for a parameter set (NeedleSimulation::Run's force in

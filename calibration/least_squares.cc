@@ -172,6 +172,19 @@ FitResult SolveLeastSquares(const LeastSquaresProblem& problem,
   out.rms = std::sqrt(ss / n);
   out.sigma = std::sqrt(ss / (n - p));
 
+  for (int k = 0; k < m; ++k) {
+    FitParameter& q = parameters[k];
+    q.value = x[k];
+    q.std_error = std::nan("");
+    q.at_bound = !q.held && (x[k] <= q.lower || x[k] >= q.upper);
+  }
+  out.evaluations = count;
+  if (!problem.covariance) {
+    out.parameters = std::move(parameters);
+    out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  }
+
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;
   ceres::Covariance cov(co);
@@ -195,15 +208,8 @@ FitResult SolveLeastSquares(const LeastSquaresProblem& problem,
   out.correlation.assign(p, std::vector<double>(p));
   for (int i = 0; i < p; ++i)
     for (int j = 0; j < p; ++j) out.correlation[i][j] = c[i][j] / std::sqrt(c[i][i] * c[j][j]);
-  for (int k = 0; k < m; ++k) {
-    FitParameter& q = parameters[k];
-    q.value = x[k];
-    q.std_error = std::nan("");
-    q.at_bound = !q.held && (x[k] <= q.lower || x[k] >= q.upper);
-  }
   for (int i = 0; i < p; ++i) parameters[out.free[i]].std_error = out.sigma * std::sqrt(c[i][i]);
   out.parameters = std::move(parameters);
-  out.evaluations = count;
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

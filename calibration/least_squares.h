@@ -28,6 +28,10 @@ struct LeastSquaresProblem {
   // 1e-8 suit smooth residuals; a simulation residual needs looser ones, see damage_fit.h).
   double function_tolerance = 1e-6;
   double parameter_tolerance = 1e-8;
+  // false: no covariance (standard errors NaN, correlation empty), for refits whose spread is
+  // measured otherwise (the damage fit's bootstrap replicates); a rank-deficient Jacobian is
+  // then not an error.
+  bool covariance = true;
   // Called after each residual evaluation with the running count and the cost (progress).
   std::function<void(int evaluations, double cost)> progress;
   std::string what;  // for messages: "sharp needle law", "damage parameters"

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "core/error.h"
@@ -74,6 +75,70 @@ TEST(DamageFit, RecoversTheParametersOfASmoothModelWithinTwoStandardErrors) {
   EXPECT_NEAR(r.noise_rms / r.step_change_rms, 1e-3, 1e-6);
   EXPECT_EQ(r.fitted_force.size(), data.force.size());
   EXPECT_GT(r.simulations, 10);
+}
+
+// Oracle of the bootstrap: for a model linear in its parameters (Fake is linear in eps_D and
+// log10 G_f) the refits to F(p_hat) + e_b, e_b ~ N(0, sigma^2), are p_hat + (J^T J)^-1 J^T e_b
+// exactly, whose covariance is sigma^2 (J^T J)^-1: the covariance standard errors. With B = 200
+// replicates the sample standard deviation has a relative sampling error of 1 / sqrt(2 (B - 1)) =
+// 5 %; tolerance 20 % (4 of those); the correlation's sampling error is (1 - rho^2) / sqrt(B),
+// tolerance 4 of it. The mean of the refits is not p_hat exactly: each refit starts at the same
+// scan point and Ceres stops on the function tolerance (1e-2 of the cost) without taking the last
+// step, which leaves the same offset in every refit (measured: 0.27 standard errors in both
+// parameters, constant to 1 %); the bound of that offset is the cost excess 1e-2 cost = 0.5
+// sigma^2 (n - p) 1e-2 over the minimum, i.e. sqrt(1e-2 (n - p)) = 0.53 standard errors per
+// parameter (n = 30, p = 2), plus the mean's sampling error (4 / sqrt(B) = 0.28 of them).
+TEST(DamageFit, BootstrapOfALinearModelReproducesTheCovarianceErrors) {
+  NeedleSimParameters truth;
+  truth.initiation_strain = 1.6;
+  truth.fracture_energy = 20.0;
+  const ForceCurve data = FakeData(truth, 0.2, 5);
+  const std::vector<double> d = data.displacement;
+  DamageFitOptions o = Options();
+  o.bootstrap = 200;
+  o.bootstrap_seed = 11;
+  const DamageFitResult r =
+      FitDamage([&](const NeedleSimParameters& p) { return Fake(p, d); }, data, o);
+  const DamageBootstrap& b = r.bootstrap;
+  ASSERT_EQ(b.values.size(), 200u);
+  EXPECT_TRUE(b.failures.empty());
+  EXPECT_DOUBLE_EQ(b.noise_sd, r.fit.sigma);
+  ASSERT_EQ(b.std_error.size(), 2u);
+  for (int a = 0; a < 2; ++a) {
+    const double cov_se = r.fit.parameters[r.fit.free[a]].std_error;
+    std::printf("%s: bootstrap standard error %.4g, covariance %.4g (ratio %.3f)\n",
+                r.fit.parameters[r.fit.free[a]].name.c_str(), b.std_error[a], cov_se,
+                b.std_error[a] / cov_se);
+    EXPECT_NEAR(b.std_error[a] / cov_se, 1.0, 0.20) << r.fit.parameters[r.fit.free[a]].name;
+    // The refits scatter about the fitted value (the bootstrap's truth), offset by at most the
+    // stopping bound (above).
+    EXPECT_NEAR(b.mean[a], r.fit.parameters[r.fit.free[a]].value,
+                (std::sqrt(1e-2 * 28.0) + 4.0 / std::sqrt(200.0)) * cov_se);
+    EXPECT_LE(b.min[a], b.mean[a]);
+    EXPECT_GE(b.max[a], b.mean[a]);
+  }
+  const double rho = r.fit.correlation[0][1];
+  EXPECT_NEAR(b.correlation[0][1], rho, 4.0 * (1.0 - rho * rho) / std::sqrt(200.0));
+  EXPECT_GT(b.simulations, 0);
+  // The same seed gives the same replicates (the draws are made in replicate order, before the
+  // parallel refits).
+  o.bootstrap = 4;
+  const DamageFitResult r1 =
+      FitDamage([&](const NeedleSimParameters& p) { return Fake(p, d); }, data, o);
+  o.threads = 1;
+  const DamageFitResult r2 =
+      FitDamage([&](const NeedleSimParameters& p) { return Fake(p, d); }, data, o);
+  EXPECT_EQ(r1.bootstrap.values, r2.bootstrap.values);
+}
+
+TEST(DamageFit, ABootstrapOfOneReplicateIsRefused) {
+  NeedleSimParameters truth;
+  const ForceCurve data = FakeData(truth, 0.2, 5);
+  const std::vector<double> d = data.displacement;
+  DamageFitOptions o = Options();
+  o.bootstrap = 1;
+  EXPECT_THAT([&] { FitDamage([&](const NeedleSimParameters& p) { return Fake(p, d); }, data, o); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("bootstrap replicates 1")));
 }
 
 TEST(DamageFit, AParameterTheForceDoesNotDependOnIsReportedNotIdentifiable) {

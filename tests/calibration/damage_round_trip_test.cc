@@ -83,6 +83,7 @@ TEST(DamageRoundTrip, ParametersComeBackWithinTwoStandardErrors) {
   o.scan_points = 4;
   o.slice_points = 5;
   o.threads = 2;
+  o.bootstrap = 10;  // the report's default
   const DamageFitResult r = FitDamage(sim, data, o);
   const FitParameter& eps = r.fit.parameters[0];
   std::printf(
@@ -91,8 +92,16 @@ TEST(DamageRoundTrip, ParametersComeBackWithinTwoStandardErrors) {
       "%.3g N vs %.3g N over the step\n",
       eps.value, eps.std_error, truth.initiation_strain, r.fit.iterations, r.simulations, r.wall_s,
       r.noise_rms, r.step_change_rms);
+  std::printf("bootstrap: eps_D standard error %.4f (%zu of 10 refits), %d simulations, %.1f s\n",
+              r.bootstrap.std_error[0], r.bootstrap.values.size(), r.bootstrap.simulations,
+              r.bootstrap.wall_s);
+  // Both reported errors: the covariance one (smooth-residual approximation) and the bootstrap
+  // one (which includes the deletion jitter, damage_fit.h).
   EXPECT_LT(std::abs(eps.value - truth.initiation_strain), 2.0 * eps.std_error)
       << "eps_D " << eps.value << " +- " << eps.std_error;
+  ASSERT_EQ(r.bootstrap.values.size(), 10u);
+  EXPECT_LT(std::abs(eps.value - truth.initiation_strain), 2.0 * r.bootstrap.std_error[0])
+      << "eps_D " << eps.value << " +- " << r.bootstrap.std_error[0] << " (bootstrap)";
   EXPECT_GT(eps.std_error, 0.0);
   EXPECT_LT(eps.std_error, 0.2);  // the curve does determine eps_D
   EXPECT_EQ(r.fit.free.size(), 1u);
