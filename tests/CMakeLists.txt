@@ -92,7 +92,11 @@ stitchsim_add_test(implicit_test
 add_test(NAME verify.implicit COMMAND stitchsim verify --case implicit)
 add_test(NAME verify.implicit_ida COMMAND stitchsim verify --case implicit_ida)
 add_test(NAME verify.implicit_bundle COMMAND stitchsim verify --case implicit_bundle)
+add_test(NAME verify.implicit_locking COMMAND stitchsim verify --case implicit_locking)
+add_test(NAME verify.implicit_needle COMMAND stitchsim verify --case implicit_needle)
 set_tests_properties(verify.implicit verify.implicit_ida verify.implicit_bundle
+  verify.implicit_locking
+  verify.implicit_needle
   PROPERTIES LABELS verification)
 
 stitchsim_add_test(calibration_test

@@ -42,6 +42,10 @@ target_sources(stitchsim_verification PRIVATE
   cases/implicit.cc
   cases/implicit_bundle.cc
   cases/implicit_ida.cc
+  cases/implicit_locking.cc
+  cases/locking_scene.cc
+  cases/implicit_needle.cc
+  cases/needle_scene.cc
   implicit/ida_quasistatic.cc
   implicit/kinsol_static.cc
   implicit/scenes.cc

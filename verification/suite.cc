@@ -43,6 +43,12 @@ const std::vector<VerificationCase>& DefaultSuite() {
       {"implicit_bundle",
        "IDA quasi-static twin of the 7-fibre die bundle (fibre-fibre contact), mu = 0.3",
        cases::RunImplicitBundle},
+      {"implicit_locking",
+       "IDA quasi-static twin of the locking case: yarn over a sharp edge, mu = 0.3",
+       cases::RunImplicitLocking},
+      {"implicit_needle",
+       "IDA quasi-static twin of the blunt needle into Rohacell 71 RIST, with element deletion",
+       cases::RunImplicitNeedle},
   };
   return suite;
 }

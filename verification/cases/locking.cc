@@ -19,8 +19,13 @@
 //    worst, segment contact at 0.67 mm elements over the 0.02 mm fillet).
 //  - node variant (a node sphere on the edge at a time): its mean ratio against the polygon
 //    capstan (verification/oracles/capstan.h: kinks beta = 2 asin(a / 2R), R = rho + r_f) at
-//    a = 0.2 and 0.1 mm, tolerance the oracle's phase-averaging bound c3 beta^3 plus the
-//    quasi-static 2e-4.
+//    a = 0.2 and 0.1 mm, tolerance the oracle's phase-averaging bound c3 beta^3 plus 2e-4,
+//    written as the quasi-static error; the IDA twin (cases/implicit_locking.cc) since showed
+//    that error to be ~2e-6, and that the 2e-4 in fact covers a gap between the discrete model
+//    and the oracle that neither solver closes (the model realises 0.86-0.87 of the polygon's
+//    excess over exp(mu alpha) at both element lengths, 4.5e-5 beyond c3 beta^3 at a = 0.1 mm;
+//    not the oracle's algebra, not the penalty's penetration): cause not found, an open finding
+//    (README, "Implicit twins").
 //  - segment variant (capsules): its mean ratio falls below exp(mu alpha) by a second-order
 //    amount (1.0 % at a / R = 0.33, 0.24 % at 0.17; a likely cause, not confirmed: several
 //    samples of one straight chord touch the edge at once with normals tilted from the chord's
@@ -36,125 +41,23 @@
 // removes the node spheres' waviness (0.13 mm dips between nodes against 7 um between samples)
 // but not the polygon, so the remedy is elements shorter than the edge radius plus the fibre
 // radius, or a rounded needle profile, as the thesis concluded.
+// The scene, the dashpot and the explicit run are in cases/locking_scene.{h,cc}, shared with the
+// IDA twin cases/implicit_locking.cc (whose header reports what the twin found: this run's
+// quasi-static error in the ratio is ~2e-6 at 0.1 m/s; see the node rows above).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <memory>
+#include <utility>
 
-#include "core/explicit_solver.h"
-#include "core/operator.h"
-#include "verification/cases/capstan.h"
 #include "verification/cases/cases.h"
-#include "verification/cases/common.h"
+#include "verification/cases/locking_scene.h"
 #include "verification/oracles/capstan.h"
 
 namespace stitchsim::cases {
 
-namespace {
-
-constexpr double kMu = 0.3;
-constexpr double kFeedTension = 1.0;  // [N]
-constexpr double kSpeed = 0.1;        // [m/s]
-constexpr double kPasses = 8.0;       // elements pulled over the edge
-constexpr double kE = 3e9, kRho = 1153.0;
-
-// A dashpot from the feed end to the ground along the lead-in (x): force -c v_x, c = half the
-// yarn's axial impedance rho c A (reflection coefficient 1/3; the full impedance would put the
-// end node's explicit damping term c dt / m at 2 x the Courant number, past its limit of 2).
-// Its dissipation goes to E_VD with the velocity v_(n-1/2) the forces see (first order in dt,
-// well inside the stability guard's 5 %).
-class FeedDashpot : public ForceContributor {
- public:
-  FeedDashpot(int node, double c) : node_(node), c_(c) {}
-  double AddForces(double t, Model& m) override {
-    const double v = m.nodes.v[0][node_];
-    m.nodes.f[0][node_] -= c_ * v;
-    if (last_t_ >= 0.0) viscous_ += c_ * v * v * (t - last_t_);
-    last_t_ = t;
-    return 0.0;
-  }
-  double ViscousEnergy() const override { return viscous_; }
-  std::string name() const override { return "feed dashpot"; }
-
- private:
-  int node_;
-  double c_;
-  double viscous_ = 0.0;
-  double last_t_ = -1.0;
-};
-
-struct EdgeRun {
-  double ratio = 0.0;         // mean T_out / mean T_in
-  double oscillation = 0.0;   // (max - min) / mean of T_out, smoothed
-  double slowest_feed = 0.0;  // smallest smoothed feed speed / pull speed
-  bool completed = false;
-  double wall = 0.0;
-};
-
-EdgeRun RunEdge(double a, double edge_radius, ContactSpec::Variant variant) {
-  DieSetup d;
-  d.mu = kMu;
-  d.die_radius = edge_radius;
-  d.element_length = a;
-  d.variant = variant;
-  d.feed_tension = kFeedTension;
-  d.pull_distance = kPasses * a;
-  d.constant_speed = true;
-  d.pull_time = d.pull_distance / kSpeed;
-  d.lead_out = 2e-3;
-  const double wrap = (edge_radius + d.fibre_radius) * d.alpha;
-  d.elements = static_cast<int>(std::ceil((2.0 * d.lead_out + d.pull_distance + wrap) / a));
-  DieGeometry g;
-  SceneSpec s = DieScene(d, &g);
-  s.solver.output_interval = 1e-300;  // every step
-  Model m = BuildModel(s);
-  const int feed = m.NodeSet("yarn.start")[0];
-  const double area = M_PI * d.fibre_radius * d.fibre_radius;
-  m.contributors.push_back(
-      std::make_unique<FeedDashpot>(feed, 0.5 * kRho * std::sqrt(kE / kRho) * area));
-  ExplicitSolver solver(m, s.solver);
-  std::vector<double> time, t_out, v_feed;
-  double t_in = 0.0;
-  solver.AddObserver([&](const StepInfo& i) {
-    if (i.time < 0.25 * d.pull_time) return;
-    const std::vector<double> N = m.trusses[0].AxialForces(m.nodes);
-    time.push_back(i.time);
-    t_out.push_back(N.back());
-    v_feed.push_back((*i.velocity)[0][feed]);
-    t_in += N.front();
-  });
-  Stopwatch w;
-  const RunResult r = solver.Run();
-  EdgeRun out;
-  out.wall = w.Seconds();
-  out.completed = r.status == RunStatus::kCompleted && time.size() > 1;
-  if (!out.completed) return out;
-  // Moving average of T_out over a tenth of the passing time; its extremes.
-  const double window = 0.1 * a / kSpeed;
-  double sum = 0.0, wsum = 0.0, lo = INFINITY, hi = -INFINITY, vsum = 0.0;
-  out.slowest_feed = INFINITY;
-  std::size_t j = 0;
-  for (std::size_t k = 0; k < time.size(); ++k) {
-    sum += t_out[k];
-    wsum += t_out[k];
-    vsum += v_feed[k];
-    while (time[k] - time[j] > window) {
-      wsum -= t_out[j];
-      vsum -= v_feed[j++];
-    }
-    if (time[k] - time.front() < window) continue;
-    const double avg = wsum / static_cast<double>(k - j + 1);
-    lo = std::min(lo, avg);
-    hi = std::max(hi, avg);
-    out.slowest_feed = std::min(out.slowest_feed, vsum / static_cast<double>(k - j + 1) / kSpeed);
-  }
-  const double mean = sum / static_cast<double>(time.size());
-  out.ratio = mean / (t_in / static_cast<double>(time.size()));
-  out.oscillation = (hi - lo) / mean;
-  return out;
-}
-
-}  // namespace
+using locking::EdgeRun;
+using locking::kMu;
+using locking::RunExplicitEdge;
 
 std::vector<CheckRow> RunLocking() {
   const std::string name = "locking";
@@ -166,9 +69,9 @@ std::vector<CheckRow> RunLocking() {
     for (auto variant : {ContactSpec::Variant::kNode, ContactSpec::Variant::kSegment}) {
       const bool node = variant == ContactSpec::Variant::kNode;
       const char* v = node ? "node" : "segment";
-      const EdgeRun thesis = RunEdge(0.67e-3, rho, variant);
-      const EdgeRun coarse = RunEdge(0.2e-3, rho, variant);
-      const EdgeRun fine = RunEdge(0.1e-3, rho, variant);
+      const EdgeRun thesis = RunExplicitEdge(0.67e-3, rho, variant);
+      const EdgeRun coarse = RunExplicitEdge(0.2e-3, rho, variant);
+      const EdgeRun fine = RunExplicitEdge(0.1e-3, rho, variant);
       const double wall = thesis.wall + coarse.wall + fine.wall;
       const bool ok = thesis.completed && coarse.completed && fine.completed;
       double slowest = INFINITY;

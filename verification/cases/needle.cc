@@ -93,6 +93,8 @@
 // need the damage, as the thesis found.
 // CSV: with STITCHSIM_VERIFY_OUT set, needle_blunt.csv and needle_cone.csv (penetration, the
 // smoothed rates and the window-averaged reaction) are written there.
+// The scene is built by verification/cases/needle_scene.h, shared with the implicit twin of the
+// blunt needle (verification/cases/implicit_needle.cc, on a coarser mesh).
 #include "verification/oracles/needle.h"
 
 #include <algorithm>
@@ -110,6 +112,7 @@
 #include "io/material_reader.h"
 #include "verification/cases/cases.h"
 #include "verification/cases/common.h"
+#include "verification/cases/needle_scene.h"
 #include "verification/needle_sim.h"
 #include "verification/suite.h"
 
@@ -119,18 +122,17 @@ namespace {
 
 using Vec = RigidSurface::Vec;
 
+// The scene (verification/cases/needle_scene.h, shared with the implicit twin).
+using needle_scene::kMu;
+using needle_scene::kRadius;
+using needle_scene::kSpeed;
+using needle_scene::kTipLength;
+using needle_scene::NeedleSetup;
+
 const char* const kName = "needle";
-constexpr double kMu = 0.3;
-constexpr double kRadius = 1.5e-3;        // needle radius [m]
-constexpr double kTipLength = 6e-3;       // cone: sharp apex to the body [m]
-constexpr double kBluntFillet = 0.15e-3;  // the face's edge [m] (R / 10)
-constexpr double kSpeed = 5.0;            // [m/s], the thesis's
-constexpr double kRampTime = 20e-6;       // kSpeedRamp start [s]
-constexpr double kGap = 60e-6;            // leading point above the foam at t = 0 [m]
-constexpr double kMassScaling = 2.0;      // density factor: 75 -> 150 kg/m^3
-constexpr double kWindow = 0.5e-3;        // smoothing window of the energy rates [m]
-constexpr double kStep = 0.05e-3;         // spacing of the smoothed rates' centres [m]
-constexpr double kThesisWindow = 1e-3;    // smoothing window on the thesis's scene [m]
+constexpr double kWindow = 0.5e-3;      // smoothing window of the energy rates [m]
+constexpr double kStep = 0.05e-3;       // spacing of the smoothed rates' centres [m]
+constexpr double kThesisWindow = 1e-3;  // smoothing window on the thesis's scene [m]
 
 // The contact of the foam nodes with the needle, wrapped so that its forces can be split node by
 // node: the change of a node's force across the inner AddForces is its contact force, and the
@@ -201,12 +203,6 @@ class SplitContact final : public ForceContributor {
   Split split_;
 };
 
-struct NeedleSetup {
-  NeedleProfile profile;
-  AxisymMeshSpec mesh;
-  double d_end = 0.0;  // penetration of the leading point at the end [m]
-};
-
 // One committed step.
 struct Sample {
   double d = 0.0;                                // penetration [m]
@@ -225,34 +221,21 @@ struct NeedleRun {
   bool completed = false;
 };
 
-NeedleRun RunNeedle(const CrushableFoamParameters& foam_in, const NeedleSetup& c) {
-  CrushableFoamParameters foam = foam_in;
-  foam.density *= kMassScaling;
+NeedleRun RunNeedle(const CrushableFoamParameters& foam, const NeedleSetup& c) {
   Model m;
-  AxisymQuadSettings qs;
-  qs.delete_inverted = foam.damage.has_value();
-  const AxisymMeshSpec& spec = c.mesh;
-  AddAxisymMesh(m, spec, std::make_shared<CrushableFoam>(foam), qs);
-  auto fix = [&](const std::string& set, int dof) { m.Fix(set, dof); };
-  fix(spec.name + ".outer", 0);
-  fix(spec.name + ".outer", 1);
-  fix(spec.name + ".bottom", 1);
-  const double top = spec.z_bottom + spec.height;
-  NeedleProfile p = c.profile;
-  p.tip_y = top + kGap;
-  const double D = 0.5 * kSpeed * kRampTime;  // kSpeedRamp: speed 2 D / t_s after the start
-  auto needle = std::make_shared<NeedleSurface>(
-      "needle", p, Vec{0.0, -D, 0.0}, Amplitude{AmplitudeShape::kSpeedRamp, 0.0, kRampTime});
-  const double lead_y = p.tip == NeedleProfile::Tip::kBlunt ? needle->y_low() : needle->apex_y();
-  SolidNodeContact::Settings cs;
-  cs.friction = kMu;
-  auto contact = std::make_unique<SplitContact>(m, spec.name + ".all", needle, cs);
-  const SplitContact& sc = *contact;
-  m.contributors.push_back(std::move(contact));
-  m.AssembleMass();
+  const SplitContact* split = nullptr;
+  const needle_scene::Scene scene = needle_scene::Build(
+      foam, c, kSpeed, m,
+      [&split](const Model& model, const std::string& set,
+               std::shared_ptr<const NeedleSurface> needle,
+               const SolidNodeContact::Settings& cs) -> std::unique_ptr<ForceContributor> {
+        auto contact = std::make_unique<SplitContact>(model, set, std::move(needle), cs);
+        split = contact.get();
+        return contact;
+      });
+  const SplitContact& sc = *split;
   ExplicitSettings es;
-  // d(t) = top - lead_y + D a(t), a = 2 t / t_s - 1 after the start.
-  es.duration = 0.5 * ((c.d_end + lead_y - top) / D + 1.0) * kRampTime;
+  es.duration = scene.duration;
   es.output_interval = 1e-300;  // every step
   NeedleRun out;
   out.elements = m.axisym[0].num_elements();
@@ -261,7 +244,7 @@ NeedleRun RunNeedle(const CrushableFoamParameters& foam_in, const NeedleSetup& c
     const EnergyLedger& L = *i.ledger;
     const std::vector<double> h = sc.HistoryValues();
     Sample s;
-    s.d = top - lead_y - needle->Offset(i.time)[1];
+    s.d = scene.Penetration(i.time);
     s.W = L.external_work;
     s.FD = L.frictional;
     s.IE = L.internal;
@@ -461,18 +444,6 @@ void PrintSplit(const char* label, const Plateau& p, double a, double b) {
       p.tip_friction, p.crush_min, p.crush_max, p.ke_ie);
 }
 
-AxisymMeshSpec Disc(double height, int nz, double grading_z) {
-  AxisymMeshSpec s;
-  s.name = "disc";
-  s.r_outer = 7.5e-3;
-  s.height = height;
-  s.elements_r = 30;
-  s.elements_z = nz;
-  s.grading_r = 4.0;
-  s.grading_z = grading_z;
-  return s;
-}
-
 // Rows common to both needles over the plateau [a, b].
 void CommonRows(const std::string& who, const NeedleRun& r, const Plateau& p, double a, double b,
                 double wall, std::vector<CheckRow>& rows) {
@@ -505,13 +476,7 @@ std::vector<CheckRow> RunNeedle() {
   const double area = M_PI * kRadius * kRadius;
 
   // 1. Blunt needle.
-  NeedleSetup blunt;
-  blunt.profile.tip = NeedleProfile::Tip::kBlunt;
-  blunt.profile.radius = kRadius;
-  blunt.profile.fillet = kBluntFillet;
-  blunt.profile.length = 20e-3;
-  blunt.mesh = Disc(8e-3, 40, 2.0);
-  blunt.d_end = 4.2e-3;
+  const NeedleSetup blunt = needle_scene::Blunt();
   const double ba = 1.0e-3, bb = 4.0e-3;
   const NeedleRun br = RunNeedle(foam, blunt);
   PrintRun("blunt", br);
@@ -556,7 +521,7 @@ std::vector<CheckRow> RunNeedle() {
   cone.profile.radius = kRadius;
   cone.profile.tip_length = kTipLength;
   cone.profile.length = 30e-3;
-  cone.mesh = Disc(10e-3, 50, 1.5);
+  cone.mesh = needle_scene::Disc(10e-3, 50, 1.5);
   cone.d_end = 9.2e-3;
   const double ca = 6.5e-3, cb = 9.0e-3, cm = 0.5 * (ca + cb);
   const NeedleRun cr = RunNeedle(foam, cone);

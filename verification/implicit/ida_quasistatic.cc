@@ -142,6 +142,29 @@ double Commit(UserData& d, double t, const double* y, const double* yp) {
   return worst;
 }
 
+// Deleted elements over every solid group.
+long DeletedElements(const Model& m) {
+  long n = 0;
+  for (const AxisymQuadGroup& g : m.axisym) n += g.num_deleted();
+  return n;
+}
+
+// The consistent derivative at the committed state y(t) for the element set after the commit
+// (see the header: u' = v, v' = f(t) / m), written into yp; leaves the model as Commit left it
+// (contributors' history restored, nodes.v and nodes.f put back).
+void ConsistentDerivative(UserData& d, double t, const double* y, double* yp) {
+  Nodes& nd = d.model->nodes;
+  const std::array<std::vector<double>, 3> v = nd.v, f = nd.f;
+  EvaluateAt(d, t, y, /*commit=*/false);  // t = t_committed: the step is empty
+  if (d.isolate) d.history->Restore();
+  for (int k = 0; k < d.problem->size(); ++k) {
+    yp[2 * k] = y[2 * k + 1];
+    yp[2 * k + 1] = d.f[k] / d.mass[k];
+  }
+  nd.v = v;
+  nd.f = f;
+}
+
 std::string FlagName(long flag) {
   return implicit_util::FlagName(IDAGetReturnFlagName(flag), flag);
 }
@@ -176,6 +199,8 @@ void CheckSettings(const IdaSettings& s) {
   if (s.max_order < 1 || s.max_order > 5) bad("max_order", s.max_order, "1 .. 5");
   if (!(s.initial_step >= 0.0)) bad("initial_step", s.initial_step, ">= 0 [s] (0 = IDA's)");
   if (!(s.max_step >= 0.0)) bad("max_step", s.max_step, ">= 0 [s] (0 = unlimited)");
+  if (!(s.reinit_initial_step >= 0.0))
+    bad("reinit_initial_step", s.reinit_initial_step, ">= 0 [s] (0 = the last step's)");
   if (s.max_newton_iterations < 1) bad("max_newton_iterations", s.max_newton_iterations, ">= 1");
   if (!(s.newton_convergence_coefficient > 0.0))
     bad("newton_convergence_coefficient", s.newton_convergence_coefficient, "> 0");
@@ -250,6 +275,11 @@ IdaResult SolveIda(Model& model, const IdaSettings& settings,
       throw Error("IDA: " + std::string(call) + " returned " + FlagName(flag) + " (setup, " +
                   where(0.0) + ")" + (data.last_message.empty() ? "" : ": " + data.last_message));
   };
+  auto check_at = [&](int flag, const char* call, double t) {  // a call during the run
+    if (flag < 0)
+      throw Error("IDA: " + std::string(call) + " returned " + FlagName(flag) + " at " + where(t) +
+                  (data.last_message.empty() ? "" : ": " + data.last_message));
+  };
   auto check_ptr = [&](const void* p, const char* call) {
     if (p == nullptr) throw Error("IDA: " + std::string(call) + " returned NULL (setup)");
   };
@@ -322,6 +352,10 @@ IdaResult SolveIda(Model& model, const IdaSettings& settings,
   std::size_t next_stop = 0;
   check(IDASetStopTime(s.ida, stops[next_stop]), "IDASetStopTime");
   double t = 0.0;
+  long deleted = DeletedElements(model);
+  // IDA's counters restart at every IDAReInit (the linear solver's at the next IDASolve): the
+  // totals of the runs before the last one.
+  long jac_before = 0, nni_before = 0, ncfn_before = 0, netf_before = 0;
   for (;;) {
     data.last_message.clear();
     sunrealtype tret = t;
@@ -342,6 +376,28 @@ IdaResult SolveIda(Model& model, const IdaSettings& settings,
     IdaStep step;
     step.t = t;
     step.step = accepted;
+    const long deleted_now = DeletedElements(model);
+    if (settings.reinitialise_at_deletion && deleted_now != deleted && !(t >= settings.time)) {
+      // Elements deleted by this commit: F jumps here, so IDA's BDF history (the divided
+      // differences of y over the last steps) no longer describes the solution. Restart at t
+      // from the accepted (u, v) with y' consistent for the new element set.
+      step.reinitialised = true;
+      ++result.reinitialisations;
+      ConsistentDerivative(data, t, y, yp);
+      long v = 0;
+      check_at(IDAGetNumJacEvals(s.ida, &v), "IDAGetNumJacEvals", t);
+      jac_before += v;
+      check_at(IDAGetNumNonlinSolvIters(s.ida, &v), "IDAGetNumNonlinSolvIters", t);
+      nni_before += v;
+      check_at(IDAGetNumNonlinSolvConvFails(s.ida, &v), "IDAGetNumNonlinSolvConvFails", t);
+      ncfn_before += v;
+      check_at(IDAGetNumErrTestFails(s.ida, &v), "IDAGetNumErrTestFails", t);
+      netf_before += v;
+      check_at(IDAReInit(s.ida, t, s.y, s.yp), "IDAReInit", t);
+      const double h0 = settings.reinit_initial_step > 0.0 ? settings.reinit_initial_step : h_last;
+      if (h0 > 0.0) check_at(IDASetInitStep(s.ida, h0), "IDASetInitStep", t);
+    }
+    deleted = deleted_now;
     step.at_stop_time = flag == IDA_TSTOP_RETURN;
     if (step.at_stop_time && ++next_stop < stops.size())
       check(IDASetStopTime(s.ida, stops[next_stop]), "IDASetStopTime");
@@ -363,6 +419,11 @@ IdaResult SolveIda(Model& model, const IdaSettings& settings,
   check(IDAGetNumNonlinSolvConvFails(s.ida, &result.newton_failures),
         "IDAGetNumNonlinSolvConvFails");
   check(IDAGetNumErrTestFails(s.ida, &result.error_test_failures), "IDAGetNumErrTestFails");
+  result.jacobian_evaluations += jac_before;
+  result.newton_iterations += nni_before;
+  result.newton_failures += ncfn_before;
+  result.error_test_failures += netf_before;
+  result.deleted_elements = DeletedElements(model);
   check(IDAGetLastOrder(s.ida, &result.last_order), "IDAGetLastOrder");
   result.last_step = h_last;
   result.reactions = problem.Reactions();

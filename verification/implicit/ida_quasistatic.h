@@ -56,6 +56,25 @@ namespace stitchsim {
 // of the incremental (return-mapping) problem with IDA's step sequence. Contributors of another
 // type are refused (Error): their history cannot be copied.
 //
+// Element deletion (AxisymQuadGroup: damage at D = 1, or an inverted element with
+// delete_inverted) happens only in the commit of step 3, never in a trial evaluation: the step
+// t_n -> t_n+1 is solved and accepted with the element present, and the commit removes it. F is
+// then discontinuous at t_n+1 (the element's hourglass and bulk-viscosity forces, and any stress
+// it still carries, vanish), so IDA's BDF history (the divided differences of y over the last
+// steps, from which it predicts y and estimates its local error) belongs to another residual.
+// So after every accepted step whose commit changed the number of deleted elements (over all
+// solid groups) and that is not the last, SolveIda restarts IDA there (IDAReInit at t_n+1, order
+// 1 again), with y as accepted and the consistent derivative for the new element set: u' = v,
+// v' = f(t_n+1, u, v) / m, f evaluated as a trial (commit = false) at the committed state, with
+// the new element set (an empty step: the solids' rates and the contacts' step are zero, so
+// their rate terms, bulk viscosity and contact damping, do not enter v'). The first step after
+// the restart is reinit_initial_step, or by default the last accepted step's size (IDA's own
+// first-step estimate from ||u'|| would start orders of magnitude smaller and climb back by
+// doublings at every deletion); IDA shortens it if the Newton iteration or the error test
+// fails. Counted in IdaResult::reinitialisations (and flagged on IdaStep); IDA's own counters,
+// which IDAReInit resets, are summed over the restarts. The explicit stepper needs nothing of
+// the kind: it has no history of past steps beyond the state.
+//
 // Tolerances: IDA's local error test, weighted RMS over u with weights 1 / (rtol |u_i| + atol_u)
 // (atol_u [m]); the Newton iteration of each step converges to 0.33 of that (IDA's default
 // epsNewt). By default v is left out of the error test (IDASetId + IDASetSuppressAlg): the
@@ -76,7 +95,13 @@ struct IdaSettings {
   int max_order = 2;          // BDF order 1..5 (see above)
   double initial_step = 0.0;  // [s]; 0 = IDA's estimate
   double max_step = 0.0;      // [s]; 0 = unlimited
-  long max_steps = 100000;    // accepted steps before the run is an error
+  // The first step after a reinitialisation at an element deletion (see above) [s]; 0 = the
+  // last accepted step's size.
+  double reinit_initial_step = 0.0;
+  // false: no reinitialisation at deletions (IDA carries its BDF history across the jump in F);
+  // kept to measure what the restart buys.
+  bool reinitialise_at_deletion = true;
+  long max_steps = 100000;  // accepted steps before the run is an error
   // Newton iterations per step attempt before IDA calls it a convergence failure and retries a
   // shorter step (IDASetMaxNonlinIters; IDA's default 4).
   int max_newton_iterations = 4;
@@ -105,6 +130,7 @@ struct IdaStep {
   double t = 0.0;                 // accepted time [s]
   long step = 0;                  // accepted steps so far
   bool at_stop_time = false;      // t is one of the settings' stop_times (or the end)
+  bool reinitialised = false;     // this step's commit deleted elements: IDA restarts at t
   std::vector<double> reactions;  // -f per model.constraints entry at t [N] (quasi-static)
 };
 
@@ -115,6 +141,8 @@ struct IdaResult {
   long newton_iterations = 0;
   long newton_failures = 0;  // nonlinear convergence failures (step retried smaller)
   long error_test_failures = 0;
+  long reinitialisations = 0;  // IDAReInit after a step that deleted elements (see above)
+  long deleted_elements = 0;   // over all solid groups at the end (those deleted before t = 0 too)
   int last_order = 0;
   double last_step = 0.0;                         // [s]
   double residual = 0.0;                          // max |m v' - f| at the last accepted state [N]

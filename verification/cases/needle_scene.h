@@ -1,0 +1,71 @@
+#ifndef STITCHSIM_VERIFICATION_CASES_NEEDLE_SCENE_H_
+#define STITCHSIM_VERIFICATION_CASES_NEEDLE_SCENE_H_
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "core/axisym_mesh.h"
+#include "core/crushable_foam.h"
+#include "core/model.h"
+#include "core/needle_surface.h"
+#include "core/solid_contact.h"
+
+// The discrete model of the needle case (verification/cases/needle.cc, whose header states the
+// scene and the reasons for its choices), shared by that case and by its implicit twin
+// (verification/cases/implicit_needle.cc), so that both solve the same model.
+namespace stitchsim::cases::needle_scene {
+
+constexpr double kMu = 0.3;
+constexpr double kRadius = 1.5e-3;        // needle radius [m]
+constexpr double kTipLength = 6e-3;       // cone: sharp apex to the body [m]
+constexpr double kBluntFillet = 0.15e-3;  // the blunt face's edge [m] (R / 10)
+constexpr double kSpeed = 5.0;            // [m/s], the thesis's
+constexpr double kRampTime = 20e-6;       // kSpeedRamp start at kSpeed [s]
+constexpr double kGap = 60e-6;            // leading point above the foam at t = 0 [m]
+constexpr double kMassScaling = 2.0;      // density factor: 75 -> 150 kg/m^3
+
+struct NeedleSetup {
+  NeedleProfile profile;
+  AxisymMeshSpec mesh;
+  double d_end = 0.0;  // penetration of the leading point at the end [m]
+};
+
+// The case's disc "disc": radius 7.5 mm, elements_r radially graded 4 towards the axis, nz
+// axially graded grading_z towards the top.
+AxisymMeshSpec Disc(double height, int nz, double grading_z, int elements_r = 30);
+
+// The case's blunt needle (fillet R / 10, body 20 mm) into the 30 x 40 disc of height 8 mm
+// graded 2, to d = 4.2 mm.
+NeedleSetup Blunt();
+
+// Makes the contact of the foam nodes (node_set) with the needle; the default is a plain
+// SolidNodeContact (needle.cc wraps it to split its forces node by node).
+using ContactFactory = std::function<std::unique_ptr<ForceContributor>(
+    const Model&, const std::string& node_set, std::shared_ptr<const NeedleSurface>,
+    const SolidNodeContact::Settings&)>;
+
+struct Scene {
+  std::shared_ptr<const NeedleSurface> needle;
+  double top = 0.0;        // z of the disc's top [m]
+  double lead_y = 0.0;     // the leading point (blunt face or sharp apex) at t = 0 [m]
+  double start = 0.0;      // distance covered by the kSpeedRamp start, 0.5 speed t_s [m]
+  double ramp_time = 0.0;  // t_s [s]
+  double duration = 0.0;   // to setup.d_end [s]
+  // Penetration d of the leading point below the top at time t [m].
+  double Penetration(double t) const { return top - lead_y - needle->Offset(t)[1]; }
+  // The time at which d reaches d (after the start: d(t) = top - lead_y + start (2 t / t_s - 1)).
+  double TimeAt(double d) const { return 0.5 * ((d + lead_y - top) / start + 1.0) * ramp_time; }
+};
+
+// Builds the needle case's model into the empty m: the foam with its density x kMassScaling
+// (elements deleted inverted when it has damage), outer surface fixed, bottom supported, the
+// needle kGap above the top driven down at `speed` after a kSpeedRamp start over
+// kRampTime kSpeed / speed (the start covers the same 50 um at every speed, so the path in d is
+// the same), contact on every foam node with friction kMu, and the mass assembled.
+Scene Build(const CrushableFoamParameters& foam, const NeedleSetup& setup, double speed, Model& m,
+            const ContactFactory& contact = {});
+
+}  // namespace stitchsim::cases::needle_scene
+
+#endif  // STITCHSIM_VERIFICATION_CASES_NEEDLE_SCENE_H_
