@@ -219,6 +219,7 @@ RunResult ExplicitSolver::Run() {
   using Clock = std::chrono::steady_clock;
   const auto wall_start = Clock::now();
   RunResult r;
+  double max_abs_balance_error = 0.0;  // [J]
   Nodes& n = model_.nodes;
   if (n.size() == 0) throw Error("the model has no nodes");
   for (std::size_t i = 0; i < n.size(); ++i)
@@ -309,7 +310,7 @@ RunResult ExplicitSolver::Run() {
     L.largest = std::max({L.largest, std::abs(L.internal), L.kinetic, std::abs(L.viscous),
                           std::abs(L.frictional), std::abs(L.contact), std::abs(L.artificial),
                           std::abs(L.external_work)});
-    r.max_relative_error = std::max(r.max_relative_error, L.relative_error());
+    max_abs_balance_error = std::max(max_abs_balance_error, std::abs(L.balance_error));
     if (t >= 0.5 * t_end && L.internal > 0.0)
       r.kinetic_over_internal_late = std::max(r.kinetic_over_internal_late, L.kinetic / L.internal);
 
@@ -404,6 +405,10 @@ RunResult ExplicitSolver::Run() {
   r.steps = step;
   r.end_time = t;
   r.ledger = L;
+  // Against the largest energy of the whole run, not of the run so far: a step's error over the
+  // energies reached by then reads large in the first steps of a contact or a ramp (measured:
+  // 44 % at the first touch of a needle run, 5e-10 J over 1e-9 J), which says nothing of the run.
+  r.max_relative_error = L.largest > 0.0 ? max_abs_balance_error / L.largest : 0.0;
   r.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
   return r;
 }

@@ -62,10 +62,12 @@ struct RunResult {
   // Smallest and largest stable increment chosen [s] (a last step shortened to end exactly at
   // the duration is not counted).
   double dt_min = 0.0, dt_max = 0.0;
-  std::string critical_element;     // "<group>[<element>]" with the smallest dt_e
-  double critical_dt = 0.0;         // its dt_e [s]
-  EnergyLedger ledger;              // at end_time
-  double max_relative_error = 0.0;  // largest |balance error| / largest energy over the run
+  std::string critical_element;  // "<group>[<element>]" with the smallest dt_e
+  double critical_dt = 0.0;      // its dt_e [s]
+  EnergyLedger ledger;           // at end_time
+  // Largest |balance error| over the run / the largest energy of the run (the final ledger's
+  // `largest`), so that the first steps' errors on tiny energies do not dominate it.
+  double max_relative_error = 0.0;
   // Largest E_KE / E_I over the second half of the run (the quasi-static check).
   double kinetic_over_internal_late = 0.0;
   double wall_seconds = 0.0;
