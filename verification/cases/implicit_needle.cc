@@ -212,20 +212,9 @@ Curve RunIda(const CrushableFoamParameters& foam, const ns::NeedleSetup& setup, 
   return out;
 }
 
-// A column at penetration d, linear between the samples around it.
-template <typename F>
-double At(const std::vector<Sample>& s, double d, F f) {
-  auto it =
-      std::lower_bound(s.begin(), s.end(), d, [](const Sample& a, double x) { return a.d < x; });
-  if (it == s.begin()) return f(*it);
-  if (it == s.end()) return f(s.back());
-  const Sample &b = *it, &a = *(it - 1);
-  return f(a) + (d - a.d) / (b.d - a.d) * (f(b) - f(a));
-}
-
 double Rate(const std::vector<Sample>& s, double a, double b, double Sample::*m) {
-  return (At(s, b, [m](const Sample& x) { return x.*m; }) -
-          At(s, a, [m](const Sample& x) { return x.*m; })) /
+  return (needle_scene::AtPenetration(s, b, [m](const Sample& x) { return x.*m; }) -
+          needle_scene::AtPenetration(s, a, [m](const Sample& x) { return x.*m; })) /
          (b - a);
 }
 
@@ -281,10 +270,10 @@ Plateau Analyse(const Curve& c, double a, double b) {
 
 double WorkAt(const Curve& c, double d) {
   if (!c.completed || c.s.empty() || !(c.first_deletion_d > d)) return NAN;
-  return At(c.s, d, [](const Sample& x) { return x.W; });
+  return needle_scene::AtPenetration(c.s, d, [](const Sample& x) { return x.W; });
 }
 double RateEnergyAt(const Curve& c, double d) {
-  return At(c.s, d, [](const Sample& x) { return x.KE + x.VD; });
+  return needle_scene::AtPenetration(c.s, d, [](const Sample& x) { return x.KE + x.VD; });
 }
 
 }  // namespace

@@ -267,18 +267,6 @@ NeedleRun RunNeedle(const CrushableFoamParameters& foam, const NeedleSetup& c) {
   return out;
 }
 
-// A ledger column at penetration d, linear between the steps around it (d increases strictly
-// after the start, which ends before contact).
-template <typename F>
-double At(const std::vector<Sample>& s, double d, F f) {
-  auto it =
-      std::lower_bound(s.begin(), s.end(), d, [](const Sample& a, double x) { return a.d < x; });
-  if (it == s.begin()) return f(*it);
-  if (it == s.end()) return f(s.back());
-  const Sample &b = *it, &a = *(it - 1);
-  return f(a) + (d - a.d) / (b.d - a.d) * (f(b) - f(a));
-}
-
 // The energy rates dE/dy [N] over [a, b].
 struct Rates {
   double W = 0, FD = 0, IE = 0, KE = 0, VD = 0, AE = 0, C = 0;
@@ -290,8 +278,8 @@ Rates RatesOver(const std::vector<Sample>& s, double a, double b) {
   Rates r;
   const double l = b - a;
   auto rate = [&](double Sample::*m) {
-    return (At(s, b, [m](const Sample& x) { return x.*m; }) -
-            At(s, a, [m](const Sample& x) { return x.*m; })) /
+    return (needle_scene::AtPenetration(s, b, [m](const Sample& x) { return x.*m; }) -
+            needle_scene::AtPenetration(s, a, [m](const Sample& x) { return x.*m; })) /
            l;
   };
   r.W = rate(&Sample::W);

@@ -1,9 +1,11 @@
 #ifndef STITCHSIM_VERIFICATION_CASES_NEEDLE_SCENE_H_
 #define STITCHSIM_VERIFICATION_CASES_NEEDLE_SCENE_H_
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/axisym_mesh.h"
 #include "core/crushable_foam.h"
@@ -65,6 +67,18 @@ struct Scene {
 // the same), contact on every foam node with friction kMu, and the mass assembled.
 Scene Build(const CrushableFoamParameters& foam, const NeedleSetup& setup, double speed, Model& m,
             const ContactFactory& contact = {});
+
+// f of a run's samples (any type with the penetration `d` [m], increasing strictly after the
+// start, which ends before contact) at penetration d, linear between the samples around it;
+// clamped to the first and last.
+template <typename S, typename F>
+double AtPenetration(const std::vector<S>& s, double d, F f) {
+  auto it = std::lower_bound(s.begin(), s.end(), d, [](const S& a, double x) { return a.d < x; });
+  if (it == s.begin()) return f(*it);
+  if (it == s.end()) return f(s.back());
+  const S &b = *it, &a = *(it - 1);
+  return f(a) + (d - a.d) / (b.d - a.d) * (f(b) - f(a));
+}
 
 }  // namespace stitchsim::cases::needle_scene
 
