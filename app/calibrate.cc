@@ -399,9 +399,9 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
         << " N; over the step itself: " << Num(r.step_change_rms)
         << " N. The step is justified when the second is much larger than the first. The "
            "standard errors above assume a smooth residual; this one jumps with the deletion "
-           "pattern, so they understate the uncertainty (the synthetic round trip in the README "
-           "found eps_D 5.6 of them off, 1.5 %): read them as a lower bound; the bootstrap "
-           "below includes the jitter.\n\n"
+           "pattern, so they understate the uncertainty (in the README's synthetic round trip "
+           "eps_D came back 5 of them off, 1.5 bootstrap errors): read them as a lower bound; "
+           "the bootstrap errors below include the jitter.\n\n"
         << BootstrapSection(r, truth, have_truth) << "## Coarse scan (" << r.scan.size()
         << " simulations; the last row is the start)\n\n"
         << "| eps_D | G_f [J/m^2] | mu | cost [N^2] |\n|---|---|---|---|\n";
