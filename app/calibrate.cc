@@ -55,10 +55,11 @@ constexpr const char* kHelp =
     "  over --window-mm (1) at each data point: a coarse scan (--scan values per parameter,\n"
     "  default 4), Ceres with central differences, cost slices; --threads (default: cores)\n"
     "  runs independent simulations in parallel; a progress line per simulation (--quiet).\n"
-    "  --bootstrap B (default 10; 0: none): B refits to curves the fitted model makes plus\n"
-    "  Gaussian noise of the fit's residual deviation (--bootstrap-seed K, default 1): their\n"
-    "  spread is the standard error that includes the deletion jitter (the covariance ones do\n"
-    "  not); --truth N=V,...: known parameters of a synthetic curve, reported against both.\n"
+    "  --bootstrap B (default 0: none; 10 for the README's round trip): B refits to curves the\n"
+    "  fitted model makes plus Gaussian noise of the fit's residual deviation (--bootstrap-seed\n"
+    "  K, default 1): their spread is the standard error that includes the deletion jitter (the\n"
+    "  covariance errors do not: read those as a lower bound); it costs about B / 2 fits.\n"
+    "  --truth N=V,...: known parameters of a synthetic curve, reported against both.\n"
     "--synthesize FILE [--scene S] [--params eps_D=V,log10_G_f_J_m2=V,mu=V] [--d-mm 1:38:1]\n"
     "  [--noise-n SD] [--seed K]: a synthetic curve from the scene at those parameters plus\n"
     "  Gaussian noise [N], its parameters, seed and noise in the file's header.\n"
@@ -266,8 +267,10 @@ std::string BootstrapSection(const calibration::DamageFitResult& r,
   std::ostringstream o;
   o << "## Bootstrap standard errors\n\n";
   if (b.requested == 0) {
-    o << "Not run (--bootstrap 0): only the covariance errors above, which leave out the "
-         "deletion jitter.\n\n";
+    o << "Not run (--bootstrap B not given): only the covariance errors above, which leave out "
+         "the deletion jitter and are a lower bound (3.4 times too small for eps_D in the "
+         "README's synthetic round trip). Rerun with --bootstrap 10 for errors that include it "
+         "(about five times this fit's wall time).\n\n";
     return o.str();
   }
   o << b.requested << " refits (" << b.values.size() << " converged) to curves F_sim(fitted) + "
@@ -347,7 +350,9 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
     if (o.scan_points < 1 || o.scan_points > 20)
       throw UsageError{"--scan: values per parameter, 1 .. 20, got " + v};
   }
-  o.bootstrap = 10;
+  // Off by default: B = 10 costs about five fits (an hour on this machine for the experiment
+  // curve); the report then says that its covariance errors are a lower bound.
+  o.bootstrap = 0;
   if (const std::string v = a.Last("--bootstrap"); !v.empty()) {
     o.bootstrap = static_cast<int>(ParseNumber(v, "--bootstrap"));
     if (o.bootstrap != ParseNumber(v, "--bootstrap") || o.bootstrap == 1 || o.bootstrap < 0 ||

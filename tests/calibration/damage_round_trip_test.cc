@@ -83,7 +83,7 @@ TEST(DamageRoundTrip, ParametersComeBackWithinTwoStandardErrors) {
   o.scan_points = 4;
   o.slice_points = 5;
   o.threads = 2;
-  o.bootstrap = 10;  // the report's default
+  o.bootstrap = 10;  // as the report's round trip (--bootstrap 10)
   const DamageFitResult r = FitDamage(sim, data, o);
   const FitParameter& eps = r.fit.parameters[0];
   std::printf(
