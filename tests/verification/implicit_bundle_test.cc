@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/fibre_contact.h"
 #include "core/scene.h"
+#include "tests/verification/implicit_test_util.h"
 #include "verification/cases/bundle.h"
 #include "verification/implicit/ida_quasistatic.h"
 #include "verification/implicit/kinsol_static.h"
@@ -14,14 +15,7 @@
 namespace stitchsim {
 namespace {
 
-std::string ErrorText(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing_util::ErrorText;
 
 Model BundleModel(double mu) {
   cases::DieSetup d;

@@ -15,6 +15,7 @@
 #include "core/rigid_contact.h"
 #include "core/scene.h"
 #include "io/material_reader.h"
+#include "tests/verification/implicit_test_util.h"
 #include "verification/implicit/ida_quasistatic.h"
 #include "verification/implicit/scenes.h"
 #include "verification/oracles/foam_uniaxial.h"
@@ -25,14 +26,7 @@ namespace {
 
 using implicit::FrictionSpringMass;
 
-std::string ErrorText(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing_util::ErrorText;
 
 // rtol 1e-6 and atol_u 1e-11 m (1e-7 of the 1e-4 m peak displacement), BDF order <= 2: IDA's
 // own error is then ~1e-7 of the displacements (measured 5e-8 at the end, 1575 steps);

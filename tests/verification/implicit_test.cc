@@ -15,6 +15,7 @@
 #include "core/scene.h"
 #include "core/solid_contact.h"
 #include "core/solid_material.h"
+#include "tests/verification/implicit_test_util.h"
 #include "verification/cases/capstan.h"
 #include "verification/implicit/kinsol_static.h"
 #include "verification/implicit/scenes.h"
@@ -32,14 +33,7 @@ Model SmallString(double load, int elements = 10) {
   return BuildModel(implicit::PointLoadedStringScene(s));
 }
 
-std::string ErrorText(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing_util::ErrorText;
 
 TEST(StaticProblem, FreeDofsAndBandOfAFixedFixedChain) {
   Model m = SmallString(1.0);
