@@ -60,11 +60,12 @@
 //  - node a = 0.1 mm: the explicit run with the dashpot (the locking case's run) at 0.8, 0.4,
 //    0.2, 0.1 (the locking case's speed), 0.05 and 0.025 m/s against IDA: ratio, tolerance 1e-4
 //    (the locking case's quasi-static statement: its ratios agree to 1e-4 from 0.1 to 0.01 m/s),
-//    rows at 0.1, 0.05 and 0.025 m/s (measured 1.2e-7, 3.7e-7, 1.3e-6). |explicit / IDA - 1|
+//    rows at 0.1, 0.05 and 0.025 m/s (measured 1.2e-7, 3.7e-7, 1.3e-6 without -march=native;
+//    2.4e-6, 1.9e-6, 9.9e-7 in the release preset: both at IDA's ~3e-6 floor). |explicit / IDA - 1|
 //    must shrink over 0.8 -> 0.4 -> 0.2 m/s (measured 8.4e-5, 1.4e-5, 2.0e-6: the explicit
 //    run's rate error, 6 to 7 times smaller per halving), above IDA's floor (~3e-6); from 0.2 m/s
 //    down it is at that floor, not ordered, so those are shown against the tolerance only.
-//    The locking case's run at 0.1 m/s is thus quasi-static to ~1e-6 in the ratio.
+//    The locking case's run at 0.1 m/s is thus quasi-static to a few 1e-6 in the ratio.
 //  - the same runs' T_in against IDA's T_in + c v (the dashpot's force at the pull speed),
 //    tolerance 5e-5 of T_in: the feed moves slower than the pull end by the strain difference
 //    (ratio - 1) T_in / (E A) = 2.6e-4 (mass flux over the edge), so c v overstates the dashpot's
