@@ -184,9 +184,10 @@ void WriteOutputs(const ParsedArgs& a, const Args& args, const std::string& titl
     std::printf("%-18s %12.6g %12s %s\n", q.name.c_str(), q.value,
                 q.held ? "held" : Num(q.std_error).c_str(), q.at_bound ? "(at a bound)" : "");
   std::printf(
-      "cost %.6g N^2, rms %.4g N, %d points, %d iterations, %d evaluations, %.3g s; report "
-      "%s/calibration.md\n",
-      fit.cost, fit.rms, fit.points, fit.iterations, fit.evaluations, fit.wall_s, dir.c_str());
+      "cost %.6g N^2, rms %.4g N, %d points, %d iterations (%d successful, %d rejected, %d "
+      "line-search steps, %d Jacobians), %d evaluations, %.3g s; report %s/calibration.md\n",
+      fit.cost, fit.rms, fit.points, fit.iterations, fit.successful_steps, fit.unsuccessful_steps,
+      fit.line_search_steps, fit.jacobians, fit.evaluations, fit.wall_s, dir.c_str());
 }
 
 int CalibrateLaw(const ParsedArgs& a, const Args& args) {

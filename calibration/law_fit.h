@@ -29,6 +29,9 @@ struct FitResult {
   int points = 0;
   int iterations = 0;
   int evaluations = 0;  // residual evaluations (for a simulation residual: simulations run)
+  int jacobians = 0;    // Jacobian evaluations Ceres asked for (each 2 x fitted residuals)
+  int successful_steps = 0, unsuccessful_steps = 0;  // Ceres's trust-region steps
+  int line_search_steps = 0;  // of Ceres's projected line search (bounded problems)
   double wall_s = 0.0;
   std::string termination;  // Ceres's message
 };

@@ -21,8 +21,9 @@ namespace {
 // each can be held constant and bounded on its own).
 class Residuals final : public ceres::CostFunction {
  public:
-  Residuals(const LeastSquaresProblem& p, int num_params, std::atomic<int>& count)
-      : p_(p), m_(num_params), count_(count) {
+  Residuals(const LeastSquaresProblem& p, int num_params, std::atomic<int>& count,
+            std::atomic<int>& jacobians)
+      : p_(p), m_(num_params), count_(count), jacobians_(jacobians) {
     set_num_residuals(p.num_residuals);
     for (int k = 0; k < m_; ++k) mutable_parameter_block_sizes()->push_back(1);
   }
@@ -36,6 +37,7 @@ class Residuals final : public ceres::CostFunction {
     const int n = p_.num_residuals;
     for (int i = 0; i < n; ++i) residuals[i] = r[i];
     if (!jacobians) return true;
+    ++jacobians_;
     if (p_.jacobian) {
       std::vector<double> jac;
       p_.jacobian(x, jac);
@@ -106,6 +108,7 @@ class Residuals final : public ceres::CostFunction {
   const LeastSquaresProblem& p_;
   int m_;
   std::atomic<int>& count_;
+  std::atomic<int>& jacobians_;
   mutable std::mutex progress_mutex_;
   mutable std::mutex cache_mutex_;
   mutable std::vector<std::pair<std::vector<double>, std::vector<double>>> cache_;
@@ -133,9 +136,9 @@ FitResult SolveLeastSquares(const LeastSquaresProblem& problem,
 
   std::vector<double> x(m);
   for (int k = 0; k < m; ++k) x[k] = parameters[k].start;
-  std::atomic<int> count{0};
+  std::atomic<int> count{0}, jacobians{0};
   ceres::Problem cp;
-  auto* cost = new Residuals(problem, m, count);
+  auto* cost = new Residuals(problem, m, count, jacobians);
   std::vector<double*> blocks;
   for (int k = 0; k < m; ++k) blocks.push_back(&x[k]);
   cp.AddResidualBlock(cost, nullptr, blocks);
@@ -152,12 +155,23 @@ FitResult SolveLeastSquares(const LeastSquaresProblem& problem,
   opt.max_num_iterations = problem.max_iterations;
   opt.function_tolerance = problem.function_tolerance;
   opt.parameter_tolerance = problem.parameter_tolerance;
+  // With bounds Ceres searches along each trust-region step (a projected Armijo line search).
+  // Its default cubic interpolation asks for the gradient, i.e. the whole Jacobian, at every
+  // trial point, which for a finite-difference residual is 2 x (fitted count) more residual
+  // evaluations per trial, most of them at points that are then rejected. Quadratic
+  // interpolation needs only the trial point's cost (and the gradient at the current point,
+  // which Ceres has); the Jacobian is then evaluated only at accepted points.
+  opt.line_search_interpolation_type = ceres::QUADRATIC;
   opt.logging_type = ceres::SILENT;
   opt.minimizer_progress_to_stdout = false;
   ceres::Solver::Summary summary;
   ceres::Solve(opt, &cp, &summary);
   out.termination = summary.message;
   out.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  out.jacobians = jacobians;
+  out.successful_steps = summary.num_successful_steps;
+  out.unsuccessful_steps = summary.num_unsuccessful_steps;
+  out.line_search_steps = summary.num_line_search_steps;
   if (summary.termination_type != ceres::CONVERGENCE)
     throw Error(problem.what + ": Ceres did not converge after " + std::to_string(out.iterations) +
                 " iterations (" + summary.message + "); final cost " +

@@ -63,8 +63,10 @@ std::string CalibrationMarkdown(const std::string& title, const ReportStamp& sta
      << "- cost 0.5 sum r^2 = " << G(fit.cost) << " N^2, rms residual " << G(fit.rms)
      << " N, residual standard deviation " << G(fit.sigma) << " N (" << fit.points << " points, "
      << fit.free.size() << " fitted)\n"
-     << "- " << fit.iterations << " iterations, " << fit.evaluations << " residual evaluations, "
-     << G(fit.wall_s, 3) << " s; Ceres: " << fit.termination << "\n\n";
+     << "- " << fit.iterations << " iterations (" << fit.successful_steps << " successful, "
+     << fit.unsuccessful_steps << " rejected trust-region steps, " << fit.line_search_steps
+     << " line-search steps, " << fit.jacobians << " Jacobians), " << fit.evaluations
+     << " residual evaluations, " << G(fit.wall_s, 3) << " s; Ceres: " << fit.termination << "\n\n";
   md << extra;
   if (png_error.empty())
     md << "![data and fitted curve](" << png << ")\n\n";

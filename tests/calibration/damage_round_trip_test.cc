@@ -87,11 +87,12 @@ TEST(DamageRoundTrip, ParametersComeBackWithinTwoStandardErrors) {
   const DamageFitResult r = FitDamage(sim, data, o);
   const FitParameter& eps = r.fit.parameters[0];
   std::printf(
-      "round trip: eps_D %.4f +- %.4f (truth %.2f), %d iterations, %d simulations, %.1f s, noise "
+      "round trip: eps_D %.4f +- %.4f (truth %.2f), %d iterations (%d line-search steps, %d "
+      "Jacobians), %d simulations, %.1f s, noise "
       "probe "
       "%.3g N vs %.3g N over the step\n",
-      eps.value, eps.std_error, truth.initiation_strain, r.fit.iterations, r.simulations, r.wall_s,
-      r.noise_rms, r.step_change_rms);
+      eps.value, eps.std_error, truth.initiation_strain, r.fit.iterations, r.fit.line_search_steps,
+      r.fit.jacobians, r.simulations, r.wall_s, r.noise_rms, r.step_change_rms);
   std::printf("bootstrap: eps_D standard error %.4f (%zu of 10 refits), %d simulations, %.1f s\n",
               r.bootstrap.std_error[0], r.bootstrap.values.size(), r.bootstrap.simulations,
               r.bootstrap.wall_s);
