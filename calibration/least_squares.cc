@@ -169,7 +169,8 @@ FitResult SolveLeastSquares(const LeastSquaresProblem& problem,
   out.termination = summary.message;
   out.iterations = static_cast<int>(summary.iterations.size()) - 1;
   out.jacobians = jacobians;
-  out.successful_steps = summary.num_successful_steps;
+  // Ceres counts iteration 0 (the start's evaluation) as a successful step; it is not a step.
+  out.successful_steps = std::max(0, summary.num_successful_steps - 1);
   out.unsuccessful_steps = summary.num_unsuccessful_steps;
   out.line_search_steps = summary.num_line_search_steps;
   if (summary.termination_type != ceres::CONVERGENCE)
