@@ -35,7 +35,7 @@ constexpr const char* kHelp =
     "usage: stitchsim calibrate --data FILE --fit law|damage [--law sharp|blunt]\n"
     "                           [--scene FILE] [--window-mm W] [--threads N] [--scan K] [--quiet]\n"
     "                           [--params N=V,...] [--bootstrap B] [--bootstrap-seed K]\n"
-    "                           [--truth N=V,...]\n"
+    "                           [--truth N=V,...] [--profile]\n"
     "                           [--hold N=V,...] [--free N,...] [--bounds N=LO:HI,...]\n"
     "                           [--radius-mm R] [--tip-mm L] [--thickness-mm H] [--out DIR]\n"
     "Fits a model to a needle force-displacement curve (CSV: '#' provenance lines, then a\n"
@@ -58,8 +58,11 @@ constexpr const char* kHelp =
     "  --bootstrap B (default 0: none; 10 for the README's round trip): B refits to curves the\n"
     "  fitted model makes plus Gaussian noise of the fit's residual deviation (--bootstrap-seed\n"
     "  K, default 1): their spread is the standard error that includes the deletion jitter (the\n"
-    "  covariance errors do not: read those as a lower bound); it costs about B / 2 fits.\n"
-    "  --truth N=V,...: known parameters of a synthetic curve, reported against both.\n"
+    "  covariance errors do not: read those as a lower bound); B = 10 took 3.5 fits' time.\n"
+    "  --profile: for each fitted parameter, refits of the others at the slice's grid values\n"
+    "  (about 7 refits each): the range the data cannot tell apart, and whether a parameter\n"
+    "  is determined, bounded on one side only, or not determined.\n"
+    "  --truth N=V,...: known parameters of a synthetic curve, reported against all of them.\n"
     "--synthesize FILE [--scene S] [--params eps_D=V,log10_G_f_J_m2=V,mu=V] [--d-mm 1:38:1]\n"
     "  [--noise-n SD] [--seed K]: a synthetic curve from the scene at those parameters plus\n"
     "  Gaussian noise [N], its parameters, seed and noise in the file's header.\n"
@@ -260,6 +263,71 @@ int CalibrateLaw(const ParsedArgs& a, const Args& args) {
   return kOk;
 }
 
+// What a profile says of its parameter, in words (damage_fit.h, DamageProfile).
+std::string ProfileVerdict(const calibration::DamageProfile& pr,
+                           const calibration::FitParameter& p) {
+  const std::string range = "within the threshold from " + Num(pr.lo) + " to " + Num(pr.hi) +
+                            ", bracket [" + Num(pr.bracket_lo) + ", " + Num(pr.bracket_hi) + "]";
+  if (pr.at_lower && pr.at_upper) return "NOT DETERMINED (" + range + ": the whole bounds)";
+  if (pr.at_lower)
+    return "only an upper bound, " + p.name + " < " + Num(pr.bracket_hi) + " (" + range + ")";
+  if (pr.at_upper)
+    return "only a lower bound, " + p.name + " > " + Num(pr.bracket_lo) + " (" + range + ")";
+  return "determined, in [" + Num(pr.bracket_lo) + ", " + Num(pr.bracket_hi) + "] (" + range + ")";
+}
+
+// The profiles (--profile) for the report.
+std::string ProfileSection(const calibration::DamageFitResult& r,
+                           const std::vector<calibration::FitParameter>& truth, bool have_truth) {
+  using namespace calibration;
+  std::ostringstream o;
+  o << "## Profiles of the cost (the other parameters refitted)\n\n";
+  if (r.profiles.empty()) {
+    o << "Not run (--profile not given): the slices above hold the other parameters, so along a "
+         "valley of correlated parameters they rise where a profile stays low; rerun with "
+         "--profile (about 7 refits per fitted parameter) to know which parameters the data "
+         "determine.\n\n";
+    return o.str();
+  }
+  o << "At each grid value the parameter is held and the others are refitted from the fitted "
+       "values (the fit's Ceres settings): "
+    << r.profile_simulations << " more simulations, " << Num(r.profile_wall_s)
+    << " s. Grid values whose cost lies within " << Num(r.profile_threshold)
+    << " N^2 of the lowest cost found (" << Num(r.profile_lowest)
+    << " N^2) cannot be told apart by this curve: the threshold is "
+       "0.5 n delta^2 (the cost change the deletion jitter alone makes, delta the noise probe's "
+       "rms change above) + 0.5 chi2(1, 95 %) sigma^2 (the likelihood-ratio level with the "
+       "fit's residual deviation). The bracket reaches to the neighbouring grid values outside "
+       "that range (the bounds when it reaches them): it is the interval the curve gives for "
+       "the parameter.\n\n";
+  for (const DamageProfile& pr : r.profiles) {
+    const FitParameter& p = r.fit.parameters[pr.parameter];
+    o << "**" << p.name << "**: " << ProfileVerdict(pr, p);
+    if (have_truth) {
+      const double t = truth[pr.parameter].value;
+      o << "; truth " << Num(t) << ": "
+        << (t >= pr.bracket_lo && t <= pr.bracket_hi ? "inside the bracket"
+                                                     : "OUTSIDE the bracket");
+    }
+    o << ".\n\n| " << p.name << " (held) |";
+    for (int k : r.fit.free)
+      if (k != pr.parameter) o << " " << r.fit.parameters[k].name << " (refitted) |";
+    o << " cost [N^2] | within |\n|---|";
+    for (std::size_t k = 1; k < r.fit.free.size(); ++k) o << "---|";
+    o << "---|---|\n";
+    for (const CostPoint& c : pr.points) {
+      o << "| " << Num(c.p[pr.parameter]) << " |";
+      for (int k : r.fit.free)
+        if (k != pr.parameter) o << " " << Num(c.p[k]) << " |";
+      o << " " << Num(c.cost) << " | "
+        << (c.cost <= r.profile_lowest + r.profile_threshold ? "yes" : "") << " |\n";
+    }
+    for (const std::string& f : pr.failures) o << "\nRefit failed: " << f << "\n";
+    o << "\n";
+  }
+  return o.str();
+}
+
 // The bootstrap's table (and the round trip against --truth) for the report.
 std::string BootstrapSection(const calibration::DamageFitResult& r,
                              const std::vector<calibration::FitParameter>& truth, bool have_truth) {
@@ -269,9 +337,9 @@ std::string BootstrapSection(const calibration::DamageFitResult& r,
   o << "## Bootstrap standard errors\n\n";
   if (b.requested == 0) {
     o << "Not run (--bootstrap B not given): only the covariance errors above, which leave out "
-         "the deletion jitter and are a lower bound (3.4 times too small for eps_D in the "
+         "the deletion jitter and are a lower bound (4.5 times too small for eps_D in the "
          "README's synthetic round trip). Rerun with --bootstrap 10 for errors that include it "
-         "(about five times this fit's wall time).\n\n";
+         "(about 3.5 times this fit's wall time).\n\n";
     return o.str();
   }
   o << b.requested << " refits (" << b.values.size() << " converged) to curves F_sim(fitted) + "
@@ -351,7 +419,7 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
     if (o.scan_points < 1 || o.scan_points > 20)
       throw UsageError{"--scan: values per parameter, 1 .. 20, got " + v};
   }
-  // Off by default: B = 10 costs about five fits (an hour on this machine for the experiment
+  // Off by default: B = 10 costs about 3.5 fits (20 min on this machine for the synthetic
   // curve); the report then says that its covariance errors are a lower bound.
   o.bootstrap = 0;
   if (const std::string v = a.Last("--bootstrap"); !v.empty()) {
@@ -360,6 +428,7 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
         o.bootstrap > 1000)
       throw UsageError{"--bootstrap: replicates, 0 (none) or 2 .. 1000, got " + v};
   }
+  o.profile = a.flags.count("--profile") > 0;
   if (const std::string v = a.Last("--bootstrap-seed"); !v.empty())
     o.bootstrap_seed = static_cast<unsigned long>(ParseNumber(v, "--bootstrap-seed"));
   // --truth: the parameters a synthetic curve was made with (its header says them).
@@ -406,7 +475,7 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
         << " N. The step is justified when the second is much larger than the first. The "
            "standard errors above assume a smooth residual; this one jumps with the deletion "
            "pattern, so they understate the uncertainty (in the README's synthetic round trip "
-           "eps_D came back 5 of them off, 1.5 bootstrap errors): read them as a lower bound; "
+           "eps_D came back 5.8 of them off, 1.3 bootstrap errors): read them as a lower bound; "
            "the bootstrap errors below include the jitter.\n\n"
         << BootstrapSection(r, truth, have_truth) << "## Coarse scan (" << r.scan.size()
         << " simulations; the last row is the start)\n\n"
@@ -424,6 +493,7 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
       extra << "| " << Num(c.p[k]) << " | " << Num(c.cost) << " |\n";
     extra << "\n";
   }
+  extra << ProfileSection(r, truth, have_truth);
   const std::vector<std::string> model = {
       "needle scene `" + Relative(scene) + "` (" + sim.scene().description + ")",
       "residual: F = dE_W/dy of the run (Eq. 6.7) over a window of " + Num(window * 1e3) +
@@ -442,6 +512,16 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
     if (have_truth)
       std::printf("; truth %s: %s bootstrap errors off", Num(truth[r.fit.free[f]].value).c_str(),
                   Num((p.value - truth[r.fit.free[f]].value) / b.std_error[f]).c_str());
+    std::printf("\n");
+  }
+  for (const DamageProfile& pr : r.profiles) {
+    const FitParameter& p = r.fit.parameters[pr.parameter];
+    std::printf("%-18s profile: %s", p.name.c_str(), ProfileVerdict(pr, p).c_str());
+    if (have_truth) {
+      const double t = truth[pr.parameter].value;
+      std::printf("; truth %s %s", Num(t).c_str(),
+                  t >= pr.bracket_lo && t <= pr.bracket_hi ? "inside" : "OUTSIDE");
+    }
     std::printf("\n");
   }
   return kOk;
@@ -521,7 +601,7 @@ int Calibrate(const Args& args) {
                    "--thickness-mm",   "--scene",  "--window-mm", "--threads",   "--scan",
                    "--synthesize",     "--d-mm",   "--noise-n",   "--seed",      "--bootstrap",
                    "--bootstrap-seed", "--truth"},
-            {"--quiet"}, false);
+            {"--quiet", "--profile"}, false);
   if (!a.Last("--synthesize").empty()) return Synthesize(a, args);
   if (a.Last("--data").empty()) throw UsageError{"--data FILE is required"};
   const std::string fit = a.Last("--fit");

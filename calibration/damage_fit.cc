@@ -17,6 +17,7 @@ namespace stitchsim::calibration {
 namespace {
 
 constexpr double kSteps[3] = {0.05, 0.1, 0.02};  // eps_D, log10 G_f, mu (see the header)
+constexpr double kChiSquare1Dof95 = 3.841;       // 95 % quantile, one degree of freedom
 
 // 0.5 sum (f - data)^2 [N^2]; infinite for a failed run (no forces).
 double CostAgainst(const std::vector<double>& f, const std::vector<double>& data) {
@@ -309,6 +310,80 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
     }
     b.simulations = forces.runs() - out.simulations;
     b.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
+  }
+
+  // (6) Profiles (see DamageProfile in the header).
+  if (options.profile) {
+    const auto tp = std::chrono::steady_clock::now();
+    const int runs_before = forces.runs();
+    if (!std::isfinite(out.noise_rms))
+      throw Error("damage fit: the profiles need the noise probe, whose runs failed");
+    const double n = static_cast<double>(data.force.size());
+    out.profile_threshold = 0.5 * n * out.noise_rms * out.noise_rms +
+                            0.5 * kChiSquare1Dof95 * out.fit.sigma * out.fit.sigma;
+    out.profiles.resize(free.size());
+    std::vector<std::pair<int, int>> jobs;  // (free index, grid index)
+    for (std::size_t q = 0; q < free.size(); ++q) {
+      DamageProfile& pr = out.profiles[q];
+      pr.parameter = free[q];
+      pr.points = out.slices[q];  // the grid; with one free parameter the slice is the profile
+      if (free.size() > 1)
+        for (int i = 0; i < nsl; ++i) jobs.emplace_back(static_cast<int>(q), i);
+    }
+    std::vector<std::string> failed(jobs.size());
+    say("profiles: " + std::to_string(jobs.size()) + " refits with one parameter held");
+    ParallelFor(static_cast<int>(jobs.size()), options.threads, [&](int j) {
+      const auto [q, i] = jobs[j];
+      CostPoint& c = out.profiles[q].points[i];
+      std::vector<FitParameter> held = params;
+      for (int k = 0; k < 3; ++k) held[k].start = x[k];
+      held[free[q]].held = true;
+      held[free[q]].start = c.p[free[q]];
+      try {
+        const FitResult r =
+            LocalFit(forces, data.force, held, 1, /*covariance=*/false, "profile refit", {});
+        for (int k = 0; k < 3; ++k) c.p[k] = r.parameters[k].value;
+        c.cost = r.cost;
+      } catch (const Error& e) {
+        c.cost = std::numeric_limits<double>::infinity();
+        failed[j] = held[free[q]].name + " = " + ShowNumber(c.p[free[q]]) + ": " + e.what();
+      }
+      char m[160];
+      std::snprintf(m, sizeof m, "  profile %s = %.4g: cost %.4g N^2", held[free[q]].name.c_str(),
+                    c.p[free[q]], c.cost);
+      say(m);
+    });
+    for (std::size_t j = 0; j < jobs.size(); ++j)
+      if (!failed[j].empty()) out.profiles[jobs[j].first].failures.push_back(failed[j]);
+    double lowest = out.fit.cost;
+    for (const DamageProfile& pr : out.profiles)
+      for (const CostPoint& c : pr.points) lowest = std::min(lowest, c.cost);
+    out.profile_lowest = lowest;
+    for (DamageProfile& pr : out.profiles) {
+      // The values the data cannot tell apart: the grid values within the threshold, and the
+      // fitted value when the fit is; the bracket reaches to the grid values beyond them.
+      const int k = pr.parameter;
+      const double limit = lowest + out.profile_threshold;
+      pr.lo = std::numeric_limits<double>::infinity();
+      pr.hi = -pr.lo;
+      if (out.fit.cost <= limit) pr.lo = pr.hi = x[k];
+      for (const CostPoint& c : pr.points)
+        if (c.cost <= limit) {
+          pr.lo = std::min(pr.lo, c.p[k]);
+          pr.hi = std::max(pr.hi, c.p[k]);
+        }
+      pr.bracket_lo = params[k].lower;
+      pr.bracket_hi = params[k].upper;
+      for (const CostPoint& c : pr.points) {
+        if (c.p[k] < pr.lo) pr.bracket_lo = std::max(pr.bracket_lo, c.p[k]);
+        if (c.p[k] > pr.hi) pr.bracket_hi = std::min(pr.bracket_hi, c.p[k]);
+      }
+      pr.at_lower = pr.lo <= params[k].lower;
+      pr.at_upper = pr.hi >= params[k].upper;
+    }
+    out.profile_simulations = forces.runs() - runs_before;
+    out.profile_wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
   }
   return out;
 }

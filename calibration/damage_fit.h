@@ -33,7 +33,8 @@ namespace stitchsim::calibration {
 // bounds, all combinations, run in parallel), (2) Ceres (Levenberg-Marquardt, bounds) from the
 // best scan point, (3) slices of the cost along each free parameter through the solution (the
 // others held at their fitted values: a slice, not a re-optimised profile), (4) the noise probe,
-// (5) optionally a parametric bootstrap of the whole estimator (below).
+// (5) optionally a parametric bootstrap of the whole estimator (below), (6) optionally profiles
+// of the cost along each free parameter with the others re-optimised (DamageProfile).
 //
 // Why a bootstrap. The covariance standard errors of (2) assume a residual that is smooth in the
 // parameters with independent noise of equal variance. A deletion residual is not smooth: it
@@ -56,6 +57,7 @@ struct DamageFitOptions {
   int scan_points = 4;
   int slice_points = 7;
   int threads = 2;
+  bool profile = false;              // (6) below: profiles with the others re-optimised
   int bootstrap = 0;                 // replicates (0: none); >= 2 for a standard deviation
   unsigned long bootstrap_seed = 1;  // std::mt19937_64, draws in replicate order
   std::function<void(const std::string&)> progress;
@@ -82,6 +84,27 @@ struct CostPoint {
   double cost = 0.0;      // 0.5 sum r^2 [N^2]
 };
 
+// (6) The profile of the cost along one free parameter: at each of the slice's grid values that
+// parameter is held and the other free ones are refitted (Levenberg-Marquardt from the fitted
+// values, the fit's settings). A slice holds the others at their fitted values, so along a
+// valley of correlated parameters it rises where the profile stays low: the profile, not the
+// slice, says whether the curve determines a parameter. The set of grid values whose profile
+// cost lies within `threshold` of the lowest cost found (fit or profile) is the range the data
+// cannot tell apart; threshold = 0.5 n delta^2 + 0.5 chi2(1, 0.95) sigma^2: the first is the
+// cost change the deletion jitter alone makes between neighbouring parameter values (delta the
+// noise probe's rms residual change, n points), the second the likelihood-ratio 95 % level for
+// one parameter with the fit's residual deviation sigma. The range's bracket extends it to the
+// neighbouring grid values outside it (the bounds when it reaches them): the interval reported
+// for the parameter, since the grid resolves the range's edges only to a grid step.
+struct DamageProfile {
+  int parameter = 0;                  // index in the full vector
+  std::vector<CostPoint> points;      // refitted; cost infinite where the refit failed
+  std::vector<std::string> failures;  // one message per failed refit
+  double lo = 0.0, hi = 0.0;          // the grid values within the threshold: lowest, highest
+  double bracket_lo = 0.0, bracket_hi = 0.0;
+  bool at_lower = false, at_upper = false;  // the range reaches the bound
+};
+
 struct DamageFitResult {
   FitResult fit;  // its evaluations and wall_s count the whole procedure (scan to noise probe)
   std::vector<CostPoint> scan;
@@ -94,6 +117,11 @@ struct DamageFitResult {
   DamageBootstrap bootstrap;
   int simulations = 0;  // of (1)-(4); the bootstrap's are counted in bootstrap.simulations
   double wall_s = 0.0;  // of (1)-(4)
+  std::vector<DamageProfile> profiles;  // (6), one per free parameter, in fit.free order
+  double profile_threshold = 0.0;       // [N^2], see DamageProfile
+  double profile_lowest = 0.0;          // the lowest cost of the fit and the profiles [N^2]
+  int profile_simulations = 0;
+  double profile_wall_s = 0.0;
 };
 
 // The force at the data's displacements for a parameter set (NeedleSimulation::Run's force in

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -75,6 +76,12 @@ TEST(DamageFit, RecoversTheParametersOfASmoothModelWithinTwoStandardErrors) {
   EXPECT_NEAR(r.noise_rms / r.step_change_rms, 1e-3, 1e-6);
   EXPECT_EQ(r.fitted_force.size(), data.force.size());
   EXPECT_GT(r.simulations, 10);
+  // The Jacobian (4 simulations here) is evaluated at the start and at each accepted point only:
+  // the projected line search asks for costs alone (least_squares.cc). With Ceres's default
+  // cubic interpolation every trial point also costs a Jacobian (41 against 22 simulations in
+  // the coarse round trip).
+  EXPECT_GE(r.fit.successful_steps, 1);
+  EXPECT_EQ(r.fit.jacobians, r.fit.successful_steps + 1);
 }
 
 // Oracle of the bootstrap: for a model linear in its parameters (Fake is linear in eps_D and
@@ -129,6 +136,87 @@ TEST(DamageFit, BootstrapOfALinearModelReproducesTheCovarianceErrors) {
   const DamageFitResult r2 =
       FitDamage([&](const NeedleSimParameters& p) { return Fake(p, d); }, data, o);
   EXPECT_EQ(r1.bootstrap.values, r2.bootstrap.values);
+}
+
+// Profiles (DamageProfile): for the smooth model both parameters are determined, each profile
+// point costs no more than the slice point it starts from (the refit starts there and Ceres
+// keeps its best point), and the brackets hold the truth without reaching a bound.
+TEST(DamageFit, ProfilesOfASmoothModelDetermineBothParameters) {
+  NeedleSimParameters truth;
+  truth.initiation_strain = 1.6;
+  truth.fracture_energy = 20.0;
+  const ForceCurve data = FakeData(truth, 0.2, 5);
+  const std::vector<double> d = data.displacement;
+  DamageFitOptions o = Options();
+  o.profile = true;
+  const DamageFitResult r =
+      FitDamage([&](const NeedleSimParameters& p) { return Fake(p, d); }, data, o);
+  ASSERT_EQ(r.profiles.size(), 2u);
+  // Smooth: the threshold is the likelihood-ratio level 0.5 x 3.841 sigma^2 (jitter ~ 0).
+  EXPECT_NEAR(r.profile_threshold, 0.5 * 3.841 * r.fit.sigma * r.fit.sigma,
+              1e-3 * r.profile_threshold);
+  const double t[2] = {1.6, std::log10(20.0)};
+  for (int q = 0; q < 2; ++q) {
+    const DamageProfile& pr = r.profiles[q];
+    EXPECT_EQ(pr.parameter, q);
+    EXPECT_TRUE(pr.failures.empty());
+    ASSERT_EQ(pr.points.size(), r.slices[q].size());
+    for (std::size_t i = 0; i < pr.points.size(); ++i)
+      EXPECT_LE(pr.points[i].cost, r.slices[q][i].cost * (1.0 + 1e-12));
+    EXPECT_FALSE(pr.at_lower);
+    EXPECT_FALSE(pr.at_upper);
+    EXPECT_LE(pr.bracket_lo, t[q]);
+    EXPECT_GE(pr.bracket_hi, t[q]);
+  }
+  EXPECT_GT(r.profile_simulations, 0);
+}
+
+// A parameter the force hardly depends on below a level (as G_f below a few tens of J/m^2 in
+// the needle scene: README, "Is G_f identifiable?"): its profile is flat from the lower bound
+// to that level and rises above it, so the curve gives only an upper bound, which must hold the
+// truth; the slope parameter stays determined. The weak dependence below the level (0.002 per
+// decade) keeps the covariance computable; its cost change over the flat range, about 0.03 N^2,
+// is below the threshold (0.5 x 3.841 x 0.2^2 = 0.077 N^2).
+TEST(DamageFit, AProfileFlatUpToALevelGivesOnlyAnUpperBound) {
+  auto model = [](const NeedleSimParameters& p, const std::vector<double>& d) {
+    const double g = std::log10(p.fracture_energy);
+    std::vector<double> f;
+    for (double x : d) {
+      const double s = x / 30e-3;
+      f.push_back(10.0 * (4.0 * p.initiation_strain * s +
+                          (0.002 * g + 2.0 * std::max(g - 1.5, 0.0)) * s * s + 0.5));
+    }
+    return f;
+  };
+  NeedleSimParameters truth;
+  truth.initiation_strain = 1.4;
+  truth.fracture_energy = 3.0;
+  ForceCurve data;
+  data.source = "fake";
+  for (int i = 1; i <= 30; ++i) data.displacement.push_back(i * 1e-3);
+  data.force = model(truth, data.displacement);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> e(0.0, 0.2);
+  for (double& v : data.force) v += e(rng);
+  const std::vector<double> d = data.displacement;
+  DamageFitOptions o = Options();
+  o.profile = true;
+  const DamageFitResult r =
+      FitDamage([&](const NeedleSimParameters& p) { return model(p, d); }, data, o);
+  ASSERT_EQ(r.profiles.size(), 2u);
+  const DamageProfile& g = r.profiles[1];
+  for (const CostPoint& c : g.points)
+    std::printf("profile log10 G_f %.3f: eps_D %.4f, cost %.4f N^2 (threshold %.4f above %.4f)\n",
+                c.p[1], c.p[0], c.cost, r.profile_threshold, r.profile_lowest);
+  EXPECT_TRUE(g.at_lower);
+  EXPECT_FALSE(g.at_upper);
+  EXPECT_LE(g.bracket_lo, std::log10(3.0));
+  EXPECT_GE(g.bracket_hi, std::log10(3.0));
+  EXPECT_LE(g.bracket_hi, 3.0);  // the profile rises above 1.5: bounded above inside the bounds
+  const DamageProfile& eps = r.profiles[0];
+  EXPECT_FALSE(eps.at_lower || eps.at_upper);
+  EXPECT_LE(eps.bracket_lo, 1.4);
+  EXPECT_GE(eps.bracket_hi, 1.4);
 }
 
 TEST(DamageFit, ABootstrapOfOneReplicateIsRefused) {
