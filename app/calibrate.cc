@@ -268,11 +268,15 @@ std::string ProfileVerdict(const calibration::DamageProfile& pr,
                            const calibration::FitParameter& p) {
   const std::string range = "within the threshold from " + Num(pr.lo) + " to " + Num(pr.hi) +
                             ", bracket [" + Num(pr.bracket_lo) + ", " + Num(pr.bracket_hi) + "]";
-  if (pr.at_lower && pr.at_upper) return "NOT DETERMINED (" + range + ": the whole bounds)";
+  // With a bound on one side only (or none) the parameter's standard errors do not apply.
+  if (pr.at_lower && pr.at_upper)
+    return "NOT DETERMINED (" + range + ": the whole bounds; its standard errors do not apply)";
   if (pr.at_lower)
-    return "only an upper bound, " + p.name + " < " + Num(pr.bracket_hi) + " (" + range + ")";
+    return "only an upper bound, " + p.name + " < " + Num(pr.bracket_hi) + " (" + range +
+           "; its standard errors do not apply)";
   if (pr.at_upper)
-    return "only a lower bound, " + p.name + " > " + Num(pr.bracket_lo) + " (" + range + ")";
+    return "only a lower bound, " + p.name + " > " + Num(pr.bracket_lo) + " (" + range +
+           "; its standard errors do not apply)";
   return "determined, in [" + Num(pr.bracket_lo) + ", " + Num(pr.bracket_hi) + "] (" + range + ")";
 }
 
@@ -368,7 +372,15 @@ std::string BootstrapSection(const calibration::DamageFitResult& r,
       << " .. " << Num(b.max[a]) << " |";
     if (have_truth) {
       const double t = truth[r.fit.free[a]].value, z = (p.value - t) / b.std_error[a];
-      o << " " << Num(t) << " | " << Num(z) << " | " << (std::abs(z) < 2.0 ? "yes" : "NO") << " |";
+      o << " " << Num(t) << " | " << Num(z) << " | " << (std::abs(z) < 2.0 ? "yes" : "NO");
+      if (!r.profiles.empty() && (r.profiles[a].at_lower || r.profiles[a].at_upper)) {
+        // A parameter the profile finds bounded on one side only has no standard error to
+        // speak of: the round trip is the bracket's (Profiles below).
+        o << " (not applicable: the profile gives only a bound; truth "
+          << (t >= r.profiles[a].bracket_lo && t <= r.profiles[a].bracket_hi ? "inside" : "OUTSIDE")
+          << " it)";
+      }
+      o << " |";
     }
     o << "\n";
   }

@@ -41,6 +41,14 @@ ForceCurve FakeData(const NeedleSimParameters& truth, double noise, unsigned see
   return c;
 }
 
+// The parameters of the smooth model's curves: eps_D 1.6, G_f 20 J/m^2, mu 0.3.
+NeedleSimParameters SmoothTruth() {
+  NeedleSimParameters truth;
+  truth.initiation_strain = 1.6;
+  truth.fracture_energy = 20.0;
+  return truth;
+}
+
 DamageFitOptions Options() {
   DamageFitOptions o;
   NeedleSimParameters start;  // eps_D 1.1, G_f 1, mu 0.3
@@ -52,10 +60,7 @@ DamageFitOptions Options() {
 }
 
 TEST(DamageFit, RecoversTheParametersOfASmoothModelWithinTwoStandardErrors) {
-  NeedleSimParameters truth;
-  truth.initiation_strain = 1.6;
-  truth.fracture_energy = 20.0;
-  const ForceCurve data = FakeData(truth, 0.2, 5);
+  const ForceCurve data = FakeData(SmoothTruth(), 0.2, 5);
   const std::vector<double> d = data.displacement;
   const DamageFitResult r =
       FitDamage([&](const NeedleSimParameters& p) { return Fake(p, d); }, data, Options());
@@ -96,10 +101,7 @@ TEST(DamageFit, RecoversTheParametersOfASmoothModelWithinTwoStandardErrors) {
 // sigma^2 (n - p) 1e-2 over the minimum, i.e. sqrt(1e-2 (n - p)) = 0.53 standard errors per
 // parameter (n = 30, p = 2), plus the mean's sampling error (4 / sqrt(B) = 0.28 of them).
 TEST(DamageFit, BootstrapOfALinearModelReproducesTheCovarianceErrors) {
-  NeedleSimParameters truth;
-  truth.initiation_strain = 1.6;
-  truth.fracture_energy = 20.0;
-  const ForceCurve data = FakeData(truth, 0.2, 5);
+  const ForceCurve data = FakeData(SmoothTruth(), 0.2, 5);
   const std::vector<double> d = data.displacement;
   DamageFitOptions o = Options();
   o.bootstrap = 200;
@@ -142,10 +144,7 @@ TEST(DamageFit, BootstrapOfALinearModelReproducesTheCovarianceErrors) {
 // point costs no more than the slice point it starts from (the refit starts there and Ceres
 // keeps its best point), and the brackets hold the truth without reaching a bound.
 TEST(DamageFit, ProfilesOfASmoothModelDetermineBothParameters) {
-  NeedleSimParameters truth;
-  truth.initiation_strain = 1.6;
-  truth.fracture_energy = 20.0;
-  const ForceCurve data = FakeData(truth, 0.2, 5);
+  const ForceCurve data = FakeData(SmoothTruth(), 0.2, 5);
   const std::vector<double> d = data.displacement;
   DamageFitOptions o = Options();
   o.profile = true;
@@ -243,10 +242,7 @@ TEST(DamageFit, AParameterTheForceDoesNotDependOnIsReportedNotIdentifiable) {
 }
 
 TEST(DamageFit, AFailedScanRunIsSkippedAndAWrongSizeIsAnError) {
-  NeedleSimParameters truth;
-  truth.initiation_strain = 1.6;
-  truth.fracture_energy = 20.0;
-  const ForceCurve data = FakeData(truth, 0.2, 5);
+  const ForceCurve data = FakeData(SmoothTruth(), 0.2, 5);
   const std::vector<double> d = data.displacement;
   int failures = 0;
   const DamageFitResult r = FitDamage(
