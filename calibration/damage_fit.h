@@ -42,16 +42,19 @@ namespace stitchsim::calibration {
 // is a smooth bowl plus a rough, deterministic jitter of several per cent, and
 // Levenberg-Marquardt stops in whichever dent of it the scan start and the noise lead to. The
 // covariance sees only the bowl's curvature, not where in the jitter the fit ends (measured on
-// the full synthetic round trip: eps_D 1.280 +- 0.0035 against the truth 1.3). The parametric
+// the full synthetic round trip: eps_D 1.261 +- 0.0066 against the truth 1.3). The parametric
 // bootstrap repeats the estimator on curves the fitted model would produce: B curves
 // F_sim(p_hat) + e_b, e_b independent Gaussian with the fit's residual standard deviation (so
 // the jitter of F_sim enters both the curves and their refits), each refitted exactly as the
 // data were (scan costs recomputed from the scan's stored forces, best scan point, the same
 // Ceres settings); the standard deviation of the refitted parameters is the standard error that
 // includes where the fit ends. It inherits the noise model's assumption (independent Gaussian
-// residuals), which a smoothed or reconstructed curve does not meet. Simulations are memoised
-// by parameter vector over the whole procedure (refits from the same scan point share their
-// first evaluations), and the replicates run in parallel, one simulation each at a time.
+// residuals), which a smoothed or reconstructed curve does not meet. Nor does it measure the
+// length of a flat valley: the refits share the scan's start and stop near where the fit did
+// (synthetic curve: G_f's bootstrap error missed the truth by 4.9 of itself); the profiles (6)
+// show the valley. Simulations are memoised by parameter vector over the whole procedure
+// (refits from the same scan point share their first evaluations), and the replicates run in
+// parallel, one simulation each at a time.
 struct DamageFitOptions {
   std::vector<FitParameter> parameters;  // DefaultDamageParameters() then the user's changes
   int scan_points = 4;

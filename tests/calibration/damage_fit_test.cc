@@ -171,11 +171,11 @@ TEST(DamageFit, ProfilesOfASmoothModelDetermineBothParameters) {
 }
 
 // A parameter the force hardly depends on below a level (as G_f below a few tens of J/m^2 in
-// the needle scene: README, "Is G_f identifiable?"): its profile is flat from the lower bound
-// to that level and rises above it, so the curve gives only an upper bound, which must hold the
-// truth; the slope parameter stays determined. The weak dependence below the level (0.002 per
-// decade) keeps the covariance computable; its cost change over the flat range, about 0.03 N^2,
-// is below the threshold (0.5 x 3.841 x 0.2^2 = 0.077 N^2).
+// the needle scene: README, "G_f is not determined from below"): its profile is flat from the lower
+// bound to that level and rises above it, so the curve gives only an upper bound, which must hold
+// the truth; the slope parameter stays determined. The weak dependence below the level (0.002 per
+// decade) keeps the covariance computable; its cost change over the flat range, at most about
+// 0.03 N^2 (0.003 measured), is below the threshold (0.5 x 3.841 x 0.2^2 = 0.077 N^2).
 TEST(DamageFit, AProfileFlatUpToALevelGivesOnlyAnUpperBound) {
   auto model = [](const NeedleSimParameters& p, const std::vector<double>& d) {
     const double g = std::log10(p.fracture_energy);
