@@ -13,6 +13,7 @@
 #include "app/args.h"
 #include "app/commands.h"
 #include "calibration/damage_fit.h"
+#include "calibration/damage_report.h"
 #include "calibration/force_curve.h"
 #include "calibration/law_fit.h"
 #include "calibration/report.h"
@@ -150,12 +151,6 @@ std::string Relative(const std::string& path) {
   return path.compare(0, root.size(), root) == 0 ? path.substr(root.size()) : path;
 }
 
-std::string Num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
-
 // Writes DIR/calibration_fit.csv (csv), DIR/calibration.png (the series against
 // displacement_mm), DIR/calibration.md, and prints the parameter table.
 void WriteOutputs(const ParsedArgs& a, const Args& args, const std::string& title,
@@ -185,7 +180,8 @@ void WriteOutputs(const ParsedArgs& a, const Args& args, const std::string& titl
   std::printf("%-18s %12s %12s %s\n", "parameter", "value", "std_error", "");
   for (const calibration::FitParameter& q : fit.parameters)
     std::printf("%-18s %12.6g %12s %s\n", q.name.c_str(), q.value,
-                q.held ? "held" : Num(q.std_error).c_str(), q.at_bound ? "(at a bound)" : "");
+                q.held ? "held" : ShowNumber(q.std_error).c_str(),
+                q.at_bound ? "(at a bound)" : "");
   std::printf(
       "cost %.6g N^2, rms %.4g N, %d points, %d iterations (%d successful, %d rejected, %d "
       "line-search steps, %d Jacobians), %d evaluations, %.3g s; report %s/calibration.md\n",
@@ -232,13 +228,13 @@ int CalibrateLaw(const ParsedArgs& a, const Args& args) {
   for (std::size_t i = 0; i < data.displacement.size(); ++i) {
     double grad[3];
     const double f = LawForce(kind, g, p.data(), data.displacement[i], grad);
-    out << Num(data.displacement[i] * 1e3) << "," << Num(data.force[i]) << "," << Num(f) << ","
-        << Num(f - data.force[i]);
+    out << ShowNumber(data.displacement[i] * 1e3) << "," << ShowNumber(data.force[i]) << ","
+        << ShowNumber(f) << "," << ShowNumber(f - data.force[i]);
     if (kind == NeedleLawKind::kSharp)
-      out << "," << Num(p[0] * grad[0]) << "," << Num(p[1] * grad[1]) << "," << Num(p[2] * grad[2])
-          << "\n";
+      out << "," << ShowNumber(p[0] * grad[0]) << "," << ShowNumber(p[1] * grad[1]) << ","
+          << ShowNumber(p[2] * grad[2]) << "\n";
     else
-      out << "," << Num(p[0] * grad[0]) << "," << Num(f - p[0] * grad[0]) << "\n";
+      out << "," << ShowNumber(p[0] * grad[0]) << "," << ShowNumber(f - p[0] * grad[0]) << "\n";
   }
   std::vector<PlotSeries> series = {{"data_N", "data", "o"}, {"fit_N", "fitted law", "-"}};
   if (kind == NeedleLawKind::kSharp)
@@ -254,151 +250,14 @@ int CalibrateLaw(const ParsedArgs& a, const Args& args) {
                         "projected area"
                       : "blunt needle law (thesis Eqs. 6.4-6.6; verification/oracles/needle.h): "
                         "side friction, face crushing, shear push-out"),
-      "geometry: needle radius " + Num(g.radius * 1e3) + " mm" +
-          (kind == NeedleLawKind::kSharp ? ", tip length " + Num(g.tip_length * 1e3) + " mm" : "") +
-          ", foam thickness " + Num(g.thickness * 1e3) + " mm",
+      "geometry: needle radius " + ShowNumber(g.radius * 1e3) + " mm" +
+          (kind == NeedleLawKind::kSharp ? ", tip length " + ShowNumber(g.tip_length * 1e3) + " mm"
+                                         : "") +
+          ", foam thickness " + ShowNumber(g.thickness * 1e3) + " mm",
       "least squares on the force, one residual per data point, analytic Jacobian"};
   WriteOutputs(a, args, law + " needle law fitted to " + data.source, data, fit, model, out.str(),
                series, "");
   return kOk;
-}
-
-// What a profile says of its parameter, in words (damage_fit.h, DamageProfile).
-std::string ProfileVerdict(const calibration::DamageProfile& pr,
-                           const calibration::FitParameter& p) {
-  const std::string range = "within the threshold from " + Num(pr.lo) + " to " + Num(pr.hi) +
-                            ", bracket [" + Num(pr.bracket_lo) + ", " + Num(pr.bracket_hi) + "]";
-  // With a bound on one side only (or none) the parameter's standard errors do not apply.
-  if (pr.at_lower && pr.at_upper)
-    return "NOT DETERMINED (" + range + ": the whole bounds; its standard errors do not apply)";
-  if (pr.at_lower)
-    return "only an upper bound, " + p.name + " < " + Num(pr.bracket_hi) + " (" + range +
-           "; its standard errors do not apply)";
-  if (pr.at_upper)
-    return "only a lower bound, " + p.name + " > " + Num(pr.bracket_lo) + " (" + range +
-           "; its standard errors do not apply)";
-  return "determined, in [" + Num(pr.bracket_lo) + ", " + Num(pr.bracket_hi) + "] (" + range + ")";
-}
-
-// The profiles (--profile) for the report.
-std::string ProfileSection(const calibration::DamageFitResult& r,
-                           const std::vector<calibration::FitParameter>& truth, bool have_truth) {
-  using namespace calibration;
-  std::ostringstream o;
-  o << "## Profiles of the cost (the other parameters refitted)\n\n";
-  if (r.profiles.empty()) {
-    o << "Not run (--profile not given): the slices above hold the other parameters, so along a "
-         "valley of correlated parameters they rise where a profile stays low; rerun with "
-         "--profile (about 7 refits per fitted parameter) to know which parameters the data "
-         "determine.\n\n";
-    return o.str();
-  }
-  o << "At each grid value the parameter is held and the others are refitted from the fitted "
-       "values (the fit's Ceres settings): "
-    << r.profile_simulations << " more simulations, " << Num(r.profile_wall_s)
-    << " s. Grid values whose cost lies within " << Num(r.profile_threshold)
-    << " N^2 of the lowest cost found (" << Num(r.profile_lowest)
-    << " N^2) cannot be told apart by this curve: the threshold is "
-       "0.5 n delta^2 (the cost change the deletion jitter alone makes, delta the noise probe's "
-       "rms change above) + 0.5 chi2(1, 95 %) sigma^2 (the likelihood-ratio level with the "
-       "fit's residual deviation). The bracket reaches to the neighbouring grid values outside "
-       "that range (the bounds when it reaches them): it is the interval the curve gives for "
-       "the parameter.\n\n";
-  for (const DamageProfile& pr : r.profiles) {
-    const FitParameter& p = r.fit.parameters[pr.parameter];
-    o << "**" << p.name << "**: " << ProfileVerdict(pr, p);
-    if (have_truth) {
-      const double t = truth[pr.parameter].value;
-      o << "; truth " << Num(t) << ": "
-        << (t >= pr.bracket_lo && t <= pr.bracket_hi ? "inside the bracket"
-                                                     : "OUTSIDE the bracket");
-    }
-    o << ".\n\n| " << p.name << " (held) |";
-    for (int k : r.fit.free)
-      if (k != pr.parameter) o << " " << r.fit.parameters[k].name << " (refitted) |";
-    o << " cost [N^2] | within |\n|---|";
-    for (std::size_t k = 1; k < r.fit.free.size(); ++k) o << "---|";
-    o << "---|---|\n";
-    for (const CostPoint& c : pr.points) {
-      o << "| " << Num(c.p[pr.parameter]) << " |";
-      for (int k : r.fit.free)
-        if (k != pr.parameter) o << " " << Num(c.p[k]) << " |";
-      o << " " << Num(c.cost) << " | "
-        << (c.cost <= r.profile_lowest + r.profile_threshold ? "yes" : "") << " |\n";
-    }
-    for (const std::string& f : pr.failures) o << "\nRefit failed: " << f << "\n";
-    o << "\n";
-  }
-  return o.str();
-}
-
-// The bootstrap's table (and the round trip against --truth) for the report.
-std::string BootstrapSection(const calibration::DamageFitResult& r,
-                             const std::vector<calibration::FitParameter>& truth, bool have_truth) {
-  using namespace calibration;
-  const DamageBootstrap& b = r.bootstrap;
-  std::ostringstream o;
-  o << "## Bootstrap standard errors\n\n";
-  if (b.requested == 0) {
-    o << "Not run (--bootstrap B not given): only the covariance errors above, which leave out "
-         "the deletion jitter and are a lower bound (4.5 times too small for eps_D in the "
-         "README's synthetic round trip). Rerun with --bootstrap 10 for errors that include it "
-         "(about 3.5 times this fit's wall time).\n\n";
-    return o.str();
-  }
-  o << b.requested << " refits (" << b.values.size() << " converged) to curves F_sim(fitted) + "
-    << "independent Gaussian noise of " << Num(b.noise_sd)
-    << " N (the fit's residual standard deviation; std::mt19937_64 seed " << b.seed
-    << "), each refitted as the data were (scan costs from the stored scan forces, the best "
-       "scan point, the same Ceres settings): "
-    << b.simulations << " more simulations, " << Num(b.wall_s)
-    << " s. The standard deviation of the refits is the standard error that includes where "
-       "the fit ends in the deletion jitter; with B refits it is itself uncertain by about "
-       "1 / sqrt(2 (B - 1)) of itself ("
-    << Num(100.0 / std::sqrt(2.0 * std::max(1, static_cast<int>(b.values.size()) - 1)))
-    << " % here). Mean - fitted: the estimator's bias as the bootstrap sees it (the fit's own "
-       "stop, Ceres's function tolerance of 1 % of the cost, leaves up to sqrt(0.01 (n - p)) "
-       "covariance errors per parameter).\n\n";
-  for (const std::string& f : b.failures) o << "- did not converge: " << f << "\n";
-  if (!b.failures.empty()) o << "\n";
-  o << "| parameter | fitted | covariance error | bootstrap error | bootstrap mean - fitted | "
-       "refits min .. max |";
-  if (have_truth) o << " truth | (fitted - truth) / bootstrap error | within 2 |";
-  o << "\n|---|---|---|---|---|---|" << (have_truth ? "---|---|---|" : "") << "\n";
-  for (std::size_t a = 0; a < r.fit.free.size(); ++a) {
-    const FitParameter& p = r.fit.parameters[r.fit.free[a]];
-    o << "| " << p.name << " | " << Num(p.value) << " | " << Num(p.std_error) << " | "
-      << Num(b.std_error[a]) << " | " << Num(b.mean[a] - p.value) << " | " << Num(b.min[a])
-      << " .. " << Num(b.max[a]) << " |";
-    if (have_truth) {
-      const double t = truth[r.fit.free[a]].value, z = (p.value - t) / b.std_error[a];
-      o << " " << Num(t) << " | " << Num(z) << " | " << (std::abs(z) < 2.0 ? "yes" : "NO");
-      if (!r.profiles.empty() && (r.profiles[a].at_lower || r.profiles[a].at_upper)) {
-        // A parameter the profile finds bounded on one side only has no standard error to
-        // speak of: the round trip is the bracket's (Profiles below).
-        o << " (not applicable: the profile gives only a bound; truth "
-          << (t >= r.profiles[a].bracket_lo && t <= r.profiles[a].bracket_hi ? "inside" : "OUTSIDE")
-          << " it)";
-      }
-      o << " |";
-    }
-    o << "\n";
-  }
-  if (r.fit.free.size() == 2)
-    o << "\nCorrelation of the refits: " << Num(b.correlation[0][1])
-      << " (covariance: " << Num(r.fit.correlation[0][1]) << ").\n";
-  o << "\n| refit | ";
-  for (int k : r.fit.free) o << r.fit.parameters[k].name << " | ";
-  o << "\n|---|";
-  for (std::size_t a = 0; a < r.fit.free.size(); ++a) o << "---|";
-  o << "\n";
-  for (std::size_t i = 0; i < b.values.size(); ++i) {
-    o << "| " << i + 1 << " | ";
-    for (int k : r.fit.free) o << Num(b.values[i][k]) << " | ";
-    o << "\n";
-  }
-  o << "\n";
-  return o.str();
 }
 
 int CalibrateDamage(const ParsedArgs& a, const Args& args) {
@@ -472,58 +331,29 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
   std::ostringstream csv;
   csv << "displacement_mm,data_N,fit_N,residual_N\n";
   for (std::size_t i = 0; i < data.displacement.size(); ++i)
-    csv << Num(data.displacement[i] * 1e3) << "," << Num(data.force[i]) << ","
-        << Num(r.fitted_force[i]) << "," << Num(r.fitted_force[i] - data.force[i]) << "\n";
-  std::ostringstream extra;
-  const FitParameter& gf = r.fit.parameters[1];
-  extra << "## Derived\n\n- G_f = 10^log10_G_f = " << Num(std::pow(10.0, gf.value)) << " J/m^2";
-  if (!gf.held)
-    extra << " (one standard error: " << Num(std::pow(10.0, gf.value - gf.std_error)) << " .. "
-          << Num(std::pow(10.0, gf.value + gf.std_error)) << " J/m^2)";
-  extra << "\n\n## Noise of the simulation residual\n\n"
-        << "rms change of the residuals for a change of " << r.fit.parameters[r.fit.free[0]].name
-        << " by +-1e-3 of its finite-difference step: " << Num(r.noise_rms)
-        << " N; over the step itself: " << Num(r.step_change_rms)
-        << " N. The step is justified when the second is much larger than the first. The "
-           "standard errors above assume a smooth residual; this one jumps with the deletion "
-           "pattern, so they understate the uncertainty (in the README's synthetic round trip "
-           "eps_D came back 5.8 of them off, 1.3 bootstrap errors): read them as a lower bound; "
-           "the bootstrap errors below include the jitter.\n\n"
-        << BootstrapSection(r, truth, have_truth) << "## Coarse scan (" << r.scan.size()
-        << " simulations; the last row is the start)\n\n"
-        << "| eps_D | G_f [J/m^2] | mu | cost [N^2] |\n|---|---|---|---|\n";
-  for (const CostPoint& c : r.scan)
-    extra << "| " << Num(c.p[0]) << " | " << Num(std::pow(10.0, c.p[1])) << " | " << Num(c.p[2])
-          << " | " << Num(c.cost) << " |\n";
-  extra << "\n## Cost along each fitted parameter through the solution\n\n"
-        << "Slices (the other parameters at their fitted values, not re-optimised). A flat "
-           "slice means the data do not determine that parameter.\n\n";
-  for (std::size_t f = 0; f < r.slices.size(); ++f) {
-    const int k = r.fit.free[f];
-    extra << "| " << r.fit.parameters[k].name << " | cost [N^2] |\n|---|---|\n";
-    for (const CostPoint& c : r.slices[f])
-      extra << "| " << Num(c.p[k]) << " | " << Num(c.cost) << " |\n";
-    extra << "\n";
-  }
-  extra << ProfileSection(r, truth, have_truth);
+    csv << ShowNumber(data.displacement[i] * 1e3) << "," << ShowNumber(data.force[i]) << ","
+        << ShowNumber(r.fitted_force[i]) << "," << ShowNumber(r.fitted_force[i] - data.force[i])
+        << "\n";
   const std::vector<std::string> model = {
       "needle scene `" + Relative(scene) + "` (" + sim.scene().description + ")",
-      "residual: F = dE_W/dy of the run (Eq. 6.7) over a window of " + Num(window * 1e3) +
+      "residual: F = dE_W/dy of the run (Eq. 6.7) over a window of " + ShowNumber(window * 1e3) +
           " mm at each data displacement, minus the data",
       "central differences with steps 0.05 (eps_D), 0.1 (log10 G_f), 0.02 (mu), run in "
       "parallel; " +
-          std::to_string(r.simulations) + " simulations in " + Num(r.wall_s) + " s"};
+          std::to_string(r.simulations) + " simulations in " + ShowNumber(r.wall_s) + " s"};
   WriteOutputs(a, args, "damage parameters fitted to " + data.source, data, r.fit, model, csv.str(),
-               {{"data_N", "data", "o"}, {"fit_N", "simulation, fitted", "-"}}, extra.str());
+               {{"data_N", "data", "o"}, {"fit_N", "simulation, fitted", "-"}},
+               DamageReportSections(r, truth, have_truth));
   const DamageBootstrap& b = r.bootstrap;
   for (std::size_t f = 0; f < r.fit.free.size() && b.requested > 0; ++f) {
     const FitParameter& p = r.fit.parameters[r.fit.free[f]];
     std::printf("%-18s bootstrap std_error %s (%zu of %d refits converged, %d simulations, %.3g s)",
-                p.name.c_str(), Num(b.std_error[f]).c_str(), b.values.size(), b.requested,
+                p.name.c_str(), ShowNumber(b.std_error[f]).c_str(), b.values.size(), b.requested,
                 b.simulations, b.wall_s);
     if (have_truth)
-      std::printf("; truth %s: %s bootstrap errors off", Num(truth[r.fit.free[f]].value).c_str(),
-                  Num((p.value - truth[r.fit.free[f]].value) / b.std_error[f]).c_str());
+      std::printf("; truth %s: %s bootstrap errors off",
+                  ShowNumber(truth[r.fit.free[f]].value).c_str(),
+                  ShowNumber((p.value - truth[r.fit.free[f]].value) / b.std_error[f]).c_str());
     std::printf("\n");
   }
   for (const DamageProfile& pr : r.profiles) {
@@ -531,8 +361,7 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
     std::printf("%-18s profile: %s", p.name.c_str(), ProfileVerdict(pr, p).c_str());
     if (have_truth) {
       const double t = truth[pr.parameter].value;
-      std::printf("; truth %s %s", Num(t).c_str(),
-                  t >= pr.bracket_lo && t <= pr.bracket_hi ? "inside" : "OUTSIDE");
+      std::printf("; truth %s %s", ShowNumber(t).c_str(), pr.Holds(t) ? "inside" : "OUTSIDE");
     }
     std::printf("\n");
   }
@@ -586,11 +415,11 @@ int Synthesize(const ParsedArgs& a, const Args& args) {
       " SYNTHETIC needle force curve made by stitchsim (not a measurement): " + st.command,
       " commit " + st.commit + ", " + st.date,
       " scene " + Relative(scene) + " (" + sim.scene().description + ")",
-      " parameters: eps_D " + Num(p[0]) + ", G_f " + Num(std::pow(10.0, p[1])) +
-          " J/m^2 (log10_G_f_J_m2 " + Num(p[1]) + "), mu " + Num(p[2]),
-      " force: dE_W/dy over a " + Num(window * 1e3) + " mm window at each displacement; " +
+      " parameters: eps_D " + ShowNumber(p[0]) + ", G_f " + ShowNumber(std::pow(10.0, p[1])) +
+          " J/m^2 (log10_G_f_J_m2 " + ShowNumber(p[1]) + "), mu " + ShowNumber(p[2]),
+      " force: dE_W/dy over a " + ShowNumber(window * 1e3) + " mm window at each displacement; " +
           std::to_string(r.steps) + " steps, " + std::to_string(r.deleted) + " deleted elements",
-      " noise: independent Gaussian, standard deviation " + Num(noise) +
+      " noise: independent Gaussian, standard deviation " + ShowNumber(noise) +
           " N, std::mt19937_64 seed " + std::to_string(seed) +
           " with std::normal_distribution (libstdc++)"};
   for (double f : r.force) c.force.push_back(f + noise * e(rng));

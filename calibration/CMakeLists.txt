@@ -3,6 +3,7 @@ find_package(Ceres 2.1 REQUIRED)
 add_library(stitchsim_calibration
   force_curve.cc
   damage_fit.cc
+  damage_report.cc
   law_fit.cc
   report.cc
   least_squares.cc

@@ -106,6 +106,8 @@ struct DamageProfile {
   double lo = 0.0, hi = 0.0;          // the grid values within the threshold: lowest, highest
   double bracket_lo = 0.0, bracket_hi = 0.0;
   bool at_lower = false, at_upper = false;  // the range reaches the bound
+  // Whether v lies in the bracket (the round trip of a parameter against a known value).
+  bool Holds(double v) const { return v >= bracket_lo && v <= bracket_hi; }
 };
 
 struct DamageFitResult {
