@@ -7,5 +7,6 @@ add_library(stitchsim_calibration
   law_fit.cc
   report.cc
   least_squares.cc
+  minimize_1d.cc
 )
 target_link_libraries(stitchsim_calibration PUBLIC stitchsim_verification Ceres::ceres)

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "calibration/least_squares.h"
+#include "calibration/minimize_1d.h"
 #include "core/error.h"
 #include "core/parallel.h"
 
@@ -18,6 +19,9 @@ namespace {
 
 constexpr double kSteps[3] = {0.05, 0.1, 0.02};  // eps_D, log10 G_f, mu (see the header)
 constexpr double kChiSquare1Dof95 = 3.841;       // 95 % quantile, one degree of freedom
+// The profile refits of one parameter (see DamageProfile in the header): a fifth of the steps.
+constexpr double kProfileTolerance[3] = {0.01, 0.02, 0.004};
+constexpr int kProfileEvaluations = 20;
 
 // 0.5 sum (f - data)^2 [N^2]; infinite for a failed run (no forces).
 double CostAgainst(const std::vector<double>& f, const std::vector<double>& data) {
@@ -330,7 +334,8 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
       if (free.size() > 1)
         for (int i = 0; i < nsl; ++i) jobs.emplace_back(static_cast<int>(q), i);
     }
-    std::vector<std::string> failed(jobs.size());
+    std::vector<std::string> failed(jobs.size()), notes(jobs.size());
+    std::vector<int> refits(jobs.size(), 0);
     say("profiles: " + std::to_string(jobs.size()) + " refits with one parameter held");
     ParallelFor(static_cast<int>(jobs.size()), options.threads, [&](int j) {
       const auto [q, i] = jobs[j];
@@ -339,22 +344,56 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
       for (int k = 0; k < 3; ++k) held[k].start = x[k];
       held[free[q]].held = true;
       held[free[q]].start = c.p[free[q]];
-      try {
-        const FitResult r =
-            LocalFit(forces, data.force, held, 1, /*covariance=*/false, "profile refit", {});
-        for (int k = 0; k < 3; ++k) c.p[k] = r.parameters[k].value;
-        c.cost = r.cost;
-      } catch (const Error& e) {
-        c.cost = std::numeric_limits<double>::infinity();
-        failed[j] = held[free[q]].name + " = " + ShowNumber(c.p[free[q]]) + ": " + e.what();
+      const std::string at = held[free[q]].name + " = " + ShowNumber(c.p[free[q]]) + ": ";
+      std::vector<int> others;
+      for (int k : free)
+        if (k != free[q]) others.push_back(k);
+      if (others.size() == 1) {
+        // Brent's method on the one other parameter, over its bounds, from its fitted value.
+        const int k = others.front();
+        std::string run_error;
+        auto cost = [&](double v) {
+          std::vector<double> pv = c.p;
+          pv[k] = v;
+          try {
+            return CostAgainst(forces(pv), data.force);
+          } catch (const Error& e) {
+            run_error = e.what();
+            return std::numeric_limits<double>::infinity();
+          }
+        };
+        const IntervalMinimum m = MinimizeOnInterval(cost, params[k].lower, params[k].upper, x[k],
+                                                     kProfileTolerance[k], kProfileEvaluations);
+        c.p[k] = m.x;
+        c.cost = m.value;
+        refits[j] = m.evaluations;
+        if (!std::isfinite(m.value))
+          failed[j] = at + "every run of the refit failed (last: " + run_error + ")";
+        else if (!m.converged)
+          notes[j] = at + "the refit of " + params[k].name + " stopped after " +
+                     std::to_string(m.evaluations) + " simulations with its minimum located to " +
+                     ShowNumber(m.width) + " only: the cost is an upper bound";
+      } else {
+        try {
+          const FitResult r =
+              LocalFit(forces, data.force, held, 1, /*covariance=*/false, "profile refit", {});
+          for (int k = 0; k < 3; ++k) c.p[k] = r.parameters[k].value;
+          c.cost = r.cost;
+          refits[j] = r.evaluations;
+        } catch (const Error& e) {
+          c.cost = std::numeric_limits<double>::infinity();
+          failed[j] = at + e.what();
+        }
       }
       char m[160];
-      std::snprintf(m, sizeof m, "  profile %s = %.4g: cost %.4g N^2", held[free[q]].name.c_str(),
-                    c.p[free[q]], c.cost);
+      std::snprintf(m, sizeof m, "  profile %s = %.4g: cost %.4g N^2 (%d evaluations)",
+                    held[free[q]].name.c_str(), c.p[free[q]], c.cost, refits[j]);
       say(m);
     });
-    for (std::size_t j = 0; j < jobs.size(); ++j)
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
       if (!failed[j].empty()) out.profiles[jobs[j].first].failures.push_back(failed[j]);
+      if (!notes[j].empty()) out.profiles[jobs[j].first].notes.push_back(notes[j]);
+    }
     double lowest = out.fit.cost;
     for (const DamageProfile& pr : out.profiles)
       for (const CostPoint& c : pr.points) lowest = std::min(lowest, c.cost);

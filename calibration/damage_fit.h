@@ -88,10 +88,17 @@ struct CostPoint {
 };
 
 // (6) The profile of the cost along one free parameter: at each of the slice's grid values that
-// parameter is held and the other free ones are refitted (Levenberg-Marquardt from the fitted
-// values, the fit's settings). A slice holds the others at their fitted values, so along a
-// valley of correlated parameters it rises where the profile stays low: the profile, not the
-// slice, says whether the curve determines a parameter. The set of grid values whose profile
+// parameter is held and the other free ones are refitted from their fitted values. One other
+// (the default: eps_D and G_f free): Brent's method over its bounds (MinimizeOnInterval), to
+// within a fifth of its difference step (0.01 in eps_D, 0.02 in log10 G_f, 0.004 in mu; at most
+// 20 simulations, about 10 used); more than one: Levenberg-Marquardt with the fit's settings.
+// Why not Levenberg-Marquardt for one: away from the fit the cost along G_f is flat then steep,
+// and the local fit wandered there (synthetic curve: 28 simulations per refit on average, one
+// refit not converged in 25 iterations); the bounded search needs no slope, cannot leave the
+// bounds, and its answer, the lowest point it ran, never costs more than the slice point it
+// starts from (the first evaluation, memoised). A slice holds the others at their fitted values, so
+// along a valley of correlated parameters it rises where the profile stays low: the profile, not
+// the slice, says whether the curve determines a parameter. The set of grid values whose profile
 // cost lies within `threshold` of the lowest cost found (fit or profile) is the range the data
 // cannot tell apart; threshold = 0.5 n delta^2 + 0.5 chi2(1, 0.95) sigma^2: the first is the
 // cost change the deletion jitter alone makes between neighbouring parameter values (delta the
@@ -103,6 +110,7 @@ struct DamageProfile {
   int parameter = 0;                  // index in the full vector
   std::vector<CostPoint> points;      // refitted; cost infinite where the refit failed
   std::vector<std::string> failures;  // one message per failed refit
+  std::vector<std::string> notes;     // one per refit stopped unconverged (cost: an upper bound)
   double lo = 0.0, hi = 0.0;          // the grid values within the threshold: lowest, highest
   double bracket_lo = 0.0, bracket_hi = 0.0;
   bool at_lower = false, at_upper = false;  // the range reaches the bound

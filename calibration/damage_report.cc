@@ -17,13 +17,18 @@ std::string ProfileSection(const DamageFitResult& r, const std::vector<FitParame
   if (r.profiles.empty()) {
     o << "Not run (--profile not given): the slices above hold the other parameters, so along a "
          "valley of correlated parameters they rise where a profile stays low; rerun with "
-         "--profile (about 7 refits per fitted parameter) to know which parameters the data "
+         "--profile (7 refits per fitted parameter, about 10 simulations each) to know which "
+         "parameters the data "
          "determine.\n\n";
     return o.str();
   }
   o << "At each grid value the parameter is held and the others are refitted from the fitted "
-       "values (the fit's Ceres settings): "
-    << r.profile_simulations << " more simulations, " << ShowNumber(r.profile_wall_s)
+       "values ("
+    << (r.fit.free.size() == 2
+            ? "Brent's method on the other parameter over its bounds, to a fifth of its "
+              "difference step"
+            : "Levenberg-Marquardt, the fit's Ceres settings")
+    << "): " << r.profile_simulations << " more simulations, " << ShowNumber(r.profile_wall_s)
     << " s. Grid values whose cost lies within " << ShowNumber(r.profile_threshold)
     << " N^2 of the lowest cost found (" << ShowNumber(r.profile_lowest)
     << " N^2) cannot be told apart by this curve: the threshold is "
@@ -54,6 +59,7 @@ std::string ProfileSection(const DamageFitResult& r, const std::vector<FitParame
         << (c.cost <= r.profile_lowest + r.profile_threshold ? "yes" : "") << " |\n";
     }
     for (const std::string& f : pr.failures) o << "\nRefit failed: " << f << "\n";
+    for (const std::string& f : pr.notes) o << "\nRefit unconverged: " << f << "\n";
     o << "\n";
   }
   return o.str();

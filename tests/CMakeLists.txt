@@ -105,6 +105,7 @@ stitchsim_add_test(calibration_test
     calibration/damage_round_trip_test.cc
     calibration/force_curve_test.cc
     calibration/law_fit_test.cc
+    calibration/minimize_1d_test.cc
   LABELS unit)
 target_link_libraries(calibration_test PRIVATE stitchsim_calibration)
 add_test(NAME app.calibrate_law

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 
 #include "core/error.h"
@@ -141,8 +142,8 @@ TEST(DamageFit, BootstrapOfALinearModelReproducesTheCovarianceErrors) {
 }
 
 // Profiles (DamageProfile): for the smooth model both parameters are determined, each profile
-// point costs no more than the slice point it starts from (the refit starts there and Ceres
-// keeps its best point), and the brackets hold the truth without reaching a bound.
+// point costs no more than the slice point it starts from (the refit starts there and keeps its
+// best point), and the brackets hold the truth without reaching a bound.
 TEST(DamageFit, ProfilesOfASmoothModelDetermineBothParameters) {
   const ForceCurve data = FakeData(SmoothTruth(), 0.2, 5);
   const std::vector<double> d = data.displacement;
@@ -166,8 +167,28 @@ TEST(DamageFit, ProfilesOfASmoothModelDetermineBothParameters) {
     EXPECT_FALSE(pr.at_upper);
     EXPECT_LE(pr.bracket_lo, t[q]);
     EXPECT_GE(pr.bracket_hi, t[q]);
+    // Each point is the cost's minimum over the other parameter (the other's bounds searched by
+    // brute force on a 1e-4 grid), located to within twice the search's tolerance (0.01 in eps_D,
+    // 0.02 in log10 G_f: damage_fit.h): the cost is quadratic in each, so Brent's bound holds.
+    const int k = 1 - q;
+    const double lo = o.parameters[k].lower, hi = o.parameters[k].upper;
+    for (const CostPoint& c : pr.points) {
+      double best = 0.0, best_cost = std::numeric_limits<double>::infinity();
+      for (double v = lo; v <= hi + 1e-12; v += 1e-4) {
+        std::vector<double> p = c.p;
+        p[k] = v;
+        const std::vector<double> f = Fake(ToSimParameters(p), d);
+        double cost = 0.0;
+        for (std::size_t i = 0; i < f.size(); ++i)
+          cost += 0.5 * (f[i] - data.force[i]) * (f[i] - data.force[i]);
+        if (cost < best_cost) best = v, best_cost = cost;
+      }
+      EXPECT_NEAR(c.p[k], best, 2.0 * (k == 0 ? 0.01 : 0.02) + 1e-4) << "held " << c.p[q];
+    }
   }
   EXPECT_GT(r.profile_simulations, 0);
+  // About 10 simulations a refit (Brent), at most 20: 2 profiles x 5 grid values.
+  EXPECT_LE(r.profile_simulations, 2 * 5 * 20);
 }
 
 // A parameter the force hardly depends on below a level (as G_f below a few tens of J/m^2 in
