@@ -61,15 +61,17 @@ constexpr const char* kHelp =
     "  K, default 1): their spread is the standard error that includes the deletion jitter (the\n"
     "  covariance errors do not: read those as a lower bound); B = 10 took 3.5 fits' time.\n"
     "  --profile: for each fitted parameter, refits of the others at the slice's grid values\n"
-    "  (about 7 refits each): the range the data cannot tell apart, and whether a parameter\n"
-    "  is determined, bounded on one side only, or not determined.\n"
+    "  (7 refits each, Brent's method on the other parameter, about 10 simulations a refit):\n"
+    "  the range the data cannot tell apart, and whether a parameter is determined, bounded\n"
+    "  on one side only, or not determined.\n"
     "  --truth N=V,...: known parameters of a synthetic curve, reported against all of them.\n"
     "--synthesize FILE [--scene S] [--params eps_D=V,log10_G_f_J_m2=V,mu=V] [--d-mm 1:38:1]\n"
     "  [--noise-n SD] [--seed K]: a synthetic curve from the scene at those parameters plus\n"
     "  Gaussian noise [N], its parameters, seed and noise in the file's header.\n"
     "Exit codes: 0 fitted, 2 bad command line, 3 bad data or parameters (the message names the\n"
-    "file, line, column or parameter), 1 the fit failed (no convergence, or parameters not\n"
-    "determined by the data).";
+    "file, line, column or parameter), 1 the fit failed (no convergence, parameters not\n"
+    "determined by the data, or a --profile point fits better than the fit: a local minimum;\n"
+    "the report is written and the message gives the --params to refit from).";
 
 // "a=1,b=2" -> pairs; the value part may be empty when allow_bare.
 std::vector<std::pair<std::string, std::string>> SplitAssignments(const std::string& list,
@@ -350,7 +352,9 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
     std::printf("%-18s bootstrap std_error %s (%zu of %d refits converged, %d simulations, %.3g s)",
                 p.name.c_str(), ShowNumber(b.std_error[f]).c_str(), b.values.size(), b.requested,
                 b.simulations, b.wall_s);
-    if (have_truth)
+    if (b.std_error[f] == 0.0)
+      std::printf("; every refit ended at one value: no spread measured");
+    else if (have_truth)
       std::printf("; truth %s: %s bootstrap errors off",
                   ShowNumber(truth[r.fit.free[f]].value).c_str(),
                   ShowNumber((p.value - truth[r.fit.free[f]].value) / b.std_error[f]).c_str());
@@ -364,6 +368,10 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
       std::printf("; truth %s %s", ShowNumber(t).c_str(), pr.Holds(t) ? "inside" : "OUTSIDE");
     }
     std::printf("\n");
+  }
+  if (r.fit_is_local) {
+    std::fprintf(stderr, "stitchsim calibrate: %s\n", LocalMinimumWarning(r).c_str());
+    return kFailed;
   }
   return kOk;
 }

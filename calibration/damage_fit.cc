@@ -394,10 +394,13 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
       if (!failed[j].empty()) out.profiles[jobs[j].first].failures.push_back(failed[j]);
       if (!notes[j].empty()) out.profiles[jobs[j].first].notes.push_back(notes[j]);
     }
-    double lowest = out.fit.cost;
+    out.profile_best = {x, out.fit.cost};
     for (const DamageProfile& pr : out.profiles)
-      for (const CostPoint& c : pr.points) lowest = std::min(lowest, c.cost);
+      for (const CostPoint& c : pr.points)
+        if (c.cost < out.profile_best.cost) out.profile_best = c;
+    const double lowest = out.profile_best.cost;
     out.profile_lowest = lowest;
+    out.fit_is_local = lowest < out.fit.cost - out.profile_threshold;
     for (DamageProfile& pr : out.profiles) {
       // The values the data cannot tell apart: the grid values within the threshold, and the
       // fitted value when the fit is; the bracket reaches to the grid values beyond them.

@@ -133,6 +133,12 @@ struct DamageFitResult {
   std::vector<DamageProfile> profiles;  // (6), one per free parameter, in fit.free order
   double profile_threshold = 0.0;       // [N^2], see DamageProfile
   double profile_lowest = 0.0;          // the lowest cost of the fit and the profiles [N^2]
+  // The profile point of lowest cost, and whether it costs less than the fit by more than the
+  // threshold: then the curve tells that point from the fit, which stopped in a local minimum
+  // (the scan's grid missed the better basin); refit from it (its values as start: the scan
+  // includes the start).
+  CostPoint profile_best;
+  bool fit_is_local = false;
   int profile_simulations = 0;
   double profile_wall_s = 0.0;
 };

@@ -37,6 +37,7 @@ std::string ProfileSection(const DamageFitResult& r, const std::vector<FitParame
        "fit's residual deviation). The bracket reaches to the neighbouring grid values outside "
        "that range (the bounds when it reaches them): it is the interval the curve gives for "
        "the parameter.\n\n";
+  if (r.fit_is_local) o << "**" << LocalMinimumWarning(r) << "**\n\n";
   for (const DamageProfile& pr : r.profiles) {
     const FitParameter& p = r.fit.parameters[pr.parameter];
     o << "**" << p.name << "**: " << ProfileVerdict(pr, p);
@@ -104,8 +105,11 @@ std::string BootstrapSection(const DamageFitResult& r, const std::vector<FitPara
       << ShowNumber(b.min[a]) << " .. " << ShowNumber(b.max[a]) << " |";
     if (have_truth) {
       const double t = truth[r.fit.free[a]].value, z = (p.value - t) / b.std_error[a];
-      o << " " << ShowNumber(t) << " | " << ShowNumber(z) << " | "
-        << (std::abs(z) < 2.0 ? "yes" : "NO");
+      o << " " << ShowNumber(t) << " | ";
+      if (b.std_error[a] == 0.0)
+        o << "- | not measured (every refit ended at one point)";
+      else
+        o << ShowNumber(z) << " | " << (std::abs(z) < 2.0 ? "yes" : "NO");
       if (!r.profiles.empty() && (r.profiles[a].at_lower || r.profiles[a].at_upper)) {
         // A parameter the profile finds bounded on one side only has no standard error to
         // speak of: the round trip is the bracket's (Profiles below).
@@ -116,6 +120,14 @@ std::string BootstrapSection(const DamageFitResult& r, const std::vector<FitPara
     }
     o << "\n";
   }
+  for (std::size_t a = 0; a < r.fit.free.size(); ++a)
+    if (b.std_error[a] == 0.0)
+      o << "\n"
+        << r.fit.parameters[r.fit.free[a]].name
+        << ": every refit ended at the same value, so the bootstrap measured no spread (the "
+           "refits start at the same scan point, and in a dent of the deletion jitter every "
+           "step from it is rejected): its error 0 is not an uncertainty; the profiles below "
+           "are.\n";
   if (r.fit.free.size() == 2)
     o << "\nCorrelation of the refits: " << ShowNumber(b.correlation[0][1])
       << " (covariance: " << ShowNumber(r.fit.correlation[0][1]) << ").\n";
@@ -151,6 +163,22 @@ std::string ProfileVerdict(const DamageProfile& pr, const FitParameter& p) {
            "; its standard errors do not apply)";
   return "determined, in [" + ShowNumber(pr.bracket_lo) + ", " + ShowNumber(pr.bracket_hi) + "] (" +
          range + ")";
+}
+
+std::string LocalMinimumWarning(const DamageFitResult& r) {
+  if (!r.fit_is_local) return "";
+  std::string at, params;
+  for (int k : r.fit.free) {
+    const std::string v = ShowNumber(r.profile_best.p[k]);
+    at += (at.empty() ? "" : ", ") + r.fit.parameters[k].name + " = " + v;
+    params += (params.empty() ? "" : ",") + r.fit.parameters[k].name + "=" + v;
+  }
+  return "The fit is a local minimum: the profile point " + at + " costs " +
+         ShowNumber(r.profile_best.cost) + " N^2 against the fit's " + ShowNumber(r.fit.cost) +
+         " N^2, lower by more than the threshold (" + ShowNumber(r.profile_threshold) +
+         " N^2), so the curve prefers it (the scan's grid missed its basin); the parameters, "
+         "errors and slices above belong to the local minimum. Refit from it: --params " +
+         params + " (the scan includes the start).";
 }
 
 std::string DamageReportSections(const DamageFitResult& r, const std::vector<FitParameter>& truth,

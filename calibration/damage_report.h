@@ -12,6 +12,10 @@ namespace stitchsim::calibration {
 // side only, or not determined (damage_fit.h, DamageProfile).
 std::string ProfileVerdict(const DamageProfile& profile, const FitParameter& parameter);
 
+// When the profiles found a point the curve tells from the fit (DamageFitResult::fit_is_local):
+// what to say, with the --params to refit from it; empty otherwise.
+std::string LocalMinimumWarning(const DamageFitResult& r);
+
 // The damage fit's sections of reports/calibration.md after the common part (report.h): the
 // derived G_f, the noise probe, the bootstrap (with the round trip against `truth` when
 // have_truth), the coarse scan, the slices and the profiles.

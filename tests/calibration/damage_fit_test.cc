@@ -9,6 +9,7 @@
 #include <limits>
 #include <random>
 
+#include "calibration/damage_report.h"
 #include "core/error.h"
 
 namespace stitchsim::calibration {
@@ -186,6 +187,7 @@ TEST(DamageFit, ProfilesOfASmoothModelDetermineBothParameters) {
       EXPECT_NEAR(c.p[k], best, 2.0 * (k == 0 ? 0.01 : 0.02) + 1e-4) << "held " << c.p[q];
     }
   }
+  EXPECT_FALSE(r.fit_is_local);
   EXPECT_GT(r.profile_simulations, 0);
   // About 10 simulations a refit (Brent), at most 20: 2 profiles x 5 grid values.
   EXPECT_LE(r.profile_simulations, 2 * 5 * 20);
@@ -237,6 +239,54 @@ TEST(DamageFit, AProfileFlatUpToALevelGivesOnlyAnUpperBound) {
   EXPECT_FALSE(eps.at_lower || eps.at_upper);
   EXPECT_LE(eps.bracket_lo, 1.4);
   EXPECT_GE(eps.bracket_hi, 1.4);
+}
+
+// Two basins, the better one narrow and between the scan's grid values (as the experiment's
+// eps_D ~ 1.4 valley between the scan's 1.125 and 1.675). Broad (eps_D outside 1.8 .. 2.1): a
+// misfit 0.3 F sin(7 s) that the parameters' shapes s and s^2 cannot take up, minimum near
+// eps_D 0.95, log10 G_f 2.5; narrow (eps_D in 1.8 .. 2.1, missed by the scan's 2.133): exact at
+// eps_D 1.95 (a slice grid value: 0.3, 0.85, 1.4, 1.95, 2.5), log10 G_f 1. The fit stays in the
+// broad basin; the profiles find the narrow one, whose cost (the noise's) is below the fit's by
+// far more than the threshold (0.5 x 3.841 sigma^2): a local minimum, said so, with the point to
+// refit from; refitted from it, the fit is the narrow minimum and no longer marked.
+TEST(DamageFit, AProfilePointBelowTheFitMarksTheFitALocalMinimum) {
+  auto model = [](const NeedleSimParameters& p, const std::vector<double>& d) {
+    const double e = p.initiation_strain, g = std::log10(p.fracture_energy);
+    const bool narrow = std::abs(e - 1.95) < 0.15;
+    std::vector<double> f;
+    for (double x : d) {
+      const double s = x / 30e-3;
+      f.push_back(
+          narrow ? 20.0 * (s + s * (e - 1.95) / 0.1 + 0.5 * s * s * (g - 1.0))
+                 : 20.0 * (s + 0.3 * std::sin(7.0 * s) + s * (e - 0.95) + 0.5 * s * s * (g - 2.5)));
+    }
+    return f;
+  };
+  ForceCurve data;
+  data.source = "fake";
+  for (int i = 1; i <= 30; ++i) data.displacement.push_back(i * 1e-3);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> e(0.0, 0.1);
+  for (double x : data.displacement) data.force.push_back(20.0 * x / 30e-3 + e(rng));
+  const std::vector<double> d = data.displacement;
+  DamageFitOptions o = Options();
+  o.profile = true;
+  const DamageFitResult r =
+      FitDamage([&](const NeedleSimParameters& p) { return model(p, d); }, data, o);
+  EXPECT_GT(std::abs(r.fit.parameters[0].value - 1.95), 0.15);  // the broad basin
+  EXPECT_TRUE(r.fit_is_local);
+  EXPECT_NEAR(r.profile_best.p[0], 1.95, 0.03);  // Brent's method: within 2 x 0.01 (+ noise)
+  EXPECT_LT(r.profile_best.cost, r.fit.cost - r.profile_threshold);
+  EXPECT_THAT(LocalMinimumWarning(r),
+              AllOf(HasSubstr("local minimum"), HasSubstr("--params eps_D=")));
+  o.parameters[0].start = r.profile_best.p[0];
+  o.parameters[1].start = r.profile_best.p[1];
+  const DamageFitResult again =
+      FitDamage([&](const NeedleSimParameters& p) { return model(p, d); }, data, o);
+  EXPECT_NEAR(again.fit.parameters[0].value, 1.95, 0.01);
+  EXPECT_NEAR(again.fit.parameters[1].value, 1.0, 0.1);
+  EXPECT_FALSE(again.fit_is_local);
+  EXPECT_EQ(LocalMinimumWarning(again), "");
 }
 
 TEST(DamageFit, ABootstrapOfOneReplicateIsRefused) {
