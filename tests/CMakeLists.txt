@@ -116,7 +116,13 @@ add_test(NAME app.calibrate_rank_deficient_fails
   COMMAND stitchsim calibrate --data ${PROJECT_SOURCE_DIR}/data/needle/figure_6_18_reconstructed.csv
           --fit law --free sigma_c_MPa --out ${CMAKE_CURRENT_BINARY_DIR}/calibrate_out_rd)
 set_tests_properties(app.calibrate_rank_deficient_fails PROPERTIES WILL_FAIL TRUE)
-set_tests_properties(app.calibrate_law app.calibrate_rank_deficient_fails PROPERTIES LABELS unit)
+add_test(NAME app.calibrate_damage
+  COMMAND ${CMAKE_COMMAND} -DSTITCHSIM=$<TARGET_FILE:stitchsim>
+          -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/app/tiny_needle.toml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/calibrate_damage_out
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/app/calibrate_damage_test.cmake)
+set_tests_properties(app.calibrate_law app.calibrate_rank_deficient_fails app.calibrate_damage
+  PROPERTIES LABELS unit)
 
 # The hard-case stability suite of the reports (issue 9): verification/reports/stability.h.
 stitchsim_add_test(stability_test
