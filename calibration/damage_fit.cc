@@ -349,7 +349,10 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
       for (int k : free)
         if (k != free[q]) others.push_back(k);
       if (others.size() == 1) {
-        // Brent's method on the one other parameter, over its bounds, from its fitted value.
+        // Brent's method on the one other parameter, over its bounds, from the best of its
+        // fitted value and the scan's values of it: the cost along it can have two basins, and
+        // a local search stays in the one it starts in (the experiment curve at log10 G_f = -1:
+        // 197 N^2 at eps_D 1.56 from one start, 848 N^2 near 1.4 from another).
         const int k = others.front();
         std::string run_error;
         auto cost = [&](double v) {
@@ -362,11 +365,16 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
             return std::numeric_limits<double>::infinity();
           }
         };
-        const IntervalMinimum m = MinimizeOnInterval(cost, params[k].lower, params[k].upper, x[k],
+        double start = x[k], lowest = cost(start);  // memoised: the slice point
+        for (int s = 0; s < ns; ++s) {
+          const double v = params[k].lower + (s + 0.5) * (params[k].upper - params[k].lower) / ns;
+          if (const double cv = cost(v); cv < lowest) start = v, lowest = cv;
+        }
+        const IntervalMinimum m = MinimizeOnInterval(cost, params[k].lower, params[k].upper, start,
                                                      kProfileTolerance[k], kProfileEvaluations);
         c.p[k] = m.x;
         c.cost = m.value;
-        refits[j] = m.evaluations;
+        refits[j] = ns + m.evaluations;  // its first is the start's, memoised
         if (!std::isfinite(m.value))
           failed[j] = at + "every run of the refit failed (last: " + run_error + ")";
         else if (!m.converged)

@@ -89,9 +89,11 @@ struct CostPoint {
 
 // (6) The profile of the cost along one free parameter: at each of the slice's grid values that
 // parameter is held and the other free ones are refitted from their fitted values. One other
-// (the default: eps_D and G_f free): Brent's method over its bounds (MinimizeOnInterval), to
-// within a fifth of its difference step (0.01 in eps_D, 0.02 in log10 G_f, 0.004 in mu; at most
-// 20 simulations, about 10 used); more than one: Levenberg-Marquardt with the fit's settings.
+// (the default: eps_D and G_f free): Brent's method over its bounds (MinimizeOnInterval) from
+// the best of its fitted value and the scan's scan_points values of it (a local search stays in
+// the basin it starts in, and the experiment curve has two), to within a fifth of its difference
+// step (0.01 in eps_D, 0.02 in log10 G_f, 0.004 in mu; at most 20 simulations, about 10 used);
+// more than one: Levenberg-Marquardt with the fit's settings.
 // Why not Levenberg-Marquardt for one: away from the fit the cost along G_f is flat then steep,
 // and the local fit wandered there (synthetic curve: 28 simulations per refit on average, one
 // refit not converged in 25 iterations); the bounded search needs no slope, cannot leave the

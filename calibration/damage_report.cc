@@ -17,7 +17,7 @@ std::string ProfileSection(const DamageFitResult& r, const std::vector<FitParame
   if (r.profiles.empty()) {
     o << "Not run (--profile not given): the slices above hold the other parameters, so along a "
          "valley of correlated parameters they rise where a profile stays low; rerun with "
-         "--profile (7 refits per fitted parameter, about 10 simulations each) to know which "
+         "--profile (7 refits per fitted parameter, about 14 simulations each) to know which "
          "parameters the data "
          "determine.\n\n";
     return o.str();
@@ -25,8 +25,8 @@ std::string ProfileSection(const DamageFitResult& r, const std::vector<FitParame
   o << "At each grid value the parameter is held and the others are refitted from the fitted "
        "values ("
     << (r.fit.free.size() == 2
-            ? "Brent's method on the other parameter over its bounds, to a fifth of its "
-              "difference step"
+            ? "Brent's method on the other parameter over its bounds, from the best of its "
+              "fitted value and the scan's values of it, to a fifth of its difference step"
             : "Levenberg-Marquardt, the fit's Ceres settings")
     << "): " << r.profile_simulations << " more simulations, " << ShowNumber(r.profile_wall_s)
     << " s. Grid values whose cost lies within " << ShowNumber(r.profile_threshold)

@@ -189,8 +189,8 @@ TEST(DamageFit, ProfilesOfASmoothModelDetermineBothParameters) {
   }
   EXPECT_FALSE(r.fit_is_local);
   EXPECT_GT(r.profile_simulations, 0);
-  // About 10 simulations a refit (Brent), at most 20: 2 profiles x 5 grid values.
-  EXPECT_LE(r.profile_simulations, 2 * 5 * 20);
+  // A refit: the scan's 3 values of the other parameter, then Brent's method (at most 20).
+  EXPECT_LE(r.profile_simulations, 2 * 5 * (3 + 20));
 }
 
 // A parameter the force hardly depends on below a level (as G_f below a few tens of J/m^2 in
