@@ -136,12 +136,17 @@ void ApplyParameterOptions(const ParsedArgs& a, std::vector<calibration::FitPara
     }
 }
 
+// The source tree's commit when the command started (Calibrate sets it): a long fit writes its
+// CSV and PNG before the report, and a rerun changes them, so asking git at the end would call
+// the tree of every rerun dirty.
+std::string commit_at_start;
+
 calibration::ReportStamp Stamp(const Args& args) {
   calibration::ReportStamp s;
   s.command = "stitchsim calibrate";
   for (const std::string& a : args) s.command += " " + a;
   const Provenance p = CurrentProvenance();
-  s.commit = p.commit;
+  s.commit = commit_at_start.empty() ? p.commit : commit_at_start;
   s.machine = p.machine;
   s.date = p.date;
   return s;
@@ -451,6 +456,7 @@ int Calibrate(const Args& args) {
                    "--synthesize",     "--d-mm",   "--noise-n",   "--seed",      "--bootstrap",
                    "--bootstrap-seed", "--truth"},
             {"--quiet", "--profile"}, false);
+  commit_at_start = CurrentProvenance().commit;
   if (!a.Last("--synthesize").empty()) return Synthesize(a, args);
   if (a.Last("--data").empty()) throw UsageError{"--data FILE is required"};
   const std::string fit = a.Last("--fit");
