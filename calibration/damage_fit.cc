@@ -23,6 +23,12 @@ constexpr double kChiSquare1Dof95 = 3.841;       // 95 % quantile, one degree of
 constexpr double kProfileTolerance[3] = {0.01, 0.02, 0.004};
 constexpr int kProfileEvaluations = 20;
 
+// The j-th of the coarse scan's n values of a parameter: cell centres between its bounds, so
+// that none sits on a bound.
+double ScanValue(const FitParameter& p, int j, int n) {
+  return p.lower + (j + 0.5) * (p.upper - p.lower) / n;
+}
+
 // 0.5 sum (f - data)^2 [N^2]; infinite for a failed run (no forces).
 double CostAgainst(const std::vector<double>& f, const std::vector<double>& data) {
   if (f.empty()) return std::numeric_limits<double>::infinity();
@@ -169,7 +175,7 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
     for (int k : free) {
       const int j = rest % ns;
       rest /= ns;
-      p[k] = params[k].lower + (j + 0.5) * (params[k].upper - params[k].lower) / ns;
+      p[k] = ScanValue(params[k], j, ns);
     }
     out.scan[c].p = p;
   }
@@ -367,7 +373,7 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
         };
         double start = x[k], lowest = cost(start);  // memoised: the slice point
         for (int s = 0; s < ns; ++s) {
-          const double v = params[k].lower + (s + 0.5) * (params[k].upper - params[k].lower) / ns;
+          const double v = ScanValue(params[k], s, ns);
           if (const double cv = cost(v); cv < lowest) start = v, lowest = cv;
         }
         const IntervalMinimum m = MinimizeOnInterval(cost, params[k].lower, params[k].upper, start,

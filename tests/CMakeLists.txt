@@ -118,7 +118,7 @@ add_test(NAME app.calibrate_rank_deficient_fails
 set_tests_properties(app.calibrate_rank_deficient_fails PROPERTIES WILL_FAIL TRUE)
 add_test(NAME app.calibrate_damage
   COMMAND ${CMAKE_COMMAND} -DSTITCHSIM=$<TARGET_FILE:stitchsim>
-          -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/app/tiny_needle.toml
+          -DSCENE=${PROJECT_SOURCE_DIR}/data/scenes/tiny_needle.toml
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/calibrate_damage_out
           -P ${CMAKE_CURRENT_SOURCE_DIR}/app/calibrate_damage_test.cmake)
 set_tests_properties(app.calibrate_law app.calibrate_rank_deficient_fails app.calibrate_damage

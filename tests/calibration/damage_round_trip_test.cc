@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <random>
 
 #include "calibration/damage_fit.h"
@@ -17,51 +16,9 @@
 namespace stitchsim::calibration {
 namespace {
 
-std::string TinyScene() {
-  const std::string path = ::testing::TempDir() + "/tiny_needle.toml";
-  std::ofstream(path) << R"([scene]
-name = "tiny_needle"
-description = "coarse needle scene for the round-trip test"
-
-[[axisym_solid]]
-name = "foam"
-r_outer_mm = 5.0
-height_mm = 6.0
-elements_r = 12
-core_radius_mm = 1.0
-elements_core = 4
-elements_z = 24
-grading_r = 3.0
-grading_z = 1.5
-material_file = ")" << DataPath("foam/rohacell_71rist.toml")
-                      << R"("
-
-[[boundary]]
-node_set = "foam.outer"
-fix = ["x", "y"]
-
-[[rigid]]
-name = "needle"
-shape = "needle"
-tip = "cone"
-radius_mm = 1.0
-tip_length_mm = 2.0
-tip_y_mm = 6.2
-length_mm = 20.0
-velocity_m_s = [0.0, -5.0, 0.0]
-ramp_s = 2.0e-5
-
-[[contact]]
-node_set = "foam.all"
-rigid = "needle"
-friction = 0.3
-
-[solver]
-duration_s = 1.6e-3
-mass_scaling_factor = 100.0
-)";
-  return path;
-}
+// data/scenes/tiny_needle.toml (12 x 24 elements, 6 mm of foam, mass scaled x100), shared with
+// the command-line test app.calibrate_damage.
+std::string TinyScene() { return DataPath("scenes/tiny_needle.toml"); }
 
 TEST(DamageRoundTrip, ParametersComeBackWithinTwoStandardErrors) {
   std::vector<double> d;
