@@ -34,8 +34,8 @@ constexpr const char* kCalibrationScene = "data/scenes/needle_71rist_calibration
 
 constexpr const char* kHelp =
     "usage: stitchsim calibrate --data FILE --fit law|damage [--law sharp|blunt]\n"
-    "                           [--scene FILE] [--window-mm W] [--threads N] [--scan K] [--quiet]\n"
-    "                           [--params N=V,...] [--bootstrap B] [--bootstrap-seed K]\n"
+    "                           [--scene FILE] [--window-mm W] [--threads N] [--scan K|N=K,...]\n"
+    "                           [--quiet] [--params N=V,...] [--bootstrap B] [--bootstrap-seed K]\n"
     "                           [--truth N=V,...] [--profile]\n"
     "                           [--hold N=V,...] [--free N,...] [--bounds N=LO:HI,...]\n"
     "                           [--radius-mm R] [--tip-mm L] [--thickness-mm H] [--out DIR]\n"
@@ -53,9 +53,10 @@ constexpr const char* kHelp =
     "--bounds sets bounds (default [0, 20] MPa).\n"
     "--fit damage: eps_D, log10_G_f_J_m2 (fitted) and mu (held) of the needle scene --scene\n"
     "  (default data/scenes/needle_71rist_calibration.toml), the simulation's force dE_W/dy\n"
-    "  over --window-mm (1) at each data point: a coarse scan (--scan values per parameter,\n"
-    "  default 4), Ceres with central differences, cost slices; --threads (default: cores)\n"
-    "  runs independent simulations in parallel; a progress line per simulation (--quiet).\n"
+    "  over --window-mm (1) at each data point: a coarse scan (--scan K values of each parameter,\n"
+    "  or N=K,... for some; default eps_D 8, log10_G_f_J_m2 3, mu 4), Ceres with central\n"
+    "  differences, cost slices; --threads (default: cores) runs independent simulations in\n"
+    "  parallel; a progress line per simulation (--quiet).\n"
     "  --bootstrap B (default 0: none; 10 for the README's round trip): B refits to curves the\n"
     "  fitted model makes plus Gaussian noise of the fit's residual deviation (--bootstrap-seed\n"
     "  K, default 1): their spread is the standard error that includes the deletion jitter (the\n"
@@ -292,11 +293,18 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
     o.threads = static_cast<int>(ParseNumber(v, "--threads"));
     if (o.threads < 1) throw UsageError{"--threads: must be >= 1, got " + v};
   }
-  if (const std::string v = a.Last("--scan"); !v.empty()) {
-    o.scan_points = static_cast<int>(ParseNumber(v, "--scan"));
-    if (o.scan_points < 1 || o.scan_points > 20)
-      throw UsageError{"--scan: values per parameter, 1 .. 20, got " + v};
-  }
+  // --scan K (every parameter) or --scan N=K,... (those named; the others keep the default).
+  for (const std::string& list : a.All("--scan"))
+    for (const auto& [n, v] : SplitAssignments(list, "--scan", true)) {
+      if (!v.empty()) Find(o.parameters, n, "--scan");  // an unknown name is an error
+      const std::string what = v.empty() ? "--scan" : "--scan " + n;
+      const std::string text = v.empty() ? n : v;
+      const double k = ParseNumber(text, what);
+      if (k != std::floor(k) || k < 1 || k > 20)
+        throw UsageError{what + ": values per parameter, a whole number 1 .. 20, got " + text};
+      for (std::size_t i = 0; i < o.scan_points.size() && i < o.parameters.size(); ++i)
+        if (v.empty() || o.parameters[i].name == n) o.scan_points[i] = static_cast<int>(k);
+    }
   // Off by default: B = 10 costs about 3.5 fits (20 min on this machine for the synthetic
   // curve); the report then says that its covariance errors are a lower bound.
   o.bootstrap = 0;

@@ -93,11 +93,10 @@ FitResult LocalFit(ForceMemo& forces, const std::vector<double>& data,
   lp.fd_step.assign(kSteps, kSteps + 3);
   lp.threads = threads;
   lp.max_iterations = 25;
-  // Stop when the cost changes by less than 1 % of itself or the step by less than 1e-3 of the
-  // parameters: near the minimum the deletion noise moves the cost by several per cent from
-  // one trial point to the next (measured on the synthetic curve: 12-16 N^2 about a floor of
-  // 12), so a tighter test only makes Levenberg-Marquardt wander (40 iterations at 1e-4).
-  lp.function_tolerance = 1e-2;
+  // Stop when a trial point's cost differs from the current one's by less than
+  // kDamageFitFunctionTolerance of it (Ceres tests every trial point, accepted or not) or the
+  // step is below 1e-3 of the parameters. See the header for why 5 %.
+  lp.function_tolerance = kDamageFitFunctionTolerance;
   lp.parameter_tolerance = 1e-3;
   lp.covariance = covariance;
   lp.progress = std::move(progress);
@@ -165,17 +164,18 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
   // (1) Coarse scan: scan_points values per free parameter, inside the bounds (cell centres,
   // so that no scan point sits on a bound), plus the start. The forces are kept: the bootstrap
   // recomputes the scan's costs against its curves.
-  const int ns = std::max(1, options.scan_points);
+  std::array<int, 3> ns{};
+  for (int k = 0; k < 3; ++k) ns[k] = std::max(1, options.scan_points[k]);
   int combos = 1;
-  for (std::size_t k = 0; k < free.size(); ++k) combos *= ns;
+  for (int k : free) combos *= ns[k];
   out.scan.resize(combos + 1);
   for (int c = 0; c < combos; ++c) {
     std::vector<double> p = start;
     int rest = c;
     for (int k : free) {
-      const int j = rest % ns;
-      rest /= ns;
-      p[k] = ScanValue(params[k], j, ns);
+      const int j = rest % ns[k];
+      rest /= ns[k];
+      p[k] = ScanValue(params[k], j, ns[k]);
     }
     out.scan[c].p = p;
   }
@@ -372,15 +372,15 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
           }
         };
         double start = x[k], lowest = cost(start);  // memoised: the slice point
-        for (int s = 0; s < ns; ++s) {
-          const double v = ScanValue(params[k], s, ns);
+        for (int s = 0; s < ns[k]; ++s) {
+          const double v = ScanValue(params[k], s, ns[k]);
           if (const double cv = cost(v); cv < lowest) start = v, lowest = cv;
         }
         const IntervalMinimum m = MinimizeOnInterval(cost, params[k].lower, params[k].upper, start,
                                                      kProfileTolerance[k], kProfileEvaluations);
         c.p[k] = m.x;
         c.cost = m.value;
-        refits[j] = ns + m.evaluations;  // its first is the start's, memoised
+        refits[j] = ns[k] + m.evaluations;  // its first is the start's, memoised
         if (!std::isfinite(m.value))
           failed[j] = at + "every run of the refit failed (last: " + run_error + ")";
         else if (!m.converged)

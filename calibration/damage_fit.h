@@ -1,6 +1,7 @@
 #ifndef STITCHSIM_CALIBRATION_DAMAGE_FIT_H_
 #define STITCHSIM_CALIBRATION_DAMAGE_FIT_H_
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -29,12 +30,12 @@ namespace stitchsim::calibration {
 // not the slope. The fit measures the noise it works against (see `noise` below) and reports
 // it next to the change over the step.
 //
-// Procedure: (1) a coarse scan over the free parameters (scan_points values each, between the
-// bounds, all combinations, run in parallel), (2) Ceres (Levenberg-Marquardt, bounds) from the
-// best scan point, (3) slices of the cost along each free parameter through the solution (the
-// others held at their fitted values: a slice, not a re-optimised profile), (4) the noise probe,
-// (5) optionally a parametric bootstrap of the whole estimator (below), (6) optionally profiles
-// of the cost along each free parameter with the others re-optimised (DamageProfile).
+// Procedure: (1) a coarse scan over the free parameters (scan_points[k] values of parameter k,
+// between the bounds, all combinations, run in parallel), (2) Ceres (Levenberg-Marquardt, bounds)
+// from the best scan point, (3) slices of the cost along each free parameter through the solution
+// (the others held at their fitted values: a slice, not a re-optimised profile), (4) the noise
+// probe, (5) optionally a parametric bootstrap of the whole estimator (below), (6) optionally
+// profiles of the cost along each free parameter with the others re-optimised (DamageProfile).
 //
 // Why a bootstrap. The covariance standard errors of (2) assume a residual that is smooth in the
 // parameters with independent noise of equal variance. A deletion residual is not smooth: it
@@ -55,9 +56,27 @@ namespace stitchsim::calibration {
 // show the valley. Simulations are memoised by parameter vector over the whole procedure
 // (refits from the same scan point share their first evaluations), and the replicates run in
 // parallel, one simulation each at a time.
+// Ceres's function tolerance of the damage fit's local fits (2) and of the bootstrap's refits:
+// the fit stops at a trial point whose cost lies within this fraction of the current cost. Near
+// the minimum the deletion jitter scatters the cost of trial points by several per cent about
+// its floor (the experiment curve: 182-211 N^2 over 60 trial points in the valley; the
+// synthetic curve: 12-16 N^2 about 12), so a tighter test chases the jitter: at 1 % the
+// experiment fit ran 13 iterations, 74 simulations and 759 s to go from 205 to 182 N^2, a
+// change smaller than the jitter alone makes (the profile threshold, 143 N^2), and on the
+// synthetic curve 40 iterations at 1e-4.
+constexpr double kDamageFitFunctionTolerance = 0.05;
+
 struct DamageFitOptions {
   std::vector<FitParameter> parameters;  // DefaultDamageParameters() then the user's changes
-  int scan_points = 4;
+  // Values per parameter of the coarse scan (1), in the order eps_D, log10 G_f, mu. Why 8 in
+  // eps_D: at fixed G_f the cost's valley along eps_D is narrow, about 0.3 wide where it
+  // matters (the experiment curve at G_f = 0.1-0.3 J/m^2: 231 N^2 at eps_D 1.56, 2563 at 1.675 and
+  // 12,108 at 1.125), and a 4-value scan's spacing of 0.55 stepped over it into a local minimum
+  // (0.95, 530 J/m^2: 1240 N^2 against 172 in the valley); 8 values are 0.275 apart. Why 3 in
+  // log10 G_f: 1.33 decades apart; the force depends on G_f only above a few tens of J/m^2
+  // (the synthetic round trip's profile is flat below), and the local fit and the profiles
+  // follow it from there. 8 x 3 + 1 = 25 simulations against the 4 x 4 scan's 17.
+  std::array<int, 3> scan_points = {8, 3, 4};
   int slice_points = 7;
   int threads = 2;
   bool profile = false;              // (6) below: profiles with the others re-optimised

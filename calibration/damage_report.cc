@@ -90,8 +90,9 @@ std::string BootstrapSection(const DamageFitResult& r, const std::vector<FitPara
        "1 / sqrt(2 (B - 1)) of itself ("
     << ShowNumber(100.0 / std::sqrt(2.0 * std::max(1, static_cast<int>(b.values.size()) - 1)))
     << " % here). Mean - fitted: the estimator's bias as the bootstrap sees it (the fit's own "
-       "stop, Ceres's function tolerance of 1 % of the cost, leaves up to sqrt(0.01 (n - p)) "
-       "covariance errors per parameter).\n\n";
+       "stop, Ceres's function tolerance of "
+    << ShowNumber(100.0 * kDamageFitFunctionTolerance) << " % of the cost, leaves up to sqrt("
+    << ShowNumber(kDamageFitFunctionTolerance) << " (n - p)) covariance errors per parameter).\n\n";
   for (const std::string& f : b.failures) o << "- did not converge: " << f << "\n";
   if (!b.failures.empty()) o << "\n";
   o << "| parameter | fitted | covariance error | bootstrap error | bootstrap mean - fitted | "

@@ -121,7 +121,20 @@ add_test(NAME app.calibrate_damage
           -DSCENE=${PROJECT_SOURCE_DIR}/data/scenes/tiny_needle.toml
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/calibrate_damage_out
           -P ${CMAKE_CURRENT_SOURCE_DIR}/app/calibrate_damage_test.cmake)
+# --scan: an unknown parameter and a count that is not a whole number 1 .. 20 are usage errors,
+# found before any simulation runs.
+add_test(NAME app.calibrate_scan_unknown_parameter
+  COMMAND stitchsim calibrate --data ${PROJECT_SOURCE_DIR}/data/needle/figure_6_18_reconstructed.csv
+          --fit damage --scan nope=3 --out ${CMAKE_CURRENT_BINARY_DIR}/calibrate_out_scan)
+set_tests_properties(app.calibrate_scan_unknown_parameter PROPERTIES
+  PASS_REGULAR_EXPRESSION "--scan: unknown parameter 'nope'; this model has: eps_D")
+add_test(NAME app.calibrate_scan_not_whole
+  COMMAND stitchsim calibrate --data ${PROJECT_SOURCE_DIR}/data/needle/figure_6_18_reconstructed.csv
+          --fit damage --scan eps_D=2.5 --out ${CMAKE_CURRENT_BINARY_DIR}/calibrate_out_scan)
+set_tests_properties(app.calibrate_scan_not_whole PROPERTIES
+  PASS_REGULAR_EXPRESSION "--scan eps_D: values per parameter, a whole number 1 \\.\\. 20, got 2\\.5")
 set_tests_properties(app.calibrate_law app.calibrate_rank_deficient_fails app.calibrate_damage
+  app.calibrate_scan_unknown_parameter app.calibrate_scan_not_whole
   PROPERTIES LABELS unit)
 
 # The hard-case stability suite of the reports (issue 9): verification/reports/stability.h.

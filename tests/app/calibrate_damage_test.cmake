@@ -15,13 +15,15 @@ execute_process(COMMAND "${STITCHSIM}" calibrate --synthesize "${curve}" --scene
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "calibrate --synthesize exited ${rc}\n${out}\n${err}")
 endif()
-set(fit_args --data "${curve}" --scene "${SCENE}" --fit damage --bootstrap 2 --profile
+# --scan 4 (4 x 4, the scan before the default became 8 x 3): on this scene its fit stops in a
+# local minimum, which exercises the warning and the refit below.
+set(fit_args --data "${curve}" --scene "${SCENE}" --fit damage --bootstrap 2 --profile --scan 4
              --threads 2 --quiet --truth eps_D=1.3,log10_G_f_J_m2=1 --out "${OUT}")
 execute_process(COMMAND "${STITCHSIM}" calibrate ${fit_args}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 # Exit 1 with a report is the fit that a profile point beats (a local minimum): the message and
 # the report must say so and give the --params to refit from, and the refit from there must
-# exit 0 without the warning (on this scene the fit from the scan stops at eps_D 0.43, the
+# exit 0 without the warning (on this scene the fit from the 4 x 4 scan stops at eps_D 0.43, the
 # profiles find 1.3: the first case).
 if(rc EQUAL 1)
   file(READ "${OUT}/calibration.md" report)

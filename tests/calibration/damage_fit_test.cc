@@ -55,7 +55,7 @@ DamageFitOptions Options() {
   DamageFitOptions o;
   NeedleSimParameters start;  // eps_D 1.1, G_f 1, mu 0.3
   o.parameters = DefaultDamageParameters(start);
-  o.scan_points = 3;
+  o.scan_points = {3, 3, 3};
   o.slice_points = 5;
   o.threads = 2;
   return o;
@@ -97,11 +97,12 @@ TEST(DamageFit, RecoversTheParametersOfASmoothModelWithinTwoStandardErrors) {
 // replicates the sample standard deviation has a relative sampling error of 1 / sqrt(2 (B - 1)) =
 // 5 %; tolerance 20 % (4 of those); the correlation's sampling error is (1 - rho^2) / sqrt(B),
 // tolerance 4 of it. The mean of the refits is not p_hat exactly: each refit starts at the same
-// scan point and Ceres stops on the function tolerance (1e-2 of the cost) without taking the last
-// step, which leaves the same offset in every refit (measured: 0.27 standard errors in both
-// parameters, constant to 1 %); the bound of that offset is the cost excess 1e-2 cost = 0.5
-// sigma^2 (n - p) 1e-2 over the minimum, i.e. sqrt(1e-2 (n - p)) = 0.53 standard errors per
-// parameter (n = 30, p = 2), plus the mean's sampling error (4 / sqrt(B) = 0.28 of them).
+// scan point and Ceres stops on the function tolerance (kDamageFitFunctionTolerance of the cost)
+// without taking the last step, which leaves the same offset in every refit (measured at a 1e-2
+// tolerance: 0.27 standard errors in both parameters, constant to 1 %); the bound of that offset
+// is the cost excess tol cost = 0.5 sigma^2 (n - p) tol over the minimum, i.e. sqrt(tol (n - p))
+// standard errors per parameter (n = 30, p = 2; 1.18 at 5 %), plus the mean's sampling error
+// (4 / sqrt(B) = 0.28 of them).
 TEST(DamageFit, BootstrapOfALinearModelReproducesTheCovarianceErrors) {
   const ForceCurve data = FakeData(SmoothTruth(), 0.2, 5);
   const std::vector<double> d = data.displacement;
@@ -124,7 +125,7 @@ TEST(DamageFit, BootstrapOfALinearModelReproducesTheCovarianceErrors) {
     // The refits scatter about the fitted value (the bootstrap's truth), offset by at most the
     // stopping bound (above).
     EXPECT_NEAR(b.mean[a], r.fit.parameters[r.fit.free[a]].value,
-                (std::sqrt(1e-2 * 28.0) + 4.0 / std::sqrt(200.0)) * cov_se);
+                (std::sqrt(kDamageFitFunctionTolerance * 28.0) + 4.0 / std::sqrt(200.0)) * cov_se);
     EXPECT_LE(b.min[a], b.mean[a]);
     EXPECT_GE(b.max[a], b.mean[a]);
   }

@@ -37,7 +37,7 @@ TEST(DamageRoundTrip, ParametersComeBackWithinTwoStandardErrors) {
   DamageFitOptions o;
   o.parameters = DefaultDamageParameters(sim.scene_parameters());  // starts at eps_D = 1.1
   o.parameters[1].held = true;  // G_f: see the report; this test is about eps_D
-  o.scan_points = 4;
+  o.scan_points = {4, 4, 4};    // eps_D alone is free: 4 + 1 scan runs
   o.slice_points = 5;
   o.threads = 2;
   o.bootstrap = 10;  // as the report's round trip (--bootstrap 10)
