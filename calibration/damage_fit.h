@@ -56,16 +56,6 @@ namespace stitchsim::calibration {
 // show the valley. Simulations are memoised by parameter vector over the whole procedure
 // (refits from the same scan point share their first evaluations), and the replicates run in
 // parallel, one simulation each at a time.
-// Ceres's function tolerance of the damage fit's local fits (2) and of the bootstrap's refits:
-// the fit stops at a trial point whose cost lies within this fraction of the current cost. Near
-// the minimum the deletion jitter scatters the cost of trial points by several per cent about
-// its floor (the experiment curve: 182-211 N^2 over 60 trial points in the valley; the
-// synthetic curve: 12-16 N^2 about 12), so a tighter test chases the jitter: at 1 % the
-// experiment fit ran 13 iterations, 74 simulations and 759 s to go from 205 to 182 N^2, a
-// change smaller than the jitter alone makes (the profile threshold, 143 N^2), and on the
-// synthetic curve 40 iterations at 1e-4.
-constexpr double kDamageFitFunctionTolerance = 0.05;
-
 struct DamageFitOptions {
   std::vector<FitParameter> parameters;  // DefaultDamageParameters() then the user's changes
   // Values per parameter of the coarse scan (1), in the order eps_D, log10 G_f, mu. Why 8 in
@@ -84,6 +74,16 @@ struct DamageFitOptions {
   unsigned long bootstrap_seed = 1;  // std::mt19937_64, draws in replicate order
   std::function<void(const std::string&)> progress;
 };
+
+// Ceres's function tolerance of the damage fit's local fits (2) and of the bootstrap's refits:
+// the fit stops at a trial point whose cost lies within this fraction of the current cost. Near
+// the minimum the deletion jitter scatters the cost of trial points by several per cent about
+// its floor (the experiment curve: 182-211 N^2 over 60 trial points in the valley; the
+// synthetic curve: 12-16 N^2 about 12), so a tighter test chases the jitter: at 1 % the
+// experiment fit ran 13 iterations, 74 simulations and 759 s to go from 205 to 182 N^2, a
+// change smaller than the jitter alone makes (the profile threshold, 143 N^2), and on the
+// synthetic curve 40 iterations at 1e-4.
+constexpr double kDamageFitFunctionTolerance = 0.05;
 
 // The bootstrap of the damage fit (empty when DamageFitOptions::bootstrap = 0).
 struct DamageBootstrap {
