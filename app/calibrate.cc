@@ -62,7 +62,7 @@ constexpr const char* kHelp =
     "  K, default 1): their spread is the standard error that includes the deletion jitter (the\n"
     "  covariance errors do not: read those as a lower bound); B = 10 took 3.5 fits' time.\n"
     "  --profile: for each fitted parameter, refits of the others at the slice's grid values\n"
-    "  (7 refits each, Brent's method on the other parameter, about 14 simulations a refit):\n"
+    "  (7 refits each, Brent's method on the other parameter, 10-18 simulations a refit):\n"
     "  the range the data cannot tell apart, and whether a parameter is determined, bounded\n"
     "  on one side only, or not determined.\n"
     "  --truth N=V,...: known parameters of a synthetic curve, reported against all of them.\n"

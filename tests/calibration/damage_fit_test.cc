@@ -98,11 +98,11 @@ TEST(DamageFit, RecoversTheParametersOfASmoothModelWithinTwoStandardErrors) {
 // 5 %; tolerance 20 % (4 of those); the correlation's sampling error is (1 - rho^2) / sqrt(B),
 // tolerance 4 of it. The mean of the refits is not p_hat exactly: each refit starts at the same
 // scan point and Ceres stops on the function tolerance (kDamageFitFunctionTolerance of the cost)
-// without taking the last step, which leaves the same offset in every refit (measured at a 1e-2
-// tolerance: 0.27 standard errors in both parameters, constant to 1 %); the bound of that offset
-// is the cost excess tol cost = 0.5 sigma^2 (n - p) tol over the minimum, i.e. sqrt(tol (n - p))
-// standard errors per parameter (n = 30, p = 2; 1.18 at 5 %), plus the mean's sampling error
-// (4 / sqrt(B) = 0.28 of them).
+// without taking the last step, which leaves the same offset in every refit (measured: 0.27
+// standard errors in both parameters at a 1e-2 tolerance, 0.21 at 5 %; printed below); the bound of
+// that offset is the cost excess tol cost = 0.5 sigma^2 (n - p) tol over the minimum, i.e. sqrt(tol
+// (n - p)) standard errors per parameter (n = 30, p = 2; 1.18 at 5 %), plus the mean's sampling
+// error (4 / sqrt(B) = 0.28 of them).
 TEST(DamageFit, BootstrapOfALinearModelReproducesTheCovarianceErrors) {
   const ForceCurve data = FakeData(SmoothTruth(), 0.2, 5);
   const std::vector<double> d = data.displacement;
@@ -118,9 +118,11 @@ TEST(DamageFit, BootstrapOfALinearModelReproducesTheCovarianceErrors) {
   ASSERT_EQ(b.std_error.size(), 2u);
   for (int a = 0; a < 2; ++a) {
     const double cov_se = r.fit.parameters[r.fit.free[a]].std_error;
-    std::printf("%s: bootstrap standard error %.4g, covariance %.4g (ratio %.3f)\n",
-                r.fit.parameters[r.fit.free[a]].name.c_str(), b.std_error[a], cov_se,
-                b.std_error[a] / cov_se);
+    std::printf(
+        "%s: bootstrap standard error %.4g, covariance %.4g (ratio %.3f); mean - fitted %.3f "
+        "covariance errors\n",
+        r.fit.parameters[r.fit.free[a]].name.c_str(), b.std_error[a], cov_se,
+        b.std_error[a] / cov_se, (b.mean[a] - r.fit.parameters[r.fit.free[a]].value) / cov_se);
     EXPECT_NEAR(b.std_error[a] / cov_se, 1.0, 0.20) << r.fit.parameters[r.fit.free[a]].name;
     // The refits scatter about the fitted value (the bootstrap's truth), offset by at most the
     // stopping bound (above).
