@@ -192,9 +192,10 @@ void WriteOutputs(const ParsedArgs& a, const Args& args, const std::string& titl
                 q.at_bound ? "(at a bound)" : "");
   std::printf(
       "cost %.6g N^2, rms %.4g N, %d points, %d iterations (%d successful, %d rejected, %d "
-      "line-search steps, %d Jacobians), %d evaluations, %.3g s; report %s/calibration.md\n",
+      "line-search steps, %d Jacobians, %d restarts), %d evaluations, %.3g s; report "
+      "%s/calibration.md\n",
       fit.cost, fit.rms, fit.points, fit.iterations, fit.successful_steps, fit.unsuccessful_steps,
-      fit.line_search_steps, fit.jacobians, fit.evaluations, fit.wall_s, dir.c_str());
+      fit.line_search_steps, fit.jacobians, fit.restarts, fit.evaluations, fit.wall_s, dir.c_str());
 }
 
 int CalibrateLaw(const ParsedArgs& a, const Args& args) {
@@ -362,15 +363,17 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
   const DamageBootstrap& b = r.bootstrap;
   for (std::size_t f = 0; f < r.fit.free.size() && b.requested > 0; ++f) {
     const FitParameter& p = r.fit.parameters[r.fit.free[f]];
-    std::printf("%-18s bootstrap std_error %s (%zu of %d refits converged, %d simulations, %.3g s)",
-                p.name.c_str(), ShowNumber(b.std_error[f]).c_str(), b.values.size(), b.requested,
-                b.simulations, b.wall_s);
+    std::printf(
+        "%-18s bootstrap error %s (rms of refit - fitted; standard deviation %s; %zu of %d "
+        "refits converged, %d simulations, %.3g s)",
+        p.name.c_str(), ShowNumber(b.rms_error[f]).c_str(), ShowNumber(b.std_error[f]).c_str(),
+        b.values.size(), b.requested, b.simulations, b.wall_s);
     if (b.std_error[f] == 0.0)
       std::printf("; every refit ended at one value: no spread measured");
     else if (have_truth)
       std::printf("; truth %s: %s bootstrap errors off",
                   ShowNumber(truth[r.fit.free[f]].value).c_str(),
-                  ShowNumber((p.value - truth[r.fit.free[f]].value) / b.std_error[f]).c_str());
+                  ShowNumber((p.value - truth[r.fit.free[f]].value) / b.rms_error[f]).c_str());
     std::printf("\n");
   }
   for (const DamageProfile& pr : r.profiles) {

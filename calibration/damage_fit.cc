@@ -1,5 +1,6 @@
 #include "calibration/damage_fit.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -22,6 +23,8 @@ constexpr double kChiSquare1Dof95 = 3.841;       // 95 % quantile, one degree of
 // The profile refits of one parameter (see DamageProfile in the header): a fifth of the steps.
 constexpr double kProfileTolerance[3] = {0.01, 0.02, 0.004};
 constexpr int kProfileEvaluations = 20;
+constexpr int kContinuationPasses = 3;
+constexpr int kLocalFitRestarts = 5;  // of LocalFit from its lowest evaluated point
 
 // The j-th of the coarse scan's n values of a parameter: cell centres between its bounds, so
 // that none sits on a bound.
@@ -77,6 +80,45 @@ class ForceMemo {
   std::atomic<int> runs_{0};
 };
 
+// The cost against `data` of `point` with its parameter k set to v (one simulation, memoised);
+// infinite for a run that fails, whose message is kept in `error`.
+std::function<double(double)> ProfileCost(ForceMemo& forces, const std::vector<double>& data,
+                                          const std::vector<double>& point, int k,
+                                          std::string& error) {
+  return [&forces, &data, point, k, &error](double v) {
+    std::vector<double> p = point;
+    p[k] = v;
+    try {
+      return CostAgainst(forces(p), data);
+    } catch (const Error& e) {
+      error = e.what();
+      return std::numeric_limits<double>::infinity();
+    }
+  };
+}
+
+// A profile refit of one parameter: the cost at each candidate value (inside the bounds), then
+// Brent's method from the best between its neighbouring candidates (the bounds beyond the
+// outermost), so the search stays in the best candidate's basin and ends at a point no worse
+// than every candidate. `evaluations` counts the candidates and Brent's calls (its first, the
+// best candidate, memoised, once).
+IntervalMinimum SearchFromCandidates(const std::function<double(double)>& cost,
+                                     const FitParameter& p, std::vector<double> candidates, int k) {
+  for (double& v : candidates) v = std::min(std::max(v, p.lower), p.upper);
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  std::size_t b = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (const double c = cost(candidates[i]); c < best) b = i, best = c;
+  const double lo = b > 0 ? candidates[b - 1] : p.lower;
+  const double hi = b + 1 < candidates.size() ? candidates[b + 1] : p.upper;
+  IntervalMinimum m =
+      MinimizeOnInterval(cost, lo, hi, candidates[b], kProfileTolerance[k], kProfileEvaluations);
+  m.evaluations += static_cast<int>(candidates.size()) - 1;
+  return m;
+}
+
 // Levenberg-Marquardt from params' start values against the curve `data` (the Ceres settings of
 // the damage fit: central differences with kSteps, loose tolerances for the noisy residual).
 FitResult LocalFit(ForceMemo& forces, const std::vector<double>& data,
@@ -100,7 +142,43 @@ FitResult LocalFit(ForceMemo& forces, const std::vector<double>& data,
   lp.parameter_tolerance = 1e-3;
   lp.covariance = covariance;
   lp.progress = std::move(progress);
-  return SolveLeastSquares(lp, params);
+  // Every point the fit evaluates (the Jacobian's difference points and the line search's
+  // trials included), for the restart below.
+  std::mutex mutex;
+  CostPoint best{{}, std::numeric_limits<double>::infinity()};
+  const auto residual = lp.residual;
+  lp.residual = [&](const std::vector<double>& p, std::vector<double>& r) {
+    residual(p, r);
+    double c = 0.0;
+    for (double v : r) c += 0.5 * v * v;
+    std::lock_guard<std::mutex> lock(mutex);
+    if (c < best.cost) best = {p, c};
+  };
+  // Restart from the lowest point evaluated while it costs less than the fit's end by more than
+  // the function tolerance (at most kLocalFitRestarts times). Why: with bounds Ceres searches
+  // along each step (projected line search), and from a trial far up a wall the quadratic
+  // interpolation cuts the step by up to 1e-3 at once; the tiny step then meets the parameter or
+  // the function tolerance and Ceres reports convergence where it started (the gf316 curve at
+  // noise seed 6: start 71.8 N^2, one of its difference points 27.7, the full step 10,533, the
+  // cut step 71.4: "converged" after 0 iterations).
+  std::vector<FitParameter> q = params;
+  FitResult r = SolveLeastSquares(lp, q);
+  for (int restart = 0; restart < kLocalFitRestarts; ++restart) {
+    if (!(best.cost < r.cost * (1.0 - kDamageFitFunctionTolerance))) break;
+    for (int k : r.free) q[k].start = best.p[k];
+    FitResult again = SolveLeastSquares(lp, q);
+    again.restarts = r.restarts + 1;
+    again.iterations += r.iterations;
+    again.evaluations += r.evaluations;
+    again.jacobians += r.jacobians;
+    again.successful_steps += r.successful_steps;
+    again.unsuccessful_steps += r.unsuccessful_steps;
+    again.line_search_steps += r.line_search_steps;
+    again.wall_s += r.wall_s;
+    r = std::move(again);
+  }
+  for (int k : r.free) r.parameters[k].start = params[k].start;  // the caller's start
+  return r;
 }
 
 }  // namespace
@@ -298,6 +376,7 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
     const int p = static_cast<int>(free.size());
     b.mean.assign(p, 0.0);
     b.std_error.assign(p, std::nan(""));
+    b.rms_error.assign(p, std::nan(""));
     b.min.assign(p, std::numeric_limits<double>::infinity());
     b.max.assign(p, -std::numeric_limits<double>::infinity());
     b.correlation.assign(p, std::vector<double>(p, std::nan("")));
@@ -314,6 +393,12 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
           for (const std::vector<double>& v : b.values)
             cov[a][c] += (v[free[a]] - b.mean[a]) * (v[free[c]] - b.mean[c]) / (nb - 1);
       for (int a = 0; a < p; ++a) b.std_error[a] = std::sqrt(cov[a][a]);
+      for (int a = 0; a < p; ++a) {
+        double s = 0.0;
+        for (const std::vector<double>& v : b.values)
+          s += std::pow(v[free[a]] - x[free[a]], 2) / nb;
+        b.rms_error[a] = std::sqrt(s);
+      }
       for (int a = 0; a < p; ++a)
         for (int c = 0; c < p; ++c)
           b.correlation[a][c] = cov[a][c] / std::sqrt(cov[a][a] * cov[c][c]);
@@ -355,32 +440,17 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
       for (int k : free)
         if (k != free[q]) others.push_back(k);
       if (others.size() == 1) {
-        // Brent's method on the one other parameter, over its bounds, from the best of its
-        // fitted value and the scan's values of it: the cost along it can have two basins, and
-        // a local search stays in the one it starts in (the experiment curve at log10 G_f = -1:
-        // 197 N^2 at eps_D 1.56 from one start, 848 N^2 near 1.4 from another).
+        // The best of the other parameter's fitted value and its scan values, then Brent's
+        // method between that candidate's neighbours (see DamageProfile in the header).
         const int k = others.front();
         std::string run_error;
-        auto cost = [&](double v) {
-          std::vector<double> pv = c.p;
-          pv[k] = v;
-          try {
-            return CostAgainst(forces(pv), data.force);
-          } catch (const Error& e) {
-            run_error = e.what();
-            return std::numeric_limits<double>::infinity();
-          }
-        };
-        double start = x[k], lowest = cost(start);  // memoised: the slice point
-        for (int s = 0; s < ns[k]; ++s) {
-          const double v = ScanValue(params[k], s, ns[k]);
-          if (const double cv = cost(v); cv < lowest) start = v, lowest = cv;
-        }
-        const IntervalMinimum m = MinimizeOnInterval(cost, params[k].lower, params[k].upper, start,
-                                                     kProfileTolerance[k], kProfileEvaluations);
+        auto cost = ProfileCost(forces, data.force, c.p, k, run_error);
+        std::vector<double> candidates = {x[k]};
+        for (int s = 0; s < ns[k]; ++s) candidates.push_back(ScanValue(params[k], s, ns[k]));
+        const IntervalMinimum m = SearchFromCandidates(cost, params[k], candidates, k);
         c.p[k] = m.x;
         c.cost = m.value;
-        refits[j] = ns[k] + m.evaluations;  // its first is the start's, memoised
+        refits[j] = m.evaluations;
         if (!std::isfinite(m.value))
           failed[j] = at + "every run of the refit failed (last: " + run_error + ")";
         else if (!m.converged)
@@ -404,6 +474,65 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
                     held[free[q]].name.c_str(), c.p[free[q]], c.cost, refits[j]);
       say(m);
     });
+    // Continuation (see DamageProfile in the header): each refit also tries the other
+    // parameter's values at the known points (the fit, the bootstrap's refits, every profile
+    // point) nearest to it along the held parameter, one on each side, and searches again from
+    // one that costs less; repeated while a pass improves a point. Two free parameters only.
+    for (int pass = 0; pass < kContinuationPasses && free.size() == 2; ++pass) {
+      ++out.profile_passes;
+      std::vector<std::vector<double>> known = {x};
+      for (const std::vector<double>& v : out.bootstrap.values) known.push_back(v);
+      for (const DamageProfile& pr : out.profiles)
+        for (const CostPoint& c : pr.points)
+          if (std::isfinite(c.cost)) known.push_back(c.p);
+      std::vector<int> improved(jobs.size(), 0);
+      ParallelFor(static_cast<int>(jobs.size()), options.threads, [&](int j) {
+        const auto [q, i] = jobs[j];
+        CostPoint& c = out.profiles[q].points[i];
+        const int h = free[q], k = free[1 - q];
+        const double v = c.p[h];
+        const std::vector<double>*below = nullptr, *above = nullptr;
+        for (const std::vector<double>& p : known) {
+          if (p == c.p) continue;  // the point itself
+          if (p[h] <= v && (!below || p[h] > (*below)[h])) below = &p;
+          if (p[h] >= v && (!above || p[h] < (*above)[h])) above = &p;
+        }
+        std::string run_error;
+        auto cost = ProfileCost(forces, data.force, c.p, k, run_error);
+        // A candidate counts when it costs less by more than the fit's function tolerance: the
+        // deletion jitter scatters costs by several per cent (kDamageFitFunctionTolerance), and a
+        // smaller gain is not worth another search.
+        double best = c.p[k], best_cost = c.cost * (1.0 - kDamageFitFunctionTolerance);
+        for (const std::vector<double>* p : {below, above}) {
+          if (!p || (*p)[k] == c.p[k]) continue;
+          ++refits[j];
+          if (const double cv = cost((*p)[k]); cv < best_cost) best = (*p)[k], best_cost = cv;
+        }
+        if (best == c.p[k]) return;
+        const double w = (params[k].upper - params[k].lower) / ns[k];  // the scan's spacing
+        const IntervalMinimum m = MinimizeOnInterval(cost, std::max(params[k].lower, best - w),
+                                                     std::min(params[k].upper, best + w), best,
+                                                     kProfileTolerance[k], kProfileEvaluations);
+        refits[j] += m.evaluations - 1;
+        c.p[k] = m.x;
+        c.cost = m.value;
+        improved[j] = 1;
+        failed[j].clear();
+        notes[j].clear();
+        if (!m.converged)
+          notes[j] = params[h].name + " = " + ShowNumber(v) + ": the refit of " + params[k].name +
+                     " stopped after " + std::to_string(refits[j]) +
+                     " simulations with its minimum located to " + ShowNumber(m.width) +
+                     " only: the cost is an upper bound";
+        char b[160];
+        std::snprintf(b, sizeof b, "  profile %s = %.4g: cost %.4g N^2 (continuation pass %d)",
+                      params[h].name.c_str(), v, c.cost, pass + 1);
+        say(b);
+      });
+      const int n_improved = static_cast<int>(std::count(improved.begin(), improved.end(), 1));
+      out.profile_continued += n_improved;
+      if (n_improved == 0) break;
+    }
     for (std::size_t j = 0; j < jobs.size(); ++j) {
       if (!failed[j].empty()) out.profiles[jobs[j].first].failures.push_back(failed[j]);
       if (!notes[j].empty()) out.profiles[jobs[j].first].notes.push_back(notes[j]);

@@ -48,8 +48,15 @@ namespace stitchsim::calibration {
 // F_sim(p_hat) + e_b, e_b independent Gaussian with the fit's residual standard deviation (so
 // the jitter of F_sim enters both the curves and their refits), each refitted exactly as the
 // data were (scan costs recomputed from the scan's stored forces, best scan point, the same
-// Ceres settings); the standard deviation of the refitted parameters is the standard error that
-// includes where the fit ends. It inherits the noise model's assumption (independent Gaussian
+// Ceres settings); the root mean square of (refit - fitted) is the standard error that includes
+// where the fit ends (rms_error: the bootstrap's estimate of the estimator's root mean squared
+// error). Why not the refits' standard deviation: the refits need not scatter about the value
+// their curves were made at, since they stop in the jitter's dents, not at the curve's own
+// minimum (synthetic curve at G_f = 316 J/m^2: the refits' mean 0.042 above the fitted log10
+// G_f, 3.5 of their standard deviations), and on fits of that curve made with five noise seeds
+// the standard deviation was 2 to 3 times smaller than the scatter of the fits about the truth,
+// the rms about right (README, "Which bootstrap error"). For an unbiased estimator the two
+// agree (the linear model's test). It inherits the noise model's assumption (independent Gaussian
 // residuals), which a smoothed or reconstructed curve does not meet. Nor does it measure the
 // length of a flat valley: the refits share the scan's start and stop near where the fit did
 // (synthetic curve: G_f's bootstrap error missed the truth by 4.9 of itself); the profiles (6)
@@ -89,10 +96,15 @@ constexpr double kDamageFitFunctionTolerance = 0.05;
 struct DamageBootstrap {
   int requested = 0;
   unsigned long seed = 0;
-  double noise_sd = 0.0;                         // of the synthetic curves: the fit's sigma [N]
-  std::vector<std::vector<double>> values;       // full parameter vector of each converged refit
-  std::vector<std::string> failures;             // one message per refit that did not converge
-  std::vector<double> mean, std_error;           // per free parameter (fit.free order)
+  double noise_sd = 0.0;                    // of the synthetic curves: the fit's sigma [N]
+  std::vector<std::vector<double>> values;  // full parameter vector of each converged refit
+  std::vector<std::string> failures;        // one message per refit that did not converge
+  std::vector<double> mean, std_error;      // per free parameter (fit.free order)
+  // sqrt(mean over the refits of (refit - fitted)^2) per free parameter: the bootstrap's estimate
+  // of the estimator's root mean squared error, its spread and its offset together (rms^2 =
+  // (B - 1) / B std_error^2 + (mean - fitted)^2); the bootstrap error the report states (see
+  // the header's note on the bootstrap).
+  std::vector<double> rms_error;
   std::vector<double> min, max;                  // per free parameter
   std::vector<std::vector<double>> correlation;  // between the free parameters
   int simulations = 0;  // run for the bootstrap (memoised ones not counted)
@@ -107,26 +119,37 @@ struct CostPoint {
 };
 
 // (6) The profile of the cost along one free parameter: at each of the slice's grid values that
-// parameter is held and the other free ones are refitted from their fitted values. One other
-// (the default: eps_D and G_f free): Brent's method over its bounds (MinimizeOnInterval) from
-// the best of its fitted value and the scan's scan_points values of it (a local search stays in
-// the basin it starts in, and the experiment curve has two), to within a fifth of its difference
-// step (0.01 in eps_D, 0.02 in log10 G_f, 0.004 in mu; at most 20 simulations, about 10 used);
-// more than one: Levenberg-Marquardt with the fit's settings.
-// Why not Levenberg-Marquardt for one: away from the fit the cost along G_f is flat then steep,
-// and the local fit wandered there (synthetic curve: 28 simulations per refit on average, one
-// refit not converged in 25 iterations); the bounded search needs no slope, cannot leave the
-// bounds, and its answer, the lowest point it ran, never costs more than the slice point it
-// starts from (the first evaluation, memoised). A slice holds the others at their fitted values, so
-// along a valley of correlated parameters it rises where the profile stays low: the profile, not
-// the slice, says whether the curve determines a parameter. The set of grid values whose profile
-// cost lies within `threshold` of the lowest cost found (fit or profile) is the range the data
-// cannot tell apart; threshold = 0.5 n delta^2 + 0.5 chi2(1, 0.95) sigma^2: the first is the
-// cost change the deletion jitter alone makes between neighbouring parameter values (delta the
-// noise probe's rms residual change, n points), the second the likelihood-ratio 95 % level for
-// one parameter with the fit's residual deviation sigma. The range's bracket extends it to the
-// neighbouring grid values outside it (the bounds when it reaches them): the interval reported
-// for the parameter, since the grid resolves the range's edges only to a grid step.
+// parameter is held and the other free ones are refitted. One other (the default: eps_D and G_f
+// free): the cost at the candidates, its fitted value and the scan's scan_points values of it,
+// then Brent's method (MinimizeOnInterval) between the best candidate's neighbours, to within a
+// fifth of its difference step (0.01 in eps_D, 0.02 in log10 G_f, 0.004 in mu; at most 20
+// simulations). Why candidates: the cost along the other parameter has more than one basin (the
+// experiment curve at log10 G_f = -1: 197 N^2 at eps_D 1.56, 848 N^2 near 1.4), and a local search
+// stays in the one it starts in; why between the neighbours: Brent's method over the whole bounds
+// (before 2026-12-21) takes its first golden-section step into the larger part of the bounds,
+// away from the best candidate, so its runs are not spent on that candidate's basin. Then
+// continuation, up to 3 passes while one improves a point: each refit also tries the other
+// parameter's values at the known points nearest to it along the held parameter, one on each side
+// (its profile neighbours, the other profile's points, the fit, the bootstrap's refits), and from
+// one that costs less searches again within a scan spacing of it. Why: a valley narrower than the
+// scan's spacing can lie between every candidate; a profile point that has found it passes it on
+// (the experiment curve at G_f = 215 J/m^2: 846 N^2 at eps_D 1.72, where the eps_D profile had
+// found 227 N^2 at eps_D 1.4, G_f 204 J/m^2, and an earlier run 187 N^2 at G_f 215 J/m^2). That is,
+// a valley one profile has found is followed along the grid. More than one other:
+// Levenberg-Marquardt with the fit's settings. Why not Levenberg-Marquardt for one: away from the
+// fit the cost along G_f is flat then steep, and the local fit wandered there (synthetic curve: 28
+// simulations per refit on average, one refit not converged in 25 iterations); the bounded search
+// needs no slope, cannot leave the bounds, and its answer, the lowest point it ran, never costs
+// more than any candidate (the fitted value: the slice point, memoised). A slice holds the others
+// at their fitted values, so along a valley of correlated parameters it rises where the profile
+// stays low: the profile, not the slice, says whether the curve determines a parameter. The set of
+// grid values whose profile cost lies within `threshold` of the lowest cost found (fit or profile)
+// is the range the data cannot tell apart; threshold = 0.5 n delta^2 + 0.5 chi2(1, 0.95) sigma^2:
+// the first is the cost change the deletion jitter alone makes between neighbouring parameter
+// values (delta the noise probe's rms residual change, n points), the second the likelihood-ratio
+// 95 % level for one parameter with the fit's residual deviation sigma. The range's bracket extends
+// it to the neighbouring grid values outside it (the bounds when it reaches them): the interval
+// reported for the parameter, since the grid resolves the range's edges only to a grid step.
 struct DamageProfile {
   int parameter = 0;                  // index in the full vector
   std::vector<CostPoint> points;      // refitted; cost infinite where the refit failed
@@ -161,6 +184,8 @@ struct DamageFitResult {
   CostPoint profile_best;
   bool fit_is_local = false;
   int profile_simulations = 0;
+  int profile_passes = 0;     // continuation passes run (the last improved nothing, or 3)
+  int profile_continued = 0;  // profile points the continuation lowered, over all passes
   double profile_wall_s = 0.0;
 };
 

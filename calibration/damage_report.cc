@@ -25,11 +25,20 @@ std::string ProfileSection(const DamageFitResult& r, const std::vector<FitParame
   o << "At each grid value the parameter is held and the others are refitted from the fitted "
        "values ("
     << (r.fit.free.size() == 2
-            ? "Brent's method on the other parameter over its bounds, from the best of its "
-              "fitted value and the scan's values of it, to a fifth of its difference step"
+            ? "the cost at the other parameter's fitted value and at the scan's values of it, "
+              "then Brent's method between the best one's neighbours to a fifth of its "
+              "difference step; then continuation: each refit also tries the other "
+              "parameter's values at the known points nearest to it along the held one, one on "
+              "each side (the profiles' points, the fit, the bootstrap's refits), and searches "
+              "again from one that costs less"
             : "Levenberg-Marquardt, the fit's Ceres settings")
     << "): " << r.profile_simulations << " more simulations, " << ShowNumber(r.profile_wall_s)
-    << " s. Grid values whose cost lies within " << ShowNumber(r.profile_threshold)
+    << " s";
+  if (r.fit.free.size() == 2)
+    o << "; continuation: " << r.profile_passes << " pass" << (r.profile_passes == 1 ? "" : "es")
+      << ", " << r.profile_continued << " point" << (r.profile_continued == 1 ? "" : "s")
+      << " lowered";
+  o << ". Grid values whose cost lies within " << ShowNumber(r.profile_threshold)
     << " N^2 of the lowest cost found (" << ShowNumber(r.profile_lowest)
     << " N^2) cannot be told apart by this curve: the threshold is "
        "0.5 n delta^2 (the cost change the deletion jitter alone makes, delta the noise probe's "
@@ -85,27 +94,34 @@ std::string BootstrapSection(const DamageFitResult& r, const std::vector<FitPara
     << "), each refitted as the data were (scan costs from the stored scan forces, the best "
        "scan point, the same Ceres settings): "
     << b.simulations << " more simulations, " << ShowNumber(b.wall_s)
-    << " s. The standard deviation of the refits is the standard error that includes where "
-       "the fit ends in the deletion jitter; with B refits it is itself uncertain by about "
-       "1 / sqrt(2 (B - 1)) of itself ("
-    << ShowNumber(100.0 / std::sqrt(2.0 * std::max(1, static_cast<int>(b.values.size()) - 1)))
-    << " % here). Mean - fitted: the estimator's bias as the bootstrap sees it (the fit's own "
-       "stop, Ceres's function tolerance of "
+    << " s. The bootstrap error is the root mean square of refit - fitted: the bootstrap's "
+       "estimate of the estimator's root mean squared error, which includes where the fit ends "
+       "in the deletion jitter, the refits' spread and their offset from the fitted value "
+       "together (rms^2 = (B - 1) / B sd^2 + (mean - fitted)^2). Why not the spread alone: the "
+       "refits need not scatter about the value their curves were made at (their offset is the "
+       "estimator's bias as the bootstrap sees it; the fit's own stop, Ceres's function "
+       "tolerance of "
     << ShowNumber(100.0 * kDamageFitFunctionTolerance) << " % of the cost, leaves up to sqrt("
-    << ShowNumber(kDamageFitFunctionTolerance) << " (n - p)) covariance errors per parameter).\n\n";
+    << ShowNumber(kDamageFitFunctionTolerance)
+    << " (n - p)) covariance errors per parameter; the deletion jitter more), and on the README's "
+       "fits of one needle curve with five noise seeds the spread alone was 2 to 3 times too "
+       "small. With B refits the error is itself uncertain by about 1 / sqrt(2 B) of itself ("
+    << ShowNumber(100.0 / std::sqrt(2.0 * std::max(1, static_cast<int>(b.values.size()))))
+    << " % here).\n\n";
   for (const std::string& f : b.failures) o << "- did not converge: " << f << "\n";
   if (!b.failures.empty()) o << "\n";
-  o << "| parameter | fitted | covariance error | bootstrap error | bootstrap mean - fitted | "
-       "refits min .. max |";
+  o << "| parameter | fitted | covariance error | bootstrap error | refits' standard deviation | "
+       "bootstrap mean - fitted | refits min .. max |";
   if (have_truth) o << " truth | (fitted - truth) / bootstrap error | within 2 |";
-  o << "\n|---|---|---|---|---|---|" << (have_truth ? "---|---|---|" : "") << "\n";
+  o << "\n|---|---|---|---|---|---|---|" << (have_truth ? "---|---|---|" : "") << "\n";
   for (std::size_t a = 0; a < r.fit.free.size(); ++a) {
     const FitParameter& p = r.fit.parameters[r.fit.free[a]];
     o << "| " << p.name << " | " << ShowNumber(p.value) << " | " << ShowNumber(p.std_error) << " | "
-      << ShowNumber(b.std_error[a]) << " | " << ShowNumber(b.mean[a] - p.value) << " | "
-      << ShowNumber(b.min[a]) << " .. " << ShowNumber(b.max[a]) << " |";
+      << ShowNumber(b.rms_error[a]) << " | " << ShowNumber(b.std_error[a]) << " | "
+      << ShowNumber(b.mean[a] - p.value) << " | " << ShowNumber(b.min[a]) << " .. "
+      << ShowNumber(b.max[a]) << " |";
     if (have_truth) {
-      const double t = truth[r.fit.free[a]].value, z = (p.value - t) / b.std_error[a];
+      const double t = truth[r.fit.free[a]].value, z = (p.value - t) / b.rms_error[a];
       o << " " << ShowNumber(t) << " | ";
       if (b.std_error[a] == 0.0)
         o << "- | not measured (every refit ended at one point)";
@@ -127,8 +143,8 @@ std::string BootstrapSection(const DamageFitResult& r, const std::vector<FitPara
         << r.fit.parameters[r.fit.free[a]].name
         << ": every refit ended at the same value, so the bootstrap measured no spread (the "
            "refits start at the same scan point, and in a dent of the deletion jitter every "
-           "step from it is rejected): its error 0 is not an uncertainty; the profiles below "
-           "are.\n";
+           "step from it is rejected): its error, that value's offset alone, is not an "
+           "uncertainty; the profiles below are.\n";
   if (r.fit.free.size() == 2)
     o << "\nCorrelation of the refits: " << ShowNumber(b.correlation[0][1])
       << " (covariance: " << ShowNumber(r.fit.correlation[0][1]) << ").\n";

@@ -32,6 +32,8 @@ struct FitResult {
   int jacobians = 0;    // Jacobian evaluations Ceres asked for (each 2 x fitted residuals)
   int successful_steps = 0, unsuccessful_steps = 0;  // Ceres's trust-region steps
   int line_search_steps = 0;  // of Ceres's projected line search (bounded problems)
+  int restarts = 0;           // of the damage fit's local fit from a better point it evaluated
+                              // (damage_fit.cc, LocalFit); the counts above are summed over them
   double wall_s = 0.0;
   std::string termination;  // Ceres's message
 };

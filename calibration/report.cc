@@ -66,7 +66,12 @@ std::string CalibrationMarkdown(const std::string& title, const ReportStamp& sta
      << "- " << fit.iterations << " iterations (" << fit.successful_steps << " successful, "
      << fit.unsuccessful_steps << " rejected trust-region steps, " << fit.line_search_steps
      << " line-search steps, " << fit.jacobians << " Jacobians), " << fit.evaluations
-     << " residual evaluations, " << G(fit.wall_s, 3) << " s; Ceres: " << fit.termination << "\n\n";
+     << " residual evaluations, " << G(fit.wall_s, 3) << " s; Ceres: " << fit.termination;
+  if (fit.restarts > 0)
+    md << " (after " << fit.restarts << " restart" << (fit.restarts == 1 ? "" : "s")
+       << " from the lowest point evaluated: Ceres had stopped at a point costing more than one "
+          "it had evaluated, by more than the function tolerance)";
+  md << "\n\n";
   md << extra;
   if (png_error.empty())
     md << "![data and fitted curve](" << png << ")\n\n";

@@ -51,11 +51,13 @@ endif()
 foreach(expected
         "## Data"
         "## Profiles of the cost (the other parameters refitted)"
-        "Brent's method on the other parameter"
+        "then Brent's method between the best one's neighbours"
+        "; continuation: "
         "**eps_D**: "
         "**log10_G_f_J_m2**: "
         "truth 1.3: "
         "## Bootstrap standard errors\n\n2 refits ("
+        "| bootstrap error | refits' standard deviation |"
         "(fitted - truth) / bootstrap error")
   string(FIND "${report}" "${expected}" at)
   if(at EQUAL -1)

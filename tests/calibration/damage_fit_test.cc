@@ -130,6 +130,20 @@ TEST(DamageFit, BootstrapOfALinearModelReproducesTheCovarianceErrors) {
                 (std::sqrt(kDamageFitFunctionTolerance * 28.0) + 4.0 / std::sqrt(200.0)) * cov_se);
     EXPECT_LE(b.min[a], b.mean[a]);
     EXPECT_GE(b.max[a], b.mean[a]);
+    // The reported bootstrap error, the rms of refit - fitted, is the spread and the offset
+    // together: rms^2 = (B - 1) / B sd^2 + (mean - fitted)^2 (an identity, to round-off), so for
+    // this unbiased estimator it agrees with the covariance error as the spread does, within
+    // the spread's 20 % and the offset's bound (above) in quadrature.
+    const double offset = b.mean[a] - r.fit.parameters[r.fit.free[a]].value;
+    EXPECT_NEAR(b.rms_error[a] * b.rms_error[a],
+                199.0 / 200.0 * b.std_error[a] * b.std_error[a] + offset * offset,
+                1e-9 * b.rms_error[a] * b.rms_error[a]);
+    const double bound = std::sqrt(kDamageFitFunctionTolerance * 28.0) + 4.0 / std::sqrt(200.0);
+    EXPECT_GE(b.rms_error[a] / cov_se, 0.8 * std::sqrt(199.0 / 200.0));
+    EXPECT_LE(b.rms_error[a] / cov_se, std::sqrt(1.2 * 1.2 + bound * bound));
+    std::printf("%s: bootstrap error (rms of refit - fitted) %.4g, ratio to covariance %.3f\n",
+                r.fit.parameters[r.fit.free[a]].name.c_str(), b.rms_error[a],
+                b.rms_error[a] / cov_se);
   }
   const double rho = r.fit.correlation[0][1];
   EXPECT_NEAR(b.correlation[0][1], rho, 4.0 * (1.0 - rho * rho) / std::sqrt(200.0));
@@ -191,9 +205,13 @@ TEST(DamageFit, ProfilesOfASmoothModelDetermineBothParameters) {
     }
   }
   EXPECT_FALSE(r.fit_is_local);
+  std::printf("profiles: %d simulations, %d continuation passes, %d points lowered\n",
+              r.profile_simulations, r.profile_passes, r.profile_continued);
   EXPECT_GT(r.profile_simulations, 0);
-  // A refit: the scan's 3 values of the other parameter, then Brent's method (at most 20).
-  EXPECT_LE(r.profile_simulations, 2 * 5 * (3 + 20));
+  // A refit: the fitted value and the scan's 3 values of the other parameter, then Brent's
+  // method (at most 20, its first memoised); each continuation pass (at most 3) at most 2
+  // candidates and Brent's method again.
+  EXPECT_LE(r.profile_simulations, 2 * 5 * (4 + 19 + 3 * (2 + 19)));
 }
 
 // A parameter the force hardly depends on below a level (as G_f below a few tens of J/m^2 in
@@ -282,6 +300,16 @@ TEST(DamageFit, AProfilePointBelowTheFitMarksTheFitALocalMinimum) {
   EXPECT_LT(r.profile_best.cost, r.fit.cost - r.profile_threshold);
   EXPECT_THAT(LocalMinimumWarning(r),
               AllOf(HasSubstr("local minimum"), HasSubstr("--params eps_D=")));
+  // Continuation: the G_f profile's candidates for eps_D (the fit's, in the broad basin, and the
+  // scan's 0.667, 1.4, 2.133) all lie outside the narrow valley, but the eps_D profile's point at
+  // 1.95 has found it (at log10 G_f ~ 1, a scan value) and passes it on to the G_f profile's point
+  // at log10 G_f = 1 (grid -1, 0, 1, 2, 3), which is then in the valley too.
+  const CostPoint& at1 = r.profiles[1].points[2];
+  EXPECT_DOUBLE_EQ(at1.p[1], 1.0);
+  EXPECT_LT(std::abs(at1.p[0] - 1.95), 0.15) << at1.p[0];
+  EXPECT_LT(at1.cost, r.fit.cost - r.profile_threshold);
+  EXPECT_GE(r.profile_continued, 1);
+  EXPECT_GE(r.profile_passes, 2);  // the last pass improves nothing
   o.parameters[0].start = r.profile_best.p[0];
   o.parameters[1].start = r.profile_best.p[1];
   const DamageFitResult again =
@@ -290,6 +318,46 @@ TEST(DamageFit, AProfilePointBelowTheFitMarksTheFitALocalMinimum) {
   EXPECT_NEAR(again.fit.parameters[1].value, 1.0, 0.1);
   EXPECT_FALSE(again.fit_is_local);
   EXPECT_EQ(LocalMinimumWarning(again), "");
+}
+
+// A cost that rises steeply beyond the minimum (an exponential in eps_D, as the deletion
+// cascade makes the needle's force rise once eps_D passes a level): from the start 1.0 the
+// Gauss-Newton step (e^3 - 1) / 10 = 1.9 lands on the bound 2.5, whose cost is 10^10 times the
+// start's, and Ceres's projected line search cuts it to 1e-3 of itself at once; the cut step
+// changes the cost by 0.2 %, below the function tolerance, and Ceres reports convergence at the
+// start (measured without the restarts: 0 iterations, eps_D 1.0, cost 1899 N^2), as on the
+// round trip's curve at seed 6. The fit must not end at a point that costs more than one it has
+// evaluated (by more than the function tolerance): it restarts from the lowest one
+// (damage_fit.cc, LocalFit), here its difference point 0.05 higher, and reaches the minimum.
+TEST(DamageFit, AFitThatStopsAboveAPointItEvaluatedRestartsFromIt) {
+  auto model = [](const NeedleSimParameters& p, const std::vector<double>& d) {
+    std::vector<double> f;
+    for (double x : d)
+      f.push_back(20.0 * x / 30e-3 * (std::exp(10.0 * (p.initiation_strain - 1.3)) - 1.0));
+    return f;
+  };
+  ForceCurve data;
+  data.source = "fake";
+  for (int i = 1; i <= 30; ++i) data.displacement.push_back(i * 1e-3);
+  NeedleSimParameters truth;
+  truth.initiation_strain = 1.3;
+  data.force = model(truth, data.displacement);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> e(0.0, 0.1);
+  for (double& v : data.force) v += e(rng);
+  const std::vector<double> d = data.displacement;
+  DamageFitOptions o = Options();
+  o.parameters[0].start = 1.0;
+  o.parameters[1].held = true;
+  o.scan_points = {1, 1, 1};  // eps_D 1.4 against the start 1.0, which costs less
+  const DamageFitResult r =
+      FitDamage([&](const NeedleSimParameters& p) { return model(p, d); }, data, o);
+  const FitResult& f = r.fit;
+  std::printf("eps_D %.4f +- %.4f, cost %.4g, %d restarts, %d iterations, %d evaluations: %s\n",
+              f.parameters[0].value, f.parameters[0].std_error, f.cost, f.restarts, f.iterations,
+              f.evaluations, f.termination.c_str());
+  EXPECT_GE(f.restarts, 1);
+  EXPECT_NEAR(f.parameters[0].value, 1.3, 0.01);
 }
 
 TEST(DamageFit, ABootstrapOfOneReplicateIsRefused) {

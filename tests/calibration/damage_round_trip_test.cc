@@ -50,16 +50,21 @@ TEST(DamageRoundTrip, ParametersComeBackWithinTwoStandardErrors) {
       "%.3g N vs %.3g N over the step\n",
       eps.value, eps.std_error, truth.initiation_strain, r.fit.iterations, r.fit.line_search_steps,
       r.fit.jacobians, r.simulations, r.wall_s, r.noise_rms, r.step_change_rms);
-  std::printf("bootstrap: eps_D standard error %.4f (%zu of 10 refits), %d simulations, %.1f s\n",
-              r.bootstrap.std_error[0], r.bootstrap.values.size(), r.bootstrap.simulations,
-              r.bootstrap.wall_s);
+  std::printf(
+      "bootstrap: eps_D error %.4f (rms of refit - fitted; standard deviation %.4f; %zu of 10 "
+      "refits), %d simulations, %.1f s\n",
+      r.bootstrap.rms_error[0], r.bootstrap.std_error[0], r.bootstrap.values.size(),
+      r.bootstrap.simulations, r.bootstrap.wall_s);
   // Both reported errors: the covariance one (smooth-residual approximation) and the bootstrap
   // one (which includes the deletion jitter, damage_fit.h).
   EXPECT_LT(std::abs(eps.value - truth.initiation_strain), 2.0 * eps.std_error)
       << "eps_D " << eps.value << " +- " << eps.std_error;
   ASSERT_EQ(r.bootstrap.values.size(), 10u);
+  // The reported bootstrap error (the rms of refit - fitted), and the refits' spread alone.
+  EXPECT_LT(std::abs(eps.value - truth.initiation_strain), 2.0 * r.bootstrap.rms_error[0])
+      << "eps_D " << eps.value << " +- " << r.bootstrap.rms_error[0] << " (bootstrap)";
   EXPECT_LT(std::abs(eps.value - truth.initiation_strain), 2.0 * r.bootstrap.std_error[0])
-      << "eps_D " << eps.value << " +- " << r.bootstrap.std_error[0] << " (bootstrap)";
+      << "eps_D " << eps.value << " +- " << r.bootstrap.std_error[0] << " (bootstrap spread)";
   EXPECT_GT(eps.std_error, 0.0);
   EXPECT_LT(eps.std_error, 0.2);  // the curve does determine eps_D
   EXPECT_EQ(r.fit.free.size(), 1u);
