@@ -17,7 +17,7 @@ std::string ProfileSection(const DamageFitResult& r, const std::vector<FitParame
   if (r.profiles.empty()) {
     o << "Not run (--profile not given): the slices above hold the other parameters, so along a "
          "valley of correlated parameters they rise where a profile stays low; rerun with "
-         "--profile (7 refits per fitted parameter, 10-18 simulations each) to know which "
+         "--profile (7 refits per fitted parameter, 9-15 simulations each) to know which "
          "parameters the data "
          "determine.\n\n";
     return o.str();

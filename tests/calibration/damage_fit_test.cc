@@ -32,15 +32,25 @@ std::vector<double> Fake(const NeedleSimParameters& p, const std::vector<double>
   return f;
 }
 
-ForceCurve FakeData(const NeedleSimParameters& truth, double noise, unsigned seed) {
+// A curve of `model` (called as model(parameters, displacements)) at d = 1 .. 30 mm plus
+// Gaussian noise [N].
+template <class Model>
+ForceCurve NoisyCurve(const Model& model, const NeedleSimParameters& truth, double noise,
+                      unsigned seed) {
   ForceCurve c;
   c.source = "fake";
   for (int i = 1; i <= 30; ++i) c.displacement.push_back(i * 1e-3);
-  c.force = Fake(truth, c.displacement);
+  c.force = model(truth, c.displacement);
   std::mt19937 rng(seed);
   std::normal_distribution<double> e(0.0, noise);
   for (double& v : c.force) v += e(rng);
   return c;
+}
+
+ForceCurve FakeData(const NeedleSimParameters& truth, double noise, unsigned seed) {
+  return NoisyCurve(
+      [](const NeedleSimParameters& p, const std::vector<double>& d) { return Fake(p, d); }, truth,
+      noise, seed);
 }
 
 // The parameters of the smooth model's curves: eps_D 1.6, G_f 20 J/m^2, mu 0.3.
@@ -234,13 +244,7 @@ TEST(DamageFit, AProfileFlatUpToALevelGivesOnlyAnUpperBound) {
   NeedleSimParameters truth;
   truth.initiation_strain = 1.4;
   truth.fracture_energy = 3.0;
-  ForceCurve data;
-  data.source = "fake";
-  for (int i = 1; i <= 30; ++i) data.displacement.push_back(i * 1e-3);
-  data.force = model(truth, data.displacement);
-  std::mt19937 rng(11);
-  std::normal_distribution<double> e(0.0, 0.2);
-  for (double& v : data.force) v += e(rng);
+  const ForceCurve data = NoisyCurve(model, truth, 0.2, 11);
   const std::vector<double> d = data.displacement;
   DamageFitOptions o = Options();
   o.profile = true;
@@ -336,15 +340,9 @@ TEST(DamageFit, AFitThatStopsAboveAPointItEvaluatedRestartsFromIt) {
       f.push_back(20.0 * x / 30e-3 * (std::exp(10.0 * (p.initiation_strain - 1.3)) - 1.0));
     return f;
   };
-  ForceCurve data;
-  data.source = "fake";
-  for (int i = 1; i <= 30; ++i) data.displacement.push_back(i * 1e-3);
   NeedleSimParameters truth;
   truth.initiation_strain = 1.3;
-  data.force = model(truth, data.displacement);
-  std::mt19937 rng(7);
-  std::normal_distribution<double> e(0.0, 0.1);
-  for (double& v : data.force) v += e(rng);
+  const ForceCurve data = NoisyCurve(model, truth, 0.1, 7);
   const std::vector<double> d = data.displacement;
   DamageFitOptions o = Options();
   o.parameters[0].start = 1.0;
