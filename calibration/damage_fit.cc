@@ -119,6 +119,14 @@ IntervalMinimum SearchFromCandidates(const std::function<double(double)>& cost,
   return m;
 }
 
+// The note of a profile refit (`held` at v, `refitted` searched) whose search ran out of runs.
+std::string UnconvergedNote(const FitParameter& held, double v, const FitParameter& refitted,
+                            int simulations, const IntervalMinimum& m) {
+  return held.name + " = " + ShowNumber(v) + ": the refit of " + refitted.name + " stopped after " +
+         std::to_string(simulations) + " simulations with its minimum located to " +
+         ShowNumber(m.width) + " only: the cost is an upper bound";
+}
+
 // Levenberg-Marquardt from params' start values against the curve `data` (the Ceres settings of
 // the damage fit: central differences with kSteps, loose tolerances for the noisy residual).
 FitResult LocalFit(ForceMemo& forces, const std::vector<double>& data,
@@ -454,9 +462,7 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
         if (!std::isfinite(m.value))
           failed[j] = at + "every run of the refit failed (last: " + run_error + ")";
         else if (!m.converged)
-          notes[j] = at + "the refit of " + params[k].name + " stopped after " +
-                     std::to_string(m.evaluations) + " simulations with its minimum located to " +
-                     ShowNumber(m.width) + " only: the cost is an upper bound";
+          notes[j] = UnconvergedNote(params[free[q]], c.p[free[q]], params[k], m.evaluations, m);
       } else {
         try {
           const FitResult r =
@@ -519,11 +525,7 @@ DamageFitResult FitDamage(const ForceModel& model, const ForceCurve& data,
         improved[j] = 1;
         failed[j].clear();
         notes[j].clear();
-        if (!m.converged)
-          notes[j] = params[h].name + " = " + ShowNumber(v) + ": the refit of " + params[k].name +
-                     " stopped after " + std::to_string(refits[j]) +
-                     " simulations with its minimum located to " + ShowNumber(m.width) +
-                     " only: the cost is an upper bound";
+        if (!m.converged) notes[j] = UnconvergedNote(params[h], v, params[k], refits[j], m);
         char b[160];
         std::snprintf(b, sizeof b, "  profile %s = %.4g: cost %.4g N^2 (continuation pass %d)",
                       params[h].name.c_str(), v, c.cost, pass + 1);

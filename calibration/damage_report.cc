@@ -104,8 +104,9 @@ std::string BootstrapSection(const DamageFitResult& r, const std::vector<FitPara
     << ShowNumber(100.0 * kDamageFitFunctionTolerance) << " % of the cost, leaves up to sqrt("
     << ShowNumber(kDamageFitFunctionTolerance)
     << " (n - p)) covariance errors per parameter; the deletion jitter more), and on the README's "
-       "fits of one needle curve with five noise seeds the spread alone was 2 to 3 times too "
-       "small. With B refits the error is itself uncertain by about 1 / sqrt(2 B) of itself ("
+       "fits of one needle curve with five noise seeds the spread alone was about half the "
+       "fits' scatter about the truth (1.9-2.0 times smaller), the rms within 11 %. With B refits "
+       "the error is itself uncertain by about 1 / sqrt(2 B) of itself ("
     << ShowNumber(100.0 / std::sqrt(2.0 * std::max(1, static_cast<int>(b.values.size()))))
     << " % here).\n\n";
   for (const std::string& f : b.failures) o << "- did not converge: " << f << "\n";

@@ -219,9 +219,10 @@ TEST(DamageFit, ProfilesOfASmoothModelDetermineBothParameters) {
               r.profile_simulations, r.profile_passes, r.profile_continued);
   EXPECT_GT(r.profile_simulations, 0);
   // A refit: the fitted value and the scan's 3 values of the other parameter, then Brent's
-  // method (at most 20, its first memoised); each continuation pass (at most 3) at most 2
-  // candidates and Brent's method again.
-  EXPECT_LE(r.profile_simulations, 2 * 5 * (4 + 19 + 3 * (2 + 19)));
+  // method (at most 20, its first memoised); each continuation pass at most 2 candidates per
+  // point, and Brent's method again (at most 19 new runs) for each point it lowers.
+  EXPECT_LE(r.profile_simulations,
+            2 * 5 * (4 + 19) + r.profile_passes * 2 * 5 * 2 + r.profile_continued * 19);
 }
 
 // A parameter the force hardly depends on below a level (as G_f below a few tens of J/m^2 in
