@@ -3,14 +3,35 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "io/json.h"
 
 namespace stitchsim {
 
+const char* ToString(RowKind kind) {
+  switch (kind) {
+    case RowKind::kOracle:
+      return "oracle";
+    case RowKind::kCriterion:
+      return "criterion";
+    case RowKind::kBound:
+      return "bound";
+    case RowKind::kInfo:
+      return "info";
+  }
+  return "?";
+}
+
 CheckRow MakeRow(const std::string& case_name, const std::string& quantity, double expected,
                  double got, double tolerance, double wall_s, double scale) {
-  CheckRow r{case_name, quantity, expected, got, 0.0, tolerance, wall_s, false};
+  CheckRow r;
+  r.case_name = case_name;
+  r.quantity = quantity;
+  r.expected = expected;
+  r.got = got;
+  r.tolerance = tolerance;
+  r.wall_s = wall_s;
   const double s = scale > 0.0 ? scale : std::abs(expected);
   r.rel_error = s > 0.0 ? std::abs(got - expected) / s : std::abs(got - expected);
   r.pass = std::isfinite(expected) && std::isfinite(got) && std::isfinite(r.rel_error) &&
@@ -18,20 +39,57 @@ CheckRow MakeRow(const std::string& case_name, const std::string& quantity, doub
   return r;
 }
 
+CheckRow MakeBoundRow(const std::string& case_name, const std::string& quantity, double expected,
+                      double got, double tolerance, double wall_s, const std::string& basis,
+                      double scale) {
+  CheckRow r = MakeRow(case_name, quantity, expected, got, tolerance, wall_s, scale);
+  r.kind = RowKind::kBound;
+  r.basis = basis;
+  return r;
+}
+
+CheckRow MakeCriterionRow(const std::string& case_name, const std::string& quantity, double got,
+                          double limit, const std::string& source, double wall_s) {
+  if (source.empty())
+    throw std::invalid_argument("criterion row '" + quantity + "': no source for its limit");
+  CheckRow r = MakeRow(case_name, quantity, 0.0, got, limit, wall_s, 1.0);
+  r.kind = RowKind::kCriterion;
+  r.basis = source;
+  return r;
+}
+
 CheckRow MakeAtLeastRow(const std::string& case_name, const std::string& quantity, double minimum,
-                        double got, double wall_s) {
-  CheckRow r{case_name, quantity, minimum, got, 0.0, 0.0, wall_s, false};
+                        double got, double wall_s, RowKind kind, const std::string& basis) {
+  if (kind != RowKind::kBound && kind != RowKind::kCriterion)
+    throw std::invalid_argument("at-least row '" + quantity + "': kind must be bound or criterion");
+  if (kind == RowKind::kCriterion && basis.empty())
+    throw std::invalid_argument("criterion row '" + quantity + "': no source for its limit");
+  CheckRow r;
+  r.case_name = case_name;
+  r.quantity = quantity;
+  r.expected = minimum;
+  r.got = got;
+  r.wall_s = wall_s;
   r.rel_error = std::max(0.0, (minimum - got) / std::abs(minimum));
   r.pass = std::isfinite(got) && got >= minimum;
+  r.kind = kind;
+  r.basis = basis;
   return r;
 }
 
 CheckRow MakeInfoRow(const std::string& case_name, const std::string& quantity, double reference,
                      double got, double wall_s) {
-  CheckRow r{case_name, quantity, reference, got, 0.0, NAN, wall_s, false};
+  CheckRow r;
+  r.case_name = case_name;
+  r.quantity = quantity;
+  r.expected = reference;
+  r.got = got;
+  r.tolerance = NAN;
+  r.wall_s = wall_s;
   r.rel_error = std::abs(got - reference) / std::abs(reference);
   r.pass = std::isfinite(got);
   r.informational = true;
+  r.kind = RowKind::kInfo;
   return r;
 }
 
@@ -43,16 +101,19 @@ std::string FormatTable(const std::vector<CheckRow>& rows) {
   }
   std::string out;
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%-*s  %-*s  %16s  %16s  %9s  %9s  %8s  %s\n",
+  std::snprintf(buf, sizeof buf, "%-*s  %-*s  %16s  %16s  %9s  %9s  %8s  %-9s  %s\n",
                 static_cast<int>(wc), "case", static_cast<int>(wq), "quantity", "expected", "got",
-                "rel_err", "tol", "wall_s", "result");
+                "rel_err", "tol", "wall_s", "kind", "result");
   out += buf;
   int failed = 0, info = 0;
+  int kinds[4] = {0, 0, 0, 0};
   for (const CheckRow& r : rows) {
     info += r.informational ? 1 : 0;
-    std::snprintf(buf, sizeof buf, "%-*s  %-*s  %16.10g  %16.10g  %9.2e  %9.2e  %8.3f  %s\n",
+    ++kinds[static_cast<int>(r.kind)];
+    std::snprintf(buf, sizeof buf, "%-*s  %-*s  %16.10g  %16.10g  %9.2e  %9.2e  %8.3f  %-9s  %s\n",
                   static_cast<int>(wc), r.case_name.c_str(), static_cast<int>(wq),
                   r.quantity.c_str(), r.expected, r.got, r.rel_error, r.tolerance, r.wall_s,
+                  ToString(r.kind),
                   !r.pass           ? "FAIL"
                   : r.informational ? "INFO"
                                     : "PASS");
@@ -66,6 +127,11 @@ std::string FormatTable(const std::vector<CheckRow>& rows) {
     std::snprintf(buf, sizeof buf, " (%d of the passed informational: not oracles)", info);
     out += buf;
   }
+  std::snprintf(buf, sizeof buf, "; kinds: %d oracle, %d criterion, %d bound, %d info",
+                kinds[static_cast<int>(RowKind::kOracle)],
+                kinds[static_cast<int>(RowKind::kCriterion)],
+                kinds[static_cast<int>(RowKind::kBound)], kinds[static_cast<int>(RowKind::kInfo)]);
+  out += buf;
   out += "\n";
   return out;
 }
@@ -78,7 +144,8 @@ std::string RowsToJson(const std::vector<CheckRow>& rows) {
     j.Field("case", r.case_name).Field("quantity", r.quantity);
     j.Field("expected", r.expected).Field("got", r.got).Field("rel_error", r.rel_error);
     j.Field("tolerance", r.tolerance).Field("pass", r.pass);
-    j.Field("informational", r.informational).Field("wall_s", r.wall_s);
+    j.Field("informational", r.informational).Field("kind", std::string(ToString(r.kind)));
+    j.Field("basis", r.basis).Field("wall_s", r.wall_s);
     j.EndObject();
   }
   j.EndArray();

@@ -6,6 +6,18 @@
 
 namespace stitchsim {
 
+// What a row's tolerance rests on.
+enum class RowKind {
+  kOracle,     // an oracle or cited value; the tolerance derived from an error estimate of
+               // that quantity (a mesh order with its constant, round-off, the quasi-static
+               // error an implicit twin measures)
+  kCriterion,  // a threshold a user or the thesis sets (KE/IE < 5 %, say); basis: its source
+  kBound,      // a regression bound: it guards against a change, proves nothing (an observed
+               // order at least p_min, a tolerance not yet derived); basis: what it bounds
+  kInfo,       // informational: no tolerance (see CheckRow::informational)
+};
+const char* ToString(RowKind kind);  // "oracle", "criterion", "bound", "info"
+
 // One verification row: a quantity computed by stitchsim (got) against an oracle or cited
 // value (expected). rel_error = |got - expected| / scale, scale = |expected| unless given
 // (a quantity whose expected value is 0, like a balance error already relative to the largest
@@ -23,22 +35,38 @@ struct CheckRow {
   // not calibrated to, say). Printed as INFO with its relative difference and no tolerance;
   // it fails only when the value is not finite (a run that produced nothing).
   bool informational = false;
+  RowKind kind = RowKind::kOracle;
+  std::string basis;  // a criterion's source, what a bound bounds (may be empty otherwise)
 };
 
+// An oracle row.
 CheckRow MakeRow(const std::string& case_name, const std::string& quantity, double expected,
                  double got, double tolerance, double wall_s, double scale = 0.0);
 
+// A bound row: as MakeRow, of kind kBound; basis says what it bounds.
+CheckRow MakeBoundRow(const std::string& case_name, const std::string& quantity, double expected,
+                      double got, double tolerance, double wall_s, const std::string& basis,
+                      double scale = 0.0);
+
+// A criterion row: passes when |got| <= limit (expected 0, rel_error |got|, tolerance limit).
+// Throws std::invalid_argument when source (who sets the limit) is empty.
+CheckRow MakeCriterionRow(const std::string& case_name, const std::string& quantity, double got,
+                          double limit, const std::string& source, double wall_s);
+
 // A row that passes when got >= minimum (an observed convergence order, say); rel_error is
-// reported as (minimum - got) / |minimum| clipped at 0.
+// reported as (minimum - got) / |minimum| clipped at 0. kind kBound or kCriterion (basis: what
+// it bounds, or the criterion's source, which must not be empty); std::invalid_argument
+// otherwise.
 CheckRow MakeAtLeastRow(const std::string& case_name, const std::string& quantity, double minimum,
-                        double got, double wall_s);
+                        double got, double wall_s, RowKind kind, const std::string& basis);
 
 // An informational row (see CheckRow::informational).
 CheckRow MakeInfoRow(const std::string& case_name, const std::string& quantity, double reference,
                      double got, double wall_s);
 
-// The table `stitchsim verify` prints, one line per row, and its JSON form (an array of objects
-// with keys case, quantity, expected, got, rel_error, tolerance, pass, informational, wall_s).
+// The table `stitchsim verify` prints, one line per row with its kind, ending with the counts
+// (passed, failed, and of each kind), and its JSON form (an array of objects with keys case,
+// quantity, expected, got, rel_error, tolerance, pass, informational, kind, basis, wall_s).
 std::string FormatTable(const std::vector<CheckRow>& rows);
 std::string RowsToJson(const std::vector<CheckRow>& rows);
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace stitchsim {
 namespace {
@@ -17,7 +18,7 @@ TEST(Check, RelativeErrorAndTolerance) {
 TEST(Check, NanAndInfAlwaysFail) {
   EXPECT_FALSE(MakeRow("c", "q", 1.0, NAN, 1e9, 0.0).pass);
   EXPECT_FALSE(MakeRow("c", "q", INFINITY, 1.0, 1e9, 0.0).pass);
-  EXPECT_FALSE(MakeAtLeastRow("c", "q", 1.9, NAN, 0.0).pass);
+  EXPECT_FALSE(MakeAtLeastRow("c", "q", 1.9, NAN, 0.0, RowKind::kBound, "").pass);
 }
 
 TEST(Check, ZeroExpectedUsesTheGivenScale) {
@@ -28,8 +29,9 @@ TEST(Check, ZeroExpectedUsesTheGivenScale) {
 
 TEST(Check, JsonHasTheDocumentedKeys) {
   const std::string j = RowsToJson({MakeRow("c", "q\"x", 1.0, 1.0, 0.1, 0.5)});
-  for (const char* key : {"\"case\":", "\"quantity\":", "\"expected\":", "\"got\":",
-                          "\"rel_error\":", "\"tolerance\":", "\"pass\":true", "\"wall_s\":"})
+  for (const char* key :
+       {"\"case\":", "\"quantity\":", "\"expected\":", "\"got\":", "\"rel_error\":",
+        "\"tolerance\":", "\"pass\":true", "\"wall_s\":", "\"kind\":\"oracle\"", "\"basis\":"})
     EXPECT_NE(j.find(key), std::string::npos) << key;
   EXPECT_NE(j.find("q\\\"x"), std::string::npos);
 }
@@ -53,6 +55,36 @@ TEST(Check, InformationalRowsAreLabelledAndFailOnlyWithoutAValue) {
   EXPECT_NE(t.find("2 checks: 2 passed, 0 failed (1 of the passed informational"),
             std::string::npos);
   EXPECT_NE(RowsToJson({r}).find("\"informational\":true"), std::string::npos);
+}
+
+// Every row says what its tolerance rests on: the kind is a column of the table and of the JSON,
+// the table counts the kinds, and a criterion without a source is refused.
+TEST(Check, RowsCarryTheirKind) {
+  const CheckRow oracle = MakeRow("c", "q", 1.0, 1.0, 0.1, 0.0);
+  const CheckRow bound = MakeBoundRow("c", "b", 1.0, 1.05, 0.1, 0.0, "a regression bound");
+  const CheckRow crit = MakeCriterionRow("c", "KE/IE", 0.03, 0.05, "thesis: 5 %", 0.0);
+  const CheckRow order = MakeAtLeastRow("c", "order", 1.9, 2.0, 0.0, RowKind::kBound, "order 2");
+  const CheckRow info = MakeInfoRow("c", "i", 60.0, 30.0, 0.0);
+  EXPECT_EQ(oracle.kind, RowKind::kOracle);
+  EXPECT_EQ(bound.kind, RowKind::kBound);
+  EXPECT_TRUE(bound.pass);
+  EXPECT_EQ(crit.kind, RowKind::kCriterion);
+  EXPECT_TRUE(crit.pass);
+  EXPECT_FALSE(MakeCriterionRow("c", "KE/IE", 0.06, 0.05, "thesis: 5 %", 0.0).pass);
+  EXPECT_FALSE(MakeCriterionRow("c", "KE/IE", NAN, 0.05, "thesis: 5 %", 0.0).pass);
+  EXPECT_EQ(order.kind, RowKind::kBound);
+  EXPECT_EQ(info.kind, RowKind::kInfo);
+  EXPECT_THROW(MakeCriterionRow("c", "KE/IE", 0.03, 0.05, "", 0.0), std::invalid_argument);
+  EXPECT_THROW(MakeAtLeastRow("c", "o", 1.0, 2.0, 0.0, RowKind::kCriterion, ""),
+               std::invalid_argument);
+  EXPECT_THROW(MakeAtLeastRow("c", "o", 1.0, 2.0, 0.0, RowKind::kOracle, "x"),
+               std::invalid_argument);
+  const std::string t = FormatTable({oracle, bound, crit, order, info});
+  EXPECT_NE(t.find("criterion"), std::string::npos);
+  EXPECT_NE(t.find("kinds: 1 oracle, 1 criterion, 2 bound, 1 info"), std::string::npos);
+  const std::string j = RowsToJson({crit});
+  EXPECT_NE(j.find("\"kind\":\"criterion\""), std::string::npos);
+  EXPECT_NE(j.find("\"basis\":\"thesis: 5 %\""), std::string::npos);
 }
 
 }  // namespace

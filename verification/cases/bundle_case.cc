@@ -48,7 +48,9 @@ std::vector<CheckRow> RunBundle() {
     std::snprintf(q, sizeof q, "%d fibres: |balance error| / largest energy", fibres);
     rows.push_back(MakeRow(name, q, 0.0, ok ? r.ledger.relative_error() : NAN, 1e-3, 0.0, 1.0));
     std::snprintf(q, sizeof q, "%d fibres: KE/IE, second half (quasi-static)", fibres);
-    rows.push_back(MakeRow(name, q, 0.0, ok ? r.kinetic_over_internal_late : NAN, 0.05, 0.0, 1.0));
+    rows.push_back(MakeCriterionRow(
+        name, q, ok ? r.kinetic_over_internal_late : NAN, 0.05,
+        "thesis Section 5.3.2: quasi-static while KE stays below 5-10 % of IE", 0.0));
   }
   return rows;
 }

@@ -108,7 +108,8 @@ std::vector<CheckRow> RunCapstan() {
     rows.push_back(MakeRow(name, q, ratio, rf.completed ? rf.t_high / rf.t_low : NAN, 1e-3,
                            rc.wall + rf.wall));
     std::snprintf(q, sizeof q, "mu=%.1f: observed order of the ratio error, N=30->120", mu);
-    rows.push_back(MakeAtLeastRow(name, q, 1.9, std::log(e_coarse / e_fine) / std::log(4.0), 0.0));
+    rows.push_back(MakeAtLeastRow(name, q, 1.9, std::log(e_coarse / e_fine) / std::log(4.0), 0.0,
+                                  RowKind::kBound, "one-sided, two meshes; the chord's order 2"));
     std::snprintf(q, sizeof q, "mu=%.1f: max |T(theta)/(T_low e^(mu theta)) - 1|, N=120", mu);
     rows.push_back(
         MakeRow(name, q, 0.0, rf.completed ? rf.worst_distribution : NAN, 2e-3, 0.0, 1.0));
@@ -136,7 +137,8 @@ std::vector<CheckRow> RunCapstan() {
                            rc.wall + rf.wall));
     std::snprintf(q, sizeof q, "mu=0.3 %s: observed order of the ratio error, N=%d->%d", what,
                   coarse.elements, fine.elements);
-    rows.push_back(MakeAtLeastRow(name, q, 1.9, std::log(e_coarse / e_fine) / std::log(4.0), 0.0));
+    rows.push_back(MakeAtLeastRow(name, q, 1.9, std::log(e_coarse / e_fine) / std::log(4.0), 0.0,
+                                  RowKind::kBound, "one-sided, two meshes; the chord's order 2"));
   }
   return rows;
 }

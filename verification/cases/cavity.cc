@@ -296,7 +296,8 @@ std::vector<CheckRow> RunCavity() {
       MakeRow(kName, "strip n=20: work per length W(R) [N] vs oracle", w0, st[2].work, tol_w, 0.0));
   const double strip_order = std::log2((st[0].work - st[1].work) / (st[1].work - st[2].work));
   rows.push_back(MakeAtLeastRow(kName, "strip: observed order of W, n = 5, 10, 20 (bilinear: 2)",
-                                1.5, strip_order, 0.0));
+                                1.5, strip_order, 0.0, RowKind::kBound,
+                                "one-sided; bilinear elements: 2"));
   if (CaseOutputWanted()) {
     std::string text =
         "reference_radius_mm,radius_mm,sigma_r_mpa,sigma_theta_mpa,sigma_z_mpa,eps_vol_pl,"

@@ -42,8 +42,9 @@ std::vector<CheckRow> RunEnergyBalance() {
   rows.push_back(MakeRow(
       name, "steps run (status must be step-limit)", 100000.0,
       r.status == RunStatus::kStepLimit ? static_cast<double>(r.steps + 1) : -1.0, 0.0, wall));
-  rows.push_back(MakeRow(name, "max |balance error| / largest energy, 1e5 steps", 0.0,
-                         r.max_relative_error, 1e-6, 0.0, 1.0));
+  rows.push_back(MakeCriterionRow(name, "max |balance error| / largest energy, 1e5 steps",
+                                  r.max_relative_error, 1e-6,
+                                  "the project's ledger specification: 1e-6", 0.0));
   rows.push_back(MakeRow(name, "max |balance error| / peak kinetic energy (sampled)", 0.0,
                          worst_abs / peak_kinetic, 1e-5, 0.0, 1.0));
   return rows;

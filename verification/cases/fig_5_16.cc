@@ -54,7 +54,8 @@ std::vector<CheckRow> RunFig516() {
     const double p = std::log(err[6][n - 1] / err[7][n - 1]) / std::log(400.0 / 200.0);
     char q[64];
     std::snprintf(q, sizeof q, "observed order, n=%d, N=200->400", n);
-    rows.push_back(MakeAtLeastRow(name, q, 1.9, p, 0.0));
+    rows.push_back(
+        MakeAtLeastRow(name, q, 1.9, p, 0.0, RowKind::kBound, "one-sided; lumped chain: order 2"));
   }
   rows.push_back(MakeRow(name, "f5/f5_string at N=100 vs 1-x^2/6",
                          1.0 - oracles::ChainDispersionLeading(5, 100), rel100_n5,

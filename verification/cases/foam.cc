@@ -226,10 +226,12 @@ void UniaxialRows(const FoamData& f, std::vector<CheckRow>& rows) {
   const Compression a = RunCompression(f, c);
   std::snprintf(q, sizeof q, "%s 1 elem: max |s/oracle-1| e=0.1..0.8, reaction/(pi h^2)",
                 f.label.c_str());
-  rows.push_back(MakeRow(kName, q, 0.0, a.completed ? a.worst_reaction : NAN, 5e-3, a.wall, 1.0));
+  rows.push_back(MakeCriterionRow(kName, q, a.completed ? a.worst_reaction : NAN, 5e-3,
+                                  "the project's foam-element specification: 0.5 %", a.wall));
   std::snprintf(q, sizeof q, "%s 1 elem: max |s/oracle-1| e=0.1..0.8, element -sigma_zz",
                 f.label.c_str());
-  rows.push_back(MakeRow(kName, q, 0.0, a.completed ? a.worst_element : NAN, 5e-3, 0.0, 1.0));
+  rows.push_back(MakeCriterionRow(kName, q, a.completed ? a.worst_element : NAN, 5e-3,
+                                  "the project's foam-element specification: 0.5 %", 0.0));
   std::snprintf(q, sizeof q, "%s 1 elem: max |u_r outer| / |u_z top| (plastic Poisson 0)",
                 f.label.c_str());
   rows.push_back(MakeRow(kName, q, 0.0, a.completed ? a.worst_radial : NAN, 1e-12, 0.0, 1.0));
@@ -248,7 +250,8 @@ void UniaxialRows(const FoamData& f, std::vector<CheckRow>& rows) {
   const Compression b = RunCompression(f, c);
   std::snprintf(q, sizeof q, "%s 1 elem, bulk viscosity on, T=20ms: max |s/oracle-1|, reaction",
                 f.label.c_str());
-  rows.push_back(MakeRow(kName, q, 0.0, b.completed ? b.worst_reaction : NAN, 5e-3, b.wall, 1.0));
+  rows.push_back(MakeCriterionRow(kName, q, b.completed ? b.worst_reaction : NAN, 5e-3,
+                                  "the project's foam-element specification: 0.5 %", b.wall));
 }
 
 void DiscRows(const FoamData& f, std::vector<CheckRow>& rows) {
@@ -263,20 +266,24 @@ void DiscRows(const FoamData& f, std::vector<CheckRow>& rows) {
   const double wall = free.wall + held.wall;
   std::snprintf(q, sizeof q, "%s disc 8x8 u_r held: max |s/oracle-1|, sum R_top/(pi R^2)",
                 f.label.c_str());
-  rows.push_back(
-      MakeRow(kName, q, 0.0, held.completed ? held.worst_reaction : NAN, 5e-3, wall, 1.0));
+  rows.push_back(MakeCriterionRow(kName, q, held.completed ? held.worst_reaction : NAN, 5e-3,
+                                  "the project's foam-element specification: 0.5 %", wall));
   std::snprintf(q, sizeof q, "%s disc 8x8 free: max |s/oracle-1| (bifurcates; bound only)",
                 f.label.c_str());
-  rows.push_back(
-      MakeRow(kName, q, 0.0, free.completed ? free.worst_reaction : NAN, 0.10, 0.0, 1.0));
+  rows.push_back(MakeBoundRow(kName, q, 0.0, free.completed ? free.worst_reaction : NAN, 0.10, 0.0,
+                              "a bifurcated response: 3-8 % measured over load times 2-50 ms",
+                              1.0));
   std::snprintf(q, sizeof q, "%s disc 8x8 free: hourglass share max E_AE/E_I, e>=0.1",
                 f.label.c_str());
-  rows.push_back(
-      MakeRow(kName, q, 0.0, free.completed ? free.hourglass_share : NAN, 0.05, 0.0, 1.0));
+  rows.push_back(MakeCriterionRow(kName, q, free.completed ? free.hourglass_share : NAN, 0.05,
+                                  "the project's foam-element specification: E_AE/E_I below 5 %",
+                                  0.0));
   std::snprintf(q, sizeof q, "%s disc 8x8 free: |balance error| / largest energy", f.label.c_str());
   rows.push_back(MakeRow(kName, q, 0.0, free.completed ? free.balance : NAN, 1e-4, 0.0, 1.0));
   std::snprintf(q, sizeof q, "%s disc 8x8 free: KE/IE, second half", f.label.c_str());
-  rows.push_back(MakeRow(kName, q, 0.0, free.completed ? free.ke_ie : NAN, 1e-2, 0.0, 1.0));
+  rows.push_back(MakeCriterionRow(
+      kName, q, free.completed ? free.ke_ie : NAN, 1e-2,
+      "stricter than the thesis's 5 % (Section 5.3.2), so the oracle rows see no inertia", 0.0));
 
   if (CaseOutputWanted() && free.completed && held.completed) {
     std::string text =

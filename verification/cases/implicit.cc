@@ -182,9 +182,11 @@ void CatenaryRows(std::vector<CheckRow>* rows) {
     const std::string tag =
         " N=" + std::to_string(counts[i]) + "->" + std::to_string(counts[i + 1]);
     rows->push_back(MakeAtLeastRow(kName, "catenary: observed order of H" + tag, 1.9,
-                                   std::log2(res[i].h_error / res[i + 1].h_error), 0.0));
+                                   std::log2(res[i].h_error / res[i + 1].h_error), 0.0,
+                                   RowKind::kBound, "one-sided; order 2"));
     rows->push_back(MakeAtLeastRow(kName, "catenary: observed order of positions" + tag, 1.9,
-                                   std::log2(res[i].p_error / res[i + 1].p_error), 0.0));
+                                   std::log2(res[i].p_error / res[i + 1].p_error), 0.0,
+                                   RowKind::kBound, "one-sided; order 2"));
   }
   const double richardson = (4.0 * res[2].H - res[1].H) / 3.0;
   rows->push_back(MakeRow(kName, "catenary: Richardson H (N=20,40) [N]", res[2].H_oracle,
@@ -273,7 +275,8 @@ void DieRows(std::vector<CheckRow>* rows) {
     std::snprintf(q, sizeof q,
                   "die mu=0: |explicit/KINSOL - 1| shrinks, pull %.4g -> %.4g s (ratio)",
                   pull_times[i], pull_times[i + 1]);
-    rows->push_back(MakeAtLeastRow(kName, q, 1.0, diff[i] / diff[i + 1], 0.0));
+    rows->push_back(MakeAtLeastRow(kName, q, 1.0, diff[i] / diff[i + 1], 0.0, RowKind::kBound,
+                                   "the difference shrinks as the load slows (one-sided)"));
   }
 }
 

@@ -242,14 +242,16 @@ void DieRows(std::vector<CheckRow>* rows) {
                   "die mu=0.3: |explicit/IDA - 1| of T_low shrinks, pull %.4g -> %.4g s "
                   "(ratio; %.2g -> %.2g)",
                   pull_times[i], pull_times[i + 1], diff[i], diff[i + 1]);
-    rows->push_back(
-        MakeAtLeastRow(kName, q, 1.0, diff[i] / diff[i + 1], i < 2 ? exp[i].wall : 0.0));
+    rows->push_back(MakeAtLeastRow(kName, q, 1.0, diff[i] / diff[i + 1], i < 2 ? exp[i].wall : 0.0,
+                                   RowKind::kBound,
+                                   "the difference shrinks as the load slows (one-sided)"));
   }
   std::snprintf(q, sizeof q,
                 "die mu=0.3: |explicit/IDA - 1| of T_low, pull 0.0025 -> 0.01 s (ratio >= 2; "
                 "%.2g -> %.2g)",
                 diff[2], diff[4]);
-  rows->push_back(MakeAtLeastRow(kName, q, 2.0, diff[2] / diff[4], 0.0));
+  rows->push_back(MakeAtLeastRow(kName, q, 2.0, diff[2] / diff[4], 0.0, RowKind::kBound,
+                                 "one-sided: the difference at least halves over the range"));
   double ratio_diff[3];
   for (int i = 2; i < 5; ++i)
     ratio_diff[i - 2] = std::abs(exp[i].t_high / exp[i].t_low / (imp.t_high / imp.t_low) - 1.0);
@@ -258,7 +260,9 @@ void DieRows(std::vector<CheckRow>* rows) {
                   "die mu=0.3: |explicit/IDA - 1| of T_high/T_low shrinks, pull %.4g -> %.4g s "
                   "(ratio; %.2g -> %.2g)",
                   pull_times[i + 2], pull_times[i + 3], ratio_diff[i], ratio_diff[i + 1]);
-    rows->push_back(MakeAtLeastRow(kName, q, 1.0, ratio_diff[i] / ratio_diff[i + 1], 0.0));
+    rows->push_back(MakeAtLeastRow(kName, q, 1.0, ratio_diff[i] / ratio_diff[i + 1], 0.0,
+                                   RowKind::kBound,
+                                   "the difference shrinks as the load slows (one-sided)"));
   }
 }
 
@@ -519,13 +523,13 @@ void FreeDiscRows(const CrushableFoamParameters& par, std::vector<CheckRow>* row
                 "bound only; explicit %.2g)%s%s",
                 t_exp, WorstAgainstOracle(par, exp_late, 0, m), Walls(late.wall, exp.wall).c_str(),
                 late.stats.c_str());
-  rows->push_back(
-      MakeRow(kName, q, 0.0, WorstAgainstOracle(par, late, 0, m), 0.10, late.wall, 1.0));
+  rows->push_back(MakeBoundRow(kName, q, 0.0, WorstAgainstOracle(par, late, 0, m), 0.10, late.wall,
+                               "a bifurcated response", 1.0));
   std::snprintf(q, sizeof q,
                 "51WF disc 8x8 free: explicit max |s_exp/s_IDA-1|, e=0.1..0.8 (IDA T %.3g s; "
                 "bound only)",
                 t_exp);
-  rows->push_back(MakeRow(kName, q, 0.0, late_diff, 0.10, 0.0, 1.0));
+  rows->push_back(MakeBoundRow(kName, q, 0.0, late_diff, 0.10, 0.0, "a bifurcated response", 1.0));
   rows->push_back(MakeInfoRow(kName,
                               "51WF disc 8x8 free: bulge max |u_r|/|u_z|, e=0.1..0.8, IDA "
                               "(got) vs explicit (reference): the branch",

@@ -233,7 +233,8 @@ void NodeFine(std::vector<CheckRow>* rows) {
                   "node a=0.1mm: |explicit/IDA - 1| of T_out/T_in shrinks, v %.3g -> %.3g m/s "
                   "(ratio; %.2g -> %.2g)",
                   speeds[i], speeds[i + 1], diff[i], diff[i + 1]);
-    rows->push_back(MakeAtLeastRow(kName, q, 1.0, diff[i] / diff[i + 1], 0.0));
+    rows->push_back(MakeAtLeastRow(kName, q, 1.0, diff[i] / diff[i + 1], 0.0, RowKind::kBound,
+                                   "the difference shrinks as the load slows (one-sided)"));
   }
   for (int i : {3, 5}) {
     std::snprintf(q, sizeof q, "node a=0.1mm: explicit (v %.3g m/s) T_in vs IDA T_in + c v [N]",
@@ -282,7 +283,8 @@ void Segment(std::vector<CheckRow>* rows) {
                 "segment: IDA order of the ratio error vs exp(mu alpha), a=0.2->0.1mm "
                 "(%.3g -> %.3g)",
                 error[0], error[1]);
-  rows->push_back(MakeAtLeastRow(kName, q, 1.9, std::log2(error[0] / error[1]), wall));
+  rows->push_back(MakeAtLeastRow(kName, q, 1.9, std::log2(error[0] / error[1]), wall,
+                                 RowKind::kBound, "one-sided, two meshes; order 2"));
 }
 
 }  // namespace

@@ -356,7 +356,9 @@ std::vector<CheckRow> RunImplicitNeedle() {
                   who.c_str(), kD1 * 1e3, kExplicitSpeeds[k], kExplicitSpeeds[k + 1], diff_qs[k],
                   diff_qs[k + 1], k == 0 ? "" : " (below IDA's own 7e-4: not asserted)");
     // 2.5 -> 1.25 m/s: both below IDA's own uncertainty here (7e-4, see the header).
-    rows.push_back(k == 0 ? MakeAtLeastRow(kName, q, 1.0, diff_qs[k] / diff_qs[k + 1], 0.0)
+    rows.push_back(k == 0 ? MakeAtLeastRow(kName, q, 1.0, diff_qs[k] / diff_qs[k + 1], 0.0,
+                                           RowKind::kBound,
+                                           "the difference shrinks as the load slows (one-sided)")
                           : MakeInfoRow(kName, q, 1.0, diff_qs[k] / diff_qs[k + 1], 0.0));
   }
   for (int k = 0; k + 1 < 3; ++k) {
@@ -365,7 +367,8 @@ std::vector<CheckRow> RunImplicitNeedle() {
                   "-> %.2g)",
                   who.c_str(), kD1 * 1e3, kExplicitSpeeds[k], kExplicitSpeeds[k + 1], diff_w[k],
                   diff_w[k + 1]);
-    rows.push_back(MakeAtLeastRow(kName, q, 1.0, diff_w[k] / diff_w[k + 1], 0.0));
+    rows.push_back(MakeAtLeastRow(kName, q, 1.0, diff_w[k] / diff_w[k + 1], 0.0, RowKind::kBound,
+                                  "the difference shrinks as the load slows (one-sided)"));
   }
 
   // 3. The plateau.
@@ -408,7 +411,8 @@ std::vector<CheckRow> RunImplicitNeedle() {
     std::snprintf(
         q, sizeof q, "%s: |F_W explicit/IDA - 1| shrinks, %.3g -> %.3g m/s (ratio; %.2g -> %.2g)",
         who.c_str(), kExplicitSpeeds[k], kExplicitSpeeds[k + 1], diff_f[k], diff_f[k + 1]);
-    rows.push_back(MakeAtLeastRow(kName, q, 1.0, diff_f[k] / diff_f[k + 1], 0.0));
+    rows.push_back(MakeAtLeastRow(kName, q, 1.0, diff_f[k] / diff_f[k + 1], 0.0, RowKind::kBound,
+                                  "the difference shrinks as the load slows (one-sided)"));
   }
   std::snprintf(q, sizeof q,
                 "%s: |crushing explicit/IDA - 1|, 5 -> 1.25 m/s: %.2g, %.2g, %.2g (within the "

@@ -85,7 +85,8 @@ std::vector<CheckRow> RunLocking() {
                    coarse.oscillation, fine.oscillation);
       std::snprintf(q, sizeof q, "rho=%.2fmm %s: slowest feed / pull speed, a=0.67,0.2,0.1mm",
                     rho * 1e3, v);
-      rows.push_back(MakeAtLeastRow(name, q, 0.1, ok ? slowest : NAN, wall));
+      rows.push_back(MakeAtLeastRow(name, q, 0.1, ok ? slowest : NAN, wall, RowKind::kCriterion,
+                                    "the project's no-lock requirement: feed >= 0.1 pull"));
       if (node) {
         for (const auto& [a, r] : {std::pair{0.2e-3, &coarse}, std::pair{0.1e-3, &fine}}) {
           const double beta = oracles::PolygonKink(a, R);
@@ -100,12 +101,14 @@ std::vector<CheckRow> RunLocking() {
         const double e_fine = std::abs(fine.ratio / capstan - 1.0);
         std::snprintf(q, sizeof q, "rho=%.2fmm segment: order of the ratio error, a=0.2->0.1mm",
                       rho * 1e3);
-        rows.push_back(MakeAtLeastRow(name, q, 1.9, ok ? std::log2(e_coarse / e_fine) : NAN, 0.0));
+        rows.push_back(MakeAtLeastRow(name, q, 1.9, ok ? std::log2(e_coarse / e_fine) : NAN, 0.0,
+                                      RowKind::kBound, "one-sided, two meshes; order 2"));
       }
       std::snprintf(q, sizeof q, "rho=%.2fmm %s a=0.1mm: tension oscillation p-p/mean", rho * 1e3,
                     v);
-      rows.push_back(
-          MakeRow(name, q, 0.0, fine.completed ? fine.oscillation : NAN, 1e-2, 0.0, 1.0));
+      rows.push_back(MakeCriterionRow(name, q, fine.completed ? fine.oscillation : NAN, 1e-2,
+                                      "the project's smoothness requirement: below 1 % of the mean",
+                                      0.0));
     }
   }
   return rows;

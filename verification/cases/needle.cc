@@ -383,8 +383,8 @@ void CommonRows(const std::string& who, const NeedleRun& r, const Plateau& p, do
                 a * 1e3, b * 1e3);
   rows.push_back(MakeRow(kName, q, WorkRate(r.s, a, b), ok ? p.reaction_mean : NAN, 1e-9, 0.0));
   std::snprintf(q, sizeof q, "%s: KE/IE over the second half (thesis: 5 %%)", who.c_str());
-  rows.push_back(
-      MakeRow(kName, q, 0.0, ok ? r.result.kinetic_over_internal_late : NAN, 0.05, 0.0, 1.0));
+  rows.push_back(MakeCriterionRow(kName, q, ok ? r.result.kinetic_over_internal_late : NAN, 0.05,
+                                  "thesis Section 6.3: KE/IE below 5 % (quasi-static)", 0.0));
 }
 
 }  // namespace
