@@ -16,7 +16,7 @@ std::vector<double> ModalTransverseFrequencies(const SceneSpec& scene) {
 }
 
 FrequencyEstimate TimeDomainFrequency(SceneSpec scene, const std::string& probe_set, int dof,
-                                      double duration, double sample_interval) {
+                                      double duration, double sample_interval, double* step) {
   Model model = BuildModel(scene);
   const std::vector<int>& probe = model.NodeSet(probe_set);
   if (probe.size() != 1) throw Error("time-domain frequency: probe set must hold one node");
@@ -32,11 +32,12 @@ FrequencyEstimate TimeDomainFrequency(SceneSpec scene, const std::string& probe_
   const RunResult r = solver.Run();
   if (r.status != RunStatus::kCompleted)
     throw Error("time-domain frequency run stopped: " + r.message);
+  if (step) *step = r.dt_max;
   return DominantFrequency(t, y);
 }
 
 FrequencyEstimate ExplicitModeFrequency(const SceneSpec& scene, int n, double f_guess,
-                                        double periods) {
+                                        double periods, double* step) {
   if (scene.chains.empty()) throw Error("explicit mode frequency: the scene has no chain");
   const ChainSpec& c = scene.chains[0];
   const Vec3 t{c.end[0] - c.start[0], c.end[1] - c.start[1], c.end[2] - c.start[2]};
@@ -59,7 +60,7 @@ FrequencyEstimate ExplicitModeFrequency(const SceneSpec& scene, int n, double f_
   for (int d = 1; d < 3; ++d)
     if (std::abs(dir[d]) > std::abs(dir[dof])) dof = d;
   const double period = 1.0 / f_guess;
-  return TimeDomainFrequency(s, probe, dof, periods * period, period / 64.0);
+  return TimeDomainFrequency(s, probe, dof, periods * period, period / 64.0, step);
 }
 
 }  // namespace stitchsim

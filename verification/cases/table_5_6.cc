@@ -20,10 +20,20 @@
 //     by about eps/4: 0.025 % at eps = 1e-3, which with the 0.066 % dispersion is the 0.09 % the
 //     thesis shows. Our truss uses engineering strain (N = E A eps), so our error against our
 //     own string oracle is the 0.066 % dispersion at every strain.
-//  5. the time-domain frequency (explicit run started in the exact discrete mode shape, probe
-//     near the antinode, least-squares sinusoid fit seeded by a GSL FFT) against the modal one:
-//     central differences lengthen the period by (omega dt)^2/24 < 1e-6 here, the fit over 6
-//     periods resolves ~1e-7, the 1e-9 m amplitude changes the tension by < 1e-8; tol 2e-5.
+//  5. the time-domain frequency (explicit run started in the exact discrete mode shape with
+//     amplitude a = 1e-8 L, probe near the antinode, 6 periods sampled 64 times a period,
+//     least-squares sinusoid fit) against the modal one with the two effects the explicit run
+//     adds, both derived: central differences raise the frequency of a linear mode to
+//     asin(pi f dt) / (pi dt), i.e. by (omega dt)^2 / 24 (5.3e-7 at eps = 1e-3); the amplitude
+//     stretches the string (Kirchhoff-Carrier, a Duffing term) and raises f by 3/32 (a k)^2 /
+//     eps (1.5e-8 at eps = 1e-7). Tolerance 3 x the estimate of what that leaves out: the fit's
+//     resolution from its own residual (FitRelativeError: the residual is deterministic, the
+//     Duffing third harmonic, so no 1/sqrt(N) averaging), the next central-difference term
+//     3/640 (omega dt)^4, the chain's slopes instead of k in the amplitude term ((k h)^2 / 12
+//     of it), its square, and the clock (a sum of n increments: n u). Measured 2.7e-13 ..
+//     4.7e-11 against tolerances 6.2e-12 .. 7.5e-10 (the estimates 2.1e-12 .. 2.5e-10); a
+//     factor 1 + 1e-8 on the explicit position update fails all five (4.8e-9 .. 5.0e-9).
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 
@@ -34,6 +44,10 @@
 namespace stitchsim::cases {
 
 namespace {
+
+constexpr double kPeriods = 6.0;     // time-domain run [periods of f4]
+constexpr double kAmplitude = 1e-8;  // its start amplitude / L (ExplicitModeFrequency)
+constexpr double kSafety = 3.0;      // tolerance / error estimate
 
 struct ThesisRow {
   double strain;
@@ -90,9 +104,33 @@ std::vector<CheckRow> RunTable56() {
 
     // Time domain: 6 periods, 64 samples a period, started in the exact mode-4 shape.
     w.Restart();
-    const FrequencyEstimate est = ExplicitModeFrequency(s, n, f_chain);
-    rows.push_back(MakeRow(name, std::string("f4 time-domain vs modal [Hz]") + tag, f_modal,
-                           est.fit, 2e-5, w.Seconds()));
+    double dt = 0.0;
+    const FrequencyEstimate est = ExplicitModeFrequency(s, n, f_chain, kPeriods, &dt);
+    const double wdt = 2.0 * M_PI * f_modal * dt;
+    const double k = n * M_PI / L, a = kAmplitude * L, h = L / N;
+    // Central differences on a linear mode: sin(Omega dt / 2) = omega dt / 2; the amplitude
+    // stretches the string (Kirchhoff-Carrier: T = T0 + E A <w_x^2> / 2, a Duffing term), which
+    // raises f by 3/32 (a k)^2 / eps.
+    const double amp = 3.0 / 32.0 * (a * k) * (a * k) / t.strain;
+    const double f_expected = std::asin(M_PI * f_modal * dt) / (M_PI * dt) * (1.0 + amp);
+    // What the expected value leaves out: the fit's resolution, the next term of the central
+    // difference series (3/640 (omega dt)^4), the chain's slopes (2/h) sin(k h / 2) instead of k
+    // (a change of the amplitude term by (k h)^2 / 12), its own next order (amp^2), and the
+    // run's clock, a sum of n increments whose rounding accumulates to at most n u.
+    const double e_fit = FitRelativeError(est);
+    const double e_series = 3.0 / 640.0 * wdt * wdt * wdt * wdt;
+    const double e_chain = amp * (k * h) * (k * h) / 12.0;
+    const double e_clock = kPeriods / (f_modal * dt) * 0.5 * DBL_EPSILON;
+    const double estimate = e_fit + e_series + e_chain + amp * amp + e_clock;
+    std::fprintf(stderr,
+                 "  eps %.0e: dt %.4g s, omega dt %.3g, f_fit %.12g Hz, modal %.12g, expected "
+                 "%.12g (amplitude term %.3g); estimates: fit %.2g (sigma/a %.2g), series %.2g, "
+                 "chain %.2g, clock %.2g\n",
+                 t.strain, dt, wdt, est.fit, f_modal, f_expected, amp, e_fit,
+                 est.rms_residual / est.amplitude, e_series, e_chain, e_clock);
+    rows.push_back(MakeRow(
+        name, std::string("f4 time-domain vs modal + central differences + amplitude [Hz]") + tag,
+        f_expected, est.fit, kSafety * estimate, w.Seconds()));
   }
   return rows;
 }

@@ -43,6 +43,52 @@ double Residual(double f, const FitData& d, double* amplitude) {
 
 double GslResidual(double f, void* p) { return Residual(f, *static_cast<FitData*>(p), nullptr); }
 
+// Gauss-Newton on (a, b, c, omega) of y ~ a cos(omega tau) + b sin(omega tau) + c, tau = t - t0,
+// from the frequency f, each step a column-pivoted Householder QR of the scaled Jacobian (no
+// normal equations). Returns the refined frequency; unchanged if no step lowers the residual.
+// Brent's minimisation of the residual over f alone finds its minimum only to about
+// sqrt(machine epsilon) relative (the residual is flat to second order there: measured 5e-9
+// on a pure sampled cosine); the Gauss-Newton step solves for the zero of its gradient instead.
+double GaussNewtonFrequency(double f, const FitData& d) {
+  const std::vector<double>& t = *d.t;
+  const std::vector<double>& y = *d.y;
+  const Eigen::Index n = static_cast<Eigen::Index>(t.size());
+  const double t0 = t.front(), span = t.back() - t0;
+  double w = 2.0 * M_PI * f;
+  double rss = Residual(f, d, nullptr);
+  Eigen::MatrixXd J(n, 4);
+  Eigen::VectorXd r(n);
+  for (int it = 0; it < 8; ++it) {
+    // The linear coefficients at this omega (as Residual), then the joint step.
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double tau = t[i] - t0;
+      const Eigen::Vector3d phi(std::cos(w * tau), std::sin(w * tau), 1.0);
+      A += phi * phi.transpose();
+      b += phi * y[i];
+    }
+    const Eigen::Vector3d x = A.ldlt().solve(b);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double tau = t[i] - t0, c = std::cos(w * tau), s = std::sin(w * tau);
+      J(i, 0) = c;
+      J(i, 1) = s;
+      J(i, 2) = 1.0;
+      J(i, 3) = (tau / span) * (-x(0) * s + x(1) * c);  // d/d(omega span)
+      r(i) = y[i] - (x(0) * c + x(1) * s + x(2));
+    }
+    const Eigen::VectorXd step = J.colPivHouseholderQr().solve(r);
+    const double w_new = w + step(3) / span;
+    const double rss_new = Residual(w_new / (2.0 * M_PI), d, nullptr);
+    if (!(rss_new < rss) || !std::isfinite(w_new)) break;
+    const bool converged = std::abs(w_new - w) <= 1e-15 * std::abs(w);
+    w = w_new;
+    rss = rss_new;
+    if (converged) break;
+  }
+  return w / (2.0 * M_PI);
+}
+
 }  // namespace
 
 FrequencyEstimate DominantFrequency(const std::vector<double>& t, const std::vector<double>& y) {
@@ -108,9 +154,17 @@ FrequencyEstimate DominantFrequency(const std::vector<double>& t, const std::vec
     est.fit = gsl_min_fminimizer_x_minimum(m);
     gsl_min_fminimizer_free(m);
   }
+  est.fit = GaussNewtonFrequency(est.fit, fd);
   const double rss = Residual(est.fit, fd, &est.amplitude);
   est.rms_residual = std::sqrt(rss / static_cast<double>(n));
+  est.samples = static_cast<int>(n);
+  est.span = t.back() - t.front();
   return est;
+}
+
+double FitRelativeError(const FrequencyEstimate& e) {
+  if (!(e.amplitude > 0.0) || e.samples < 1 || !(e.span > 0.0) || !(e.fit > 0.0)) return NAN;
+  return std::sqrt(6.0) / M_PI * (e.rms_residual / e.amplitude) / (e.fit * e.span);
 }
 
 }  // namespace stitchsim
