@@ -15,14 +15,20 @@
 //    - Bulk viscosity off (b1 = b2 = 0), T = 5 ms. Every axial DOF is prescribed, so the only
 //      inertia in the reaction is the top nodes' m a: m = rho pi h^3 / 2, peak smooth-step
 //      acceleration 5.77 x 0.8 h / T^2, i.e. 2.3 rho h^2 / (T^2 sigma_c0) = 6e-6 of the force
-//      (measured 5.7e-6 for 51 WF); KE / IE is of that order too. The only free DOFs, the outer
-//      u_r, feel no force: with nu = 0 and the flow along the load sigma_rr = sigma_tt =
-//      sigma_rz = 0 to round-off. What remains is the element's mid-point log strain,
-//      sum dh / h_(n+1/2) against ln(h / h0), (dh / h)^3 / 12 per step, and the return's 1e-12.
-//      Rows: reaction over pi h^2, and the element's -sigma_zz (measured 1e-8), tolerance
-//      0.5 % (the requirement); the largest |u_r| of the outer nodes over |u_z| of the
-//      top (plastic Poisson's ratio 0), tolerance 1e-12 (round-off of the return's lateral
-//      components, ~1e-16 sigma / E per step; measured 1e-15).
+//      (measured 5.7e-6 for 51 WF); KE / IE is of that order too. The reaction row's expected
+//      value carries it: the oracle plus the top nodes' lumped mass times their prescribed
+//      acceleration -U A''(t) over pi h^2 (Newton's law on those nodes). The only free DOFs,
+//      the outer u_r, feel no force: with nu = 0 and the flow along the load sigma_rr =
+//      sigma_tt = sigma_rz = 0 to round-off. What remains is the element's mid-point log
+//      strain, sum dh / h_(n+1/2) against ln(h / h0), whose error sum |dh / h_mid|^3 / 12 the
+//      run accumulates and the oracle's slope d sigma / d eps carries to the stress (the
+//      estimate; measured equal to the element's error, 8.5e-9 and 8.8e-9), and the return's
+//      1e-12. Rows: reaction over pi h^2 against the oracle with the top's m a (measured 9.2e-9,
+//      9.0e-9), and the element's -sigma_zz against the oracle, tolerance 3 x the estimate
+//      (2.6e-8; the project's specification asks 0.5 %); the largest |u_r| of the outer nodes
+//      over |u_z| of the top (plastic Poisson's ratio 0), tolerance 1e-12 (zero in exact
+//      arithmetic: rounding accumulated over the run's 10,600 steps is at most 10,600 u =
+//      1.2e-12; measured 1e-15).
 //    - With the default bulk viscosity (b1 = 0.06, b2 = 1.2), T = 20 ms: the bulk viscosity is a
 //      pressure q = rho L_b b1 c_d eps_v' added to the force only, so it enters the reaction
 //      and, as a lateral pressure, pushes the outer nodes out; q / sigma_c ~ rho h b1 c_d
@@ -32,8 +38,9 @@
 //      s(e) the table was built from by about s'(e) (sigma - sigma_c0) / E (plus the table's
 //      linear interpolation of the law, rows 0.025 apart: up to about 1 % near e = 0.8). Row:
 //      1 - s_run / s_law at e = 0.8 against 1 - s_table / s_law, the table's own response
-//      (0.79 % for 51 WF, 1.13 % for 71 RIST, as data/foam/README.md prints); tolerance 1e-5
-//      absolute, the run's agreement with the table's response.
+//      (0.79 % for 51 WF, 1.13 % for 71 RIST, as data/foam/README.md prints); tolerance the
+//      element row's, times s_table / s_law (absolute on the lag; 1.2e-6 and 7.9e-7 of it
+//      measured against 3.2e-6 and 2.1e-6).
 // 2. The thesis's disc compression (Figures 6.7-6.8, 6.12; data/scenes/disc_compression_51wf.toml):
 //    radius 10 mm, height 10 mm, 8 x 8 elements graded 2 towards the axis and the top, plates
 //    frictionless (top nodes u_z prescribed, bottom u_z = 0), default bulk viscosity and
@@ -102,6 +109,8 @@ using foam::SingleElement;
 
 namespace {
 
+constexpr double kSafety = 3.0;  // tolerance / error estimate
+
 FoamData LoadFoam(const char* file, const char* label, bool keep_damage) {
   const FoamMaterialFile f = ReadFoamMaterial(DataPath(std::string("foam/") + file));
   FoamData d;
@@ -135,9 +144,16 @@ struct CompressionSetup {
 
 struct Compression {
   double worst_reaction = 0.0, worst_element = 0.0;  // max |s / oracle - 1| at e = 0.1 .. 0.8
-  double worst_radial = 0.0;                         // max |u_r outer| / |u_z top|
-  double s_end = 0.0;                                // reaction stress at e = 0.8 [Pa]
-  double hourglass_share = 0.0;                      // max E_AE / E_I for e >= 0.1
+  // max |s / (oracle + top inertia) - 1|: the reaction with the prescribed nodes' m a added to
+  // the oracle (Newton's law on the lumped top nodes)
+  double worst_dynamic = 0.0;
+  // max over the targets of the element's strain-integration error carried to the stress:
+  // d sigma / d eps of the oracle times sum |dh / h_mid|^3 / 12 (the mid-point log strain's
+  // error against ln(h / h0)), over sigma
+  double estimate_element = 0.0;
+  double worst_radial = 0.0;     // max |u_r outer| / |u_z top|
+  double s_end = 0.0;            // reaction stress at e = 0.8 [Pa]
+  double hourglass_share = 0.0;  // max E_AE / E_I for e >= 0.1
   double ke_ie = 0.0, balance = 0.0;
   std::vector<std::array<double, 3>> curve;  // e, s from the reaction, oracle [Pa]
   bool completed = false;
@@ -162,6 +178,9 @@ Compression RunCompression(const FoamData& f, const CompressionSetup& c) {
                               {AmplitudeShape::kSmoothStep, 0.0, c.t_load});
   m.AssembleMass();
   const int top_node = m.NodeSet(spec.name + ".top").front();
+  double top_mass = 0.0;  // of the prescribed nodes [kg]
+  for (int n : m.NodeSet(spec.name + ".top")) top_mass += m.nodes.mass[n];
+  double strain_error = 0.0, h_prev = spec.height;  // sum |dh / h_mid|^3 / 12
   const std::vector<int> outer = m.NodeSet(spec.name + ".outer");
   const double area = M_PI * spec.r_outer * spec.r_outer;
   const AxisymQuadGroup& g = m.axisym[mesh.group];
@@ -175,6 +194,9 @@ Compression RunCompression(const FoamData& f, const CompressionSetup& c) {
   solver.AddObserver([&](const StepInfo& i) {
     const double uz = -m.nodes.u[1][top_node];
     const double e = uz / spec.height;
+    const double h_now = spec.height - uz, x = (h_now - h_prev) / (0.5 * (h_now + h_prev));
+    strain_error += std::abs(x * x * x) / 12.0;
+    h_prev = h_now;
     if (uz > 0.0)
       for (int n : outer)
         out.worst_radial = std::max(out.worst_radial, std::abs(m.nodes.u[0][n]) / uz);
@@ -192,6 +214,17 @@ Compression RunCompression(const FoamData& f, const CompressionSetup& c) {
     }
     if (target) {
       out.worst_reaction = std::max(out.worst_reaction, std::abs(s / o - 1.0));
+      // The top's prescribed acceleration, -U A''(t) of the quintic smooth step over t_load.
+      const double xi = std::min(1.0, i.time / c.t_load);
+      const double a2 =
+          (60.0 * xi - 180.0 * xi * xi + 120.0 * xi * xi * xi) / (c.t_load * c.t_load);
+      const double inertia = top_mass * c.strain * spec.height * a2 / area;
+      out.worst_dynamic = std::max(out.worst_dynamic, std::abs(s / (o + inertia) - 1.0));
+      const double eps = -std::log(1.0 - e), de = 1e-6;
+      const double slope = (oracles::FoamUniaxialStress(f.par, 1.0 - std::exp(-(eps + de))) -
+                            oracles::FoamUniaxialStress(f.par, 1.0 - std::exp(-(eps - de)))) /
+                           (2.0 * de);
+      out.estimate_element = std::max(out.estimate_element, slope * strain_error / o);
       if (g.num_elements() == 1)
         out.worst_element = std::max(out.worst_element, std::abs(-g.stress(0)[1] / o - 1.0));
       if (next == 8) out.s_end = s;
@@ -224,26 +257,37 @@ void UniaxialRows(const FoamData& f, std::vector<CheckRow>& rows) {
   c.t_load = 5e-3;
   c.bulk_viscosity = false;
   const Compression a = RunCompression(f, c);
-  std::snprintf(q, sizeof q, "%s 1 elem: max |s/oracle-1| e=0.1..0.8, reaction/(pi h^2)",
+  // Tolerance: kSafety x the element's strain-integration error carried to the stress, plus
+  // the return mapping's 1e-12 (see the header).
+  const double tol_element = kSafety * (a.estimate_element + 1e-12);
+  std::fprintf(stderr,
+               "  %s 1 elem: max |s/oracle-1| reaction %.3g (static oracle), %.3g (with the top's "
+               "m a), element %.3g; estimate %.3g\n",
+               f.label.c_str(), a.worst_reaction, a.worst_dynamic, a.worst_element,
+               a.estimate_element);
+  std::snprintf(q, sizeof q,
+                "%s 1 elem: max |s/(oracle + top m a/(pi h^2))-1| e=0.1..0.8, reaction/(pi h^2)",
                 f.label.c_str());
-  rows.push_back(MakeCriterionRow(kName, q, a.completed ? a.worst_reaction : NAN, 5e-3,
-                                  "the project's foam-element specification: 0.5 %", a.wall));
+  rows.push_back(
+      MakeRow(kName, q, 0.0, a.completed ? a.worst_dynamic : NAN, tol_element, a.wall, 1.0));
   std::snprintf(q, sizeof q, "%s 1 elem: max |s/oracle-1| e=0.1..0.8, element -sigma_zz",
                 f.label.c_str());
-  rows.push_back(MakeCriterionRow(kName, q, a.completed ? a.worst_element : NAN, 5e-3,
-                                  "the project's foam-element specification: 0.5 %", 0.0));
+  rows.push_back(
+      MakeRow(kName, q, 0.0, a.completed ? a.worst_element : NAN, tol_element, 0.0, 1.0));
   std::snprintf(q, sizeof q, "%s 1 elem: max |u_r outer| / |u_z top| (plastic Poisson 0)",
                 f.label.c_str());
   rows.push_back(MakeRow(kName, q, 0.0, a.completed ? a.worst_radial : NAN, 1e-12, 0.0, 1.0));
   // The Eq. 6.3 lag at e = 0.8: how far the table's own uniaxial response (the oracle) lies
-  // below the law it was built from, against the run's. Tolerance 1e-5 absolute: the run meets
-  // the oracle to 6e-6 of the stress (row above).
+  // below the law it was built from, against the run's. The run's s at e = 0.8 (the end of the
+  // smooth step, where the top's acceleration is 0) meets the oracle as the element does, so the
+  // absolute tolerance on the lag is tol_element x s_table / s_law.
   const double e_app = 0.8, law = FoamEngineeringStress(f.law, f.b, e_app);
-  const double predicted = 1.0 - oracles::FoamUniaxialStress(f.par, e_app) / law;
+  const double s_table = oracles::FoamUniaxialStress(f.par, e_app);
+  const double predicted = 1.0 - s_table / law;
   std::snprintf(q, sizeof q, "%s 1 elem: Eq. 6.3 lag 1 - s/s_law at e=0.8 vs the table's",
                 f.label.c_str());
-  rows.push_back(
-      MakeRow(kName, q, predicted, a.completed ? 1.0 - a.s_end / law : NAN, 1e-5 / predicted, 0.0));
+  rows.push_back(MakeRow(kName, q, predicted, a.completed ? 1.0 - a.s_end / law : NAN,
+                         tol_element * s_table / law / predicted, 0.0));
   // Default bulk viscosity, T = 20 ms.
   c.t_load = 20e-3;
   c.bulk_viscosity = true;
