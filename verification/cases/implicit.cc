@@ -39,10 +39,15 @@
 //    shrinks the wrap by 1.6e-3 of the pull, see cases/capstan.cc); 5 against 20 load steps
 //    (1e-8: a frictionless elastic problem has no path dependence, only the Newton tolerance
 //    separates them); T_high / T_low = 1 (2e-4, as the explicit case). Then the explicit run at
-//    pull times 0.0025, 0.005 and 0.01 s (the scene's default) against KINSOL: T_low and
-//    T_high / T_low, tolerance 2e-4, the capstan case's quasi-static error (tripling the pull
-//    time changes its ratio by < 2e-4); and the T_low difference must shrink each time the pull
-//    is slowed down (ratio >= 1; the explicit error is inertia, which KINSOL does not have).
+//    pull times 0.0025, 0.005 and 0.01 s (the scene's default) against KINSOL: T_low,
+//    tolerance 3 x an estimate of the explicit run's quasi-static error from the explicit runs
+//    alone (inertia falls as 1 / T^2, the contact damping as 1 / T: e(T) = C T^-p with p >= 1
+//    gives e(T) <= |x(T/2) - x(T)|; a run at 0.00125 s serves the first) plus KINSOL's 5 vs 20
+//    load steps: measured 4.1e-5, 1.3e-5, 4.9e-6 against 2.6e-4, 1.6e-4, 2.3e-5; T_high /
+//    T_low, a bound of 2e-4: its difference from KINSOL has a floor, 1.6e-5, 1.2e-5, 1.0e-5,
+//    that slower pulls do not lower (not derived); and the T_low difference must shrink each
+//    time the pull is slowed down (ratio >= 1; the explicit error is inertia, which KINSOL does
+//    not have).
 // Wall times: the wall_s column of each first row is the KINSOL solve alone, and that of each
 // explicit row the explicit run alone.
 #include <algorithm>
@@ -64,6 +69,7 @@ namespace stitchsim::cases {
 namespace {
 
 const char kName[] = "implicit";
+constexpr double kSafety = 3.0;  // tolerance / error estimate
 
 std::string Stats(const StaticResult& r) {
   char buf[160];
@@ -256,25 +262,38 @@ void DieRows(std::vector<CheckRow>* rows) {
                           imp5.t_low, 1e-8, imp5.wall + imp20.wall));
   rows->push_back(
       MakeRow(kName, "die mu=0: KINSOL T_high/T_low", 1.0, imp.t_high / imp.t_low, 2e-4, 0.0));
-  const double pull_times[3] = {0.0025, 0.005, 0.01};
+  // The explicit runs' quasi-static error falls at least as 1 / T (inertia as 1 / T^2, the
+  // contact damping as 1 / T): e(T) = C T^-p with p >= 1 gives e(T) = |x(T/2) - x(T)| /
+  // (2^p - 1) <= |x(T/2) - x(T)|, the estimate, from the explicit runs alone; KINSOL's own error
+  // is the change from 5 to 20 load steps (the Newton tolerance). The first run (0.00125 s) only
+  // serves the estimate of the second.
+  const double kinsol = std::abs(imp5.t_low / imp20.t_low - 1.0);
+  const double pull_times[4] = {0.00125, 0.0025, 0.005, 0.01};
+  DieTensions exp[4];
   double diff[3];
-  for (int i = 0; i < 3; ++i) {
-    const DieTensions exp = ExplicitDie(pull_times[i]);
+  for (int i = 0; i < 4; ++i) {
+    exp[i] = ExplicitDie(pull_times[i]);
+    if (i == 0) continue;
+    const double e_low = std::abs(exp[i - 1].t_low / exp[i].t_low - 1.0) + kinsol;
     char q[160];
     std::snprintf(q, sizeof q, "die mu=0: explicit (pull %.4g s) T_low vs KINSOL [N]%s",
-                  pull_times[i], exp.stats.c_str());
-    rows->push_back(MakeRow(kName, q, imp.t_low, exp.t_low, 2e-4, exp.wall));
+                  pull_times[i], exp[i].stats.c_str());
+    rows->push_back(MakeRow(kName, q, imp.t_low, exp[i].t_low, kSafety * e_low,
+                            exp[i].wall + (i == 1 ? exp[0].wall : 0.0)));
     std::snprintf(q, sizeof q, "die mu=0: explicit (pull %.4g s) T_high/T_low vs KINSOL",
                   pull_times[i]);
-    rows->push_back(
-        MakeRow(kName, q, imp.t_high / imp.t_low, exp.t_high / exp.t_low, 2e-4, 0.0, 1.0));
-    diff[i] = std::abs(exp.t_low / imp.t_low - 1.0);
+    rows->push_back(MakeBoundRow(kName, q, imp.t_high / imp.t_low, exp[i].t_high / exp[i].t_low,
+                                 2e-4, 0.0,
+                                 "a floor of 1e-5 that slower pulls do not lower (1.6e-5, "
+                                 "1.2e-5, 1.0e-5 measured): not derived",
+                                 1.0));
+    diff[i - 1] = std::abs(exp[i].t_low / imp.t_low - 1.0);
   }
   for (int i = 0; i + 1 < 3; ++i) {
     char q[160];
     std::snprintf(q, sizeof q,
                   "die mu=0: |explicit/KINSOL - 1| shrinks, pull %.4g -> %.4g s (ratio)",
-                  pull_times[i], pull_times[i + 1]);
+                  pull_times[i + 1], pull_times[i + 2]);
     rows->push_back(MakeAtLeastRow(kName, q, 1.0, diff[i] / diff[i + 1], 0.0, RowKind::kBound,
                                    "the difference shrinks as the load slows (one-sided)"));
   }

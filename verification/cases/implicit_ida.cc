@@ -41,9 +41,13 @@
 //      capstan case: ten times the chord discretisation estimate mu alpha (a/R)^2 / 12 = 1e-4;
 //      there is no quasi-static error to add here);
 //    - the explicit run at pull times 0.0025, 0.005 and 0.01 s (the scene's default) against
-//      IDA: T_high / T_low, tolerance 2e-4 (the capstan case's quasi-static error: tripling
-//      the pull time changes the explicit ratio by < 2e-4), and T_low, tolerance 2e-3 (a
-//      bound on the lead-in's stress wave, rho c v, at these speeds, see cases/pull_speed.cc);
+//      IDA: T_high / T_low and T_low, tolerance 3 x an estimate of the explicit run's
+//      quasi-static error from the explicit runs alone: it falls as 1 / T (below), e(T) = C / T,
+//      so |x(T/2) - x(T)| = e(T), plus IDA's own error (its tolerance change, 4e-6 on the
+//      ratio, 7e-7 on T_low). Measured T_low 5.1e-5, 2.9e-5, 1.3e-5 against tolerances 1.3e-4,
+//      6.9e-5, 4.9e-5; the ratio 1.08e-4, 6.0e-5, 2.8e-5 against 1.4e-4, 1.0e-4, 7.3e-5 (at
+//      0.0025 s the ratio's error is 2.3 x its estimate: the ratio converges more slowly than
+//      1 / T there; before, 2e-4 and 2e-3 for every pull time);
 //    - |explicit / IDA - 1| of T_low must shrink each time the pull is slowed down, over
 //      0.000625 -> 0.00125 -> 0.0025 -> 0.005 -> 0.01 s (ratio of successive differences
 //      >= 1; measured 1.2e-4, 9.2e-5, 5.1e-5, 2.9e-5, 1.3e-5: about 1 / T, the contact damping
@@ -172,6 +176,10 @@ DieSetup FrictionalDie(double pull_time) {
 
 // IDA's absolute displacement tolerance on the die [m]; see the header.
 constexpr double kDieAtolU = 1e-11;
+// IDA's own error on the die at T_ida = 0.25 s: the change of T_low and of T_high / T_low when
+// its displacement tolerance goes from 1e-11 m to 3e-12 m (measured, see the header).
+constexpr double kIdaLow = 7e-7, kIdaRatio = 4e-6;
+constexpr double kSafety = 3.0;  // tolerance / error estimate
 
 DieTensions IdaDie(double pull_time) {
   DieGeometry g;
@@ -229,13 +237,19 @@ void DieRows(std::vector<CheckRow>* rows) {
   for (int i = 0; i < 5; ++i) {
     diff[i] = std::abs(exp[i].t_low / imp.t_low - 1.0);
     if (i < 2) continue;
+    // The explicit run's quasi-static error, first order in 1 / T (see the header), estimated
+    // from the explicit runs alone: e(T) = C / T, so |x(T/2) - x(T)| = C / T = e(T). Plus
+    // IDA's own error, measured by its tolerance change (kIdaRatio, kIdaLow).
+    const double ratio = exp[i].t_high / exp[i].t_low;
+    const double e_ratio = std::abs(exp[i - 1].t_high / exp[i - 1].t_low / ratio - 1.0) + kIdaRatio;
+    const double e_low = std::abs(exp[i - 1].t_low / exp[i].t_low - 1.0) + kIdaLow;
     std::snprintf(q, sizeof q, "die mu=0.3: explicit (pull %.4g s) T_high/T_low vs IDA%s",
                   pull_times[i], exp[i].stats.c_str());
-    rows->push_back(MakeRow(kName, q, imp.t_high / imp.t_low, exp[i].t_high / exp[i].t_low, 2e-4,
-                            exp[i].wall, 1.0));
+    rows->push_back(
+        MakeRow(kName, q, imp.t_high / imp.t_low, ratio, kSafety * e_ratio, exp[i].wall, 1.0));
     std::snprintf(q, sizeof q, "die mu=0.3: explicit (pull %.4g s) T_low vs IDA [N]",
                   pull_times[i]);
-    rows->push_back(MakeRow(kName, q, imp.t_low, exp[i].t_low, 2e-3, 0.0));
+    rows->push_back(MakeRow(kName, q, imp.t_low, exp[i].t_low, kSafety * e_low, 0.0));
   }
   for (int i = 0; i + 1 < 5; ++i) {
     std::snprintf(q, sizeof q,
