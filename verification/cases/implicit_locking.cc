@@ -58,10 +58,14 @@
 //    of unknown cause. The row keeps the locking case's tolerance so that the two solvers are held
 //    to the same oracle test, and the gap is stated here rather than hidden in a new tolerance.
 //  - node a = 0.1 mm: the explicit run with the dashpot (the locking case's run) at 0.8, 0.4,
-//    0.2, 0.1 (the locking case's speed), 0.05 and 0.025 m/s against IDA: ratio, tolerance 1e-4
-//    (the locking case's quasi-static statement: its ratios agree to 1e-4 from 0.1 to 0.01 m/s),
-//    rows at 0.1, 0.05 and 0.025 m/s (measured 1.2e-7, 3.7e-7, 1.3e-6 without -march=native;
-//    2.4e-6, 1.9e-6, 9.9e-7 in the release preset: both at IDA's ~3e-6 floor). |explicit / IDA - 1|
+//    0.2, 0.1 (the locking case's speed), 0.05 and 0.025 m/s against IDA: the ratio, rows at
+//    0.1, 0.05 and 0.025 m/s (measured 1.2e-7, 3.7e-7, 1.3e-6 without -march=native;
+//    2.4e-6, 1.9e-6, 9.9e-7 in the release preset: both at IDA's ~3e-6 floor). These three are
+//    oracle rows: tolerance 3 x (the change from the run at twice the speed, which bounds the
+//    explicit run's rate error if it falls at least as v, plus IDA's floor 4.3e-6): 1.9e-5,
+//    1.4e-5, 1.6e-5. The other explicit-against-IDA ratios (no dashpot, node a = 0.2 mm, the
+//    segment variant) have no speed sweep and stay bounds at 1e-4, the locking case's quasi-static
+//    statement (its ratios agree to 1e-4 from 0.1 to 0.01 m/s). |explicit / IDA - 1|
 //    must shrink over 0.8 -> 0.4 -> 0.2 m/s (measured 8.4e-5, 1.4e-5, 2.0e-6: the explicit
 //    run's rate error, 6 to 7 times smaller per halving), above IDA's floor (~3e-6); from 0.2 m/s
 //    down it is at that floor, not ordered, so those are shown against the tolerance only.
@@ -118,8 +122,12 @@ constexpr double kIdaAlpha = 1e3;    // mass-proportional damping [1/s]
 constexpr double kIdaRtol = 1e-9;    // see the header
 constexpr double kIdaAtolU = 1e-11;  // [m]
 // The locking case's statement of its quasi-static error on the ratio (its ratios agree to 1e-4
-// from 0.1 to 0.01 m/s), used for every explicit-against-IDA ratio.
+// from 0.1 to 0.01 m/s): the bound of the explicit-against-IDA ratios that have no speed sweep.
 constexpr double kQuasiStatic = 1e-4;
+// IDA's floor on the ratio (see the header: the alpha bias 1.3e-6, the rtol 4e-7, and 2.6e-6
+// between v = 1e-4 and 3e-4 m/s at rtol 1e-9).
+constexpr double kIdaFloor = 4.3e-6;
+constexpr double kSafety = 3.0;  // tolerance / error estimate
 
 struct IdaEdge {
   double ratio = NAN;  // time mean T_out / time mean T_in over [T/4, T]
@@ -200,10 +208,19 @@ CheckRow PolygonRow(double a, const IdaEdge& imp, const std::string& walls) {
                  oracles::PolygonCapstanPhaseBound(locking::kMu, beta) + 2e-4, imp.wall);
 }
 
+// The explicit ratio against IDA's: a bound (kQuasiStatic) when no faster run is given; with
+// the run at twice the speed, an oracle row whose estimate is the explicit run's rate error,
+// bounded by the change from that run (it falls at least as v: e(v) <= |x(2 v) - x(v)|), plus
+// IDA's floor.
 CheckRow AgainstIdaRow(const std::string& what, const IdaEdge& imp, const EdgeRun& e,
-                       const std::string& suffix = "") {
-  return MakeRow(kName, what + " T_out/T_in vs IDA" + Steps(e) + suffix, imp.ratio,
-                 ExplicitRatio(e), kQuasiStatic, e.wall);
+                       const std::string& suffix = "", const EdgeRun* faster = nullptr) {
+  const std::string q = what + " T_out/T_in vs IDA" + Steps(e) + suffix;
+  if (!faster)
+    return MakeBoundRow(kName, q, imp.ratio, ExplicitRatio(e), kQuasiStatic, e.wall,
+                        "the locking case's quasi-static statement: its ratios agree to 1e-4 "
+                        "from 0.1 to 0.01 m/s");
+  const double estimate = std::abs(ExplicitRatio(*faster) / ExplicitRatio(e) - 1.0) + kIdaFloor;
+  return MakeRow(kName, q, imp.ratio, ExplicitRatio(e), kSafety * estimate, e.wall);
 }
 
 void NodeFine(std::vector<CheckRow>* rows) {
@@ -226,7 +243,7 @@ void NodeFine(std::vector<CheckRow>* rows) {
     if (i < 3) continue;  // faster than the locking case's: the shrinking rows only
     std::snprintf(q, sizeof q, "node a=0.1mm: explicit (v %.3g m/s%s)", speeds[i],
                   i == 3 ? ", the locking case's run" : "");
-    rows->push_back(AgainstIdaRow(q, imp, exp[i]));
+    rows->push_back(AgainstIdaRow(q, imp, exp[i], "", &exp[i - 1]));
   }
   for (int i = 0; i + 1 < 3; ++i) {
     std::snprintf(q, sizeof q,
@@ -249,8 +266,10 @@ void NodeFine(std::vector<CheckRow>* rows) {
   rows->push_back(AgainstIdaRow(q, imp, bare));
   std::snprintf(q, sizeof q,
                 "node a=0.1mm: explicit (v %.3g m/s) T_out/T_in, no dashpot vs dashpot", slow);
-  rows->push_back(
-      MakeRow(kName, q, ExplicitRatio(exp[kSpeeds - 1]), ExplicitRatio(bare), kQuasiStatic, 0.0));
+  rows->push_back(MakeBoundRow(kName, q, ExplicitRatio(exp[kSpeeds - 1]), ExplicitRatio(bare),
+                               kQuasiStatic, 0.0,
+                               "the locking case's quasi-static statement (1e-4); the undamped "
+                               "feed's ringing biases the mean, not derived"));
 }
 
 void NodeCoarse(std::vector<CheckRow>* rows) {
