@@ -26,14 +26,17 @@
 //  - IDA's sum T_out / sum T_in against exp(mu alpha), tolerance 1e-2 (the bundle case's: the
 //    30-element chord error, outer radii up to 1.6 times the inner);
 //  - the explicit run at pull times 0.0025, 0.005 and 0.01 s (the bundle case's default) against
-//    IDA: sum T_out / sum T_in and sum T_in, tolerance 5e-3. Reason: the explicit bundle carries,
-//    besides the one-fibre die's quasi-static error (2e-4), the vibration of its five slack
-//    fibres, +-1e-4 N each against a sum of 0.4 N (up to 1.3e-3 of the sum), and the stick-slip
-//    of the fibre-fibre contact between the loaded bottom row and the slack fibres on it, which
-//    depends on the loading rate; measured 4e-4 to 2.8e-3, not monotone in the pull time
-//    (the slack fibres' vibration does not fall with it), so no row asserts a shrinking difference;
-//  - the slack fibres: largest |T_in| of the five over the loaded fibres' mean, in IDA, below
-//    1e-3 (measured 5e-8: IDA's quasi-static state has no vibration left in them).
+//    IDA: sum T_out / sum T_in and sum T_in, a bound of 5e-3 (not derived). Reason: the
+//    explicit bundle carries, besides the one-fibre die's quasi-static error (2e-4), the
+//    vibration of its five slack fibres, +-1e-4 N each against a sum of 0.4 N (up to 1.3e-3 of
+//    the sum), and the stick-slip of the fibre-fibre contact between the loaded bottom row and
+//    the slack fibres on it, which depends on the loading rate; measured 4e-4 to 2.8e-3, not
+//    monotone in the pull time (the slack fibres' vibration does not fall with it), so no row
+//    asserts a shrinking difference;
+//  - the slack fibres: largest |T_in| of the five over the loaded fibres' mean, in IDA, against
+//    0, tolerance 3 x the tension IDA resolves, E A atol_u / L_e (its error test holds each
+//    displacement to atol_u) over the loaded mean: 1.5e-4 (before, 1e-3; measured 5.6e-8: IDA's
+//    quasi-static state has no vibration left in them, and the error test is a bound).
 // Wall times: IDA's in its row's wall_s and quantity, each explicit run's in its ratio row.
 #include <algorithm>
 #include <cmath>
@@ -56,7 +59,12 @@ namespace {
 
 const char kName[] = "implicit_bundle";
 constexpr int kFibres = 7;
-constexpr double kIdaTime = 0.05;  // [s], 5 x the scene's pull time (see the header)
+constexpr double kIdaTime = 0.05;    // [s], 5 x the scene's pull time (see the header)
+constexpr double kIdaAtolU = 1e-11;  // [m], IDA's displacement tolerance (see the header)
+constexpr double kSafety = 3.0;      // tolerance / error estimate
+const char kExplicitBasis[] =
+    "the slack fibres' vibration and the fibre-fibre stick-slip, not monotone in the pull time: "
+    "not derived (measured 4e-4 to 2.8e-3)";
 
 struct BundleTensions {
   std::vector<double> t_in, t_out;  // per fibre, first and last element [N]
@@ -96,7 +104,7 @@ BundleTensions IdaBundle() {
   IdaSettings s;
   s.time = kIdaTime;
   s.rtol = 1e-6;
-  s.atol_u = 1e-11;
+  s.atol_u = kIdaAtolU;
   s.max_steps = 100000;
   const IdaResult r = SolveIda(m, s);
   BundleTensions out;
@@ -150,10 +158,11 @@ std::vector<CheckRow> RunImplicitBundle() {
     std::snprintf(q, sizeof q,
                   "7 fibres mu=0.3: explicit (pull %.4g s) sum T_out / sum T_in vs IDA%s",
                   pull_times[i], exp[i].stats.c_str());
-    rows.push_back(MakeRow(kName, q, ratio, exp[i].SumOut() / exp[i].SumIn(), 5e-3, exp[i].wall));
+    rows.push_back(MakeBoundRow(kName, q, ratio, exp[i].SumOut() / exp[i].SumIn(), 5e-3,
+                                exp[i].wall, kExplicitBasis));
     std::snprintf(q, sizeof q, "7 fibres mu=0.3: explicit (pull %.4g s) sum T_in vs IDA [N]",
                   pull_times[i]);
-    rows.push_back(MakeRow(kName, q, imp.SumIn(), exp[i].SumIn(), 5e-3, 0.0));
+    rows.push_back(MakeBoundRow(kName, q, imp.SumIn(), exp[i].SumIn(), 5e-3, 0.0, kExplicitBasis));
   }
   // The loaded fibres are those above the mean tension; the rest are slack (see the header).
   const double mean = imp.SumIn() / kFibres;
@@ -170,8 +179,19 @@ std::vector<CheckRow> RunImplicitBundle() {
   std::snprintf(q, sizeof q,
                 "7 fibres mu=0.3: IDA slack fibres max |T_in| / loaded mean (%d loaded, %d slack)",
                 n_loaded, kFibres - n_loaded);
-  rows.push_back(
-      MakeRow(kName, q, 0.0, n_loaded > 0 ? slack / (loaded / n_loaded) : NAN, 1e-3, 0.0, 1.0));
+  // Estimate: the tension IDA resolves, E A atol_u / L_e (its error test holds each
+  // displacement to atol_u), over the loaded mean.
+  const ChainSpec& chain = DieBundleScene(d, kFibres, 1.05).chains.at(0);
+  const double length = std::sqrt(std::pow(chain.end[0] - chain.start[0], 2) +
+                                  std::pow(chain.end[1] - chain.start[1], 2) +
+                                  std::pow(chain.end[2] - chain.start[2], 2));
+  const double resolved =
+      chain.material.youngs_modulus * chain.material.area * kIdaAtolU / (length / chain.elements);
+  const double estimate = n_loaded > 0 ? resolved / (loaded / n_loaded) : NAN;
+  std::fprintf(stderr, "  slack fibres: IDA resolves %.3g N of tension, %.3g of the loaded mean\n",
+               resolved, estimate);
+  rows.push_back(MakeRow(kName, q, 0.0, n_loaded > 0 ? slack / (loaded / n_loaded) : NAN,
+                         kSafety * estimate, 0.0, 1.0));
   return rows;
 }
 
