@@ -9,6 +9,8 @@ option(STITCHSIM_NATIVE "Compile for the build machine's instruction set (-march
 option(STITCHSIM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(STITCHSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(STITCHSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(STITCHSIM_MUTATION_SCORE
+  "Add the verification suite's mutation score (tools/mutate, hours) as ctest label mutate" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(STITCHSIM_NATIVE)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -18,6 +19,7 @@
 #include "io/json.h"
 #include "io/run_output.h"
 #include "io/scene_reader.h"
+#include "verification/check.h"
 #include "verification/suite.h"
 #include "verification/time_domain.h"
 
@@ -65,7 +67,16 @@ int Verify(const Args& args) {
     for (const std::string& name : only) run = run || c.name == name;
     if (!run) continue;
     std::fprintf(stderr, "stitchsim verify: %s ...\n", c.name.c_str());
-    std::vector<CheckRow> r = c.run();
+    // A case whose run stops (an instability the solver detects, say) fails as a row of its
+    // own; the other cases still run.
+    std::vector<CheckRow> r;
+    try {
+      r = c.run();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "stitchsim verify: %s stopped: %s\n", c.name.c_str(), e.what());
+      r.push_back(
+          MakeRow(c.name, std::string("the case stopped: ") + e.what(), 0.0, NAN, 0.0, 0.0));
+    }
     rows.insert(rows.end(), r.begin(), r.end());
   }
   std::fputs(FormatTable(rows).c_str(), stdout);

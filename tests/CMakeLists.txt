@@ -60,6 +60,16 @@ foreach(case table_5_6 fig_5_16 energy_balance bar_wave capstan pull_speed bundl
   set_tests_properties(verify.${case} PROPERTIES LABELS verification)
 endforeach()
 
+# The mutation score (tools/mutate): that every mutation still applies to the sources is checked
+# on every run; the score itself (a rebuild and the whole suite per mutation, hours) only when
+# configured with -DSTITCHSIM_MUTATION_SCORE=ON, under its own label (ctest -L mutate).
+add_test(NAME mutate.applies COMMAND ${PROJECT_SOURCE_DIR}/tools/mutate --check)
+set_tests_properties(mutate.applies PROPERTIES LABELS unit)
+if(STITCHSIM_MUTATION_SCORE)
+  add_test(NAME mutate.score COMMAND ${PROJECT_SOURCE_DIR}/tools/mutate)
+  set_tests_properties(mutate.score PROPERTIES LABELS mutate TIMEOUT 21600)
+endif()
+
 # The command line: exit codes and messages.
 add_test(NAME app.help COMMAND stitchsim --help)
 add_test(NAME app.unknown_command COMMAND stitchsim frobnicate)
