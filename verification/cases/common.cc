@@ -1,5 +1,7 @@
 #include "verification/cases/common.h"
 
+#include <cfloat>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -11,6 +13,11 @@
 namespace stitchsim::cases {
 
 SceneSpec LoadDataScene(const std::string& file) { return ReadScene(DataPath("scenes/" + file)); }
+
+double ModalRoundOff(int n, int segments) {
+  const double s = std::sin(n * M_PI / (2.0 * segments));
+  return 0.5 * (0.5 * DBL_EPSILON) / (s * s);
+}
 
 bool CaseOutputWanted() {
   const char* dir = std::getenv("STITCHSIM_VERIFY_OUT");

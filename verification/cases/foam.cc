@@ -109,8 +109,6 @@ using foam::SingleElement;
 
 namespace {
 
-constexpr double kSafety = 3.0;  // tolerance / error estimate
-
 FoamData LoadFoam(const char* file, const char* label, bool keep_damage) {
   const FoamMaterialFile f = ReadFoamMaterial(DataPath(std::string("foam/") + file));
   FoamData d;

@@ -69,7 +69,6 @@ namespace stitchsim::cases {
 namespace {
 
 const char kName[] = "implicit";
-constexpr double kSafety = 3.0;  // tolerance / error estimate
 
 std::string Stats(const StaticResult& r) {
   char buf[160];

@@ -61,7 +61,6 @@ const char kName[] = "implicit_bundle";
 constexpr int kFibres = 7;
 constexpr double kIdaTime = 0.05;    // [s], 5 x the scene's pull time (see the header)
 constexpr double kIdaAtolU = 1e-11;  // [m], IDA's displacement tolerance (see the header)
-constexpr double kSafety = 3.0;      // tolerance / error estimate
 const char kExplicitBasis[] =
     "the slack fibres' vibration and the fibre-fibre stick-slip, not monotone in the pull time: "
     "not derived (measured 4e-4 to 2.8e-3)";

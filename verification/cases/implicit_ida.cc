@@ -179,7 +179,6 @@ constexpr double kDieAtolU = 1e-11;
 // IDA's own error on the die at T_ida = 0.25 s: the change of T_low and of T_high / T_low when
 // its displacement tolerance goes from 1e-11 m to 3e-12 m (measured, see the header).
 constexpr double kIdaLow = 7e-7, kIdaRatio = 4e-6;
-constexpr double kSafety = 3.0;  // tolerance / error estimate
 
 DieTensions IdaDie(double pull_time) {
   DieGeometry g;

@@ -127,7 +127,6 @@ constexpr double kQuasiStatic = 1e-4;
 // IDA's floor on the ratio (see the header: the alpha bias 1.3e-6, the rtol 4e-7, and 2.6e-6
 // between v = 1e-4 and 3e-4 m/s at rtol 1e-9).
 constexpr double kIdaFloor = 4.3e-6;
-constexpr double kSafety = 3.0;  // tolerance / error estimate
 
 struct IdaEdge {
   double ratio = NAN;  // time mean T_out / time mean T_in over [T/4, T]

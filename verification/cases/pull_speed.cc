@@ -31,8 +31,6 @@ namespace stitchsim::cases {
 
 namespace {
 
-constexpr double kSafety = 3.0;  // tolerance / error estimate
-
 // The pulled end's mean tension over the window 1.5..6 us [N] (NaN if the run stopped).
 double EndTension(double pull_time, int refine, double* wall) {
   DieSetup d;

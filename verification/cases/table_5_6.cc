@@ -7,8 +7,9 @@
 // Rows per strain, and why each tolerance:
 //  1. modal f4 against the exact lumped-chain formula (N c/(pi L)) sin(n pi/(2N)): the two are
 //     the same discrete system, so only round-off separates them; the transverse block is
-//     solved alone (see ComputeModes) and the strain comes from displacement differences, so
-//     1e-9 relative holds even at eps = 1e-7 (round-off alone is ~1e-12).
+//     solved alone (see ComputeModes) and the prestrain is stored, not recomputed from lengths,
+//     so the eigensolver's round-off is what is left: u lambda_max / lambda_4 in lambda_4, half
+//     that in f4 (ModalRoundOff: 1.4e-14); tolerance 3 x that (measured 7e-16 .. 1.9e-14).
 //  2. the dispersion error 1 - f_modal / f_string (%) against its leading term x^2/6,
 //     x = n pi/(2N): the next term of the series, x^4/120, is x^2/20 = 2e-4 of it; tol 1e-3.
 //  3. the thesis's "theoretical" column: it equals n/(2 L0 (1 + eps)) sqrt(E eps / rho), the
@@ -47,7 +48,6 @@ namespace {
 
 constexpr double kPeriods = 6.0;     // time-domain run [periods of f4]
 constexpr double kAmplitude = 1e-8;  // its start amplitude / L (ExplicitModeFrequency)
-constexpr double kSafety = 3.0;      // tolerance / error estimate
 
 struct ThesisRow {
   double strain;
@@ -88,7 +88,7 @@ std::vector<CheckRow> RunTable56() {
     const double f_chain = oracles::ChainFrequency(n, N, L, T, mu);
     const double f_string = oracles::StringFrequency(n, L, T, mu);
     rows.push_back(MakeRow(name, std::string("f4 modal vs lumped chain [Hz]") + tag, f_chain,
-                           f_modal, 1e-9, wall_modal));
+                           f_modal, kSafety * ModalRoundOff(n, N), wall_modal));
     rows.push_back(MakeRow(name, std::string("f4 dispersion vs (n pi/2N)^2/6 [%]") + tag,
                            100.0 * oracles::ChainDispersionLeading(n, N),
                            100.0 * (1.0 - f_modal / f_string), 1e-3, 0.0));
