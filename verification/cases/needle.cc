@@ -42,10 +42,11 @@
 //      needle_scene.h): the body nodes (nearest profile piece the body cylinder, normal exactly
 //      radial) give N_body and their axial friction. At every step of the plateau at which every
 //      body node slides (|f_t| = mu f_n, pulling the needle up): |friction / (mu N_body) - 1|, its
-//      largest value; tolerance 1e-12: the return mapping puts |f_t| at mu f_n to round-off and
-//      the normal is radial, so f_t is axial; what is left is the round-off of a difference of
-//      nodal forces over <= 25 nodes (measured 7e-16). Not asserted, printed: the share of steps
-//      in full sliding (blunt 87 %, cone 100 %) and the plateau's mean ratio (0.967, 1.000).
+//      largest value: the return mapping puts |f_t| at mu f_n to round-off and the normal is
+//      radial, so f_t is axial; what is left is round-off, about 2 u per node and sqrt(n) u
+//      for each sum over the n body nodes; tolerance 3 (2 + 2 sqrt(n)) u with the largest n of
+//      the plateau (3.7e-15 and 3.3e-15; measured 6.7e-16). Not asserted, printed: the share of
+//      steps in full sliding (blunt 87 %, cone 100 %) and the plateau's mean ratio (0.967, 1.000).
 //      The blunt wall sticks at times because each deletion under the face releases a 1.6 MPa
 //      column (particle velocity 1.6 MPa / rho c = 13 m/s at x2, more than the needle's 5 m/s)
 //      and the wall rings (68 % / 94 % full sliding at x1 / x5; 100 % without damage).
@@ -60,9 +61,11 @@
 //      0.82 blunt, 0.87 cone). Measured 8e-4 and 5e-4 (blunt), 6e-5 and 5e-5 (cone).
 //  (c) The reaction (the contact's force on the needle, y) against the energy-derived force:
 //      its displacement average over the plateau (trapezoidal, step by step) against dE_W/dy
-//      over the same steps; tolerance 1e-9 (round-off of the sums): the contact books E_W as the
-//      trapezoid of exactly that force over the needle's steps, so Eq. 6.7 holds exactly in the
-//      discrete sense, and the two curves differ only by the smoothing (measured 1e-15).
+//      over the same steps: the contact books E_W as the trapezoid of exactly that force over
+//      the needle's steps, so Eq. 6.7 holds exactly in the discrete sense, and the two differ
+//      by round-off: sqrt(n) u for the window's trapezoid sum and for E_W, a sum over every step
+//      since t = 0 whose difference loses W(b) / (W(b) - W(a)); tolerance 3 x that (7.2e-14 and
+//      1.4e-13; measured 3.0e-15 and 9.7e-15).
 //  (d) Quasi-static: KE / IE over the second half, below the thesis's 5 % (measured 2.8 %, 2.2 %).
 //  (e) Cone only: the crushing part is constant while the whole tip is inside (Section 6.3.2):
 //      dE_I / dd over the two halves of the window, |difference| / mean; tolerance 2 %: the oracle
@@ -98,6 +101,7 @@
 #include "verification/oracles/needle.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -230,14 +234,15 @@ struct Plateau {
   double split_error = 0.0;                            // max over windows |F_W - sum| / mean F_W
   double crush_min = INFINITY, crush_max = -INFINITY;  // windowed dE_I/dy [N]
   double fw_sd = 0.0;                                  // std of the windowed F_W over its mean
-  double reaction_mean = 0.0;  // displacement average of the reaction (trapezoid) [N]
-  double reaction_sd = 0.0;    // std of the per-step reaction over its mean
-  double coulomb_error = 0.0;  // max |body friction / (mu N_body) - 1| over sliding steps
-  int steps = 0, sliding = 0;  // steps in [a, b], those with every body node sliding
-  double body_ratio = 0.0;     // sum body friction / sum mu N_body over all steps
-  double contact_ratio = 0.0;  // sum contact's axial friction / sum mu N_body
-  double tip_friction = 0.0;   // mean axial friction of the non-body nodes [N]
-  double ke_ie = 0.0;          // max KE / IE over [a, b]
+  double reaction_mean = 0.0;   // displacement average of the reaction (trapezoid) [N]
+  double reaction_sd = 0.0;     // std of the per-step reaction over its mean
+  double coulomb_error = 0.0;   // max |body friction / (mu N_body) - 1| over sliding steps
+  int steps = 0, sliding = 0;   // steps in [a, b], those with every body node sliding
+  double max_body_nodes = 0.0;  // the most body nodes in contact at a step of [a, b]
+  double body_ratio = 0.0;      // sum body friction / sum mu N_body over all steps
+  double contact_ratio = 0.0;   // sum contact's axial friction / sum mu N_body
+  double tip_friction = 0.0;    // mean axial friction of the non-body nodes [N]
+  double ke_ie = 0.0;           // max KE / IE over [a, b]
 };
 
 Plateau Analyse(const std::vector<Sample>& s, double a, double b) {
@@ -269,6 +274,7 @@ Plateau Analyse(const std::vector<Sample>& s, double a, double b) {
     mun += kMu * x.split.body_normal;
     tip += x.split.tip_friction_y;
     p.ke_ie = std::max(p.ke_ie, x.IE > 0.0 ? x.KE / x.IE : 0.0);
+    p.max_body_nodes = std::max(p.max_body_nodes, static_cast<double>(x.split.body_nodes));
     if (x.split.body_nodes > 0 && x.split.body_sliding == x.split.body_nodes) {
       ++p.sliding;
       p.coulomb_error = std::max(
@@ -289,6 +295,24 @@ Plateau Analyse(const std::vector<Sample>& s, double a, double b) {
   p.contact_ratio = contact / mun;
   p.tip_friction = tip / p.steps;
   return p;
+}
+
+// The round-off of the reaction's average against dE_W/dy over [a, b]: the trapezoid sum over
+// the window's steps, and the ledger's E_W, a sum over every step since t = 0 whose difference
+// over the window loses W(b) / (W(b) - W(a)); rounding errors that do not correlate add up as
+// sqrt(n) u (Higham's rule of thumb; n u is the worst case).
+double ReactionRoundOff(const std::vector<Sample>& s, double a, double b) {
+  double n_window = 0.0, wa = 0.0, wb = 0.0, n_total = 0.0;
+  for (const Sample& x : s) {
+    if (x.d > b) break;
+    n_total += 1.0;
+    if (x.d < a) continue;
+    if (n_window == 0.0) wa = x.W;
+    wb = x.W;
+    n_window += 1.0;
+  }
+  const double u = 0.5 * DBL_EPSILON;
+  return u * (std::sqrt(n_window) + std::sqrt(n_total) * std::abs(wb) / std::abs(wb - wa));
 }
 
 // dE_W/dy over [d0, d1] from the ledger, the interval the reaction's integral covers.
@@ -371,8 +395,11 @@ void CommonRows(const std::string& who, const NeedleRun& r, const Plateau& p, do
   char q[160];
   std::snprintf(q, sizeof q, "%s: body friction/(mu N_body)-1, steps with all body nodes sliding",
                 who.c_str());
-  rows.push_back(
-      MakeRow(kName, q, 0.0, ok && p.sliding > 0 ? p.coulomb_error : NAN, 1e-12, wall, 1.0));
+  // Round-off: each node's |f_t| = mu f_n to about 2 u, and the sums over the body's n nodes
+  // add sqrt(n) u each (2 + 2 sqrt(n)) u.
+  const double coulomb_estimate = (2.0 + 2.0 * std::sqrt(p.max_body_nodes)) * 0.5 * DBL_EPSILON;
+  rows.push_back(MakeRow(kName, q, 0.0, ok && p.sliding > 0 ? p.coulomb_error : NAN,
+                         kSafety * coulomb_estimate, wall, 1.0));
   std::snprintf(q, sizeof q, "%s: max |F_W - sum of ledger rates| / F_W, %.1f mm windows",
                 who.c_str(), kWindow * 1e3);
   rows.push_back(MakeRow(kName, q, 0.0, ok ? p.split_error : NAN, 3e-3, 0.0, 1.0));
@@ -381,7 +408,8 @@ void CommonRows(const std::string& who, const NeedleRun& r, const Plateau& p, do
       MakeRow(kName, q, 0.0, ok ? r.result.ledger.relative_error() : NAN, 3e-3, 0.0, 1.0));
   std::snprintf(q, sizeof q, "%s: mean reaction vs dE_W/dy, d=%.1f..%.1f mm [N]", who.c_str(),
                 a * 1e3, b * 1e3);
-  rows.push_back(MakeRow(kName, q, WorkRate(r.s, a, b), ok ? p.reaction_mean : NAN, 1e-9, 0.0));
+  rows.push_back(MakeRow(kName, q, WorkRate(r.s, a, b), ok ? p.reaction_mean : NAN,
+                         kSafety * ReactionRoundOff(r.s, a, b), 0.0));
   std::snprintf(q, sizeof q, "%s: KE/IE over the second half (thesis: 5 %%)", who.c_str());
   rows.push_back(MakeCriterionRow(kName, q, ok ? r.result.kinetic_over_internal_late : NAN, 0.05,
                                   "thesis Section 6.3: KE/IE below 5 % (quasi-static)", 0.0));
