@@ -39,6 +39,16 @@ CheckRow MakeRow(const std::string& case_name, const std::string& quantity, doub
   return r;
 }
 
+CheckRow MakeEstimatedRow(const std::string& case_name, const std::string& quantity,
+                          double expected, double got, double estimate, double wall_s,
+                          double scale) {
+  CheckRow r =
+      MakeRow(case_name, quantity, expected, got, kEstimateMargin * estimate, wall_s, scale);
+  r.estimate = estimate;
+  r.pass = r.pass && std::isfinite(estimate) && estimate > 0.0;
+  return r;
+}
+
 CheckRow MakeBoundRow(const std::string& case_name, const std::string& quantity, double expected,
                       double got, double tolerance, double wall_s, const std::string& basis,
                       double scale) {
@@ -107,8 +117,10 @@ std::string FormatTable(const std::vector<CheckRow>& rows) {
   out += buf;
   int failed = 0, info = 0;
   int kinds[4] = {0, 0, 0, 0};
+  int estimated = 0;
   for (const CheckRow& r : rows) {
     info += r.informational ? 1 : 0;
+    estimated += r.kind == RowKind::kOracle && std::isfinite(r.estimate) ? 1 : 0;
     ++kinds[static_cast<int>(r.kind)];
     std::snprintf(buf, sizeof buf, "%-*s  %-*s  %16.10g  %16.10g  %9.2e  %9.2e  %8.3f  %-9s  %s\n",
                   static_cast<int>(wc), r.case_name.c_str(), static_cast<int>(wq),
@@ -127,8 +139,10 @@ std::string FormatTable(const std::vector<CheckRow>& rows) {
     std::snprintf(buf, sizeof buf, " (%d of the passed informational: not oracles)", info);
     out += buf;
   }
-  std::snprintf(buf, sizeof buf, "; kinds: %d oracle, %d criterion, %d bound, %d info",
-                kinds[static_cast<int>(RowKind::kOracle)],
+  std::snprintf(buf, sizeof buf,
+                "; kinds: %d oracle (%d with a stated error estimate), %d criterion, %d bound, %d "
+                "info",
+                kinds[static_cast<int>(RowKind::kOracle)], estimated,
                 kinds[static_cast<int>(RowKind::kCriterion)],
                 kinds[static_cast<int>(RowKind::kBound)], kinds[static_cast<int>(RowKind::kInfo)]);
   out += buf;
@@ -145,7 +159,7 @@ std::string RowsToJson(const std::vector<CheckRow>& rows) {
     j.Field("expected", r.expected).Field("got", r.got).Field("rel_error", r.rel_error);
     j.Field("tolerance", r.tolerance).Field("pass", r.pass);
     j.Field("informational", r.informational).Field("kind", std::string(ToString(r.kind)));
-    j.Field("basis", r.basis).Field("wall_s", r.wall_s);
+    j.Field("basis", r.basis).Field("estimate", r.estimate).Field("wall_s", r.wall_s);
     j.EndObject();
   }
   j.EndArray();

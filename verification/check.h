@@ -1,6 +1,7 @@
 #ifndef STITCHSIM_VERIFICATION_CHECK_H_
 #define STITCHSIM_VERIFICATION_CHECK_H_
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -37,11 +38,26 @@ struct CheckRow {
   bool informational = false;
   RowKind kind = RowKind::kOracle;
   std::string basis;  // a criterion's source, what a bound bounds (may be empty otherwise)
+  // The error estimate of an oracle row's quantity that its tolerance derives from (relative,
+  // as rel_error); NaN when the row does not state one.
+  double estimate = NAN;
 };
+
+// Tolerance over error estimate of the rows that state one (MakeEstimatedRow): a margin for the
+// estimate's own uncertainty. With it a row fails when its error exceeds 3 x its estimate, so
+// no passing row's estimate is more than 3 times below its error, and no tolerance is more
+// than 3 times its estimate.
+constexpr double kEstimateMargin = 3.0;
 
 // An oracle row.
 CheckRow MakeRow(const std::string& case_name, const std::string& quantity, double expected,
                  double got, double tolerance, double wall_s, double scale = 0.0);
+
+// An oracle row whose tolerance is kEstimateMargin x the error estimate of its quantity
+// (relative, as rel_error; see MakeRow for scale), which the row keeps.
+CheckRow MakeEstimatedRow(const std::string& case_name, const std::string& quantity,
+                          double expected, double got, double estimate, double wall_s,
+                          double scale = 0.0);
 
 // A bound row: as MakeRow, of kind kBound; basis says what it bounds.
 CheckRow MakeBoundRow(const std::string& case_name, const std::string& quantity, double expected,
@@ -65,8 +81,9 @@ CheckRow MakeInfoRow(const std::string& case_name, const std::string& quantity, 
                      double got, double wall_s);
 
 // The table `stitchsim verify` prints, one line per row with its kind, ending with the counts
-// (passed, failed, and of each kind), and its JSON form (an array of objects with keys case,
-// quantity, expected, got, rel_error, tolerance, pass, informational, kind, basis, wall_s).
+// (passed, failed, of each kind, and the oracle rows that state an error estimate), and its JSON
+// form (an array of objects with keys case, quantity, expected, got, rel_error, tolerance, pass,
+// informational, kind, basis, estimate, wall_s).
 std::string FormatTable(const std::vector<CheckRow>& rows);
 std::string RowsToJson(const std::vector<CheckRow>& rows);
 

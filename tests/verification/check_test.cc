@@ -81,10 +81,30 @@ TEST(Check, RowsCarryTheirKind) {
                std::invalid_argument);
   const std::string t = FormatTable({oracle, bound, crit, order, info});
   EXPECT_NE(t.find("criterion"), std::string::npos);
-  EXPECT_NE(t.find("kinds: 1 oracle, 1 criterion, 2 bound, 1 info"), std::string::npos);
+  EXPECT_NE(
+      t.find("kinds: 1 oracle (0 with a stated error estimate), 1 criterion, 2 bound, 1 info"),
+      std::string::npos);
   const std::string j = RowsToJson({crit});
   EXPECT_NE(j.find("\"kind\":\"criterion\""), std::string::npos);
   EXPECT_NE(j.find("\"basis\":\"thesis: 5 %\""), std::string::npos);
+}
+
+// A row that states its error estimate: tolerance kEstimateMargin x it, kept in the row and the
+// JSON, counted under the table; no estimate (NaN or 0) fails.
+TEST(Check, EstimatedRowsKeepTheirEstimate) {
+  const CheckRow r = MakeEstimatedRow("c", "q", 1.0, 1.0 + 2e-6, 1e-6, 0.0);
+  EXPECT_DOUBLE_EQ(r.tolerance, kEstimateMargin * 1e-6);
+  EXPECT_DOUBLE_EQ(r.estimate, 1e-6);
+  EXPECT_TRUE(r.pass);
+  EXPECT_FALSE(MakeEstimatedRow("c", "q", 1.0, 1.0 + 4e-6, 1e-6, 0.0).pass);
+  EXPECT_FALSE(MakeEstimatedRow("c", "q", 1.0, 1.0, NAN, 0.0).pass);
+  EXPECT_FALSE(MakeEstimatedRow("c", "q", 1.0, 1.0, 0.0, 0.0).pass);
+  EXPECT_NE(RowsToJson({r}).find("\"estimate\":9.9999999999999995e-07"), std::string::npos)
+      << RowsToJson({r});
+  EXPECT_NE(RowsToJson({MakeRow("c", "q", 1.0, 1.0, 0.1, 0.0)}).find("\"estimate\":null"),
+            std::string::npos);
+  const std::string t = FormatTable({r, MakeRow("c", "q2", 1.0, 1.0, 0.1, 0.0)});
+  EXPECT_NE(t.find("kinds: 2 oracle (1 with a stated error estimate)"), std::string::npos) << t;
 }
 
 }  // namespace

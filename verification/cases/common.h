@@ -19,10 +19,6 @@ SceneSpec LoadDataScene(const std::string& file);
 bool CaseOutputWanted();
 void WriteCaseFile(const std::string& file, const std::string& text);
 
-// Tolerance over error estimate, for the rows whose tolerance is an estimate times a margin for
-// the estimate's own uncertainty (at most 10: a larger one would say the estimate is wrong).
-constexpr double kSafety = 3.0;
-
 // The round-off of transverse mode n's frequency of a uniform chain of N segments from the
 // modal eigensolver (ComputeModes), relative: a backward-stable symmetric solver errs by about
 // u |A| = u lambda_max in each eigenvalue, so lambda_n by u lambda_max / lambda_n =

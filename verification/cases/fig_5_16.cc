@@ -56,8 +56,8 @@ std::vector<CheckRow> RunFig516() {
     }
   }
   const double wall = w.Seconds();
-  rows.push_back(MakeRow(name, "max |f_modal/f_chain - 1|, N=5..400, n=1..5", 0.0, worst,
-                         kSafety * worst_estimate, wall, 1.0));
+  rows.push_back(MakeEstimatedRow(name, "max |f_modal/f_chain - 1|, N=5..400, n=1..5", 0.0, worst,
+                                  worst_estimate, wall, 1.0));
   for (int n = 1; n <= kModes; ++n) {
     const double p = std::log(err[6][n - 1] / err[7][n - 1]) / std::log(400.0 / 200.0);
     // The chain formula's own order over the same pair: 2 less its x^2 correction.
@@ -68,10 +68,9 @@ std::vector<CheckRow> RunFig516() {
     const double p_chain = std::log(ec200 / ec400) / std::log(2.0);
     char q[80];
     std::snprintf(q, sizeof q, "observed order, n=%d, N=200->400, vs the chain formula's", n);
-    rows.push_back(MakeRow(
+    rows.push_back(MakeEstimatedRow(
         name, q, p_chain, p,
-        kSafety * (err_estimate[6][n - 1] + err_estimate[7][n - 1]) / std::log(2.0) / p_chain,
-        0.0));
+        (err_estimate[6][n - 1] + err_estimate[7][n - 1]) / std::log(2.0) / p_chain, 0.0));
   }
   rows.push_back(MakeRow(name, "f5/f5_string at N=100 vs 1-x^2/6",
                          1.0 - oracles::ChainDispersionLeading(5, 100), rel100_n5,

@@ -255,9 +255,9 @@ void UniaxialRows(const FoamData& f, std::vector<CheckRow>& rows) {
   c.t_load = 5e-3;
   c.bulk_viscosity = false;
   const Compression a = RunCompression(f, c);
-  // Tolerance: kSafety x the element's strain-integration error carried to the stress, plus
+  // The estimate: the element's strain-integration error carried to the stress, plus
   // the return mapping's 1e-12 (see the header).
-  const double tol_element = kSafety * (a.estimate_element + 1e-12);
+  const double estimate_element = a.estimate_element + 1e-12;
   std::fprintf(stderr,
                "  %s 1 elem: max |s/oracle-1| reaction %.3g (static oracle), %.3g (with the top's "
                "m a), element %.3g; estimate %.3g\n",
@@ -266,26 +266,26 @@ void UniaxialRows(const FoamData& f, std::vector<CheckRow>& rows) {
   std::snprintf(q, sizeof q,
                 "%s 1 elem: max |s/(oracle + top m a/(pi h^2))-1| e=0.1..0.8, reaction/(pi h^2)",
                 f.label.c_str());
-  rows.push_back(
-      MakeRow(kName, q, 0.0, a.completed ? a.worst_dynamic : NAN, tol_element, a.wall, 1.0));
+  rows.push_back(MakeEstimatedRow(kName, q, 0.0, a.completed ? a.worst_dynamic : NAN,
+                                  estimate_element, a.wall, 1.0));
   std::snprintf(q, sizeof q, "%s 1 elem: max |s/oracle-1| e=0.1..0.8, element -sigma_zz",
                 f.label.c_str());
-  rows.push_back(
-      MakeRow(kName, q, 0.0, a.completed ? a.worst_element : NAN, tol_element, 0.0, 1.0));
+  rows.push_back(MakeEstimatedRow(kName, q, 0.0, a.completed ? a.worst_element : NAN,
+                                  estimate_element, 0.0, 1.0));
   std::snprintf(q, sizeof q, "%s 1 elem: max |u_r outer| / |u_z top| (plastic Poisson 0)",
                 f.label.c_str());
   rows.push_back(MakeRow(kName, q, 0.0, a.completed ? a.worst_radial : NAN, 1e-12, 0.0, 1.0));
   // The Eq. 6.3 lag at e = 0.8: how far the table's own uniaxial response (the oracle) lies
   // below the law it was built from, against the run's. The run's s at e = 0.8 (the end of the
   // smooth step, where the top's acceleration is 0) meets the oracle as the element does, so the
-  // absolute tolerance on the lag is tol_element x s_table / s_law.
+  // estimate on the lag is the element's, times s_table / s_law.
   const double e_app = 0.8, law = FoamEngineeringStress(f.law, f.b, e_app);
   const double s_table = oracles::FoamUniaxialStress(f.par, e_app);
   const double predicted = 1.0 - s_table / law;
   std::snprintf(q, sizeof q, "%s 1 elem: Eq. 6.3 lag 1 - s/s_law at e=0.8 vs the table's",
                 f.label.c_str());
-  rows.push_back(MakeRow(kName, q, predicted, a.completed ? 1.0 - a.s_end / law : NAN,
-                         tol_element * s_table / law / predicted, 0.0));
+  rows.push_back(MakeEstimatedRow(kName, q, predicted, a.completed ? 1.0 - a.s_end / law : NAN,
+                                  estimate_element * s_table / law / predicted, 0.0));
   // Default bulk viscosity, T = 20 ms.
   c.t_load = 20e-3;
   c.bulk_viscosity = true;

@@ -277,8 +277,8 @@ void DieRows(std::vector<CheckRow>* rows) {
     char q[160];
     std::snprintf(q, sizeof q, "die mu=0: explicit (pull %.4g s) T_low vs KINSOL [N]%s",
                   pull_times[i], exp[i].stats.c_str());
-    rows->push_back(MakeRow(kName, q, imp.t_low, exp[i].t_low, kSafety * e_low,
-                            exp[i].wall + (i == 1 ? exp[0].wall : 0.0)));
+    rows->push_back(MakeEstimatedRow(kName, q, imp.t_low, exp[i].t_low, e_low,
+                                     exp[i].wall + (i == 1 ? exp[0].wall : 0.0)));
     std::snprintf(q, sizeof q, "die mu=0: explicit (pull %.4g s) T_high/T_low vs KINSOL",
                   pull_times[i]);
     rows->push_back(MakeBoundRow(kName, q, imp.t_high / imp.t_low, exp[i].t_high / exp[i].t_low,

@@ -189,8 +189,8 @@ std::vector<CheckRow> RunImplicitBundle() {
   const double estimate = n_loaded > 0 ? resolved / (loaded / n_loaded) : NAN;
   std::fprintf(stderr, "  slack fibres: IDA resolves %.3g N of tension, %.3g of the loaded mean\n",
                resolved, estimate);
-  rows.push_back(MakeRow(kName, q, 0.0, n_loaded > 0 ? slack / (loaded / n_loaded) : NAN,
-                         kSafety * estimate, 0.0, 1.0));
+  rows.push_back(MakeEstimatedRow(kName, q, 0.0, n_loaded > 0 ? slack / (loaded / n_loaded) : NAN,
+                                  estimate, 0.0, 1.0));
   return rows;
 }
 

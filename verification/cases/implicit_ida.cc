@@ -245,10 +245,10 @@ void DieRows(std::vector<CheckRow>* rows) {
     std::snprintf(q, sizeof q, "die mu=0.3: explicit (pull %.4g s) T_high/T_low vs IDA%s",
                   pull_times[i], exp[i].stats.c_str());
     rows->push_back(
-        MakeRow(kName, q, imp.t_high / imp.t_low, ratio, kSafety * e_ratio, exp[i].wall, 1.0));
+        MakeEstimatedRow(kName, q, imp.t_high / imp.t_low, ratio, e_ratio, exp[i].wall, 1.0));
     std::snprintf(q, sizeof q, "die mu=0.3: explicit (pull %.4g s) T_low vs IDA [N]",
                   pull_times[i]);
-    rows->push_back(MakeRow(kName, q, imp.t_low, exp[i].t_low, kSafety * e_low, 0.0));
+    rows->push_back(MakeEstimatedRow(kName, q, imp.t_low, exp[i].t_low, e_low, 0.0));
   }
   for (int i = 0; i + 1 < 5; ++i) {
     std::snprintf(q, sizeof q,

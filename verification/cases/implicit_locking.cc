@@ -219,7 +219,7 @@ CheckRow AgainstIdaRow(const std::string& what, const IdaEdge& imp, const EdgeRu
                         "the locking case's quasi-static statement: its ratios agree to 1e-4 "
                         "from 0.1 to 0.01 m/s");
   const double estimate = std::abs(ExplicitRatio(*faster) / ExplicitRatio(e) - 1.0) + kIdaFloor;
-  return MakeRow(kName, q, imp.ratio, ExplicitRatio(e), kSafety * estimate, e.wall);
+  return MakeEstimatedRow(kName, q, imp.ratio, ExplicitRatio(e), estimate, e.wall);
 }
 
 void NodeFine(std::vector<CheckRow>* rows) {

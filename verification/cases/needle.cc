@@ -398,8 +398,8 @@ void CommonRows(const std::string& who, const NeedleRun& r, const Plateau& p, do
   // Round-off: each node's |f_t| = mu f_n to about 2 u, and the sums over the body's n nodes
   // add sqrt(n) u each (2 + 2 sqrt(n)) u.
   const double coulomb_estimate = (2.0 + 2.0 * std::sqrt(p.max_body_nodes)) * 0.5 * DBL_EPSILON;
-  rows.push_back(MakeRow(kName, q, 0.0, ok && p.sliding > 0 ? p.coulomb_error : NAN,
-                         kSafety * coulomb_estimate, wall, 1.0));
+  rows.push_back(MakeEstimatedRow(kName, q, 0.0, ok && p.sliding > 0 ? p.coulomb_error : NAN,
+                                  coulomb_estimate, wall, 1.0));
   std::snprintf(q, sizeof q, "%s: max |F_W - sum of ledger rates| / F_W, %.1f mm windows",
                 who.c_str(), kWindow * 1e3);
   rows.push_back(MakeRow(kName, q, 0.0, ok ? p.split_error : NAN, 3e-3, 0.0, 1.0));
@@ -408,8 +408,8 @@ void CommonRows(const std::string& who, const NeedleRun& r, const Plateau& p, do
       MakeRow(kName, q, 0.0, ok ? r.result.ledger.relative_error() : NAN, 3e-3, 0.0, 1.0));
   std::snprintf(q, sizeof q, "%s: mean reaction vs dE_W/dy, d=%.1f..%.1f mm [N]", who.c_str(),
                 a * 1e3, b * 1e3);
-  rows.push_back(MakeRow(kName, q, WorkRate(r.s, a, b), ok ? p.reaction_mean : NAN,
-                         kSafety * ReactionRoundOff(r.s, a, b), 0.0));
+  rows.push_back(MakeEstimatedRow(kName, q, WorkRate(r.s, a, b), ok ? p.reaction_mean : NAN,
+                                  ReactionRoundOff(r.s, a, b), 0.0));
   std::snprintf(q, sizeof q, "%s: KE/IE over the second half (thesis: 5 %%)", who.c_str());
   rows.push_back(MakeCriterionRow(kName, q, ok ? r.result.kinetic_over_internal_late : NAN, 0.05,
                                   "thesis Section 6.3: KE/IE below 5 % (quasi-static)", 0.0));

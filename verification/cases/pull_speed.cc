@@ -84,8 +84,7 @@ std::vector<CheckRow> RunPullSpeed() {
     char q[128];
     std::snprintf(q, sizeof q, "pull in %.2f s: end tension from the pull, 2 (T(v) - T(v/2)) [N]",
                   pull_time);
-    rows.push_back(
-        MakeRow(name, q, expected, got, kSafety * std::abs(got - fine) / expected, wall));
+    rows.push_back(MakeEstimatedRow(name, q, expected, got, std::abs(got - fine) / expected, wall));
   }
   return rows;
 }

@@ -87,8 +87,8 @@ std::vector<CheckRow> RunTable56() {
     const double wall_modal = w.Seconds();
     const double f_chain = oracles::ChainFrequency(n, N, L, T, mu);
     const double f_string = oracles::StringFrequency(n, L, T, mu);
-    rows.push_back(MakeRow(name, std::string("f4 modal vs lumped chain [Hz]") + tag, f_chain,
-                           f_modal, kSafety * ModalRoundOff(n, N), wall_modal));
+    rows.push_back(MakeEstimatedRow(name, std::string("f4 modal vs lumped chain [Hz]") + tag,
+                                    f_chain, f_modal, ModalRoundOff(n, N), wall_modal));
     rows.push_back(MakeRow(name, std::string("f4 dispersion vs (n pi/2N)^2/6 [%]") + tag,
                            100.0 * oracles::ChainDispersionLeading(n, N),
                            100.0 * (1.0 - f_modal / f_string), 1e-3, 0.0));
@@ -128,9 +128,9 @@ std::vector<CheckRow> RunTable56() {
                  "chain %.2g, clock %.2g\n",
                  t.strain, dt, wdt, est.fit, f_modal, f_expected, amp, e_fit,
                  est.rms_residual / est.amplitude, e_series, e_chain, e_clock);
-    rows.push_back(MakeRow(
+    rows.push_back(MakeEstimatedRow(
         name, std::string("f4 time-domain vs modal + central differences + amplitude [Hz]") + tag,
-        f_expected, est.fit, kSafety * estimate, w.Seconds()));
+        f_expected, est.fit, estimate, w.Seconds()));
   }
   return rows;
 }
