@@ -36,9 +36,10 @@ int Verify(const Args& args) {
         "thesis or a requirement sets), bound (a regression bound), info (no tolerance).\n"
         "--json writes the rows as a JSON array of objects with keys case, quantity, expected,\n"
         "got, rel_error, tolerance, pass, informational, kind, basis (a criterion's source,\n"
-        "what a bound bounds), wall_s. --out DIR keeps\n"
-        "the curves some cases compute (foam: the disc's engineering stress-strain, CSV) in DIR\n"
-        "(the environment variable STITCHSIM_VERIFY_OUT does the same).\n"
+        "what a bound bounds), estimate (the error estimate an oracle row's tolerance is 3 x,\n"
+        "or null), wall_s. --out DIR keeps the curves some cases compute (foam: the disc's\n"
+        "engineering stress-strain, CSV) in DIR (the environment variable STITCHSIM_VERIFY_OUT\n"
+        "does the same). A case whose run stops with an error fails as a row of its own.\n"
         "Exit code 1 when any check fails.");
     return kOk;
   }
