@@ -51,10 +51,13 @@
 //      (pi R^2) against the oracle, tolerance 0.5 % (the issue's; measured < 1e-3, the bulk
 //      viscosity).
 //    - LATERALLY FREE (the thesis's set-up). Rows: hourglass share max E_AE / E_I for
-//      e >= 0.1 below 5 % (the limit); |balance error| / largest energy at the end,
-//      tolerance 1e-4 (the ledger books the central difference's own products; its error is
-//      O((omega dt)^2) of the vibration energy, which KE / IE bounds by 1e-3); KE / IE over the
-//      second half below 1 % (the thesis's quasi-static criterion is 5 %).
+//      e >= 0.1 below 5 % (the limit); |balance error| / largest energy at the end, a
+//      bound of 1e-4: the ledger books the central difference's own products, and an error of
+//      O((omega dt)^2) of the vibration energy was expected, but halving the increment twice
+//      (safety factor 0.45, 0.225) does not lower it as dt^2 (51 WF 3.0e-7, 1.2e-7, 1.1e-7; 71
+//      RIST 2.2e-7, 4.4e-7, 9.9e-8): a floor near 1e-7 whose cause is not known, so no estimate
+//      is stated; KE / IE over the second half below 1 % (the thesis's quasi-static criterion
+//      is 5 %).
 //      Its engineering stress does NOT meet the 0.5 %: after yield the uniform solution
 //      bifurcates into a shear and bulging mode (u_z varying with r, the outer top corner moving
 //      out by 5 % of R, element sigma_zz spread over +-20 % of the oracle, the reaction off by
@@ -321,7 +324,11 @@ void DiscRows(const FoamData& f, std::vector<CheckRow>& rows) {
                                   "the project's foam-element specification: E_AE/E_I below 5 %",
                                   0.0));
   std::snprintf(q, sizeof q, "%s disc 8x8 free: |balance error| / largest energy", f.label.c_str());
-  rows.push_back(MakeRow(kName, q, 0.0, free.completed ? free.balance : NAN, 1e-4, 0.0, 1.0));
+  rows.push_back(MakeBoundRow(kName, q, 0.0, free.completed ? free.balance : NAN, 1e-4, 0.0,
+                              "not derived: the error does not fall as dt^2 (safety factor 0.9, "
+                              "0.45, 0.225: 3.0e-7, 1.2e-7, 1.1e-7 for 51 WF; 2.2e-7, 4.4e-7, "
+                              "9.9e-8 for 71 RIST)",
+                              1.0));
   std::snprintf(q, sizeof q, "%s disc 8x8 free: KE/IE, second half", f.label.c_str());
   rows.push_back(MakeCriterionRow(
       kName, q, free.completed ? free.ke_ie : NAN, 1e-2,
