@@ -23,8 +23,11 @@ const char* ToString(RowKind kind) {
   return "?";
 }
 
-CheckRow MakeRow(const std::string& case_name, const std::string& quantity, double expected,
-                 double got, double tolerance, double wall_s, double scale) {
+namespace {
+
+// The row's identity and numbers; rel_error, pass and kind are the caller's.
+CheckRow Row(const std::string& case_name, const std::string& quantity, double expected, double got,
+             double tolerance, double wall_s) {
   CheckRow r;
   r.case_name = case_name;
   r.quantity = quantity;
@@ -32,6 +35,14 @@ CheckRow MakeRow(const std::string& case_name, const std::string& quantity, doub
   r.got = got;
   r.tolerance = tolerance;
   r.wall_s = wall_s;
+  return r;
+}
+
+}  // namespace
+
+CheckRow MakeRow(const std::string& case_name, const std::string& quantity, double expected,
+                 double got, double tolerance, double wall_s, double scale) {
+  CheckRow r = Row(case_name, quantity, expected, got, tolerance, wall_s);
   const double s = scale > 0.0 ? scale : std::abs(expected);
   r.rel_error = s > 0.0 ? std::abs(got - expected) / s : std::abs(got - expected);
   r.pass = std::isfinite(expected) && std::isfinite(got) && std::isfinite(r.rel_error) &&
@@ -74,12 +85,7 @@ CheckRow MakeAtLeastRow(const std::string& case_name, const std::string& quantit
     throw std::invalid_argument("at-least row '" + quantity + "': kind must be bound or criterion");
   if (kind == RowKind::kCriterion && basis.empty())
     throw std::invalid_argument("criterion row '" + quantity + "': no source for its limit");
-  CheckRow r;
-  r.case_name = case_name;
-  r.quantity = quantity;
-  r.expected = minimum;
-  r.got = got;
-  r.wall_s = wall_s;
+  CheckRow r = Row(case_name, quantity, minimum, got, 0.0, wall_s);
   r.rel_error = std::max(0.0, (minimum - got) / std::abs(minimum));
   r.pass = std::isfinite(got) && got >= minimum;
   r.kind = kind;
@@ -89,13 +95,7 @@ CheckRow MakeAtLeastRow(const std::string& case_name, const std::string& quantit
 
 CheckRow MakeInfoRow(const std::string& case_name, const std::string& quantity, double reference,
                      double got, double wall_s) {
-  CheckRow r;
-  r.case_name = case_name;
-  r.quantity = quantity;
-  r.expected = reference;
-  r.got = got;
-  r.tolerance = NAN;
-  r.wall_s = wall_s;
+  CheckRow r = Row(case_name, quantity, reference, got, NAN, wall_s);
   r.rel_error = std::abs(got - reference) / std::abs(reference);
   r.pass = std::isfinite(got);
   r.informational = true;
