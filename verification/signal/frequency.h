@@ -20,8 +20,9 @@ struct FrequencyEstimate {
 // g the model's omega-derivative made orthogonal to the cosine, sine and constant columns,
 // |g|^2 = a^2 N T^2 / 24 for N uniform samples over the span T; with |c| = sqrt(N) sigma
 // (sigma the residual's rms, a the amplitude) Cauchy-Schwarz bounds it by sqrt(24) sigma / (a T),
-// i.e. |df / f| <= (sqrt(6) / pi) (sigma / a) / (f T). (White noise would give sqrt(12 / N) of
-// that bound: the Cramer-Rao bound, Rife and Boorstyn 1974.) NaN without a fit.
+// i.e. |df / f| <= (sqrt(6) / pi) (sigma / a) / (f T). (White noise would give 1 / sqrt(2 N) of
+// that bound, the Cramer-Rao bound sqrt(12 / N) sigma / (a T) of Rife and Boorstyn 1974.) NaN
+// without a fit.
 double FitRelativeError(const FrequencyEstimate& e);
 
 // Dominant frequency of a signal y(t). Samples should be nearly uniform in time (the FFT uses
