@@ -1,4 +1,4 @@
-// stitchsim report: the generated reports of issue 9 (verification/reports/).
+// stitchsim report: the generated reports (verification/reports/).
 #include <unistd.h>
 
 #include <cstdio>
@@ -8,6 +8,7 @@
 
 #include "app/args.h"
 #include "app/commands.h"
+#include "core/error.h"
 #include "verification/reports/reports.h"
 #include "verification/reports/stability.h"
 
@@ -21,7 +22,8 @@ namespace {
 
 constexpr const char* kHelp =
     "usage: stitchsim report convergence|mass-scaling|speed-vs-error|stability|all\n"
-    "                        [--out DIR] [--jobs N] [--vibration-steps N]\n"
+    "                        [--out DIR] [--jobs N] [--vibration-steps N] [--quick]\n"
+    "                        [--allow-dirty]\n"
     "Runs a study and writes DIR/NAME.md (tables, the settings, the commit and the machine),\n"
     "DIR/NAME*.csv and DIR/NAME*.png (matplotlib through /usr/bin/python3; a missing PNG is\n"
     "stated in the report). DIR defaults to reports. A progress line per run goes to stderr.\n"
@@ -36,8 +38,14 @@ constexpr const char* kHelp =
     "                  and knob, the Pareto front, the cheapest setting for 1 % and 5 %\n"
     "  all             all four\n"
     "--jobs N runs N independent runs at once (default: the hardware cores).\n"
+    "--quick cuts every sweep to its first settings and halves the needle meshes (and the\n"
+    "  free vibration to 1e5 steps): a test that each report is made, in a minute or two;\n"
+    "  its header says so, and its numbers are not the study's.\n"
+    "A report names the commit that made it, so a source tree with uncommitted changes is\n"
+    "refused (exit 3); --allow-dirty makes it anyway and stamps it as belonging to no commit.\n"
     "Exit codes: 0 written and every stability outcome as expected, 1 an outcome not as\n"
-    "expected (the report says which), 2 bad command line.";
+    "expected (the report says which), 2 bad command line, 3 a dirty or unknown source tree\n"
+    "without --allow-dirty.";
 
 reports::ReportContext Context(const Args& args, const ParsedArgs& p) {
   reports::ReportContext c;
@@ -47,6 +55,7 @@ reports::ReportContext Context(const Args& args, const ParsedArgs& p) {
   c.commit = prov.commit;
   c.machine = prov.machine;
   c.date = prov.date;
+  c.quick = p.flags.count("--quick") > 0;
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
   c.out_dir = p.Last("--out").empty() ? "reports" : p.Last("--out");
   c.jobs = cores > 0 ? cores : 1;
@@ -57,6 +66,20 @@ reports::ReportContext Context(const Args& args, const ParsedArgs& p) {
       throw UsageError{"--jobs: '" + p.Last("--jobs") + "' is not a count in 1 .. 1024"};
     c.jobs = static_cast<int>(j);
   }
+  const bool dirty =
+      c.commit == "unknown" ||
+      (c.commit.size() >= 6 && c.commit.compare(c.commit.size() - 6, 6, "-dirty") == 0);
+  if (dirty && !p.flags.count("--allow-dirty"))
+    throw Error{
+        c.commit == "unknown"
+            ? std::string("the source tree's commit is unknown (no git, or not a checkout): a "
+                          "report must name the commit that made it; pass --allow-dirty to make "
+                          "it anyway, stamped as belonging to no commit")
+            : "the source tree has uncommitted changes (commit " + c.commit +
+                  "; see git status): a report must name the commit that made it; commit "
+                  "first, or pass --allow-dirty to make it anyway, stamped as belonging to no "
+                  "commit"};
+  c.dirty = dirty;
   c.progress = [](const std::string& line) { std::fprintf(stderr, "report: %s\n", line.c_str()); };
   return c;
 }
@@ -72,9 +95,14 @@ int Report(const Args& args) {
     throw UsageError{"no report named (convergence, mass-scaling, speed-vs-error, stability, all)"};
   const std::string name = args[0];
   const Args rest(args.begin() + 1, args.end());
-  const ParsedArgs p = Parse(rest, {"--out", "--jobs", "--vibration-steps"}, {}, false);
-  const reports::ReportContext ctx = Context(args, p);
-  long vibration_steps = 10000000;
+  const ParsedArgs p =
+      Parse(rest, {"--out", "--jobs", "--vibration-steps"}, {"--quick", "--allow-dirty"}, false);
+  const bool all = name == "all";
+  if (!all && name != "stability" && name != "convergence" && name != "mass-scaling" &&
+      name != "speed-vs-error")
+    throw UsageError{"unknown report '" + name +
+                     "' (convergence, mass-scaling, speed-vs-error, stability, all)"};
+  long vibration_steps = p.flags.count("--quick") ? 100000 : 10000000;
   if (!p.Last("--vibration-steps").empty()) {
     char* end = nullptr;
     vibration_steps = std::strtol(p.Last("--vibration-steps").c_str(), &end, 10);
@@ -82,11 +110,7 @@ int Report(const Args& args) {
       throw UsageError{"--vibration-steps: '" + p.Last("--vibration-steps") +
                        "' is not a positive count"};
   }
-  const bool all = name == "all";
-  if (!all && name != "stability" && name != "convergence" && name != "mass-scaling" &&
-      name != "speed-vs-error")
-    throw UsageError{"unknown report '" + name +
-                     "' (convergence, mass-scaling, speed-vs-error, stability, all)"};
+  const reports::ReportContext ctx = Context(args, p);
   bool ok = true;
   if (all || name == "stability") ok = reports::WriteStabilityReport(ctx, vibration_steps) && ok;
   if (all || name == "convergence") reports::WriteConvergenceReport(ctx);

@@ -149,7 +149,16 @@ set_tests_properties(app.calibrate_law app.calibrate_rank_deficient_fails app.ca
   app.calibrate_scan_unknown_parameter app.calibrate_scan_not_whole
   PROPERTIES LABELS unit)
 
-# The hard-case stability suite of the reports (issue 9): verification/reports/stability.h.
+# Every report at a reduced size (--quick): a report that breaks fails here.
+foreach(report stability convergence mass-scaling speed-vs-error)
+  add_test(NAME report.quick.${report}
+    COMMAND ${CMAKE_COMMAND} -DSTITCHSIM=$<TARGET_FILE:stitchsim> -DNAME=${report}
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report_quick_${report}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/app/report_quick_test.cmake)
+  set_tests_properties(report.quick.${report} PROPERTIES LABELS report)
+endforeach()
+
+# The hard-case stability suite of the reports: verification/reports/stability.h.
 stitchsim_add_test(stability_test
   SOURCES
     verification/stability_test.cc

@@ -25,7 +25,7 @@ std::string StringSection(const ReportContext& ctx) {
   const SceneSpec base = cases::LoadDataScene("string_table_5_5.toml");
   const TrussMaterial& m = base.chains[0].material;
   const double L = 0.1, T = 0.537, mu = m.density * m.area;
-  const std::vector<int> kN = {10, 20, 40, 80, 160, 320};
+  const std::vector<int> kN = Sweep(ctx, std::vector<int>{10, 20, 40, 80, 160, 320}, 3);
   std::vector<std::vector<double>> err(kN.size(), std::vector<double>(5));
   ParallelFor(static_cast<int>(kN.size()), ctx.jobs, [&](int k) {
     SceneSpec s = base;
@@ -97,7 +97,7 @@ double DistributionError(const Model& m, const std::vector<double>& N, double mu
 }
 
 std::string CapstanSection(const ReportContext& ctx) {
-  const std::vector<int> refine = {1, 2, 4, 8};
+  const std::vector<int> refine = Sweep(ctx, std::vector<int>{1, 2, 4, 8}, 2);
   const double mu = 0.3;
   std::vector<double> ratio(refine.size()), dist(refine.size()), wall(refine.size());
   std::vector<std::string> status(refine.size());
@@ -175,8 +175,9 @@ double RmsDifference(const std::vector<double>& f, const std::vector<double>& re
 }
 
 std::string NeedleSection(const ReportContext& ctx) {
-  const std::vector<NeedleMesh> meshes = {
+  std::vector<NeedleMesh> meshes = {
       {20, 5, 40}, {24, 6, 48}, {30, 8, 60}, {45, 12, 90}, {60, 16, 120}};
+  for (NeedleMesh& m : meshes) m = Sized(ctx, m);
   const std::size_t finest = meshes.size() - 1;
   std::vector<NeedleRun> runs(meshes.size());
   // The finest (slowest) first, so that the two cores stay busy.
@@ -245,7 +246,9 @@ std::string NeedleSection(const ReportContext& ctx) {
   // 1.6, 1.5).
   std::string s = "## Needle force (data/scenes/needle_71rist.toml) against the foam mesh\n\n";
   s += "No oracle: the force F = dE_W/dd (thesis Eq. 6.7, 1 mm windows); Richardson "
-       "extrapolation on the meshes 20x40, 30x60, 45x90 (ratio 1.5). The force curve: RMS of "
+       "extrapolation on the meshes " +
+       Label(meshes[0]) + ", " + Label(meshes[2]) + ", " + Label(meshes[3]) +
+       " (ratio about 1.5). The force curve: RMS of "
        "F(d) - F_finest(d) over d = 5 .. 35 mm (every 0.5 mm) against the finest mesh (" +
        std::to_string(meshes[finest].elements_r) + " x " +
        std::to_string(meshes[finest].elements_z) +
@@ -264,7 +267,8 @@ std::string NeedleSection(const ReportContext& ctx) {
     s += std::string("\n- ") + (q ? "F at 29.5 mm" : "peak force") + ": ";
     if (r.monotone)
       s += "extrapolated " + Num(r.extrapolated, 5) + " N, estimated order " + Num(r.order, 3) +
-           "; the 45 x 90 mesh " + Num(std::abs(f(3) / r.extrapolated - 1.0), 2) + " from it";
+           "; the " + Label(meshes[3]) + " mesh " + Num(std::abs(f(3) / r.extrapolated - 1.0), 2) +
+           " from it";
     else
       s += "the sequence " + Num(f(0), 5) + ", " + Num(f(2), 5) + ", " + Num(f(3), 5) +
            " N is not monotone with shrinking differences: no Richardson estimate (spread " +
@@ -285,10 +289,14 @@ std::string NeedleSection(const ReportContext& ctx) {
 
 void WriteConvergenceReport(const ReportContext& ctx) {
   const Timer timer;
-  std::string s = ReportHeader(
-      ctx, "Convergence on element length",
-      {"string: modal analysis, N = 10 .. 320", "capstan: explicit, 30 .. 240 elements",
-       "needle: explicit, five foam meshes (20 x 40 .. 60 x 120), mass scaling 1"});
+  const int capstan_last = ctx.quick ? 60 : 240;
+  const NeedleMesh coarse = Sized(ctx, {20, 5, 40}), fine = Sized(ctx, {60, 16, 120});
+  std::string s =
+      ReportHeader(ctx, "Convergence on element length",
+                   {"string: modal analysis, N = 10 .. " + std::string(ctx.quick ? "40" : "320"),
+                    "capstan: explicit, 30 .. " + std::to_string(capstan_last) + " elements",
+                    "needle: explicit, five foam meshes (" + Label(coarse) + " .. " + Label(fine) +
+                        "), mass scaling 1"});
   s += StringSection(ctx);
   s += CapstanSection(ctx);
   s += NeedleSection(ctx);

@@ -12,11 +12,15 @@ namespace stitchsim::reports {
 
 namespace {
 
+std::vector<double> DieFactors(const ReportContext& ctx) {
+  return Sweep(ctx, std::vector<double>{1.0, 10.0, 100.0, 1000.0, 1e4, 1e5}, 3);
+}
+
 std::string NeedleSection(const ReportContext& ctx) {
   const std::vector<double> factors = {1.0, 2.0, 5.0, 10.0, 40.0 / 3.0};
   std::vector<NeedleRun> runs(factors.size());
   ParallelFor(static_cast<int>(factors.size()), ctx.jobs, [&](int k) {
-    runs[k] = RunNeedle(NeedleMesh{}, factors[k]);
+    runs[k] = RunNeedle(Sized(ctx, NeedleMesh{}), factors[k]);
     ctx.Progress("mass-scaling needle x" + Num(factors[k], 4) + ": peak " +
                  Num(runs[k].peak_force, 4) + " N (" + Num(runs[k].wall_s, 3) + " s)");
   });
@@ -43,7 +47,8 @@ std::string NeedleSection(const ReportContext& ctx) {
   p.x_column = "factor";
   p.series = {{"norm_wall", "wall time / unscaled", "o-"}, {"ke_ie_max", "max KE/IE", "s-"}};
   std::string s = "## Needle (Table 6.5 study, data/scenes/needle_71rist.toml)\n\n";
-  s += "Foam density 75 kg/m^3 times the factor ([solver] mass_scaling_factor); force from "
+  s += "Foam mesh " + Label(Sized(ctx, NeedleMesh{})) +
+       "; foam density 75 kg/m^3 times the factor ([solver] mass_scaling_factor); force from "
        "the energy balance over 1 mm windows; KE/IE after 0.5 mm of penetration; the "
        "quasi-static limit is KE/IE <= 5 % (core/quasi_static.h).\n\n";
   s += MdTable({"factor", "density (kg/m^3)", "dt_min (s)", "peak F (N)", "vs unscaled",
@@ -54,7 +59,7 @@ std::string NeedleSection(const ReportContext& ctx) {
 }
 
 std::string DieSection(const ReportContext& ctx) {
-  const std::vector<double> factors = {1.0, 10.0, 100.0, 1000.0, 1e4, 1e5};
+  const std::vector<double> factors = DieFactors(ctx);
   const double pull_time = 1e-2;
   std::vector<MassScaledDie> runs(factors.size());
   ParallelFor(static_cast<int>(factors.size()), ctx.jobs, [&](int k) {
@@ -110,7 +115,8 @@ void WriteMassScalingReport(const ReportContext& ctx) {
   const Timer timer;
   std::string s = ReportHeader(
       ctx, "Mass scaling",
-      {"needle: factors 1, 2, 5, 10, 13.33 (Table 6.5)", "die: factors 1 .. 1e5, pull time 10 ms"});
+      {"needle: factors 1, 2, 5, 10, 13.33 (Table 6.5), foam mesh " + Label(Sized(ctx, {})),
+       "die: factors " + List(DieFactors(ctx)) + ", pull time 10 ms"});
   s += NeedleSection(ctx);
   s += DieSection(ctx);
   s += "Report run time: " + Num(timer.Seconds(), 3) + " s.\n";

@@ -94,6 +94,19 @@ NeedleRun Simulate(const NeedleMesh& mesh, double factor, const NeedleLoading& l
 
 }  // namespace
 
+NeedleMesh Sized(const ReportContext& ctx, NeedleMesh m) {
+  if (!ctx.quick) return m;
+  m.elements_r = (m.elements_r + 1) / 2;
+  m.elements_core = std::max(2, (m.elements_core + 1) / 2);
+  m.elements_z = (m.elements_z + 1) / 2;
+  return m;
+}
+
+std::string Label(const NeedleMesh& m) {
+  return std::to_string(m.elements_r) + " (" + std::to_string(m.elements_core) + " core) x " +
+         std::to_string(m.elements_z);
+}
+
 NeedleRun RunNeedle(const NeedleMesh& mesh, double factor, const NeedleLoading& loading) {
   using Key = std::tuple<int, int, int, double, double, double>;
   static std::mutex m;

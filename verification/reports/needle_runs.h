@@ -4,12 +4,21 @@
 #include <string>
 #include <vector>
 
+#include "verification/reports/report_util.h"
+
 namespace stitchsim::reports {
 
 // One run of data/scenes/needle_71rist.toml with the foam mesh and the mass scaling changed.
 struct NeedleMesh {
   int elements_r = 30, elements_core = 8, elements_z = 60;
 };
+
+// The mesh a report runs: m, or with ctx.quick every count halved (rounded up; the core at
+// least 2 elements), so a quick run costs about 1/8 of the full one.
+NeedleMesh Sized(const ReportContext& ctx, NeedleMesh m);
+
+// "30 (8 core) x 60".
+std::string Label(const NeedleMesh& m);
 
 // The loading knobs of the speed-against-error report: the needle's speed (the scene's 5 m/s;
 // the run's duration scales so that it travels as far) and the time-step safety factor.

@@ -5,9 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "io/plot.h"
-
 #include "core/parallel.h"
+#include "io/plot.h"
 
 namespace stitchsim::reports {
 
@@ -19,12 +18,28 @@ struct ReportContext {
   std::string commit;   // git describe --always --dirty of the source tree, or "unknown"
   std::string machine;  // "host, N cores"
   std::string date;     // UTC
+  // Uncommitted changes in the source tree (the app refuses them unless --allow-dirty); the
+  // header then says that the numbers belong to no commit.
+  bool dirty = false;
+  // --quick: every sweep cut to its first settings and the needle meshes halved, so that CI
+  // can run every report in a minute or two. The header says so; not a report to publish.
+  bool quick = false;
   // One line per finished run (stderr in the app); Progress serialises the calls.
   std::function<void(const std::string&)> progress;
   void Progress(const std::string& line) const;
 };
 
 // Independent runs of a sweep: ParallelFor (core/parallel.h).
+
+// The settings of a sweep: all of them, or with ctx.quick the first `quick` ones.
+template <class T>
+std::vector<T> Sweep(const ReportContext& ctx, std::vector<T> all, std::size_t quick) {
+  if (ctx.quick && all.size() > quick) all.resize(quick);
+  return all;
+}
+
+// "a, b, c" of a sweep's values (for the settings lines of a header).
+std::string List(const std::vector<double>& values, int digits = 4);
 
 // "%.*g" of v; "n/a" for a NaN, "inf" / "-inf".
 std::string Num(double v, int digits = 4);

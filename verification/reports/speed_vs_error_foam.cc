@@ -83,12 +83,13 @@ std::vector<SpeedPoint> DiscPoints(const ReportContext& ctx) {
   par.damage.reset();  // the oracle has none
   auto mesh = [](int n) { return std::to_string(n) + " x " + std::to_string(n); };
   std::vector<DiscSetting> set;
-  for (int n : {4, 8, 16}) set.push_back({"element length", mesh(n), n, 10e-3, 1.0, 0.9});
-  for (double t : {0.5e-3, 1e-3, 2e-3, 5e-3})
+  for (int n : Sweep(ctx, std::vector<int>{4, 8, 16}, 2))
+    set.push_back({"element length", mesh(n), n, 10e-3, 1.0, 0.9});
+  for (double t : Sweep(ctx, std::vector<double>{0.5e-3, 1e-3, 2e-3, 5e-3}, 1))
     set.push_back({"loading time", "8 x 8, " + Num(t * 1e3, 3) + " ms", 8, t, 1.0, 0.9});
-  for (double f : {10.0, 100.0, 1000.0})
+  for (double f : Sweep(ctx, std::vector<double>{10.0, 100.0, 1000.0}, 1))
     set.push_back({"mass scaling", "8 x 8, 10 ms, x" + Num(f, 4), 8, 10e-3, f, 0.9});
-  for (double sf : {0.5, 1.0})
+  for (double sf : Sweep(ctx, std::vector<double>{0.5, 1.0}, 1))
     set.push_back({"safety factor", "8 x 8, 10 ms, safety " + Num(sf, 3), 8, 10e-3, 1.0, sf});
   std::vector<SpeedPoint> out(set.size());
   ParallelFor(static_cast<int>(set.size()), ctx.jobs, [&](int k) {
@@ -105,17 +106,21 @@ std::vector<SpeedPoint> NeedlePoints(const ReportContext& ctx, std::string* refe
     double factor;
     NeedleLoading loading{};
   };
-  const NeedleMesh finest{60, 16, 120};
+  const NeedleMesh finest = Sized(ctx, {60, 16, 120}), standard = Sized(ctx, {});
   std::vector<Setting> set = {{"", finest, 1.0}};  // the reference, first (the slowest)
   for (const NeedleMesh& m : {NeedleMesh{20, 5, 40}, NeedleMesh{30, 8, 60}, NeedleMesh{45, 12, 90}})
-    set.push_back({"element length", m, 1.0});
-  for (double f : {10.0, 100.0}) set.push_back({"mass scaling", finest, f});
+    set.push_back({"element length", Sized(ctx, m), 1.0});
+  for (double f : Sweep(ctx, std::vector<double>{10.0, 100.0}, 1))
+    set.push_back({"mass scaling", finest, f});
   // The mass-scaling report's factors on the default mesh (the same runs when `report all`).
-  for (double f : {2.0, 5.0, 10.0}) set.push_back({"mass scaling", NeedleMesh{}, f});
+  for (double f : Sweep(ctx, std::vector<double>{2.0, 5.0, 10.0}, 1))
+    set.push_back({"mass scaling", standard, f});
   // Loading time: the needle faster than the thesis's 5 m/s (the same travel in less time).
-  for (double v : {10.0, 20.0}) set.push_back({"loading time", NeedleMesh{}, 1.0, {v, 0.9}});
+  for (double v : Sweep(ctx, std::vector<double>{10.0, 20.0}, 1))
+    set.push_back({"loading time", standard, 1.0, {v, 0.9}});
   // The time-step safety factor (the default 0.9 is the mesh row above).
-  for (double sf : {0.5, 0.7}) set.push_back({"safety factor", NeedleMesh{}, 1.0, {5.0, sf}});
+  for (double sf : Sweep(ctx, std::vector<double>{0.5, 0.7}, 1))
+    set.push_back({"safety factor", standard, 1.0, {5.0, sf}});
   std::vector<NeedleRun> runs(set.size());
   auto label = [&](int k) {
     const NeedleMesh& m = set[k].mesh;

@@ -80,8 +80,10 @@ std::vector<SpeedPoint> StringPoints(const ReportContext& ctx) {
     double safety;
   };
   std::vector<Setting> set;
-  for (int n : {5, 10, 20, 40, 80, 160, 320}) set.push_back({"element length", n, 0.9});
-  for (double sf : {0.3, 0.5, 0.7, 1.0}) set.push_back({"safety factor", 40, sf});
+  for (int n : Sweep(ctx, std::vector<int>{5, 10, 20, 40, 80, 160, 320}, 3))
+    set.push_back({"element length", n, 0.9});
+  for (double sf : Sweep(ctx, std::vector<double>{0.3, 0.5, 0.7, 1.0}, 1))
+    set.push_back({"safety factor", 40, sf});
   std::vector<SpeedPoint> out(set.size());
   ParallelFor(static_cast<int>(set.size()), ctx.jobs, [&](int k) {
     SceneSpec s = base;
@@ -101,26 +103,26 @@ std::vector<SpeedPoint> StringPoints(const ReportContext& ctx) {
 
 std::vector<SpeedPoint> DiePoints(const ReportContext& ctx) {
   std::vector<DieSetting> set;
-  for (int r : {1, 2, 4, 8})
+  for (int r : Sweep(ctx, std::vector<int>{1, 2, 4, 8}, 2))
     set.push_back({"element length", "N = " + std::to_string(30 * r), r, 1e-2, 1.0, 0.9});
-  for (double t : {1e-3, 3e-3, 3e-2})
+  for (double t : Sweep(ctx, std::vector<double>{1e-3, 3e-3, 3e-2}, 1))
     set.push_back({"loading time", "N = 120, pull " + Num(t * 1e3, 3) + " ms", 4, t, 1.0, 0.9});
-  for (double f : {10.0, 100.0, 1000.0})
+  for (double f : Sweep(ctx, std::vector<double>{10.0, 100.0, 1000.0}, 1))
     set.push_back({"mass scaling", "N = 120, x" + Num(f, 4), 4, 1e-2, f, 0.9});
-  for (double sf : {0.5, 0.7, 1.0})
+  for (double sf : Sweep(ctx, std::vector<double>{0.5, 0.7, 1.0}, 1))
     set.push_back({"safety factor", "N = 120, " + SafetyLabel(sf), 4, 1e-2, 1.0, sf});
   return DieSweep(ctx, set, 1, "die");
 }
 
 std::vector<SpeedPoint> BundlePoints(const ReportContext& ctx) {
   std::vector<DieSetting> set;
-  for (int r : {1, 2, 4})
+  for (int r : Sweep(ctx, std::vector<int>{1, 2, 4}, 2))
     set.push_back({"element length", "N = " + std::to_string(30 * r), r, 1e-2, 1.0, 0.9});
-  for (double t : {3e-3, 3e-2})
+  for (double t : Sweep(ctx, std::vector<double>{3e-3, 3e-2}, 1))
     set.push_back({"loading time", "N = 60, pull " + Num(t * 1e3, 3) + " ms", 2, t, 1.0, 0.9});
-  for (double f : {10.0, 100.0})
+  for (double f : Sweep(ctx, std::vector<double>{10.0, 100.0}, 1))
     set.push_back({"mass scaling", "N = 60, x" + Num(f, 4), 2, 1e-2, f, 0.9});
-  for (double sf : {0.5, 1.0})
+  for (double sf : Sweep(ctx, std::vector<double>{0.5, 1.0}, 1))
     set.push_back({"safety factor", "N = 60, " + SafetyLabel(sf), 2, 1e-2, 1.0, sf});
   return DieSweep(ctx, set, 7, "bundle");
 }
