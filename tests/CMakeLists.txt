@@ -55,7 +55,7 @@ stitchsim_add_test(verification_test
 
 # The verification suite, one ctest per case, through the same command users run.
 foreach(case table_5_6 fig_5_16 energy_balance bar_wave capstan pull_speed bundle locking foam needle
-    cavity)
+    cavity contact_laws)
   add_test(NAME verify.${case} COMMAND stitchsim verify --case ${case})
   set_tests_properties(verify.${case} PROPERTIES LABELS verification)
 endforeach()

@@ -10,6 +10,7 @@ add_library(stitchsim_verification
   cases/die_scene.cc
   cases/energy_balance.cc
   cases/foam.cc
+  cases/foam_modes.cc
   cases/foam_points.cc
   cases/fig_5_16.cc
   cases/locking.cc
@@ -48,6 +49,7 @@ target_sources(stitchsim_verification PRIVATE
   cases/locking_scene.cc
   cases/implicit_needle.cc
   cases/needle_scene.cc
+  cases/contact_laws.cc
   implicit/ida_quasistatic.cc
   implicit/kinsol_static.cc
   implicit/scenes.cc

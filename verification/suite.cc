@@ -16,7 +16,9 @@ const std::vector<VerificationCase>& DefaultSuite() {
        cases::RunTable56},
       {"fig_5_16", "Figure 5.16: frequency against element length, observed order",
        cases::RunFig516},
-      {"energy_balance", "undamped prestressed string, 1e5 steps: energy balance",
+      {"energy_balance",
+       "undamped prestressed string, 1e5 steps: energy balance; v_n of a free fall with a "
+       "changing increment",
        cases::RunEnergyBalance},
       {"bar_wave", "axial pulse arrival at L/c in a free bar", cases::RunBarWave},
       {"capstan", "die benchmark: capstan ratio, distribution and Hooke's law", cases::RunCapstan},
@@ -28,7 +30,7 @@ const std::vector<VerificationCase>& DefaultSuite() {
        cases::RunLocking},
       {"foam",
        "crushable foam through CAX4R-like elements: uniaxial, disc, hydrostatic, wave, "
-       "objectivity, damage",
+       "objectivity, damage, the hoop, hourglass and bulk-viscosity terms",
        cases::RunFoam},
       {"needle",
        "blunt and sharp needle into Rohacell 71 RIST: Coulomb sliding, energy split, crushing "
@@ -38,6 +40,10 @@ const std::vector<VerificationCase>& DefaultSuite() {
        "the foam a needle pushes aside against the quasi-static cavity expansion: plane-strain "
        "strip, a cone widening a predrilled hole",
        cases::RunCavity},
+      {"contact_laws",
+       "the contacts' own laws: the penalty of a chain and of a foam element at rest on a plane, "
+       "Coulomb sliding of a fibre on a fibre",
+       cases::RunContactLaws},
       {"implicit",
        "KINSOL static equilibrium of the same Model: point-loaded string, elastic catenary",
        cases::RunImplicit},

@@ -20,6 +20,7 @@ std::vector<CheckRow> RunLocking();          // cases/locking.cc
 std::vector<CheckRow> RunFoam();             // cases/foam.cc
 std::vector<CheckRow> RunNeedle();           // cases/needle.cc
 std::vector<CheckRow> RunCavity();           // cases/cavity.cc
+std::vector<CheckRow> RunContactLaws();      // cases/contact_laws.cc
 std::vector<CheckRow> RunImplicit();         // cases/implicit.cc
 std::vector<CheckRow> RunImplicitIda();      // cases/implicit_ida.cc
 std::vector<CheckRow> RunImplicitBundle();   // cases/implicit_bundle.cc

@@ -9,14 +9,66 @@
 // second row measures the error against the peak kinetic energy (the vibration energy,
 // 1.4e-5 J) with tolerance 1e-5: the mode-1 bound (omega dt)^2/4 = 2e-7, plus the axial modes
 // that the stretching feeds, whose omega dt is up to 1.8 but whose energy is a small fraction.
+//
+// A second scene tests the velocity at whole steps, v_n, which the ledger's kinetic energy and
+// the output use, when the increment changes from step to step: a free two-node chain falls
+// under gravity beside a second chain that a prescribed end compresses by 40 % (its stable
+// increment L/c shrinks by about 0.1 % a step). The falling chain keeps its length, so its
+// nodes feel gravity alone, and central differences integrate a constant acceleration
+// exactly whatever the increments: v_(n+1/2) = g t_(n+1/2) and v_n = v_(n-1/2) + g dt_(n-1)/2
+// = g t_n. Oracle: v_n = g t_n (t_n the sum of the increments); estimate: round-off, 4 N eps
+// relative after N steps (t_n and v_n each carry one rounding a step).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/explicit_solver.h"
 #include "verification/cases/cases.h"
 #include "verification/cases/common.h"
 
 namespace stitchsim::cases {
+
+namespace {
+
+void FreeFallRow(const std::string& name, std::vector<CheckRow>& rows) {
+  TrussMaterial steel;
+  steel.youngs_modulus = 200e9;
+  steel.density = 7850.0;
+  steel.area = 1e-6;
+  SceneSpec s;
+  s.name = "free_fall";
+  s.chains.push_back({"falling", {0.0, 0.0, 0.0}, {10e-3, 0.0, 0.0}, {}, 1, steel, 0.0});
+  s.chains.push_back({"compressed", {0.0, 1.0, 0.0}, {10e-3, 1.0, 0.0}, {}, 1, steel, 0.0});
+  s.boundaries.push_back({"compressed.start", {true, true, true}});
+  s.boundaries.push_back({"compressed.end", {false, true, true}});
+  s.prescribed.push_back({"compressed.end", 0, -4e-3, {AmplitudeShape::kLinear, 0.0, 1e-3}});
+  s.gravity = {0.0, -9.81, 0.0};
+  s.solver.duration = 1e-3;
+  s.solver.output_interval = 1e-300;  // every step
+  Model model = BuildModel(s);
+  const int node = model.NodeSet("falling.end").at(0);
+  ExplicitSolver solver(model, s.solver);
+  double worst = 0.0, t = 0.0;
+  long steps = 0;
+  solver.AddObserver([&](const StepInfo& i) {
+    if (i.step > 0) {
+      const double v = -(*i.velocity)[1][node];
+      worst = std::max(worst, std::abs(v / (9.81 * i.time) - 1.0));
+    }
+    t = i.time;
+    steps = i.step;
+  });
+  Stopwatch w;
+  const RunResult r = solver.Run();
+  const bool ok = r.status == RunStatus::kCompleted && r.dt_min < 0.7 * r.dt_max;
+  std::fprintf(stderr, "  free fall: %ld steps to t = %.3g s, dt %.4g .. %.4g s, worst %.3g\n",
+               steps, t, r.dt_min, r.dt_max, worst);
+  rows.push_back(MakeEstimatedRow(
+      name, "free fall, increment shrinking: max |v_n / (g t_n) - 1| (v_n at whole steps)", 0.0,
+      ok ? worst : NAN, 4.0 * static_cast<double>(steps) * 1.1e-16, w.Seconds(), 1.0));
+}
+
+}  // namespace
 
 std::vector<CheckRow> RunEnergyBalance() {
   const std::string name = "energy_balance";
@@ -47,6 +99,7 @@ std::vector<CheckRow> RunEnergyBalance() {
                                   "the project's ledger specification: 1e-6", 0.0));
   rows.push_back(MakeRow(name, "max |balance error| / peak kinetic energy (sampled)", 0.0,
                          worst_abs / peak_kinetic, 1e-5, 0.0, 1.0));
+  FreeFallRow(name, rows);
   return rows;
 }
 

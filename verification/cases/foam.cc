@@ -108,6 +108,7 @@ namespace stitchsim::cases {
 
 using foam::FoamData;
 using foam::kName;
+using foam::LabelSum;
 using foam::SingleElement;
 
 namespace {
@@ -124,13 +125,6 @@ FoamData LoadFoam(const char* file, const char* label, bool keep_damage) {
   d.law.exponent = f.densification_exponent;
   d.b = FoamDensificationCoefficient(d.law);
   return d;
-}
-
-double LabelSum(const Model& m, const std::vector<double>& reactions, int label) {
-  double s = 0.0;
-  for (std::size_t k = 0; k < m.constraints.size(); ++k)
-    if (m.constraints[k].label == label) s += reactions[k];
-  return s;
 }
 
 // Volume 2 pi r_c A of element e at the current positions [m^3].
@@ -369,6 +363,7 @@ std::vector<CheckRow> RunFoam() {
   foam::WaveRows(foams[0], rows);
   foam::ObjectivityRows(foams[1], rows);
   foam::DamageRows(LoadFoam("rohacell_71rist.toml", "71RIST", true), rows);
+  foam::ElementTermRows(foams[0], rows);
   return rows;
 }
 
