@@ -45,7 +45,8 @@ const std::vector<VerificationCase>& DefaultSuite() {
        "Coulomb sliding of a fibre on a fibre",
        cases::RunContactLaws},
       {"implicit",
-       "KINSOL static equilibrium of the same Model: point-loaded string, elastic catenary",
+       "KINSOL static equilibrium of the same Model: point-loaded string, elastic catenary (also "
+       "explicit, damped to rest)",
        cases::RunImplicit},
       {"implicit_ida",
        "IDA (BDF) quasi-static twin of the same Model: frictional die, held foam disc",

@@ -22,13 +22,19 @@
 //    nodal weights is its discretisation: each segment carries the tension and direction of the
 //    continuous cable at its midpoint, so node positions are a midpoint-rule quadrature of
 //    dp/ds: errors O(h^2), h = L0 / N (and the support force H inherits O(h^2)). Rows for
-//    N = 10, 20, 40: |H - H_oracle| / H and max node distance / L0 (tolerance 4 / N^2 for
-//    both: the midpoint rule's constant (1/24) L0^2 max|p'''|, with |p'''| of order
-//    (w / H)^2 ~ 4 m^-2 here, gives ~0.2 / N^2, so the tolerance has a margin of ~20); observed
-//    orders between successive N (>= 1.9: theoretical 2, minus 0.1); and Richardson's
+//    N = 10, 20, 40: |H - H_oracle| / H and max node distance / L0, each with the estimate
+//    e(N / 2) / 4 (order 2, the constant measured on the mesh twice as coarse; N = 5 is run for
+//    N = 10's); the observed orders between successive N, two-sided (2 +- 0.2, a criterion),
+//    and the position error's constant e N^2 at N = 40 against the midpoint rule's
+//    (h^2 / 24) max |p''(s) - p''(0)| (within a factor 2: the ends' closure adds a term of the
+//    same order that the estimate leaves out; measured 0.141 against 0.106); Richardson's
 //    extrapolation (4 H_40 - H_20) / 3, whose O(h^4) remainder must be below 1e-2 of the N = 40
 //    error (its leading term is (h / L)^2 = 1/1600 of it, times the extrapolation weight 4 and
-//    a margin of 4).
+//    a margin of 4). Then the explicit solver on the same Model (mass-proportional damping
+//    20 / s, run to rest over 5 s): its H against the catenary with KINSOL's measured
+//    discretisation error as the estimate (the two solve the same discrete equations), and its
+//    H and nodes against KINSOL's, estimate the run's change over its last quarter plus
+//    KINSOL's residual (1e-10); they agree to 1e-14.
 // 3. Frictionless die benchmark (the capstan case's mu = 0 run: 120 elements of 0.1675 mm,
 //    segment contact, penalty k_n = E A / L0, pulled by 0.1 % of the length with a smooth step):
 //    the same Model (same RigidContact contributor) solved by KINSOL at the end of the pull
@@ -51,6 +57,7 @@
 // Wall times: the wall_s column of each first row is the KINSOL solve alone, and that of each
 // explicit row the explicit run alone.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -135,7 +142,75 @@ struct CordResult {
   double H_oracle = 0.0;  // [N]
   double wall = 0.0;
   std::string stats;
+  // The explicit run of the same Model, damped to rest.
+  double H_explicit = NAN;  // [N]
+  double p_explicit = NAN;  // max node distance / L0 from the catenary
+  double p_twin = NAN;      // max node distance / L0 from KINSOL's nodes
+  double settling = NAN;    // (max - min) of H over the run's last quarter / H
+  double p_settling = NAN;  // largest node motion over the last quarter / L0
+  double wall_explicit = 0.0;
 };
+
+// Largest node distance from the elastic catenary's point at the same unstretched arc length,
+// over L0.
+double CatenaryDistance(const Model& model, const oracles::ElasticCatenary& c, double rest) {
+  double worst = 0.0, s = 0.0;
+  const Nodes& n = model.nodes;
+  const int elements = model.trusses[0].num_elements();
+  for (int j = 0; j <= elements; ++j) {
+    const double dx = n.Position(j, 0) - c.X(s), dy = n.Position(j, 1),
+                 dz = n.Position(j, 2) - c.Z(s);
+    worst = std::max(worst, std::sqrt(dx * dx + dy * dy + dz * dz) / rest);
+    if (j < elements) s += model.trusses[0].rest_length(j);
+  }
+  return worst;
+}
+
+// The cord's explicit run: B moved over the scene's 1 s with gravity on from the start,
+// mass-proportional damping alpha = 20 / s (about twice the lowest mode's 8 rad/s: every mode
+// decays at least as exp(-8 t)), held until t = 5 s; H and the nodes at the end.
+void ExplicitCord(const implicit::HangingCord& setup, const oracles::ElasticCatenary& c,
+                  double rest, const Model& kinsol, CordResult* out) {
+  SceneSpec scene = implicit::HangingCordScene(setup);
+  scene.damping_alpha = 20.0;
+  Model model = BuildModel(scene);
+  ExplicitSettings es;
+  es.duration = 5.0;
+  es.output_interval = es.duration / 2000.0;
+  int label = -1;
+  for (std::size_t k = 0; k < model.constraint_labels.size(); ++k)
+    if (model.constraint_labels[k] == "cord.start.x") label = static_cast<int>(k);
+  std::vector<double> late;
+  std::vector<std::array<double, 3>> snapshot;  // the nodes at the last quarter's start
+  ExplicitSolver solver(model, es);
+  solver.AddObserver([&](const StepInfo& i) {
+    if (i.time < 0.75 * es.duration) return;
+    if (snapshot.empty())
+      for (std::size_t j = 0; j < model.nodes.size(); ++j)
+        snapshot.push_back(
+            {model.nodes.Position(j, 0), model.nodes.Position(j, 1), model.nodes.Position(j, 2)});
+    double h = 0.0;
+    for (std::size_t k = 0; k < model.constraints.size(); ++k)
+      if (model.constraints[k].label == label) h -= (*i.reactions)[k];
+    late.push_back(h);
+  });
+  Stopwatch w;
+  const RunResult r = solver.Run();
+  out->wall_explicit = w.Seconds();
+  if (r.status != RunStatus::kCompleted || late.size() < 4) return;
+  const auto [lo, hi] = std::minmax_element(late.begin(), late.end());
+  out->H_explicit = late.back();
+  out->settling = (*hi - *lo) / std::abs(late.back());
+  out->p_explicit = CatenaryDistance(model, c, rest);
+  double twin = 0.0, moved = 0.0;
+  for (std::size_t j = 0; j < model.nodes.size(); ++j)
+    for (int d = 0; d < 3; ++d) {
+      twin = std::max(twin, std::abs(model.nodes.Position(j, d) - kinsol.nodes.Position(j, d)));
+      moved = std::max(moved, std::abs(model.nodes.Position(j, d) - snapshot[j][d]));
+    }
+  out->p_twin = twin / rest;
+  out->p_settling = moved / rest;
+}
 
 CordResult SolveCord(int elements) {
   implicit::HangingCord setup;
@@ -159,43 +234,98 @@ CordResult SolveCord(int elements) {
   out.H = -Reaction(model, r, "cord.start.x");
   out.H_oracle = c.H;
   out.h_error = std::abs(out.H - c.H) / c.H;
-  double s = 0.0;
-  for (int j = 0; j <= elements; ++j) {
-    const Nodes& n = model.nodes;
-    const double dx = n.Position(j, 0) - c.X(s), dy = n.Position(j, 1),
-                 dz = n.Position(j, 2) - c.Z(s);
-    out.p_error = std::max(out.p_error, std::sqrt(dx * dx + dy * dy + dz * dz) / rest);
-    if (j < elements) s += model.trusses[0].rest_length(j);
-  }
+  out.p_error = CatenaryDistance(model, c, rest);
+  ExplicitCord(setup, c, rest, model, &out);
   return out;
 }
 
+// The midpoint rule's constant for the node positions: the nodes sum chords h p'(s_mid), where
+// the cable has p(s_k+1) - p(s_k) = h p'(s_mid) + (h^3 / 24) p'''(s_mid) + ..., so the node at
+// s is off by (h^2 / 24) (p''(s) - p''(0)) to leading order: the largest of that over s, over
+// L0, times N^2 (p'' by central differences of the oracle, step L0 / 2000). The closure at the
+// ends (the discrete H and V adjusting so that the last node lands on B) adds a part linear in
+// s of the same order, so this estimates the constant; it is not its value.
+double PositionConstant(const oracles::ElasticCatenary& c, double rest) {
+  const double d = rest / 2000.0;
+  auto curvature = [&](double s, int k) {
+    const auto f = [&](double x) { return k ? c.Z(x) : c.X(x); };
+    return (f(s + d) - 2.0 * f(s) + f(s - d)) / (d * d);
+  };
+  const double x0 = curvature(d, 0), z0 = curvature(d, 1);
+  double worst = 0.0;
+  for (int j = 1; j < 2000; ++j)
+    worst = std::max(worst, std::hypot(curvature(j * d, 0) - x0, curvature(j * d, 1) - z0));
+  return rest * worst / 24.0;
+}
+
+constexpr const char* kOrderBand =
+    "the project's verification specification: a second-order quantity's observed order within "
+    "1.8 .. 2.2 and its error constant within a factor 2 of its estimate";
+
 void CatenaryRows(std::vector<CheckRow>* rows) {
-  const int counts[3] = {10, 20, 40};
-  CordResult res[3];
-  for (int i = 0; i < 3; ++i) {
-    const int N = counts[i];
-    res[i] = SolveCord(N);
-    const std::string tag = " N=" + std::to_string(N);
-    const double tol = 4.0 / (N * N);
-    rows->push_back(MakeRow(kName, "catenary: H vs elastic catenary [N]" + tag + res[i].stats,
-                            res[i].H_oracle, res[i].H, tol, res[i].wall));
-    rows->push_back(MakeRow(kName, "catenary: max node distance / L0" + tag, 0.0, res[i].p_error,
-                            tol, 0.0, 1.0));
+  // N = 5 only as the coarse mesh of N = 10's estimate.
+  const int counts[4] = {5, 10, 20, 40};
+  CordResult res[4];
+  for (int i = 0; i < 4; ++i) res[i] = SolveCord(counts[i]);
+  for (int i = 1; i < 4; ++i) {
+    const std::string tag = " N=" + std::to_string(counts[i]);
+    // Order 2 (observed 2.00 +- 0.01 below): the error on the mesh twice as coarse, over 4.
+    rows->push_back(
+        MakeEstimatedRow(kName, "catenary: H vs elastic catenary [N]" + tag + res[i].stats,
+                         res[i].H_oracle, res[i].H, 0.25 * res[i - 1].h_error, res[i].wall));
+    rows->push_back(MakeEstimatedRow(kName, "catenary: max node distance / L0" + tag, 0.0,
+                                     res[i].p_error, 0.25 * res[i - 1].p_error, 0.0, 1.0));
   }
-  for (int i = 0; i + 1 < 3; ++i) {
+  for (int i = 1; i + 1 < 4; ++i) {
     const std::string tag =
         " N=" + std::to_string(counts[i]) + "->" + std::to_string(counts[i + 1]);
-    rows->push_back(MakeAtLeastRow(kName, "catenary: observed order of H" + tag, 1.9,
-                                   std::log2(res[i].h_error / res[i + 1].h_error), 0.0,
-                                   RowKind::kBound, "one-sided; order 2"));
-    rows->push_back(MakeAtLeastRow(kName, "catenary: observed order of positions" + tag, 1.9,
-                                   std::log2(res[i].p_error / res[i + 1].p_error), 0.0,
-                                   RowKind::kBound, "one-sided; order 2"));
+    const double ph = std::log2(res[i].h_error / res[i + 1].h_error);
+    const double pp = std::log2(res[i].p_error / res[i + 1].p_error);
+    rows->push_back(MakeCriterionRow(kName, "catenary: |observed order of H - 2| / 2" + tag,
+                                     std::abs(ph - 2.0) / 2.0, 0.1, kOrderBand, 0.0));
+    rows->push_back(MakeCriterionRow(kName, "catenary: |observed order of positions - 2| / 2" + tag,
+                                     std::abs(pp - 2.0) / 2.0, 0.1, kOrderBand, 0.0));
   }
-  const double richardson = (4.0 * res[2].H - res[1].H) / 3.0;
-  rows->push_back(MakeRow(kName, "catenary: Richardson H (N=20,40) [N]", res[2].H_oracle,
-                          richardson, 1e-2 * res[2].h_error, 0.0));
+  {
+    implicit::HangingCord setup;
+    Model model = BuildModel(implicit::HangingCordScene(setup));
+    double rest = 0.0;
+    for (int e = 0; e < model.trusses.at(0).num_elements(); ++e)
+      rest += model.trusses[0].rest_length(e);
+    const double w = model.TotalMass() * 9.81 / rest;
+    const oracles::ElasticCatenary c = oracles::SolveElasticCatenary(
+        setup.span, setup.height, rest, w, setup.youngs_modulus * setup.area);
+    const double predicted = PositionConstant(c, rest), measured = res[3].p_error * 40.0 * 40.0;
+    std::fprintf(stderr, "  catenary: position error constant %.4g (N = 40), midpoint rule %.4g\n",
+                 measured, predicted);
+    rows->push_back(MakeCriterionRow(
+        kName, "catenary: |log2(position error N^2 (N=40) / midpoint-rule constant)|",
+        std::abs(std::log2(measured / predicted)), 1.0, kOrderBand, 0.0));
+  }
+  // The explicit solver on the same discrete Model, damped to rest: against the elastic
+  // catenary with the discretisation error that KINSOL measures on that Model as the estimate
+  // (the two solve the same equations), plus the run's distance from rest; and against KINSOL
+  // directly (twin rows: the distance from rest plus KINSOL's residual, 1e-10 of the forces).
+  for (int i = 1; i < 4; ++i) {
+    const CordResult& c = res[i];
+    const std::string tag = " N=" + std::to_string(counts[i]);
+    std::fprintf(stderr,
+                 "  catenary%s explicit: H %.9g N (KINSOL %.9g, oracle %.9g), settling %.3g, "
+                 "nodes from KINSOL %.3g L0\n",
+                 tag.c_str(), c.H_explicit, c.H, c.H_oracle, c.settling, c.p_twin);
+    rows->push_back(MakeEstimatedRow(
+        kName, "catenary, explicit damped to rest: H vs elastic catenary [N]" + tag, c.H_oracle,
+        c.H_explicit, c.h_error + c.settling, c.wall_explicit));
+    rows->push_back(MakeEstimatedRow(kName,
+                                     "catenary, explicit damped to rest: H vs KINSOL's [N]" + tag,
+                                     c.H, c.H_explicit, c.settling + 1e-10, 0.0));
+    rows->push_back(
+        MakeEstimatedRow(kName, "catenary, explicit: max node distance from KINSOL's / L0" + tag,
+                         0.0, c.p_twin, c.settling + 1e-10, 0.0, 1.0));
+  }
+  const double richardson = (4.0 * res[3].H - res[2].H) / 3.0;
+  rows->push_back(MakeRow(kName, "catenary: Richardson H (N=20,40) [N]", res[3].H_oracle,
+                          richardson, 1e-2 * res[3].h_error, 0.0));
 }
 
 struct DieTensions {
