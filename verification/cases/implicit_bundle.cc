@@ -19,6 +19,16 @@
 // predictor and with the z DOFs held (tests/verification/implicit_bundle_test.cc keeps the
 // failure as the error path it is). IDA's inertia regularises the slack fibres.
 //
+// What the case exercises, then: the IDA adapter on a Model with fibre-fibre contact and its
+// history (restored around trial evaluations), the two loaded fibres' capstan over the die, and
+// the fibre contact holding the slack fibres on the loaded ones; not fibre-fibre friction
+// between stretched fibres, whose law cases/contact_laws.cc checks directly (a fibre sliding
+// on a fibre: mu sum F). A bundle pulled five times as far (0.5 % of the length, 100 um) does
+// not load every fibre either: measured in IDA, T_in = 0.94, 0.73 and 0.94 N in three fibres
+// and below 3e-3 N in the other four, the upper fibres being free in z to slide down beside the
+// bottom row (a drop of up to a fibre diameter, 0.33 mm, shortens their wrap by up to 0.5 mm);
+// that IDA solve took 36 s, so it is not a row.
+//
 // IDA: loading time 0.05 s (5 times the scene's, so inertia is (1/5)^2 of the explicit run's),
 // rtol 1e-6, atol_u 1e-11 m (as the frictional die in cases/implicit_ida.cc: 1e-4 of a 0.1 %
 // element stretch; a tighter atol only makes IDA resolve the leads' transverse vibration).
