@@ -60,6 +60,15 @@ CheckRow MakeEstimatedRow(const std::string& case_name, const std::string& quant
   return r;
 }
 
+CheckRow MakePrintedValueRow(const std::string& case_name, const std::string& quantity,
+                             double printed, double got, double unit, double wall_s) {
+  const double estimate = 0.5 * unit / std::abs(printed) + 1e-12;
+  CheckRow r = MakeRow(case_name, quantity, printed, got, estimate, wall_s);
+  r.estimate = estimate;
+  r.pass = r.pass && std::isfinite(estimate) && unit > 0.0;
+  return r;
+}
+
 CheckRow MakeBoundRow(const std::string& case_name, const std::string& quantity, double expected,
                       double got, double tolerance, double wall_s, const std::string& basis,
                       double scale) {

@@ -59,6 +59,13 @@ CheckRow MakeEstimatedRow(const std::string& case_name, const std::string& quant
                           double expected, double got, double estimate, double wall_s,
                           double scale = 0.0);
 
+// An oracle row against a printed (cited) value: its error estimate is the printing's rounding,
+// half a unit of the last printed digit (`unit`, in the value's unit), a strict bound, so the
+// tolerance is that estimate with no margin (plus 1e-12 relative for the computation's own
+// round-off).
+CheckRow MakePrintedValueRow(const std::string& case_name, const std::string& quantity,
+                             double printed, double got, double unit, double wall_s);
+
 // A bound row: as MakeRow, of kind kBound; basis says what it bounds.
 CheckRow MakeBoundRow(const std::string& case_name, const std::string& quantity, double expected,
                       double got, double tolerance, double wall_s, const std::string& basis,

@@ -107,5 +107,16 @@ TEST(Check, EstimatedRowsKeepTheirEstimate) {
   EXPECT_NE(t.find("kinds: 2 oracle (1 with a stated error estimate)"), std::string::npos) << t;
 }
 
+TEST(Check, PrintedValueRowsAllowHalfTheLastDigit) {
+  // 503.24 printed to 0.01: the true value lies within 503.235 .. 503.245.
+  const CheckRow r = MakePrintedValueRow("c", "q", 503.24, 503.2449, 0.01, 0.0);
+  EXPECT_TRUE(r.pass);
+  EXPECT_NEAR(r.estimate, 0.005 / 503.24, 1e-12);
+  EXPECT_DOUBLE_EQ(r.tolerance, r.estimate);
+  EXPECT_EQ(r.kind, RowKind::kOracle);
+  EXPECT_FALSE(MakePrintedValueRow("c", "q", 503.24, 503.2451, 0.01, 0.0).pass);
+  EXPECT_FALSE(MakePrintedValueRow("c", "q", 503.24, 503.24, 0.0, 0.0).pass);
+}
+
 }  // namespace
 }  // namespace stitchsim

@@ -11,16 +11,17 @@
 //     so the eigensolver's round-off is what is left: u lambda_max / lambda_4 in lambda_4, half
 //     that in f4 (ModalRoundOff: 1.4e-14); tolerance 3 x that (measured 7e-16 .. 1.9e-14).
 //  2. the dispersion error 1 - f_modal / f_string (%) against its leading term x^2/6,
-//     x = n pi/(2N): the next term of the series, x^4/120, is x^2/20 = 2e-4 of it; tol 1e-3.
+//     x = n pi/(2N): estimate the next term of the series, x^4/120, i.e. x^2/20 = 1.2e-4 of it,
+//     plus the modal round-off (row 1) over x^2/6.
 //  3. the thesis's "theoretical" column: it equals n/(2 L0 (1 + eps)) sqrt(E eps / rho), the
-//     string formula on the stretched length of an L0 = 100 mm string; tolerance = half a unit
-//     of the last printed digit.
+//     string formula on the stretched length of an L0 = 100 mm string; estimate and tolerance =
+//     half a unit of the last printed digit (the printing's rounding, a strict bound).
 //  4. the thesis's "simulated" (ABAQUS) column: it equals the lumped-chain formula on the
 //     stretched length with T / (rho A) = E ln(1 + eps) / rho, i.e. ABAQUS's logarithmic strain
 //     in the truss; tolerance = half a unit of the last printed digit. The log strain lowers f
 //     by about eps/4: 0.025 % at eps = 1e-3, which with the 0.066 % dispersion is the 0.09 % the
 //     thesis shows. Our truss uses engineering strain (N = E A eps), so our error against our
-//     own string oracle is the 0.066 % dispersion at every strain.
+//     own string oracle is the 0.066 % dispersion at every strain. Estimate and tolerance as 3.
 //  5. the time-domain frequency (explicit run started in the exact discrete mode shape with
 //     amplitude a = 1e-8 L, probe near the antinode, 6 periods sampled 64 times a period,
 //     least-squares sinusoid fit) against the modal one with the two effects the explicit run
@@ -89,18 +90,23 @@ std::vector<CheckRow> RunTable56() {
     const double f_string = oracles::StringFrequency(n, L, T, mu);
     rows.push_back(MakeEstimatedRow(name, std::string("f4 modal vs lumped chain [Hz]") + tag,
                                     f_chain, f_modal, ModalRoundOff(n, N), wall_modal));
-    rows.push_back(MakeRow(name, std::string("f4 dispersion vs (n pi/2N)^2/6 [%]") + tag,
-                           100.0 * oracles::ChainDispersionLeading(n, N),
-                           100.0 * (1.0 - f_modal / f_string), 1e-3, 0.0));
+    // The series' next term x^4/120 is x^2/20 of the leading one, plus the eigensolver's
+    // round-off carried to the dispersion (1 - f / f_string ~ x^2/6).
+    const double x = n * M_PI / (2.0 * N);
+    rows.push_back(MakeEstimatedRow(name, std::string("f4 dispersion vs (n pi/2N)^2/6 [%]") + tag,
+                                    100.0 * oracles::ChainDispersionLeading(n, N),
+                                    100.0 * (1.0 - f_modal / f_string),
+                                    x * x / 20.0 + ModalRoundOff(n, N) / (x * x / 6.0), 0.0));
 
     const double L_stretched = L * (1.0 + t.strain);  // the thesis's 100 mm was unstretched
     const double f_thesis_theory = oracles::StringFrequency(n, L_stretched, T, mu);
-    rows.push_back(MakeRow(name, std::string("thesis theoretical f4 [Hz]") + tag, t.theoretical,
-                           f_thesis_theory, 0.5 * t.theoretical_unit / t.theoretical, 0.0));
+    rows.push_back(MakePrintedValueRow(name, std::string("thesis theoretical f4 [Hz]") + tag,
+                                       t.theoretical, f_thesis_theory, t.theoretical_unit, 0.0));
     const double T_log = m.youngs_modulus * m.area * std::log1p(t.strain);
     const double f_thesis_sim = oracles::ChainFrequency(n, N, L_stretched, T_log, mu);
-    rows.push_back(MakeRow(name, std::string("thesis simulated f4, log strain [Hz]") + tag,
-                           t.simulated, f_thesis_sim, 0.5 * t.simulated_unit / t.simulated, 0.0));
+    rows.push_back(MakePrintedValueRow(name,
+                                       std::string("thesis simulated f4, log strain [Hz]") + tag,
+                                       t.simulated, f_thesis_sim, t.simulated_unit, 0.0));
 
     // Time domain: 6 periods, 64 samples a period, started in the exact mode-4 shape.
     w.Restart();
