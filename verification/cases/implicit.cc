@@ -8,9 +8,11 @@
 //    PointLoadedStringDeflection, the exact equilibrium of the same discrete system (two
 //    straight halves of equal elements), so only the Newton tolerance separates them: the
 //    residual is <= 1e-10 of the 57.3 N force scale (5.7e-9 N) and the softest stiffness of the
-//    loaded string is ~ pi^2 N / L = 1.1e4 N/m, so the displacement error is <= 5e-13 m, 2e-10
-//    of d; tolerance 1e-8 relative (round-off of the strain from displacement differences is
-//    ~1e-13). Rows: the middle deflection, the
+//    loaded string is ~ pi^2 N / L = 1.1e4 N/m, so the displacement error is <= 5e-13 m, 2.3e-10
+//    of d: the estimate of the displacement rows (plus 1e-13, the round-off of the strain from
+//    displacement differences; measured 1.7e-10); the reactions' estimate is the residual over
+//    the reaction (plus twice the displacement's for N a / l, N ~ d^2). Rows: the middle
+//    deflection, the
 //    largest node error over all nodes / d, the support reactions (P / 2 and the horizontal
 //    N a / l), and the same solve with KINSOL's banded difference-quotient Jacobian instead of
 //    the analytic one (the same answer to the same tolerance: the Jacobian changes only the
@@ -115,8 +117,16 @@ void StringRows(std::vector<CheckRow>* rows) {
     settings.jacobian = jac;
     const StaticResult r = SolveStatic(model, settings);
     const Nodes& n = model.nodes;
-    rows->push_back(MakeRow(kName, "string: middle deflection [m]" + tag + Stats(r), d,
-                            -n.u[1][half], 1e-8, r.wall_seconds));
+    // Estimates from KINSOL's stopping test: every residual below tol x the force scale, over
+    // the loaded string's softest stiffness pi^2 N / L (N the loaded tension, from the same
+    // closed form) for the displacements; the residual itself for the reactions, and for the
+    // x reaction N a / l also its expected value's sensitivity to d (N ~ d^2: twice the
+    // relative error of d); plus the round-off of strains from displacement differences.
+    const double l_loaded = std::hypot(a, d), n_loaded = ea * (l_loaded / a0 - 1.0);
+    const double residual = settings.residual_tolerance * r.force_scale;
+    const double est_u = residual / (M_PI * M_PI * n_loaded / L) / d + 1e-13;
+    rows->push_back(MakeEstimatedRow(kName, "string: middle deflection [m]" + tag + Stats(r), d,
+                                     -n.u[1][half], est_u, r.wall_seconds));
     if (!analytic) continue;
     double worst = 0.0;
     for (int j = 0; j <= setup.elements; ++j) {
@@ -124,14 +134,14 @@ void StringRows(std::vector<CheckRow>* rows) {
       worst = std::max(
           {worst, std::abs(n.u[0][j]), std::abs(n.u[1][j] + d * k / half), std::abs(n.u[2][j])});
     }
-    rows->push_back(MakeRow(kName, "string: max node error / d, all nodes" + tag, 0.0, worst / d,
-                            1e-8, 0.0, 1.0));
-    rows->push_back(MakeRow(kName, "string: support reaction y [N]" + tag, 0.5 * setup.load,
-                            Reaction(model, r, "yarn.start.y"), 1e-8, 0.0));
-    const double l = std::hypot(a, d);
-    rows->push_back(MakeRow(kName, "string: support reaction x = N a / l [N]" + tag,
-                            -ea * (l / a0 - 1.0) * a / l, Reaction(model, r, "yarn.start.x"), 1e-8,
-                            0.0));
+    rows->push_back(MakeEstimatedRow(kName, "string: max node error / d, all nodes" + tag, 0.0,
+                                     worst / d, est_u, 0.0, 1.0));
+    rows->push_back(MakeEstimatedRow(kName, "string: support reaction y [N]" + tag,
+                                     0.5 * setup.load, Reaction(model, r, "yarn.start.y"),
+                                     residual / (0.5 * setup.load) + 1e-13, 0.0));
+    rows->push_back(MakeEstimatedRow(
+        kName, "string: support reaction x = N a / l [N]" + tag, -n_loaded * a / l_loaded,
+        Reaction(model, r, "yarn.start.x"), residual / n_loaded + 2.0 * est_u, 0.0));
   }
 }
 
