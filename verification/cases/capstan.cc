@@ -14,17 +14,20 @@
 //    4 T a / (R k_n) and the path by alpha times that, 4 alpha a^2 / (R L) = 1.6e-3 of the pull
 //    at this mesh (measured 1.6e-3; 3.9e-4 with penalty_factor 4, 4.2e-5 with 16, and it falls
 //    as a^2). Tolerance 2e-3. The ratio tolerance 2e-4 is the quasi-static error above.
-//  - with friction, mu in {0.1, 0.3, 0.5}: the ratio at 120 elements against exp(mu alpha);
-//    tolerance 1e-3, ten times the chord-discretisation estimate mu alpha (a/R)^2 / 12 = 1e-4
-//    (the polygon's kinks, O(a^2)) plus the quasi-static 2e-4; and the observed order of the
-//    ratio error between 30 and 120 elements (a = 0.67 and 0.1675 mm), asserted >= 1.9 (the
-//    chord error is second order).
-//  - the distribution T(theta) = T_low exp(mu theta) over the wrap at 120 elements (elements
-//    whose midpoint lies on the wrap, one element in from each end): largest relative error,
-//    tolerance 2e-3 (the ratio's 1e-3 plus the O(a / R) uncertainty of an element's angle:
-//    its tension is constant over a chord spanning a / R = 0.03 rad, mu times half of which
-//    is 5e-3 for mu = 0.3; measured against the chord's midpoint angle, that first-order part
-//    cancels to O((a / R)^2)).
+//  - with friction, mu in {0.1, 0.3, 0.5}: the ratio at 120 elements against exp(mu alpha),
+//    and the distribution T(theta) = T_low exp(mu theta) over the wrap at 120 elements
+//    (elements whose midpoint lies on the wrap, one element in from each end: an element's
+//    tension is constant over its chord, a / R = 0.03 rad, and measured against the chord's
+//    midpoint angle the first-order part cancels to O((a / R)^2)); both with the estimate of
+//    ChordEstimate below: the error at 60 elements over 4 (the chord error's order 2, the
+//    polygon's kinks mu alpha (a/R)^2 / 12 in the ratio) plus the quasi-static 1e-5. And the
+//    observed order of the ratio error between 30 and 120 elements (a = 0.67 and 0.1675 mm),
+//    a bound >= 1.9: the three meshes' errors do not fall at one order (see ChordEstimate), so
+//    no two-sided order is asserted; the sequence goes on falling to 480 elements (9.7e-6 at
+//    mu = 0.3, the orders 2.8, 2.5, 1.5, 1.8 from 30 elements on). The ratio at the end of the
+//    pull also depends on how the motion stopped: held 5 ms more, the 240-element ratio falls
+//    by a further 1.2e-4, and without contact damping it falls by 27 %: the wrap relaxes under
+//    the yarn's residual vibration, which the measured errors carry.
 #include "verification/cases/capstan.h"
 
 #include <algorithm>
@@ -44,6 +47,7 @@ struct CapstanRun {
   double t_low = 0.0, t_high = 0.0;
   double worst_distribution = 0.0;  // max |T_e / (T_low exp(mu theta_e)) - 1| on the wrap
   DieGeometry geometry;
+  double alpha = 0.0;  // the wrap angle run [rad]
   bool completed = false;
   double wall = 0.0;
 };
@@ -51,6 +55,7 @@ struct CapstanRun {
 CapstanRun Run(const DieSetup& d) {
   CapstanRun out;
   const SceneSpec s = DieScene(d, &out.geometry);
+  out.alpha = d.alpha;
   Model m = BuildModel(s);
   Stopwatch w;
   ExplicitSolver solver(m, s.solver);
@@ -72,6 +77,15 @@ CapstanRun Run(const DieSetup& d) {
   }
   return out;
 }
+
+// The estimate on the finest of three meshes (element lengths a, a/2, a/4): the middle mesh's
+// error over 4 (the chord error's order 2 with the constant measured there), plus the
+// quasi-static error of the 0.01 s pull, 1e-5 (the explicit runs against IDA's quasi-static
+// twin, cases/implicit_ida.cc: 4.9e-6 in T_low, 1.0e-5 in the frictionless T_high / T_low).
+// Not the order the meshes show: it is erratic (ratio errors 3.2e-3, 4.9e-4, 2.1e-5 for
+// mu = 0.1, 8.6e-3, 6.6e-4, 1.8e-4 for mu = 0.5: observed orders 4.6 and 1.9 on the last
+// pair), so extrapolating with it under-estimates the finest error by up to 3 (mu = 0.5).
+double ChordEstimate(double e_middle) { return e_middle / 4.0 + 1e-5; }
 
 DieSetup Setup(double mu, int refine) {
   DieSetup d;
@@ -99,20 +113,24 @@ std::vector<CheckRow> RunCapstan() {
                            1e-6 * r.t_low / (M_PI * d.fibre_radius * d.fibre_radius), 2e-3, 0.0));
   }
   for (double mu : {0.1, 0.3, 0.5}) {
-    const DieSetup coarse = Setup(mu, 1), fine = Setup(mu, 4);
-    const CapstanRun rc = Run(coarse), rf = Run(fine);
+    const DieSetup coarse = Setup(mu, 1), middle = Setup(mu, 2), fine = Setup(mu, 4);
+    const CapstanRun rc = Run(coarse), rm = Run(middle), rf = Run(fine);
     const double ratio = oracles::CapstanRatio(mu, fine.alpha);
     const double e_coarse = std::abs(rc.t_high / rc.t_low / ratio - 1.0);
+    const double e_middle = std::abs(rm.t_high / rm.t_low / ratio - 1.0);
     const double e_fine = std::abs(rf.t_high / rf.t_low / ratio - 1.0);
+    std::fprintf(stderr, "  mu=%.1f: ratio errors %.3g %.3g %.3g, distribution %.3g %.3g %.3g\n",
+                 mu, e_coarse, e_middle, e_fine, rc.worst_distribution, rm.worst_distribution,
+                 rf.worst_distribution);
     std::snprintf(q, sizeof q, "mu=%.1f: T_high/T_low vs exp(mu alpha), N=120", mu);
-    rows.push_back(MakeRow(name, q, ratio, rf.completed ? rf.t_high / rf.t_low : NAN, 1e-3,
-                           rc.wall + rf.wall));
+    rows.push_back(MakeEstimatedRow(name, q, ratio, rf.completed ? rf.t_high / rf.t_low : NAN,
+                                    ChordEstimate(e_middle), rc.wall + rm.wall + rf.wall));
     std::snprintf(q, sizeof q, "mu=%.1f: observed order of the ratio error, N=30->120", mu);
     rows.push_back(MakeAtLeastRow(name, q, 1.9, std::log(e_coarse / e_fine) / std::log(4.0), 0.0,
                                   RowKind::kBound, "one-sided, two meshes; the chord's order 2"));
     std::snprintf(q, sizeof q, "mu=%.1f: max |T(theta)/(T_low e^(mu theta)) - 1|, N=120", mu);
-    rows.push_back(
-        MakeRow(name, q, 0.0, rf.completed ? rf.worst_distribution : NAN, 2e-3, 0.0, 1.0));
+    rows.push_back(MakeEstimatedRow(name, q, 0.0, rf.completed ? rf.worst_distribution : NAN,
+                                    ChordEstimate(rm.worst_distribution), 0.0, 1.0));
   }
   // Larger wraps at mu = 0.3: alpha = pi (planar, 45 -> 180 elements) and a helix of 3 pi / 2
   // advancing 2 mm along the die (60 -> 240 elements; helix angle 4.4 deg, oracle
@@ -123,18 +141,25 @@ std::vector<CheckRow> RunCapstan() {
     coarse.alpha = helix ? 1.5 * M_PI : M_PI;
     coarse.elements = helix ? 60 : 45;
     coarse.helix_advance = helix ? 2e-3 : 0.0;
-    DieSetup fine = coarse;
+    DieSetup middle = coarse, fine = coarse;
+    middle.elements *= 2;
+    middle.element_length /= 2;
     fine.elements *= 4;
     fine.element_length /= 4;
-    const CapstanRun rc = Run(coarse), rf = Run(fine);
-    const double ratio_c = oracles::CapstanRatioHelix(0.3, coarse.alpha, rc.geometry.helix_angle);
+    const CapstanRun rc = Run(coarse), rm = Run(middle), rf = Run(fine);
+    auto error = [](const CapstanRun& r) {
+      return std::abs(r.t_high / r.t_low /
+                          oracles::CapstanRatioHelix(0.3, r.alpha, r.geometry.helix_angle) -
+                      1.0);
+    };
     const double ratio_f = oracles::CapstanRatioHelix(0.3, fine.alpha, rf.geometry.helix_angle);
-    const double e_coarse = std::abs(rc.t_high / rc.t_low / ratio_c - 1.0);
-    const double e_fine = std::abs(rf.t_high / rf.t_low / ratio_f - 1.0);
+    const double e_coarse = error(rc), e_middle = error(rm), e_fine = error(rf);
+    std::fprintf(stderr, "  wrap %.3g: ratio errors %.3g %.3g %.3g\n", coarse.alpha, e_coarse,
+                 e_middle, e_fine);
     const char* what = helix ? "helix 3pi/2" : "alpha=pi";
     std::snprintf(q, sizeof q, "mu=0.3 %s: T_high/T_low vs capstan, N=%d", what, fine.elements);
-    rows.push_back(MakeRow(name, q, ratio_f, rf.completed ? rf.t_high / rf.t_low : NAN, 1e-3,
-                           rc.wall + rf.wall));
+    rows.push_back(MakeEstimatedRow(name, q, ratio_f, rf.completed ? rf.t_high / rf.t_low : NAN,
+                                    ChordEstimate(e_middle), rc.wall + rm.wall + rf.wall));
     std::snprintf(q, sizeof q, "mu=0.3 %s: observed order of the ratio error, N=%d->%d", what,
                   coarse.elements, fine.elements);
     rows.push_back(MakeAtLeastRow(name, q, 1.9, std::log(e_coarse / e_fine) / std::log(4.0), 0.0,
