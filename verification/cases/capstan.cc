@@ -26,8 +26,9 @@
 //    no two-sided order is asserted; the sequence goes on falling to 480 elements (9.7e-6 at
 //    mu = 0.3, the orders 2.8, 2.5, 1.5, 1.8 from 30 elements on). The ratio at the end of the
 //    pull also depends on how the motion stopped: held 5 ms more, the 240-element ratio falls
-//    by a further 1.2e-4, and without contact damping it falls by 27 %: the wrap relaxes under
-//    the yarn's residual vibration, which the measured errors carry.
+//    by a further 1.2e-4, and with no contact damping at all the ratio at the end of the pull
+//    is 27 % low: the wrap relaxes under the yarn's residual vibration, which the measured
+//    errors carry.
 #include "verification/cases/capstan.h"
 
 #include <algorithm>
