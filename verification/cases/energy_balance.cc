@@ -7,8 +7,10 @@
 // and oscillating at O((omega dt)^2) of the energy in each mode; mode 1 has omega dt = 8.9e-4.
 // The largest energy is the prestress energy (2.9e-3 J), 200 times the vibration energy, so a
 // second row measures the error against the peak kinetic energy (the vibration energy,
-// 1.4e-5 J) with tolerance 1e-5: the mode-1 bound (omega dt)^2/4 = 2e-7, plus the axial modes
-// that the stretching feeds, whose omega dt is up to 1.8 but whose energy is a small fraction.
+// 1.4e-5 J), an O((omega dt)^2) error (the mode-1 bound (omega dt)^2/4 = 2e-7, plus the axial
+// modes that the stretching feeds, whose omega dt is up to 1.8 but whose energy is a small
+// fraction): its estimate is 4/3 of its change when the same time is run at half the
+// increment (measured 6.89e-7 and 1.73e-7: the factor 4 of second order).
 //
 // A second scene tests the velocity at whole steps, v_n, which the ledger's kinetic energy and
 // the output use, when the increment changes from step to step: a free two-node chain falls
@@ -70,8 +72,13 @@ void FreeFallRow(const std::string& name, std::vector<CheckRow>& rows) {
 
 }  // namespace
 
-std::vector<CheckRow> RunEnergyBalance() {
-  const std::string name = "energy_balance";
+struct StringRun {
+  RunResult r;
+  double peak_kinetic = 0.0, worst_abs = 0.0, wall = 0.0;
+};
+
+// The string for `steps` steps at the safety factor times the stable increment.
+StringRun RunString(long steps, double safety) {
   SceneSpec s = LoadDataScene("string_table_5_5.toml");
   s.chains[0].prestrain = 1e-3;
   s.initial.at(0).mode = 1;
@@ -79,26 +86,39 @@ std::vector<CheckRow> RunEnergyBalance() {
   Model model = BuildModel(s);
   ExplicitSettings settings = s.solver;
   settings.duration = 1.0;  // long: the step limit ends the run
-  settings.max_steps = 100000;
+  settings.max_steps = steps;
+  settings.safety_factor *= safety;
   settings.output_interval = 1e-5;  // ~ 1/80 of the mode-1 period, for the peak kinetic energy
   Stopwatch w;
   ExplicitSolver solver(model, settings);
-  double peak_kinetic = 0.0, worst_abs = 0.0;
+  StringRun out;
   solver.AddObserver([&](const StepInfo& i) {
-    peak_kinetic = std::max(peak_kinetic, i.ledger->kinetic);
-    worst_abs = std::max(worst_abs, std::abs(i.ledger->balance_error));
+    out.peak_kinetic = std::max(out.peak_kinetic, i.ledger->kinetic);
+    out.worst_abs = std::max(out.worst_abs, std::abs(i.ledger->balance_error));
   });
-  const RunResult r = solver.Run();
-  const double wall = w.Seconds();
+  out.r = solver.Run();
+  out.wall = w.Seconds();
+  return out;
+}
+
+std::vector<CheckRow> RunEnergyBalance() {
+  const std::string name = "energy_balance";
+  const StringRun run = RunString(100000, 1.0);
+  // The same simulated time at half the increment: the balance error of central differences is
+  // O((omega dt)^2), so |e(dt) - e(dt/2)| is 3/4 of e(dt): its estimate is 4/3 of the change.
+  const StringRun half = RunString(200000, 0.5);
+  const double e = run.worst_abs / run.peak_kinetic, e_half = half.worst_abs / half.peak_kinetic;
+  std::fprintf(stderr, "  string: balance / peak KE %.3g, at half the increment %.3g\n", e, e_half);
   std::vector<CheckRow> rows;
-  rows.push_back(MakeRow(
-      name, "steps run (status must be step-limit)", 100000.0,
-      r.status == RunStatus::kStepLimit ? static_cast<double>(r.steps + 1) : -1.0, 0.0, wall));
+  rows.push_back(
+      MakeRow(name, "steps run (status must be step-limit)", 100000.0,
+              run.r.status == RunStatus::kStepLimit ? static_cast<double>(run.r.steps + 1) : -1.0,
+              0.0, run.wall));
   rows.push_back(MakeCriterionRow(name, "max |balance error| / largest energy, 1e5 steps",
-                                  r.max_relative_error, 1e-6,
+                                  run.r.max_relative_error, 1e-6,
                                   "the project's ledger specification: 1e-6", 0.0));
-  rows.push_back(MakeRow(name, "max |balance error| / peak kinetic energy (sampled)", 0.0,
-                         worst_abs / peak_kinetic, 1e-5, 0.0, 1.0));
+  rows.push_back(MakeEstimatedRow(name, "max |balance error| / peak kinetic energy (sampled)", 0.0,
+                                  e, 4.0 / 3.0 * std::abs(e - e_half) + 1e-12, half.wall, 1.0));
   FreeFallRow(name, rows);
   return rows;
 }
