@@ -13,7 +13,8 @@
 //    e(400) over e, carried through the logarithm (3e-6 at n = 1 .. 5e-9 at n = 5; measured
 //    4e-7 .. 3e-11). Before: p >= 1.9, one-sided.
 //  - the relative frequency at N = 100 for n = 5 (the thesis's "4th overtone", which it says
-//    converges from about 100 elements on) against 1 - x^2/6, tol 1e-3 (next term x^2/20).
+//    converges from about 100 elements on) against 1 - x^2/6, estimate the next term x^4/120
+//    (3.2e-7) plus the modal round-off.
 #include <cmath>
 #include <cstdio>
 
@@ -72,9 +73,11 @@ std::vector<CheckRow> RunFig516() {
         name, q, p_chain, p,
         (err_estimate[6][n - 1] + err_estimate[7][n - 1]) / std::log(2.0) / p_chain, 0.0));
   }
-  rows.push_back(MakeRow(name, "f5/f5_string at N=100 vs 1-x^2/6",
-                         1.0 - oracles::ChainDispersionLeading(5, 100), rel100_n5,
-                         1e-3 * oracles::ChainDispersionLeading(5, 100), 0.0));
+  // The series' next term, x^4/120, plus the modal round-off.
+  const double x = 5.0 * M_PI / 200.0;
+  rows.push_back(MakeEstimatedRow(name, "f5/f5_string at N=100 vs 1-x^2/6",
+                                  1.0 - oracles::ChainDispersionLeading(5, 100), rel100_n5,
+                                  std::pow(x, 4) / 120.0 + ModalRoundOff(5, 100), 0.0));
   return rows;
 }
 
