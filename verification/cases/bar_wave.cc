@@ -2,13 +2,13 @@
 // node of a free 100 mm bar of 200 trusses. Oracle (d'Alembert): the velocity pulse
 // v(t) = u0/t_p * s'(t/t_p) travels at c = sqrt(E/rho) and doubles at the free far end, whose
 // velocity therefore peaks at L/c + t_p/2 with the value 2 * 1.875 u0/t_p.
-// Tolerances:
-//  - arrival (peak) time within one element transit time L_e/c, as the issue asks: the lumped
-//    chain's group velocity falls below c only for wavelengths near the element length, and
-//    the pulse is 20 elements long.
-//  - peak far-end velocity within 5 %: the chain's dispersion spreads the pulse as it travels
-//    (its short-wave content lags), which lowers the peak by about 1 % here (measured 1.0 %);
-//    5 % bounds it with a margin.
+// Both rows' errors come from the lumped chain's dispersion (its group velocity falls below c
+// only for wavelengths near the element length; the pulse is 20 elements long, and the
+// dispersion spreads it, lowering the peak by 1.0 % here): each row's estimate is 4/3 of its
+// change when the bar is run again with twice the elements (second order in the element
+// length; the peak velocity's error in fact falls 25 times, 1.0 % to 0.04 %, so the estimate
+// is on the safe side), plus, for the time, a tenth of an increment for the parabola through
+// the samples around the peak.
 #include "verification/oracles/bar_wave.h"
 
 #include <algorithm>
@@ -20,15 +20,16 @@
 
 namespace stitchsim::cases {
 
-std::vector<CheckRow> RunBarWave() {
-  const std::string name = "bar_wave";
-  SceneSpec s = LoadDataScene("bar_pulse.toml");
-  const ChainSpec& chain = s.chains.at(0);
-  const double L = std::abs(chain.end[0] - chain.start[0]);
-  const double c = oracles::BarWaveSpeed(chain.material.youngs_modulus, chain.material.density);
-  const double le = L / chain.elements;
-  const PrescribedSpec& push = s.prescribed.at(0);
-  const double tp = push.amplitude.t_end - push.amplitude.t_start;
+namespace {
+
+struct Peak {
+  double t = NAN, v = NAN, wall = 0.0;
+};
+
+// The far-end velocity peak of the scene with `factor` times its elements (a parabola through
+// the three samples around the largest).
+Peak FarEndPeak(SceneSpec s, int factor) {
+  s.chains.at(0).elements *= factor;
   Model model = BuildModel(s);
   const int probe = model.NodeSet("bar.end").at(0);
   ExplicitSettings settings = s.solver;
@@ -41,30 +42,53 @@ std::vector<CheckRow> RunBarWave() {
   });
   Stopwatch w;
   const RunResult r = every_step.Run();
-  const double wall = w.Seconds();
-  std::vector<CheckRow> rows;
-  if (r.status != RunStatus::kCompleted || t.size() < 3) {
-    rows.push_back(MakeRow(name, "run completed", 1.0, 0.0, 0.0, wall));
-    return rows;
-  }
+  Peak out;
+  out.wall = w.Seconds();
+  if (r.status != RunStatus::kCompleted || t.size() < 3) return out;
   const std::size_t k = std::max_element(v.begin(), v.end()) - v.begin();
-  double t_peak = t[k], v_peak = v[k];
-  if (k > 0 && k + 1 < v.size()) {  // parabola through the three samples around the maximum
+  out.t = t[k];
+  out.v = v[k];
+  if (k > 0 && k + 1 < v.size()) {
     const double h = t[k + 1] - t[k - 1];
     const double a = v[k - 1], b = v[k], cc = v[k + 1];
     const double den = a - 2.0 * b + cc;
     if (den < 0.0) {
       const double d = 0.5 * (a - cc) / den;
-      t_peak = t[k] + d * 0.5 * h;
-      v_peak = b - 0.25 * (a - cc) * d;
+      out.t = t[k] + d * 0.5 * h;
+      out.v = b - 0.25 * (a - cc) * d;
     }
   }
+  return out;
+}
+
+}  // namespace
+
+std::vector<CheckRow> RunBarWave() {
+  const std::string name = "bar_wave";
+  const SceneSpec s = LoadDataScene("bar_pulse.toml");
+  const ChainSpec& chain = s.chains.at(0);
+  const double L = std::abs(chain.end[0] - chain.start[0]);
+  const double c = oracles::BarWaveSpeed(chain.material.youngs_modulus, chain.material.density);
+  const PrescribedSpec& push = s.prescribed.at(0);
+  const double tp = push.amplitude.t_end - push.amplitude.t_start;
+  const Peak run = FarEndPeak(s, 1), fine = FarEndPeak(s, 2);
   const double expected_t = oracles::ArrivalTime(L, c) + push.amplitude.t_start + 0.5 * tp;
-  rows.push_back(MakeRow(name, "far-end velocity peak time [s]", expected_t, t_peak,
-                         (le / c) / expected_t, wall));
   const double expected_v = 2.0 * 1.875 * push.displacement / tp;
-  rows.push_back(MakeRow(name, "far-end peak velocity [m/s] (free-end doubling)", expected_v,
-                         v_peak, 0.05, 0.0));
+  // Both errors come from the chain's dispersion, O((k h)^2) for the pulse's wavelengths: the
+  // estimate is 4/3 of the change when the elements are halved; plus, for the time, the
+  // sampling of the peak (a parabola through samples dt apart: a small fraction of dt, bounded
+  // by dt / 10 here).
+  const double dt = 0.9 * (L / chain.elements) / c;
+  const double est_t = 4.0 / 3.0 * std::abs(run.t - fine.t) / expected_t + 0.1 * dt / expected_t;
+  const double est_v = 4.0 / 3.0 * std::abs(run.v - fine.v) / expected_v + 1e-12;
+  std::fprintf(stderr,
+               "  far end: peak at %.6g s (%.6g with twice the elements), %.6g m/s (%.6g)\n", run.t,
+               fine.t, run.v, fine.v);
+  std::vector<CheckRow> rows;
+  rows.push_back(MakeEstimatedRow(name, "far-end velocity peak time [s]", expected_t, run.t, est_t,
+                                  run.wall + fine.wall));
+  rows.push_back(MakeEstimatedRow(name, "far-end peak velocity [m/s] (free-end doubling)",
+                                  expected_v, run.v, est_v, 0.0));
   return rows;
 }
 
