@@ -12,6 +12,8 @@
 // last quarter of the run (the contact damping, and mass-proportional damping for the foam's
 // undamped hourglass mode, make it decay exponentially), plus the round-off of the
 // penetrations, eps r / delta for the chain (its nodes sit at y = r_f, delta ~ 1e-9 r_f).
+// Then the friction of fibre-fibre contact: a fibre pulled along a fibre it is pressed onto,
+// against mu sum F (FibreSlidingRow).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -59,13 +61,19 @@ double Settle(Model& m, double duration, Ratio ratio, double* settling, double* 
   return late.back();
 }
 
+// A soft yarn for the chains here: E = 1 GPa, rho = 1000 kg/m^3, A = 1 mm^2.
+TrussMaterial Yarn() {
+  TrussMaterial m;
+  m.youngs_modulus = 1e9;
+  m.density = 1000.0;
+  m.area = 1e-6;
+  return m;
+}
+
 void ChainRow(std::vector<CheckRow>& rows) {
   SceneSpec s;
   s.name = "chain_on_plane";
-  TrussMaterial yarn;
-  yarn.youngs_modulus = 1e9;
-  yarn.density = 1000.0;
-  yarn.area = 1e-6;
+  const TrussMaterial yarn = Yarn();
   const double rf = 0.5e-3, L = 0.1, f = 0.01;
   const int n = 10;
   s.chains.push_back({"yarn", {0.0, rf, 0.0}, {L, rf, 0.0}, {}, n, yarn, 0.0});
@@ -165,10 +173,7 @@ void FibreSlidingRow(std::vector<CheckRow>& rows) {
   constexpr double kAlpha = 300.0;  // mass-proportional damping [1/s]
   SceneSpec s;
   s.name = "fibre_on_fibre";
-  TrussMaterial yarn;
-  yarn.youngs_modulus = 1e9;
-  yarn.density = 1000.0;
-  yarn.area = 1e-6;
+  const TrussMaterial yarn = Yarn();
   const double rf = 0.5e-3, mu = 0.3, F = 1e-3, v = 0.1, T = 0.05;
   s.chains.push_back({"a", {-10e-3, 0.0, 0.0}, {30e-3, 0.0, 0.0}, {}, 40, yarn, 0.0});
   s.chains.push_back({"b", {0.0, 2.0 * rf, 0.0}, {20e-3, 2.0 * rf, 0.0}, {}, 20, yarn, 0.0});
