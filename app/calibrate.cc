@@ -412,6 +412,7 @@ int Synthesize(const ParsedArgs& a, const Args& args) {
     step = ParseNumber(v.substr(c2 + 1), "--d-mm");
     if (!(step > 0.0) || !(hi > lo)) throw UsageError{"--d-mm: need TO > FROM and STEP > 0"};
   }
+  CheckWritableFile(path, "--synthesize");
   double noise = 0.0;
   if (const std::string v = a.Last("--noise-n"); !v.empty()) {
     noise = ParseNumber(v, "--noise-n");
@@ -471,6 +472,7 @@ int Calibrate(const Args& args) {
             {"--quiet", "--profile"}, false);
   commit_at_start = CurrentProvenance().commit;
   if (!a.Last("--synthesize").empty()) return Synthesize(a, args);
+  CheckWritableDir(a.Last("--out").empty() ? "reports" : a.Last("--out"), "--out");
   if (a.Last("--data").empty()) throw UsageError{"--data FILE is required"};
   const std::string fit = a.Last("--fit");
   if (fit.empty()) throw UsageError{"--fit law|damage is required"};

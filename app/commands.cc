@@ -19,6 +19,7 @@
 #include "io/json.h"
 #include "io/run_output.h"
 #include "io/scene_reader.h"
+#include "verification/cases/common.h"
 #include "verification/check.h"
 #include "verification/suite.h"
 #include "verification/time_domain.h"
@@ -40,7 +41,8 @@ int Verify(const Args& args) {
         "or null), wall_s. --out DIR keeps the curves some cases compute (foam: the disc's\n"
         "engineering stress-strain, CSV) in DIR (the environment variable STITCHSIM_VERIFY_OUT\n"
         "does the same). A case whose run stops with an error fails as a row of its own.\n"
-        "Exit code 1 when any check fails.");
+        "The --json file and the --out folder are checked for writing before any case runs.\n"
+        "Exit code 1 when any check fails, 3 when an output cannot be written.");
     return kOk;
   }
   const ParsedArgs p = Parse(args, {"--case", "--json", "--out"}, {"--list"}, false);
@@ -51,8 +53,11 @@ int Verify(const Args& args) {
   }
   const std::vector<std::string> only = p.All("--case");
   const std::string json = p.Last("--json");
-  if (const std::string out = p.Last("--out"); !out.empty())
+  if (!json.empty()) CheckWritableFile(json, "--json");
+  if (const std::string out = p.Last("--out"); !out.empty()) {
+    CheckWritableDir(out, "--out");
     setenv("STITCHSIM_VERIFY_OUT", out.c_str(), 1);  // read by the cases that write curves
+  }
   for (const std::string& name : only) {
     bool found = false;
     for (const VerificationCase& c : DefaultSuite()) found = found || c.name == name;
@@ -82,6 +87,10 @@ int Verify(const Args& args) {
   }
   std::fputs(FormatTable(rows).c_str(), stdout);
   if (!json.empty()) WriteFileAtomic(json, RowsToJson(rows));
+  if (cases::CaseOutputFailed()) {
+    std::fprintf(stderr, "stitchsim verify: a file for --out could not be written (above)\n");
+    return kBadInput;
+  }
   for (const CheckRow& r : rows)
     if (!r.pass) return kFailed;
   return kOk;
@@ -104,6 +113,7 @@ int Modes(const Args& args) {
   const ParsedArgs p = Parse(args, {"--count", "--json"}, {"--explicit"}, true);
   const bool explicit_runs = p.flags.count("--explicit") > 0;
   const std::string scene_path = p.positional, json = p.Last("--json");
+  if (!json.empty()) CheckWritableFile(json, "--json");
   int count = 10;
   if (p.values.count("--count")) {
     const std::string v = p.Last("--count");
@@ -170,6 +180,7 @@ int Run(const Args& args) {
   const std::string scene_path = p.positional, out = p.Last("--out");
   const bool quiet = p.flags.count("--quiet") > 0;
   if (out.empty()) throw UsageError{"--out DIR is required"};
+  CheckWritableDir(out, "--out");
   const SceneSpec scene = ExpandBundles(ReadScene(scene_path));
   Model model = BuildModel(scene);
   const MassScalingReport mass = ApplyMassScaling(model, scene.mass_scaling);

@@ -9,6 +9,7 @@
 #include "app/args.h"
 #include "app/commands.h"
 #include "core/error.h"
+#include "io/json.h"
 #include "verification/reports/reports.h"
 #include "verification/reports/stability.h"
 
@@ -80,6 +81,7 @@ reports::ReportContext Context(const Args& args, const ParsedArgs& p) {
                   "first, or pass --allow-dirty to make it anyway, stamped as belonging to no "
                   "commit"};
   c.dirty = dirty;
+  CheckWritableDir(c.out_dir, "--out");
   c.progress = [](const std::string& line) { std::fprintf(stderr, "report: %s\n", line.c_str()); };
   return c;
 }

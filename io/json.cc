@@ -1,7 +1,9 @@
 #include "io/json.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -123,6 +125,44 @@ void WriteFileAtomic(const std::string& path, std::string_view text) {
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) throw Error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+}
+
+namespace {
+
+// Creates and removes `probe`; "" or the reason it could not be created.
+std::string Probe(const std::string& probe) {
+  errno = 0;
+  std::FILE* f = std::fopen(probe.c_str(), "wb");
+  if (!f) return std::strerror(errno ? errno : EIO);
+  std::fclose(f);
+  std::remove(probe.c_str());
+  return "";
+}
+
+}  // namespace
+
+void CheckWritableFile(const std::string& path, const std::string& what) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  std::error_code mk;
+  if (!parent.empty()) std::filesystem::create_directories(parent, mk);
+  if (std::filesystem::is_directory(path))
+    throw Error(what + " '" + path + "': is a folder; a file name is needed");
+  const std::string why = Probe(path + ".tmp");
+  if (!why.empty())
+    throw Error(what + " '" + path + "': cannot write there (" + why +
+                (mk ? "; creating its folder: " + mk.message() : std::string()) +
+                "); nothing was run");
+}
+
+void CheckWritableDir(const std::string& dir, const std::string& what) {
+  std::error_code mk;
+  std::filesystem::create_directories(dir, mk);
+  if (!std::filesystem::is_directory(dir))
+    throw Error(what + " '" + dir + "': cannot create the folder (" +
+                (mk ? mk.message() : std::string("not a folder")) + "); nothing was run");
+  const std::string why = Probe(dir + "/.stitchsim-write-test");
+  if (!why.empty())
+    throw Error(what + " '" + dir + "': cannot write in the folder (" + why + "); nothing was run");
 }
 
 }  // namespace stitchsim

@@ -42,6 +42,14 @@ class JsonWriter {
 // half-written file; creates the parent folders. Throws Error naming the path on failure.
 void WriteFileAtomic(const std::string& path, std::string_view text);
 
+// Checks, before any work, that an output can be written: for a file, that its temporary
+// (path + ".tmp", what WriteFileAtomic writes first) can be created in its folder (created
+// when missing); for a folder, that it exists or can be created and takes a file. Nothing is
+// left behind but the folders. Throws Error naming `what` (the option, e.g. "--json"), the path
+// and the system's reason.
+void CheckWritableFile(const std::string& path, const std::string& what);
+void CheckWritableDir(const std::string& dir, const std::string& what);
+
 }  // namespace stitchsim
 
 #endif  // STITCHSIM_IO_JSON_H_

@@ -149,6 +149,13 @@ set_tests_properties(app.calibrate_law app.calibrate_rank_deficient_fails app.ca
   app.calibrate_scan_unknown_parameter app.calibrate_scan_not_whole
   PROPERTIES LABELS unit)
 
+# Every command that writes checks its destination before computing (exit 3 at once).
+add_test(NAME app.unwritable_outputs_refused_up_front
+  COMMAND ${CMAKE_COMMAND} -DSTITCHSIM=$<TARGET_FILE:stitchsim> -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/unwritable_outputs
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/app/unwritable_outputs_test.cmake)
+set_tests_properties(app.unwritable_outputs_refused_up_front PROPERTIES LABELS unit)
+
 # Every report at a reduced size (--quick): a report that breaks fails here.
 foreach(report stability convergence mass-scaling speed-vs-error)
   add_test(NAME report.quick.${report}

@@ -1,5 +1,6 @@
 #include "verification/cases/common.h"
 
+#include <atomic>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +20,10 @@ double ModalRoundOff(int n, int segments) {
   return 0.5 * (0.5 * DBL_EPSILON) / (s * s);
 }
 
+namespace {
+std::atomic<bool> case_output_failed{false};
+}  // namespace
+
 bool CaseOutputWanted() {
   const char* dir = std::getenv("STITCHSIM_VERIFY_OUT");
   return dir && *dir;
@@ -31,7 +36,10 @@ void WriteCaseFile(const std::string& file, const std::string& text) {
     WriteFileAtomic(path, text);
   } catch (const Error& e) {
     std::fprintf(stderr, "  could not write %s: %s\n", path.c_str(), e.what());
+    case_output_failed = true;
   }
 }
+
+bool CaseOutputFailed() { return case_output_failed; }
 
 }  // namespace stitchsim::cases

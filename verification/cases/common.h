@@ -18,6 +18,8 @@ SceneSpec LoadDataScene(const std::string& file);
 // atomically (created folders; a failure is reported on stderr, the check rows are unaffected).
 bool CaseOutputWanted();
 void WriteCaseFile(const std::string& file, const std::string& text);
+// True once a WriteCaseFile has failed (it reports on stderr and lets the case go on).
+bool CaseOutputFailed();
 
 // The round-off of transverse mode n's frequency of a uniform chain of N segments from the
 // modal eigensolver (ComputeModes), relative: a backward-stable symmetric solver errs by about
