@@ -18,6 +18,7 @@ RunOutput::RunOutput(const std::string& dir, const Model& model, const SceneSpec
   std::error_code ec;
   fs::create_directories(fs::path(dir) / "vtk", ec);
   if (ec) throw Error("cannot create output folder '" + dir + "': " + ec.message());
+  RemoveEarlierRun();
   for (const std::string& set : scene.output.probes) {
     for (int node : model.NodeSet(set)) {
       probe_nodes_.push_back(node);
@@ -54,6 +55,36 @@ RunOutput::RunOutput(const std::string& dir, const Model& model, const SceneSpec
   std::fprintf(history_, "\n");
   std::fflush(history_);
   if (scene.output.vtk_frames > 0) vtk_interval_ = scene.solver.duration / scene.output.vtk_frames;
+}
+
+void RunOutput::RemoveEarlierRun() const {
+  // What a run writes, and nothing else: history.csv, summary.json, the .pvd collections and
+  // their frames (and a temporary an interrupted atomic write may have left).
+  auto owned = [](const std::string& name, bool in_vtk) {
+    auto ends = [&](const char* suffix) {
+      const std::string s = suffix;
+      return name.size() >= s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0;
+    };
+    auto starts = [&](const char* prefix) { return name.rfind(prefix, 0) == 0; };
+    if (in_vtk)
+      return (starts("chain_") && (ends(".vtp") || ends(".vtp.tmp"))) ||
+             (starts("solid_") && (ends(".vtu") || ends(".vtu.tmp")));
+    for (const char* f : {"history.csv", "summary.json", "chain.pvd", "solid.pvd"})
+      if (name == f || name == std::string(f) + ".tmp") return true;
+    return false;
+  };
+  for (const bool in_vtk : {false, true}) {
+    std::error_code ec;
+    const fs::path folder = in_vtk ? fs::path(dir_) / "vtk" : fs::path(dir_);
+    std::vector<fs::path> doomed;
+    for (const fs::directory_entry& e : fs::directory_iterator(folder, ec))
+      if (e.is_regular_file() && owned(e.path().filename().string(), in_vtk))
+        doomed.push_back(e.path());
+    for (const fs::path& f : doomed) {
+      fs::remove(f, ec);
+      if (ec) throw Error("cannot remove the earlier run's '" + f.string() + "': " + ec.message());
+    }
+  }
 }
 
 RunOutput::~RunOutput() {

@@ -30,6 +30,9 @@ namespace stitchsim {
 //                 per element;
 //   summary.json  the run's status, message, increments, added mass, final ledger, quasi-static
 //                 ratios and timings, written atomically at the end (also after an early stop).
+// A run into a folder first removes what an earlier run wrote there (the files above, the
+// frames of either kind included), so no stale frame or collection outlives it; other files in
+// the folder are left alone.
 class RunOutput {
  public:
   RunOutput(const std::string& dir, const Model& model, const SceneSpec& scene);
@@ -45,6 +48,7 @@ class RunOutput {
   int vtk_frames_written() const { return static_cast<int>(frame_times_.size()); }
 
  private:
+  void RemoveEarlierRun() const;
   void WriteVtkFrame(const StepInfo& s);
   void WriteChainFrame(const StepInfo& s, int frame);
   void WriteSolidFrame(const StepInfo& s, int frame);

@@ -77,6 +77,24 @@ TEST(RunOutput, WritesHistorySummaryAndParaViewFiles) {
   EXPECT_NE(vtp.find("axial_force_N"), std::string::npos);
 }
 
+TEST(RunOutput, ARunIntoAUsedFolderRemovesTheEarlierRunsFilesOnly) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "stitchsim_run_output_used_folder";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "vtk");
+  for (const char* f : {"vtk/chain_000099.vtp", "vtk/solid_000003.vtu", "solid.pvd",
+                        "summary.json.tmp", "notes.txt", "vtk/mine.vtp"})
+    std::ofstream(dir / f) << "x";
+  StringRun r = RunString(0.9, "reuse");  // writes into its own folder; run again into dir:
+  RunOutput out(dir.string(), r.model, r.scene);
+  EXPECT_FALSE(fs::exists(dir / "vtk/chain_000099.vtp"));
+  EXPECT_FALSE(fs::exists(dir / "vtk/solid_000003.vtu"));
+  EXPECT_FALSE(fs::exists(dir / "solid.pvd"));
+  EXPECT_FALSE(fs::exists(dir / "summary.json.tmp"));
+  EXPECT_TRUE(fs::exists(dir / "notes.txt"));
+  EXPECT_TRUE(fs::exists(dir / "vtk/mine.vtp"));
+  EXPECT_TRUE(fs::exists(dir / "history.csv"));  // the new run's
+}
+
 TEST(RunOutput, AnUnstableRunLeavesValidFilesAndSaysWhy) {
   const StringRun r = RunString(1.3, "unstable");
   ASSERT_EQ(r.result.status, RunStatus::kUnstable);
