@@ -1,6 +1,8 @@
 #include "app/commands.h"
 
+#include <atomic>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -25,6 +27,35 @@
 #include "verification/time_domain.h"
 
 namespace stitchsim::app {
+
+namespace {
+
+// SIGINT / SIGTERM during a run: the first sets the flag the solver polls every step (and
+// restores the default action, so a second signal ends the process at once).
+std::atomic<bool> interrupt_requested{false};
+std::atomic<int> interrupt_signal{0};
+
+extern "C" void OnInterrupt(int sig) {
+  interrupt_signal.store(sig);
+  interrupt_requested.store(true);
+  std::signal(sig, SIG_DFL);
+}
+
+// Installs OnInterrupt for SIGINT and SIGTERM while it lives.
+struct InterruptHandlers {
+  InterruptHandlers() {
+    std::signal(SIGINT, OnInterrupt);
+    std::signal(SIGTERM, OnInterrupt);
+  }
+  ~InterruptHandlers() {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+  }
+  InterruptHandlers(const InterruptHandlers&) = delete;
+  InterruptHandlers& operator=(const InterruptHandlers&) = delete;
+};
+
+}  // namespace
 
 int Verify(const Args& args) {
   if (WantsHelp(args)) {
@@ -173,7 +204,10 @@ int Run(const Args& args) {
         "  solid.pvd + vtk/solid_*.vtu   axisymmetric solid snapshots (r-z quads, p, q, state)\n"
         "A progress line goes to stderr every 2 s (not with --quiet). Exit code 1 when the run\n"
         "stopped early (unstable, non-finite, an inverted element that cannot be deleted) or\n"
-        "ended with its energy balance error above the guard; the outputs written stay valid.");
+        "ended with its energy balance error above the guard; the outputs written stay valid.\n"
+        "SIGINT or SIGTERM (Ctrl-C, kill) ends the run at the current step: that step is\n"
+        "written to history.csv and the VTK series, summary.json says status \"interrupted\",\n"
+        "and the exit code is 130 (SIGINT) or 143 (SIGTERM); a second signal kills at once.");
     return kOk;
   }
   const ParsedArgs p = Parse(args, {"--out"}, {"--quiet"}, true);
@@ -189,9 +223,11 @@ int Run(const Args& args) {
                                                                  : settings.duration / 1000.0;
   if (!quiet)
     settings.progress = [](const std::string& s) { std::fprintf(stderr, "  %s\n", s.c_str()); };
+  settings.stop = &interrupt_requested;
   ExplicitSolver solver(model, settings);
   RunOutput output(out, model, scene);
   solver.AddObserver([&](const StepInfo& s) { output.Observe(s); });
+  const InterruptHandlers handlers;
   const RunResult r = solver.Run();
   output.Finish(r, mass);
   for (const std::string& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
@@ -213,12 +249,18 @@ int Run(const Args& args) {
   std::printf("balance error: final %.3e, max %.3e of the largest energy %.6e J\n",
               L.relative_error(), r.max_relative_error, L.largest);
   // The thesis's quasi-static criteria (Section 5.3.2).
-  for (const QuasiStaticCheck& q : QuasiStaticChecks(r))
-    std::printf("quasi-static %-13s = %9.3e (limit %.3g)  %s\n", q.name.c_str(), q.value, q.limit,
-                q.pass ? "PASS" : "WARN");
+  if (r.status == RunStatus::kCompleted) {
+    for (const QuasiStaticCheck& q : QuasiStaticChecks(r))
+      std::printf("quasi-static %-13s = %9.3e (limit %.3g)  %s\n", q.name.c_str(), q.value, q.limit,
+                  q.pass ? "PASS" : "WARN");
+  } else {
+    std::printf("quasi-static checks: not assessed (the run did not complete: %s)\n",
+                ToString(r.status));
+  }
   std::printf("wall %.3f s; outputs in %s\n", r.wall_seconds, out.c_str());
   if (r.status != RunStatus::kCompleted) {
     std::fprintf(stderr, "stitchsim run: %s\n", r.message.c_str());
+    if (r.status == RunStatus::kInterrupted) return 128 + interrupt_signal.load();
     return kFailed;
   }
   return kOk;

@@ -30,7 +30,8 @@ constexpr const char* kUsageText =
     "\n"
     "Units are SI (m, kg, s, N, Pa, J) in every output; scene keys name their unit.\n"
     "exit codes: 0 ok, 1 a check failed or a run stopped early, 2 bad command line,\n"
-    "            3 bad input file or setting, 4 internal error\n";
+    "            3 bad input file or setting or an unwritable output, 4 internal error,\n"
+    "            130 / 143 a run ended by SIGINT / SIGTERM\n";
 
 }  // namespace
 

@@ -25,6 +25,8 @@ const char* ToString(RunStatus s) {
       return "energy-balance";
     case RunStatus::kInverted:
       return "inverted";
+    case RunStatus::kInterrupted:
+      return "interrupted";
   }
   return "?";
 }
@@ -262,7 +264,8 @@ RunResult ExplicitSolver::Run() {
   const double t_end = settings_.duration;
 
   while (true) {
-    const bool last = t >= t_end * (1.0 - 1e-14);
+    const bool interrupted = settings_.stop && settings_.stop->load(std::memory_order_relaxed);
+    const bool last = interrupted || t >= t_end * (1.0 - 1e-14);
     if (last) dt_next = dt_prev;  // the final "update" only yields v_n for the ledger
     if (!last && t + dt_next > t_end) dt_next = t_end - t;
 
@@ -352,6 +355,13 @@ RunResult ExplicitSolver::Run() {
                     settings_.safety_factor, r.critical_dt, r.critical_element.c_str());
       r.message = buf;
       break;  // the state has advanced past t_n: the last output written stays the last valid one
+    }
+    if (interrupted) {
+      r.status = RunStatus::kInterrupted;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "interrupted at step %ld, t = %.6e s", step, t);
+      r.message = buf;
+      break;
     }
     if (last) break;
     if (settings_.max_steps > 0 && step + 1 >= settings_.max_steps) {

@@ -2,6 +2,7 @@
 #define STITCHSIM_CORE_EXPLICIT_SOLVER_H_
 
 #include <array>
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ struct ExplicitSettings {
   bool guard_enabled = true;     // false: run on through instability (tests of the guard only)
   double output_interval = 0.0;  // [s] between observer calls; 0 = only first and last step
   long max_steps = 0;            // stop after this many steps; 0 = no limit
+  // When set and true (a signal handler sets it), the run ends at the current step: that step
+  // is output (an observer call with final = true) and the status is kInterrupted.
+  const std::atomic<bool>* stop = nullptr;
   // Called on a long run about every progress_seconds of wall time.
   std::function<void(const std::string&)> progress;
   double progress_seconds = 2.0;
@@ -37,7 +41,16 @@ struct ExplicitSettings {
 // booked): the state is valid at t_end, the result is not to be trusted.
 // kInverted: an element inverted whose material cannot fail (so it cannot be deleted): the run
 // stops at that step, with the element, step, time and position in the message.
-enum class RunStatus { kCompleted, kUnstable, kNonFinite, kStepLimit, kEnergyBalance, kInverted };
+// kInterrupted: ExplicitSettings::stop was raised; the state at that step is output.
+enum class RunStatus {
+  kCompleted,
+  kUnstable,
+  kNonFinite,
+  kStepLimit,
+  kEnergyBalance,
+  kInverted,
+  kInterrupted
+};
 
 // What the solver hands an observer at an output time t_n: model.nodes.u holds u_n while the
 // observer runs; the velocity at t_n (not the half step in nodes.v) is in *velocity.

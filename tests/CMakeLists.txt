@@ -156,6 +156,13 @@ add_test(NAME app.unwritable_outputs_refused_up_front
           -P ${CMAKE_CURRENT_SOURCE_DIR}/app/unwritable_outputs_test.cmake)
 set_tests_properties(app.unwritable_outputs_refused_up_front PROPERTIES LABELS unit)
 
+# SIGINT / SIGTERM end a run with valid outputs and exit 130 / 143.
+add_test(NAME app.run_interrupted
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/interrupt_test.sh $<TARGET_FILE:stitchsim>
+          ${PROJECT_SOURCE_DIR}/data/scenes/needle_71rist.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/run_interrupted)
+set_tests_properties(app.run_interrupted PROPERTIES LABELS unit)
+
 # Every report at a reduced size (--quick): a report that breaks fails here.
 foreach(report stability convergence mass-scaling speed-vs-error)
   add_test(NAME report.quick.${report}
