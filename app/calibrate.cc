@@ -136,6 +136,8 @@ void ApplyParameterOptions(const ParsedArgs& a, std::vector<calibration::FitPara
       calibration::FitParameter& p = Find(ps, n, "--bounds");
       p.lower = ParseNumber(v.substr(0, colon), "--bounds " + n);
       p.upper = ParseNumber(v.substr(colon + 1), "--bounds " + n);
+      if (!(p.lower < p.upper))
+        throw UsageError{"--bounds " + n + ": '" + v + "': LO must be below HI"};
     }
 }
 

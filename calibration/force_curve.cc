@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -31,6 +32,9 @@ bool Blank(const std::string& line) { return line.find_first_not_of(" \t\r") == 
 }  // namespace
 
 ForceCurve ReadForceCurve(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw Error(path + ": not a regular file; the force curve must be a CSV file");
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot open the force curve file");
   ForceCurve c;
@@ -55,7 +59,7 @@ ForceCurve ReadForceCurve(const std::string& path) {
         if (f[k] == "displacement_mm" || f[k] == "displacement_m") {
           if (col_d >= 0)
             throw Error(path + ":" + std::to_string(line_no) + ": two displacement columns ('" +
-                        d_name + "' and '" + f[k] + "'); give one");
+                        d_name + "' and '" + ShowText(f[k]) + "'); give one");
           col_d = static_cast<int>(k);
           d_name = f[k];
           to_m = f[k] == "displacement_mm" ? 1e-3 : 1.0;
@@ -65,7 +69,7 @@ ForceCurve ReadForceCurve(const std::string& path) {
       }
       if (col_d < 0 || col_f < 0) {
         std::string found;
-        for (const std::string& s : f) found += (found.empty() ? "'" : ", '") + s + "'";
+        for (const std::string& s : f) found += (found.empty() ? "'" : ", '") + ShowText(s) + "'";
         throw Error(path + ":" + std::to_string(line_no) + ": the header names the columns " +
                     found +
                     "; needed: " + (col_d < 0 ? "'displacement_mm' (or 'displacement_m')" : "") +
@@ -73,7 +77,7 @@ ForceCurve ReadForceCurve(const std::string& path) {
       }
       continue;
     }
-    if (f.size() < num_cols)
+    if (f.size() != num_cols)
       throw Error(path + ":" + std::to_string(line_no) + ": " + std::to_string(f.size()) +
                   " fields, the header has " + std::to_string(num_cols));
     double v[2];
@@ -85,10 +89,17 @@ ForceCurve ReadForceCurve(const std::string& path) {
       v[k] = std::strtod(s.c_str(), &end);
       if (s.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v[k]))
         throw Error(path + ":" + std::to_string(line_no) + ": column '" +
-                    (k == 0 ? d_name : std::string("force_N")) + "': value '" + s +
+                    (k == 0 ? d_name : std::string("force_N")) + "': value '" + ShowText(s) +
                     "' is not a finite number");
     }
     const double d = v[0] * to_m;
+    // Plausible for a needle through a foam core: up to 1 m of travel, 1 MN of force.
+    if (std::abs(d) > 1.0)
+      throw Error(path + ":" + std::to_string(line_no) + ": column '" + d_name + "': value " +
+                  ShowNumber(v[0]) + " is outside the plausible range |d| <= 1 m");
+    if (std::abs(v[1]) > 1e6)
+      throw Error(path + ":" + std::to_string(line_no) + ": column 'force_N': value " +
+                  ShowNumber(v[1]) + " is outside the plausible range |F| <= 1e6 N");
     if (!c.displacement.empty() && !(d > c.displacement.back()))
       throw Error(path + ":" + std::to_string(line_no) + ": column '" + d_name + "': value " +
                   f[col_d] + " does not increase (the row before has " +

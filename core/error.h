@@ -22,6 +22,26 @@ inline std::string ShowNumber(double v) {
   return buf;
 }
 
+// Text from an input file for messages: printable ASCII as it is, any other byte as \xNN, cut
+// to max characters (with "...") so a binary file's bytes never reach the terminal raw.
+inline std::string ShowText(const std::string& s, std::size_t max = 60) {
+  std::string out;
+  for (const unsigned char c : s) {
+    if (out.size() >= max) {
+      out += "...";
+      break;
+    }
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02X", c);
+      out += hex;
+    }
+  }
+  return out;
+}
+
 }  // namespace stitchsim
 
 #endif  // STITCHSIM_CORE_ERROR_H_

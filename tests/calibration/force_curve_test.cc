@@ -49,8 +49,10 @@ TEST(ForceCurve, ReadsMillimetresCommentsAndExtraColumns) {
 }
 
 TEST(ForceCurve, MetresAndRoundTrip) {
-  const ForceCurve c = ReadForceCurve(Write("m.csv", "displacement_m,force_N\n" + Rows(6)));
-  EXPECT_DOUBLE_EQ(c.displacement[5], 5.0);
+  std::string rows;  // 0 .. 5 mm, in metres
+  for (int k = 0; k < 6; ++k) rows += std::to_string(0.001 * k) + "," + std::to_string(k) + "\n";
+  const ForceCurve c = ReadForceCurve(Write("m.csv", "displacement_m,force_N\n" + rows));
+  EXPECT_DOUBLE_EQ(c.displacement[5], 0.005);
   const std::string out = ::testing::TempDir() + "/rt.csv";
   WriteForceCurve(out, c);
   const ForceCurve back = ReadForceCurve(out);
@@ -59,6 +61,19 @@ TEST(ForceCurve, MetresAndRoundTrip) {
     EXPECT_DOUBLE_EQ(back.displacement[i], c.displacement[i]);
     EXPECT_DOUBLE_EQ(back.force[i], c.force[i]);
   }
+}
+
+TEST(ForceCurve, ImplausibleValuesExtraFieldsAndBinaryBytesAreRefused) {
+  EXPECT_THAT(ErrorOf(Write("far.csv", "displacement_mm,force_N\n0,0\n1e300,1\n")),
+              AllOf(HasSubstr("far.csv:3"), HasSubstr("plausible range |d| <= 1 m")));
+  EXPECT_THAT(ErrorOf(Write("big.csv", "displacement_mm,force_N\n0,0\n1,1e9\n")),
+              HasSubstr("plausible range |F| <= 1e6 N"));
+  EXPECT_THAT(ErrorOf(Write("extra.csv", "displacement_mm,force_N\n0,0,7\n")),
+              HasSubstr("extra.csv:2: 3 fields, the header has 2"));
+  const std::string bin = ErrorOf(Write("bin.csv", std::string("\x01\xff,\x80\n0,0\n")));
+  EXPECT_THAT(bin, HasSubstr("\\x01\\xFF"));
+  for (const unsigned char ch : bin) EXPECT_TRUE(ch >= 0x20 && ch < 0x7f) << bin;
+  EXPECT_THAT(ErrorOf(::testing::TempDir()), HasSubstr("not a regular file"));
 }
 
 TEST(ForceCurve, MissingFile) {
