@@ -366,11 +366,21 @@ std::string ReadTextFile(const std::string& path, const std::string& what) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw Error(path + ": cannot read " + what + ": it is a directory");
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw Error(path + ": cannot read " + what +
+                ": not a regular file (a device, a pipe or a socket); give a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open " + what + ": " + std::string(std::strerror(errno)));
-  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  // Read at most one byte more than the limit, so that a file growing while it is read is
+  // refused too.
+  std::string text(kMaxInputBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad())
     throw Error(path + ": cannot read " + what + ": " + std::string(std::strerror(errno)));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxInputBytes)
+    throw Error(path + ": " + what + " larger than " + std::to_string(kMaxInputBytes >> 20) +
+                " MiB; scene and material files are small text files");
   return text;
 }
 

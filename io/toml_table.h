@@ -160,7 +160,10 @@ class Table {
 // Parses TOML text; a syntax error throws Error "<name>:<line>:<column>: TOML syntax error: ...".
 toml::table ParseTomlText(std::string_view text, const std::string& name);
 
-// The whole file; throws Error "<path>: cannot open <what>: <reason>" (or read, or a directory).
+// The whole file; throws Error "<path>: cannot open <what>: <reason>" (or read, or a directory,
+// or not a regular file: /dev/zero and pipes are refused before any byte is read), and for a
+// file larger than kMaxInputBytes (read no further than that).
+inline constexpr std::size_t kMaxInputBytes = std::size_t{16} << 20;  // 16 MiB
 std::string ReadTextFile(const std::string& path, const std::string& what);
 
 }  // namespace stitchsim

@@ -14,6 +14,7 @@
 #include "core/model.h"
 #include "core/scene.h"
 #include "io/scene_reader.h"
+#include "io/toml_table.h"
 #include "tests/io/scene_test_util.h"
 #include "verification/suite.h"
 
@@ -234,6 +235,29 @@ TEST(SceneReaderBundle, BadValuesNameTheKeyAndWhatIsAllowed) {
   ExpectMentions(ErrorOf(std::string(kBase) + With(kBundle, "0.1", "-0.1")),
                  {"fibre_radius_mm", "-0.1", "> 0"});
   ExpectMentions(ErrorOf(std::string(kBase) + kBundle + kBundle), {"duplicate bundle", "yarn"});
+}
+
+// Inputs are bounded before they are read: a device or pipe is refused without reading it, a
+// file above the size limit without reading past the limit.
+TEST(SceneReaderInput, DevicesAndOversizedFilesAreRefused) {
+  try {
+    ReadScene("/dev/zero");
+    FAIL() << "/dev/zero was read";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("not a regular file"));
+  }
+  const std::string big = ::testing::TempDir() + "/stitchsim_big_scene.toml";
+  {
+    std::ofstream f(big);
+    f << std::string(kMaxInputBytes + 10, '#');
+  }
+  try {
+    ReadScene(big);
+    FAIL() << "an oversized scene was read";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("larger than 16 MiB"));
+  }
+  std::filesystem::remove(big);
 }
 
 TEST(SceneReaderBundle, TheDataSceneBuildsSevenFibresWithTheirContacts) {
