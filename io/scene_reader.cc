@@ -302,7 +302,7 @@ void ReadBody(const Source& src, const toml::table& tt, SceneSpec* scene) {
 void ReadSolver(const Source& src, const toml::table& tt, SceneSpec* scene) {
   Table t(src, tt, "[solver]",
           {"duration_s", "safety_factor", "dt_update_interval", "energy_guard",
-           "mass_scaling_factor", "mass_scaling_target_dt_s"});
+           "mass_scaling_factor", "mass_scaling_target_dt_s", "max_steps"});
   ExplicitSettings& s = scene->solver;
   s.duration = t.RequiredNumber("duration_s", "simulated time [s], > 0");
   t.Require(s.duration > 0.0, "duration_s", "must be > 0 (simulated time [s])");
@@ -315,6 +315,11 @@ void ReadSolver(const Source& src, const toml::table& tt, SceneSpec* scene) {
   s.energy_guard = t.Number("energy_guard").value_or(s.energy_guard);
   t.Require(s.energy_guard > 0.0, "energy_guard",
             "must be > 0 (largest energy balance error, relative to the largest energy)");
+  const long max_steps = t.Integer("max_steps").value_or(0);
+  t.Require(max_steps >= 0, "max_steps",
+            "must be >= 0 (stop after this many steps; 0 = no limit of your own, and a run "
+            "estimated above 1e8 steps is refused before it starts)");
+  s.max_steps = max_steps;
   MassScalingSettings& m = scene->mass_scaling;
   m.factor = t.Number("mass_scaling_factor").value_or(m.factor);
   t.Require(m.factor >= 1.0, "mass_scaling_factor", "must be >= 1 (density multiplier)");

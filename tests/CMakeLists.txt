@@ -156,6 +156,13 @@ add_test(NAME app.unwritable_outputs_refused_up_front
           -P ${CMAKE_CURRENT_SOURCE_DIR}/app/unwritable_outputs_test.cmake)
 set_tests_properties(app.unwritable_outputs_refused_up_front PROPERTIES LABELS unit)
 
+# A run too long for its limit, and a device as its scene, are refused before they start.
+add_test(NAME app.run_limits
+  COMMAND ${CMAKE_COMMAND} -DSTITCHSIM=$<TARGET_FILE:stitchsim> -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_limits
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/app/run_limits_test.cmake)
+set_tests_properties(app.run_limits PROPERTIES LABELS unit)
+
 # SIGINT / SIGTERM end a run with valid outputs and exit 130 / 143.
 add_test(NAME app.run_interrupted
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/interrupt_test.sh $<TARGET_FILE:stitchsim>
