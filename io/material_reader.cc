@@ -75,6 +75,15 @@ FoamMaterialFile ParseFoamMaterial(std::string_view toml_text, const std::string
     out.densification_strain = t.RequiredNumber("densification_strain", "e_d, engineering [-]");
     p.k = t.RequiredNumber("yield_ratio_k", "k = sigma_c0 / pc0");
     p.kt = t.RequiredNumber("tension_ratio_kt", "kt = pt / pc0");
+    // Plausible ranges; the model's own limits (k in (0, 3), ...) are checked by CrushableFoam.
+    t.Require(p.youngs_modulus >= 1.0 && p.youngs_modulus <= 1e13, "youngs_modulus_mpa",
+              "must be in 1e-6 .. 1e7 MPa (Young's modulus)");
+    t.Require(p.density >= 1.0 && p.density <= 1e5, "density_kg_m3",
+              "must be in 1 .. 1e5 kg/m^3 (density)");
+    t.Require(sigma_c0 > 0.0 && sigma_c0 < 1e10, "initial_yield_stress_mpa",
+              "must be in (0, 1e4) MPa (initial yield stress)");
+    t.Require(out.densification_strain > 0.0 && out.densification_strain < 1.0,
+              "densification_strain", "must be in (0, 1) (an engineering strain)");
     t.Finish();
   }
   if (const toml::table* d = root.get_as<toml::table>("damage")) {

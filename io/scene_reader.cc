@@ -153,19 +153,24 @@ ChainSpec ReadChain(const Source& src, const toml::table& tt, std::size_t index,
   c.elements = t.RequiredInteger("elements", "number of elements, an integer >= 1");
   t.Require(c.elements >= 1, "elements", "must be >= 1 (number of elements)");
 
+  // Plausible ranges (SI), wide enough for anything a user of ABAQUS or LS-DYNA would model.
   const Given<double> area = t.RequiredQuantity(kAreaUnits, "cross-section area");
-  t.Require(area.value > 0.0, area.key, "must be > 0 (cross-section area)");
+  t.Require(area.si >= 1e-14 && area.si <= 1.0, area.key,
+            "must be in 1e-14 .. 1 m^2 (cross-section area: a 0.1 um to a 1 m fibre)");
   const Given<double> modulus = t.RequiredQuantity(kModulusUnits, "Young's modulus");
-  t.Require(modulus.value > 0.0, modulus.key, "must be > 0 (Young's modulus)");
+  t.Require(modulus.si >= 1.0 && modulus.si <= 1e13, modulus.key,
+            "must be in 1 Pa .. 1e13 Pa (Young's modulus)");
   const Given<double> density = t.RequiredQuantity(kDensityUnits, "density");
-  t.Require(density.value > 0.0, density.key, "must be > 0 (density)");
+  t.Require(density.si >= 1.0 && density.si <= 1e5, density.key,
+            "must be in 1 .. 1e5 kg/m^3 (density)");
   c.material.area = area.si;
   c.material.youngs_modulus = modulus.si;
   c.material.density = density.si;
 
   c.prestrain = t.Number("prestrain").value_or(0.0);
-  t.Require(c.prestrain > -1.0, "prestrain",
-            "must be > -1 (prestrain: the stress-free length is |end - start| / (1 + prestrain))");
+  t.Require(c.prestrain > -1.0 && c.prestrain < 1.0, "prestrain",
+            "must be in (-1, 1) (a strain: the stress-free length is |end - start| / (1 + "
+            "prestrain))");
   t.Finish();
   return c;
 }

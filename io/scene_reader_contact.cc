@@ -318,7 +318,8 @@ RigidSpec ReadRigid(const Source& src, const toml::table& tt, std::size_t index,
 void ReadContactLaw(Table& t, double* friction, double* penalty_factor, double* stick_factor,
                     double* damping_ratio) {
   *friction = t.Number("friction").value_or(*friction);
-  t.Require(*friction >= 0.0, "friction", "must be >= 0 (Coulomb friction coefficient)");
+  t.Require(*friction >= 0.0 && *friction <= 10.0, "friction",
+            "must be in 0 .. 10 (Coulomb friction coefficient)");
   *penalty_factor = t.Number("penalty_factor").value_or(*penalty_factor);
   t.Require(*penalty_factor > 0.0, "penalty_factor",
             "must be > 0 (normal penalty stiffness = penalty_factor * max E A / L0)");

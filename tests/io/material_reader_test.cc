@@ -90,6 +90,10 @@ TEST(MaterialReader, BadInputNamesTheFileKeyAndValue) {
               AllOf(HasSubstr("harden"), HasSubstr("[hardening]")));
   EXPECT_THAT(ErrorOf(std::string(kFoam) + "[damage]\ninitiation_plastic_strain = 1.1\n"),
               HasSubstr("fracture_energy_j_m2"));
+  EXPECT_THAT(ErrorOf(Replace(kFoam, "densification_strain = 0.7", "densification_strain = -5")),
+              AllOf(HasSubstr("densification_strain' = -5"), HasSubstr("must be in (0, 1)")));
+  EXPECT_THAT(ErrorOf(Replace(kFoam, "youngs_modulus_mpa = 75.0", "youngs_modulus_mpa = 1e-300")),
+              HasSubstr("must be in 1e-6 .. 1e7 MPa"));
 }
 
 }  // namespace

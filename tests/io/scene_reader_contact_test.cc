@@ -205,7 +205,10 @@ TEST(SceneReaderTest, ContactWithUnknownRigid) {
 TEST(SceneReaderTest, ContactRanges) {
   ExpectMentions(ErrorOf(With(WithRigids(), "fibre_radius_mm = 0.25",
                               "fibre_radius_mm = 0.25\nfriction = -0.1")),
-                 {"[[contact]] #1", "key 'friction' = -0.1", "must be >= 0", "friction"});
+                 {"[[contact]] #1", "key 'friction' = -0.1", "must be in 0 .. 10", "friction"});
+  ExpectMentions(ErrorOf(With(WithRigids(), "fibre_radius_mm = 0.25",
+                              "fibre_radius_mm = 0.25\nfriction = 1e10")),
+                 {"key 'friction' = 1e10", "must be in 0 .. 10"});
   ExpectMentions(ErrorOf(With(WithRigids(), "fibre_radius_mm = 0.25",
                               "fibre_radius_mm = 0.25\nfriction = inf")),
                  {"key 'friction' = inf", "finite"});

@@ -274,19 +274,23 @@ TEST(SceneReaderTest, NonPositiveLength) {
 TEST(SceneReaderTest, NonPositiveArea) {
   const std::string m = ErrorOf(With(kBase, "area_mm2 = 0.785", "area_mm2 = -0.5"));
   EXPECT_THAT(m, HasSubstr("scenes/test.toml: [[chain]] #1 'yarn': key 'area_mm2' = -0.5: "
-                           "must be > 0 (cross-section area)"));
+                           "must be in 1e-14 .. 1 m^2 (cross-section area"));
 }
 
 TEST(SceneReaderTest, NonPositiveDensity) {
   const std::string m = ErrorOf(With(kBase, "density_kg_m3 = 1153.0", "density_kg_m3 = 0.0"));
-  ExpectMentions(m, {"key 'density_kg_m3' = 0.0", "must be > 0", "density"});
+  ExpectMentions(m, {"key 'density_kg_m3' = 0.0", "must be in 1 .. 1e5 kg/m^3", "density"});
 }
 
 TEST(SceneReaderTest, NonPositiveModulus) {
-  ExpectMentions(ErrorOf(With(kBase, "youngs_modulus_gpa = 73.0", "youngs_modulus_gpa = -73")),
-                 {"key 'youngs_modulus_gpa' = -73", "must be > 0", "Young's modulus"});
+  ExpectMentions(
+      ErrorOf(With(kBase, "youngs_modulus_gpa = 73.0", "youngs_modulus_gpa = -73")),
+      {"key 'youngs_modulus_gpa' = -73", "must be in 1 Pa .. 1e13 Pa", "Young's modulus"});
   ExpectMentions(ErrorOf(With(kBase, "youngs_modulus_gpa = 73.0", "youngs_modulus_mpa = 0")),
-                 {"key 'youngs_modulus_mpa' = 0", "must be > 0"});
+                 {"key 'youngs_modulus_mpa' = 0", "must be in 1 Pa .. 1e13 Pa"});
+  // Implausibly small or large, though positive.
+  ExpectMentions(ErrorOf(With(kBase, "youngs_modulus_gpa = 73.0", "youngs_modulus_gpa = 1e-300")),
+                 {"key 'youngs_modulus_gpa' = 1e-300", "must be in 1 Pa .. 1e13 Pa"});
 }
 
 TEST(SceneReaderTest, ZeroElements) {
@@ -303,7 +307,7 @@ TEST(SceneReaderTest, NonFiniteNumber) {
 
 TEST(SceneReaderTest, PrestrainAtMinusOne) {
   const std::string m = ErrorOf(With(kBase, "prestrain = 1.0e-3", "prestrain = -1.0"));
-  ExpectMentions(m, {"key 'prestrain' = -1.0", "must be > -1"});
+  ExpectMentions(m, {"key 'prestrain' = -1.0", "must be in (-1, 1)"});
 }
 
 TEST(SceneReaderTest, RampEndNotAfterStart) {
