@@ -29,6 +29,21 @@ double Model::TotalMass() const {
 const std::vector<int>& Model::NodeSet(const std::string& name) const {
   auto it = node_sets.find(name);
   if (it == node_sets.end()) {
+    // "<chain>.<i>": node i of a chain, i = 0 .. its element count.
+    const std::size_t dot = name.rfind('.');
+    if (dot != std::string::npos && dot + 1 < name.size() && name.size() - dot <= 10 &&
+        name.find_first_not_of("0123456789", dot + 1) == std::string::npos) {
+      const std::string chain = name.substr(0, dot);
+      const auto all = node_sets.find(chain + ".all");
+      const bool is_chain = std::any_of(trusses.begin(), trusses.end(),
+                                        [&](const TrussGroup& g) { return g.name() == chain; });
+      const long i = std::stol(name.substr(dot + 1));
+      if (is_chain && all != node_sets.end() && i < static_cast<long>(all->second.size())) {
+        auto [made, inserted] = node_sets_per_node.try_emplace(name);
+        if (inserted) made->second = {all->second[static_cast<std::size_t>(i)]};
+        return made->second;
+      }
+    }
     // The per-node sets "<chain>.<i>" are summarised, not listed.
     std::string known;
     for (const auto& [k, v] : node_sets) {

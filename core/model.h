@@ -47,7 +47,11 @@ struct Model {
   std::array<double, 3> gravity{0.0, 0.0, 0.0};  // body acceleration [m/s^2]
   double damping_alpha = 0.0;  // mass-proportional damping: f_d = -alpha M v [1/s]
   std::map<std::string, std::vector<int>> node_sets;  // "<chain>.start", "<chain>.end", ...
-  std::vector<std::string> constraint_labels;         // "<node set>.<dof>", e.g. "yarn.start.x"
+  // The one-node sets "<chain>.<i>", made by NodeSet on first use (not listed in node_sets:
+  // a set per node made set-up super-linear in the node count). So NodeSet of such a name is
+  // not safe from two threads at once on one Model (a Model belongs to one run).
+  mutable std::map<std::string, std::vector<int>> node_sets_per_node;
+  std::vector<std::string> constraint_labels;  // "<node set>.<dof>", e.g. "yarn.start.x"
   std::vector<std::shared_ptr<const RigidSurface>> rigids;
   std::vector<std::unique_ptr<ForceContributor>> contributors;  // contact, say
 

@@ -167,7 +167,6 @@ Model BuildModel(const SceneSpec& scene) {
     for (int i = 0; i <= c.elements; ++i) {
       all.push_back(first + i);
       if (i > 0 && i < c.elements) interior.push_back(first + i);
-      model.node_sets[c.name + "." + std::to_string(i)] = {first + i};
     }
     model.node_sets[c.name + ".start"] = {first};
     model.node_sets[c.name + ".end"] = {first + c.elements};
@@ -181,13 +180,14 @@ Model BuildModel(const SceneSpec& scene) {
     AddAxisymMesh(model, solid.mesh, solid.material, solid.settings);
   }
   auto node_set = [&](const std::string& name, const std::string& where) {
-    auto it = model.node_sets.find(name);
-    if (it == model.node_sets.end())
+    try {
+      return model.NodeSet(name);
+    } catch (const Error&) {
       throw Error(
           src + ": " + where + " names node set '" + name +
           "', which is not defined (sets are <chain>.start, .end, .all, .interior, .<i> and "
           "<solid>.axis, .inner, .outer, .bottom, .top, .all)");
-    return it->second;
+    }
   };
 
   for (const BoundarySpec& b : scene.boundaries) {

@@ -20,7 +20,14 @@ RunOutput::RunOutput(const std::string& dir, const Model& model, const SceneSpec
   if (ec) throw Error("cannot create output folder '" + dir + "': " + ec.message());
   RemoveEarlierRun();
   for (const std::string& set : scene.output.probes) {
-    for (int node : model.NodeSet(set)) {
+    std::vector<int> nodes;
+    try {
+      nodes = model.NodeSet(set);
+    } catch (const Error& e) {
+      throw Error((scene.source.empty() ? std::string("scene") : scene.source) +
+                  ": [output] probes: " + e.what());
+    }
+    for (int node : nodes) {
       probe_nodes_.push_back(node);
       probe_names_.push_back(set + "[" + std::to_string(node) + "]");
     }

@@ -24,6 +24,18 @@ Model FreeElement() {
   return BuildModel(s);
 }
 
+// "<chain>.<i>" sets are made on first use, for chains only, within the chain's nodes.
+TEST(ModelNodeSets, PerNodeSetsOfAChainResolveOnDemand) {
+  const Model m = BuildModel(testing::StringScene(20, 1e-3));
+  EXPECT_EQ(m.NodeSet("yarn.0"), std::vector<int>{m.NodeSet("yarn.start").front()});
+  EXPECT_EQ(m.NodeSet("yarn.20"), std::vector<int>{m.NodeSet("yarn.end").front()});
+  EXPECT_EQ(m.NodeSet("yarn.7"), std::vector<int>{m.NodeSet("yarn.all")[7]});
+  EXPECT_EQ(&m.NodeSet("yarn.7"), &m.NodeSet("yarn.7"));  // made once
+  EXPECT_THROW(m.NodeSet("yarn.21"), Error);
+  EXPECT_THROW(m.NodeSet("rope.3"), Error);
+  EXPECT_EQ(m.node_sets.count("yarn.7"), 0u);  // not listed
+}
+
 TEST(ExplicitSolver, ConstantForceOnAFreeMassIsIntegratedExactly) {
   Model m = FreeElement();
   const double F = 2.5e-3;
