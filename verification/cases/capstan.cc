@@ -13,7 +13,8 @@
 //    by one or two of a chord's four samples (k_n / 4 each), so the wrap radius drops by about
 //    4 T a / (R k_n) and the path by alpha times that, 4 alpha a^2 / (R L) = 1.6e-3 of the pull
 //    at this mesh (measured 1.6e-3; 3.9e-4 with penalty_factor 4, 4.2e-5 with 16, and it falls
-//    as a^2). Tolerance 2e-3. The ratio tolerance 2e-4 is the quasi-static error above.
+//    as a^2). Tolerance 2e-3. The ratio's estimate is the quasi-static error the KINSOL twin
+//    measures for it, 1.0e-5.
 //  - with friction, mu in {0.1, 0.3, 0.5}: the ratio at 120 elements against exp(mu alpha),
 //    and the distribution T(theta) = T_low exp(mu theta) over the wrap at 120 elements
 //    (elements whose midpoint lies on the wrap, one element in from each end: an element's
@@ -107,8 +108,10 @@ std::vector<CheckRow> RunCapstan() {
     const CapstanRun r = Run(d);
     const double ea = 3e9 * M_PI * d.fibre_radius * d.fibre_radius;
     const double hooke = ea * r.geometry.delta / r.geometry.length;
-    rows.push_back(MakeRow(name, "mu=0: T_high/T_low (uniform tension), N=120", 1.0,
-                           r.completed ? r.t_high / r.t_low : NAN, 2e-4, r.wall));
+    // Estimate: the quasi-static error of the frictionless ratio that the KINSOL twin measures
+    // (cases/implicit.cc: a floor of 1.0e-5 to 1.6e-5 over the pull times, 1.0e-5 at 0.01 s).
+    rows.push_back(MakeEstimatedRow(name, "mu=0: T_high/T_low (uniform tension), N=120", 1.0,
+                                    r.completed ? r.t_high / r.t_low : NAN, 1.0e-5, r.wall));
     rows.push_back(MakeRow(name, "mu=0: stress vs Hooke E delta/L [MPa], N=120",
                            1e-6 * hooke / (M_PI * d.fibre_radius * d.fibre_radius),
                            1e-6 * r.t_low / (M_PI * d.fibre_radius * d.fibre_radius), 2e-3, 0.0));
