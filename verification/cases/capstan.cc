@@ -13,8 +13,8 @@
 //    by one or two of a chord's four samples (k_n / 4 each), so the wrap radius drops by about
 //    4 T a / (R k_n) and the path by alpha times that, 4 alpha a^2 / (R L) = 1.6e-3 of the pull
 //    at this mesh (measured 1.6e-3; 3.9e-4 with penalty_factor 4, 4.2e-5 with 16, and it falls
-//    as a^2). Tolerance 2e-3. The ratio's estimate is the quasi-static error the KINSOL twin
-//    measures for it, 1.0e-5.
+//    as a^2). Tolerance 2e-3. The ratio's estimate: see the row (the capsule's tilted normals,
+//    second order in a / R, read at 60 elements).
 //  - with friction, mu in {0.1, 0.3, 0.5}: the ratio at 120 elements against exp(mu alpha),
 //    and the distribution T(theta) = T_low exp(mu theta) over the wrap at 120 elements
 //    (elements whose midpoint lies on the wrap, one element in from each end: an element's
@@ -108,10 +108,18 @@ std::vector<CheckRow> RunCapstan() {
     const CapstanRun r = Run(d);
     const double ea = 3e9 * M_PI * d.fibre_radius * d.fibre_radius;
     const double hooke = ea * r.geometry.delta / r.geometry.length;
-    // Estimate: the quasi-static error of the frictionless ratio that the KINSOL twin measures
-    // (cases/implicit.cc: a floor of 1.0e-5 to 1.6e-5 over the pull times, 1.0e-5 at 0.01 s).
+    // Not exactly 1 even at rest: a capsule sample off its chord's midpoint is pushed along
+    // the radius, which is tilted from the chord's normal, so the contact has a part along the
+    // chord (the KINSOL twin's static answer is 1.9e-5 off, cases/implicit.cc). Estimate: the
+    // deviation with 60 elements over 4 (second order in a / R), plus the 1e-5 the explicit
+    // run and the static twin differ by.
+    const CapstanRun r60 = Run(Setup(0.0, 2));
+    const double e60 = std::abs(r60.t_high / r60.t_low - 1.0);
+    std::fprintf(stderr, "  mu=0: |T_high/T_low - 1| %.3g (120 elements), %.3g (60)\n",
+                 std::abs(r.t_high / r.t_low - 1.0), e60);
     rows.push_back(MakeEstimatedRow(name, "mu=0: T_high/T_low (uniform tension), N=120", 1.0,
-                                    r.completed ? r.t_high / r.t_low : NAN, 1.0e-5, r.wall));
+                                    r.completed ? r.t_high / r.t_low : NAN, e60 / 4.0 + 1e-5,
+                                    r.wall + r60.wall));
     rows.push_back(MakeRow(name, "mu=0: stress vs Hooke E delta/L [MPa], N=120",
                            1e-6 * hooke / (M_PI * d.fibre_radius * d.fibre_radius),
                            1e-6 * r.t_low / (M_PI * d.fibre_radius * d.fibre_radius), 2e-3, 0.0));
