@@ -343,7 +343,7 @@ namespace {
 Error SyntaxError(const std::string& name, const toml::parse_error& e) {
   const toml::source_position& p = e.source().begin;
   return Error(name + ":" + std::to_string(p.line) + ":" + std::to_string(p.column) +
-               ": TOML syntax error: " + Str(e.description()));
+               ": TOML syntax error: " + ShowText(Str(e.description()), 200));
 }
 
 }  // namespace
