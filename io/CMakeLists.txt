@@ -3,6 +3,7 @@ add_library(stitchsim_io
   json.cc
   material_reader.cc
   plot.cc
+  run_checks.cc
   run_output.cc
   scene_reader.cc
   scene_reader_contact.cc

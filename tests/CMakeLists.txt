@@ -44,6 +44,7 @@ stitchsim_add_test(io_test
     io/scene_reader_solid_test.cc
     io/run_output_test.cc
     io/material_reader_test.cc
+    io/fuzz_test.cc
   LABELS unit)
 stitchsim_add_test(verification_test
   SOURCES
