@@ -133,61 +133,61 @@ struct Tally {
   int refused = 0, ran = 0, stopped = 0;
 };
 
-// Reads, checks, builds and runs the scene text for at most `steps` steps; "" when it ran or was
-// refused with an Error, else what went wrong.
-std::string TryScene(const std::string& text, const std::string& path, long steps, Tally* t) {
+// Runs `make` (which builds a model and its settings and runs it) and sorts the outcome: "" when
+// it ran with finite energies (or a status that says it stopped) or was refused with an Error
+// (the program's exit 3), else what went wrong.
+template <class Make>
+std::string Outcome(Make make, Tally* t) {
   try {
-    const SceneSpec scene = ExpandBundles(ParseScene(text, path));
-    CheckModelFits(scene, path);
-    Model model = BuildModel(scene);
-    ApplyMassScaling(model, scene.mass_scaling);
-    ExplicitSettings settings = scene.solver;
-    settings.output_interval = settings.duration / 10.0;
-    CheckRunLength(model, settings, path);
-    settings.max_steps = steps;
-    ExplicitSolver solver(model, settings);
-    const RunResult r = solver.Run();
+    const RunResult r = make();
     ++(r.status == RunStatus::kCompleted || r.status == RunStatus::kStepLimit ? t->ran
                                                                               : t->stopped);
     if (!Finite(r.ledger) && r.status != RunStatus::kNonFinite && r.status != RunStatus::kUnstable)
       return std::string("non-finite energies with status ") + ToString(r.status);
   } catch (const Error&) {
     ++t->refused;
-    return "";  // refused with a message: the program's exit 3
   } catch (const std::exception& e) {
     return std::string("an exception other than Error (exit 4): ") + e.what();
   }
   return "";
 }
 
+// Reads, checks, builds and runs the scene text for at most `steps` steps.
+std::string TryScene(const std::string& text, const std::string& path, long steps, Tally* t) {
+  return Outcome(
+      [&] {
+        const SceneSpec scene = ExpandBundles(ParseScene(text, path));
+        CheckModelFits(scene, path);
+        Model model = BuildModel(scene);
+        ApplyMassScaling(model, scene.mass_scaling);
+        ExplicitSettings settings = scene.solver;
+        settings.output_interval = settings.duration / 10.0;
+        CheckRunLength(model, settings, path);
+        settings.max_steps = steps;
+        return ExplicitSolver(model, settings).Run();
+      },
+      t);
+}
+
 // Reads the foam text and, when it is accepted, compresses one element of it for a few steps.
 std::string TryFoam(const std::string& text, const std::string& path, Tally* t) {
-  try {
-    const FoamMaterialFile f = ParseFoamMaterial(text, path);
-    Model m;
-    AxisymMeshSpec spec;
-    spec.r_outer = 1e-3;
-    spec.height = 1e-3;
-    AddAxisymMesh(m, spec, std::make_shared<CrushableFoam>(f.parameters));
-    m.Fix("foam.bottom", 1);
-    m.Prescribe("foam.top", 1, -0.5e-3, {AmplitudeShape::kLinear, 0.0, 1e-3});
-    m.AssembleMass();
-    ExplicitSettings es;
-    es.duration = 1e-3;
-    es.max_steps = 200;
-    ExplicitSolver solver(m, es);
-    const RunResult r = solver.Run();
-    ++(r.status == RunStatus::kCompleted || r.status == RunStatus::kStepLimit ? t->ran
-                                                                              : t->stopped);
-    if (!Finite(r.ledger) && r.status != RunStatus::kNonFinite && r.status != RunStatus::kUnstable)
-      return std::string("non-finite energies with status ") + ToString(r.status);
-  } catch (const Error&) {
-    ++t->refused;
-    return "";
-  } catch (const std::exception& e) {
-    return std::string("an exception other than Error (exit 4): ") + e.what();
-  }
-  return "";
+  return Outcome(
+      [&] {
+        const FoamMaterialFile f = ParseFoamMaterial(text, path);
+        Model m;
+        AxisymMeshSpec spec;
+        spec.r_outer = 1e-3;
+        spec.height = 1e-3;
+        AddAxisymMesh(m, spec, std::make_shared<CrushableFoam>(f.parameters));
+        m.Fix("foam.bottom", 1);
+        m.Prescribe("foam.top", 1, -0.5e-3, {AmplitudeShape::kLinear, 0.0, 1e-3});
+        m.AssembleMass();
+        ExplicitSettings es;
+        es.duration = 1e-3;
+        es.max_steps = 200;
+        return ExplicitSolver(m, es).Run();
+      },
+      t);
 }
 
 TEST(Fuzz, MutatedScenesAndFoamsRunOrAreRefused) {
