@@ -4,11 +4,8 @@
 // velocity therefore peaks at L/c + t_p/2 with the value 2 * 1.875 u0/t_p.
 // Both rows' errors come from the lumped chain's dispersion (its group velocity falls below c
 // only for wavelengths near the element length; the pulse is 20 elements long, and the
-// dispersion spreads it, lowering the peak by 1.0 % here): each row's estimate is 4/3 of its
-// change when the bar is run again with twice the elements (second order in the element
-// length; the peak velocity's error in fact falls 25 times, 1.0 % to 0.04 %, so the estimate
-// is on the safe side), plus, for the time, a tenth of an increment for the parabola through
-// the samples around the peak.
+// dispersion spreads it, lowering the peak by 1.0 % here); the bar is run again with twice the
+// elements for the estimates, which the code states at the rows.
 #include "verification/oracles/bar_wave.h"
 
 #include <algorithm>
@@ -74,19 +71,26 @@ std::vector<CheckRow> RunBarWave() {
   const Peak run = FarEndPeak(s, 1), fine = FarEndPeak(s, 2);
   const double expected_t = oracles::ArrivalTime(L, c) + push.amplitude.t_start + 0.5 * tp;
   const double expected_v = 2.0 * 1.875 * push.displacement / tp;
-  // Both errors come from the chain's dispersion, O((k h)^2) for the pulse's wavelengths: the
-  // estimate is 4/3 of the change when the elements are halved; plus, for the time, the
-  // sampling of the peak (a parabola through samples dt apart: a small fraction of dt, bounded
-  // by dt / 10 here).
-  const double dt = 0.9 * (L / chain.elements) / c;
-  const double est_t = 4.0 / 3.0 * std::abs(run.t - fine.t) / expected_t + 0.1 * dt / expected_t;
+  // Both errors come from the chain's dispersion. The arrival time is second order in the
+  // element length (its change from 200 to 400 elements is 3/4 of the 200-element error), so
+  // the row takes Richardson's (4 t_400 - t_200) / 3, whose estimate is that change over 12
+  // (the next order, a quarter of what is left) plus the parabola's resolution of the peak, a
+  // tenth of the fine run's increment. A factor 1.01 on E (c 0.5 % faster) moves it by 4.9e-3,
+  // against 2e-5 unmutated. The peak velocity does not fall at order 2 (1.0 % to 0.04 %): its
+  // estimate is 4/3 of its change, on the safe side.
+  const double dt_fine = 0.9 * (L / chain.elements / 2.0) / c;
+  const double t_extrapolated = (4.0 * fine.t - run.t) / 3.0;
+  const double est_t = std::abs(run.t - fine.t) / 12.0 / expected_t + 0.1 * dt_fine / expected_t;
   const double est_v = 4.0 / 3.0 * std::abs(run.v - fine.v) / expected_v + 1e-12;
   std::fprintf(stderr,
-               "  far end: peak at %.6g s (%.6g with twice the elements), %.6g m/s (%.6g)\n", run.t,
-               fine.t, run.v, fine.v);
+               "  far end: peak at %.6g s (%.6g with twice the elements, extrapolated %.6g), "
+               "%.6g m/s (%.6g)\n",
+               run.t, fine.t, t_extrapolated, run.v, fine.v);
   std::vector<CheckRow> rows;
-  rows.push_back(MakeEstimatedRow(name, "far-end velocity peak time [s]", expected_t, run.t, est_t,
-                                  run.wall + fine.wall));
+  rows.push_back(MakeEstimatedRow(name,
+                                  "far-end velocity peak time [s], 200 and 400 elements, "
+                                  "Richardson",
+                                  expected_t, t_extrapolated, est_t, run.wall + fine.wall));
   rows.push_back(MakeEstimatedRow(name, "far-end peak velocity [m/s] (free-end doubling)",
                                   expected_v, run.v, est_v, 0.0));
   return rows;
