@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "io/json.h"
@@ -62,11 +63,31 @@ CheckRow MakeEstimatedRow(const std::string& case_name, const std::string& quant
 
 CheckRow MakePrintedValueRow(const std::string& case_name, const std::string& quantity,
                              double printed, double got, double unit, double wall_s) {
-  const double estimate = 0.5 * unit / std::abs(printed) + 1e-12;
-  CheckRow r = MakeRow(case_name, quantity, printed, got, estimate, wall_s);
-  r.estimate = estimate;
-  r.pass = r.pass && std::isfinite(estimate) && unit > 0.0;
+  CheckRow r = MakeBoundedErrorRow(case_name, quantity, printed, got,
+                                   0.5 * unit / std::abs(printed) + 1e-12, wall_s);
+  r.pass = r.pass && unit > 0.0;
   return r;
+}
+
+CheckRow MakeBoundedErrorRow(const std::string& case_name, const std::string& quantity,
+                             double expected, double got, double bound, double wall_s,
+                             double scale) {
+  CheckRow r = MakeRow(case_name, quantity, expected, got, bound, wall_s, scale);
+  r.estimate = bound;
+  r.pass = r.pass && std::isfinite(bound) && bound > 0.0;
+  return r;
+}
+
+CheckRow MakeExactRow(const std::string& case_name, const std::string& quantity, double expected,
+                      double got, double wall_s) {
+  CheckRow r = MakeRow(case_name, quantity, expected, got, 0.0, wall_s, 1.0);
+  r.estimate = 0.0;
+  r.pass = r.pass && got == expected;
+  return r;
+}
+
+double RoundoffEstimate(double terms, double amplification) {
+  return terms * amplification * std::numeric_limits<double>::epsilon();
 }
 
 CheckRow MakeBoundRow(const std::string& case_name, const std::string& quantity, double expected,

@@ -66,6 +66,25 @@ CheckRow MakeEstimatedRow(const std::string& case_name, const std::string& quant
 CheckRow MakePrintedValueRow(const std::string& case_name, const std::string& quantity,
                              double printed, double got, double unit, double wall_s);
 
+// An oracle row whose error has a computed strict bound (one step's increment of a sampled
+// quantity, a solver's stopping tolerance, a printed value's rounding): the estimate is that
+// bound, relative as rel_error, and the tolerance equals it (no margin: the error cannot exceed
+// it). Fails when the bound is not finite or not positive.
+CheckRow MakeBoundedErrorRow(const std::string& case_name, const std::string& quantity,
+                             double expected, double got, double bound, double wall_s,
+                             double scale = 0.0);
+
+// An oracle row for an exact quantity (a count, a status): it must equal expected; estimate 0,
+// tolerance 0.
+CheckRow MakeExactRow(const std::string& case_name, const std::string& quantity, double expected,
+                      double got, double wall_s);
+
+// The round-off estimate of a relative quantity that is exactly zero in exact arithmetic and is
+// formed from `terms` rounded operations on numbers `amplification` times its own scale (a
+// difference of positions 100 times larger than the displacement, say): terms x amplification
+// x the double's epsilon.
+double RoundoffEstimate(double terms, double amplification = 1.0);
+
 // A bound row: as MakeRow, of kind kBound; basis says what it bounds.
 CheckRow MakeBoundRow(const std::string& case_name, const std::string& quantity, double expected,
                       double got, double tolerance, double wall_s, const std::string& basis,

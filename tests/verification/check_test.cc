@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace stitchsim {
@@ -116,6 +117,25 @@ TEST(Check, PrintedValueRowsAllowHalfTheLastDigit) {
   EXPECT_EQ(r.kind, RowKind::kOracle);
   EXPECT_FALSE(MakePrintedValueRow("c", "q", 503.24, 503.2451, 0.01, 0.0).pass);
   EXPECT_FALSE(MakePrintedValueRow("c", "q", 503.24, 503.24, 0.0, 0.0).pass);
+}
+
+// A strict bound is the estimate and the tolerance; an exact row allows no difference; the
+// round-off estimate is terms x amplification x epsilon.
+TEST(Check, BoundedErrorExactAndRoundoffRows) {
+  const CheckRow b = MakeBoundedErrorRow("c", "q", 2.0, 2.0 + 2e-3, 1e-3, 0.0);
+  EXPECT_TRUE(b.pass);
+  EXPECT_DOUBLE_EQ(b.estimate, 1e-3);
+  EXPECT_DOUBLE_EQ(b.tolerance, 1e-3);
+  EXPECT_FALSE(MakeBoundedErrorRow("c", "q", 2.0, 2.0 + 2.1e-3, 1e-3, 0.0).pass);
+  EXPECT_FALSE(MakeBoundedErrorRow("c", "q", 2.0, 2.0, 0.0, 0.0).pass);
+  EXPECT_FALSE(MakeBoundedErrorRow("c", "q", 2.0, 2.0, NAN, 0.0).pass);
+  const CheckRow e = MakeExactRow("c", "q", 7.0, 7.0, 0.0);
+  EXPECT_TRUE(e.pass);
+  EXPECT_EQ(e.estimate, 0.0);
+  EXPECT_EQ(e.kind, RowKind::kOracle);
+  EXPECT_FALSE(MakeExactRow("c", "q", 7.0, 7.0 + 1e-15, 0.0).pass);
+  EXPECT_FALSE(MakeExactRow("c", "q", 7.0, NAN, 0.0).pass);
+  EXPECT_DOUBLE_EQ(RoundoffEstimate(8.0, 10.0), 80.0 * std::numeric_limits<double>::epsilon());
 }
 
 }  // namespace

@@ -120,9 +120,18 @@ std::vector<CheckRow> RunCapstan() {
     rows.push_back(MakeEstimatedRow(name, "mu=0: T_high/T_low (uniform tension), N=120", 1.0,
                                     r.completed ? r.t_high / r.t_low : NAN, e60 / 4.0 + 1e-5,
                                     r.wall + r60.wall));
-    rows.push_back(MakeRow(name, "mu=0: stress vs Hooke E delta/L [MPa], N=120",
-                           1e-6 * hooke / (M_PI * d.fibre_radius * d.fibre_radius),
-                           1e-6 * r.t_low / (M_PI * d.fibre_radius * d.fibre_radius), 2e-3, 0.0));
+    // Hooke's law: short by the penalty penetration of the wrap (its path shortens by alpha
+    // times the penetration, which is second order in a / R: the contact force per element
+    // is T a / R over a penalty E A / a), so the estimate is the 60-element run's deviation
+    // over 4, plus the 1e-5 of the ratio row.
+    const double hooke60 = ea * r60.geometry.delta / r60.geometry.length;
+    const double h60 = std::abs(r60.t_low / hooke60 - 1.0);
+    std::fprintf(stderr, "  mu=0: |T_low / Hooke - 1| %.3g (120 elements), %.3g (60)\n",
+                 std::abs(r.t_low / hooke - 1.0), h60);
+    rows.push_back(MakeEstimatedRow(name, "mu=0: stress vs Hooke E delta/L [MPa], N=120",
+                                    1e-6 * hooke / (M_PI * d.fibre_radius * d.fibre_radius),
+                                    1e-6 * r.t_low / (M_PI * d.fibre_radius * d.fibre_radius),
+                                    h60 / 4.0 + 1e-5, 0.0));
   }
   for (double mu : {0.1, 0.3, 0.5}) {
     const DieSetup coarse = Setup(mu, 1), middle = Setup(mu, 2), fine = Setup(mu, 4);

@@ -110,10 +110,10 @@ std::vector<CheckRow> RunEnergyBalance() {
   const double e = run.worst_abs / run.peak_kinetic, e_half = half.worst_abs / half.peak_kinetic;
   std::fprintf(stderr, "  string: balance / peak KE %.3g, at half the increment %.3g\n", e, e_half);
   std::vector<CheckRow> rows;
-  rows.push_back(
-      MakeRow(name, "steps run (status must be step-limit)", 100000.0,
-              run.r.status == RunStatus::kStepLimit ? static_cast<double>(run.r.steps + 1) : -1.0,
-              0.0, run.wall));
+  rows.push_back(MakeExactRow(
+      name, "steps run (status must be step-limit)", 100000.0,
+      run.r.status == RunStatus::kStepLimit ? static_cast<double>(run.r.steps + 1) : -1.0,
+      run.wall));
   rows.push_back(MakeCriterionRow(name, "max |balance error| / largest energy, 1e5 steps",
                                   run.r.max_relative_error, 1e-6,
                                   "the project's ledger specification: 1e-6", 0.0));

@@ -26,9 +26,11 @@
 //      1e-12. Rows: reaction over pi h^2 against the oracle with the top's m a (measured 9.2e-9,
 //      9.0e-9), and the element's -sigma_zz against the oracle, tolerance 3 x the estimate
 //      (2.6e-8; the project's specification asks 0.5 %); the largest |u_r| of the outer nodes
-//      over |u_z| of the top (plastic Poisson's ratio 0), tolerance 1e-12 (zero in exact
-//      arithmetic: rounding accumulated over the run's 10,600 steps is at most 10,600 u =
-//      1.2e-12; measured 1e-15).
+//      over |u_z| of the top (plastic Poisson's ratio 0): zero in exact arithmetic, so
+//      round-off, which does not accumulate over the run's 10,600 steps (the element's
+//      stiffness pulls u_r back: u_r / h is the radial force's rounding over E A / h, sigma / E
+//      < 1 times epsilon per rounded term); estimate 8 epsilon, the 4 nodes' 2 terms (measured
+//      3-4 epsilon).
 //    - With the default bulk viscosity (b1 = 0.06, b2 = 1.2), T = 20 ms: the bulk viscosity is a
 //      pressure q = rho L_b b1 c_d eps_v' added to the force only, so it enters the reaction
 //      and, as a lateral pressure, pushes the outer nodes out; q / sigma_c ~ rho h b1 c_d
@@ -271,7 +273,8 @@ void UniaxialRows(const FoamData& f, std::vector<CheckRow>& rows) {
                                   estimate_element, 0.0, 1.0));
   std::snprintf(q, sizeof q, "%s 1 elem: max |u_r outer| / |u_z top| (plastic Poisson 0)",
                 f.label.c_str());
-  rows.push_back(MakeRow(kName, q, 0.0, a.completed ? a.worst_radial : NAN, 1e-12, 0.0, 1.0));
+  rows.push_back(MakeEstimatedRow(kName, q, 0.0, a.completed ? a.worst_radial : NAN,
+                                  RoundoffEstimate(8.0), 0.0, 1.0));
   // The Eq. 6.3 lag at e = 0.8: how far the table's own uniaxial response (the oracle) lies
   // below the law it was built from, against the run's. The run's s at e = 0.8 (the end of the
   // smooth step, where the top's acceleration is 0) meets the oracle as the element does, so the

@@ -30,23 +30,26 @@
 //    and the position error's constant e N^2 at N = 40 against the midpoint rule's
 //    (h^2 / 24) max |p''(s) - p''(0)| (within a factor 2: the ends' closure adds a term of the
 //    same order that the estimate leaves out; measured 0.141 against 0.106); Richardson's
-//    extrapolation (4 H_40 - H_20) / 3, whose O(h^4) remainder must be below 1e-2 of the N = 40
-//    error (its leading term is (h / L)^2 = 1/1600 of it, times the extrapolation weight 4 and
-//    a margin of 4). Then the explicit solver on the same Model (mass-proportional damping
-//    20 / s, run to rest over 5 s): its H against the catenary with KINSOL's measured
-//    discretisation error as the estimate (the two solve the same discrete equations), and its
-//    H and nodes against KINSOL's, estimate the run's change over its last quarter plus
-//    KINSOL's residual (1e-10); they agree to 1e-14.
+//    extrapolation (4 H_40 - H_20) / 3, whose O(h^4) remainder is estimated as its change from
+//    (4 H_20 - H_10) / 3 over 15 (measured 1.14e-7 against 1.17e-7). Then the explicit solver on
+//    the same Model (mass-proportional damping 20 / s, run to rest over 5 s): its H against the
+//    catenary with KINSOL's measured discretisation error as the estimate (the two solve the same
+//    discrete equations), and its H and nodes against KINSOL's, estimate the run's change over its
+//    last quarter plus KINSOL's residual (1e-10); they agree to 1e-14.
 // 3. Frictionless die benchmark (the capstan case's mu = 0 run: 120 elements of 0.1675 mm,
 //    segment contact, penalty k_n = E A / L0, pulled by 0.1 % of the length with a smooth step):
 //    the same Model (same RigidContact contributor) solved by KINSOL at the end of the pull
 //    (10 load steps along the smooth step; the Jacobian by KINSOL's banded difference quotient,
 //    as contact has no analytic tangent). At v = 0 and mu = 0 the contact force is a function
 //    of the displacement alone (no damping, no friction state), so the static problem is
-//    well posed. Rows: KINSOL's T_low against Hooke's law (2e-3: the penalty penetration
-//    shrinks the wrap by 1.6e-3 of the pull, see cases/capstan.cc); 5 against 20 load steps
-//    (1e-8: a frictionless elastic problem has no path dependence, only the Newton tolerance
-//    separates them); T_high / T_low = 1 (2e-4, as the explicit case). Then the explicit run at
+//    well posed. Rows: KINSOL's T_low against Hooke's law (the penalty penetration shrinks the
+//    wrap by 1.6e-3 of the pull, see cases/capstan.cc; second order in the element length:
+//    estimate the 60-element solution's deviation over 4, measured 6.1e-3 -> 1.6e-3); 5
+//    against 20 load steps (a frictionless elastic problem has no path dependence, only the
+//    Newton tolerance separates them: a strict bound, the nodes' count times the two
+//    solutions' max |r_i| over T_low); T_high / T_low = 1, a bound of 2e-4: the static
+//    deviation, 1.1e-5 at 60 elements and 1.9e-5 at 120, does not fall with the mesh (not
+//    derived). Then the explicit run at
 //    pull times 0.0025, 0.005 and 0.01 s (the scene's default) against KINSOL: T_low,
 //    tolerance 3 x an estimate of the explicit run's quasi-static error from the explicit runs
 //    alone (inertia falls as 1 / T^2, the contact damping as 1 / T: e(T) = C T^-p with p >= 1
@@ -139,9 +142,9 @@ void StringRows(std::vector<CheckRow>* rows) {
     rows->push_back(MakeEstimatedRow(kName, "string: support reaction y [N]" + tag,
                                      0.5 * setup.load, Reaction(model, r, "yarn.start.y"),
                                      residual / (0.5 * setup.load) + 1e-13, 0.0));
-    rows->push_back(MakeEstimatedRow(
-        kName, "string: support reaction x = N a / l [N]" + tag, -n_loaded * a / l_loaded,
-        Reaction(model, r, "yarn.start.x"), residual / n_loaded + 2.0 * est_u, 0.0));
+    rows->push_back(MakeEstimatedRow(kName, "string: support reaction x = N a / l [N]" + tag,
+                                     -n_loaded * a / l_loaded, Reaction(model, r, "yarn.start.x"),
+                                     residual / n_loaded + 2.0 * est_u, 0.0));
   }
 }
 
@@ -333,28 +336,37 @@ void CatenaryRows(std::vector<CheckRow>* rows) {
         MakeEstimatedRow(kName, "catenary, explicit: max node distance from KINSOL's / L0" + tag,
                          0.0, c.p_twin, c.settling + 1e-10, 0.0, 1.0));
   }
+  // Richardson's extrapolation removes the h^2 term; what is left is fourth order, so the
+  // estimate is the change from the extrapolation one mesh coarser, over 15.
   const double richardson = (4.0 * res[3].H - res[2].H) / 3.0;
-  rows->push_back(MakeRow(kName, "catenary: Richardson H (N=20,40) [N]", res[3].H_oracle,
-                          richardson, 1e-2 * res[3].h_error, 0.0));
+  const double richardson_coarse = (4.0 * res[2].H - res[1].H) / 3.0;
+  std::fprintf(stderr, "  catenary: Richardson H error %.3g (N=20,40), %.3g (N=10,20)\n",
+               std::abs(richardson / res[3].H_oracle - 1.0),
+               std::abs(richardson_coarse / res[3].H_oracle - 1.0));
+  rows->push_back(MakeEstimatedRow(kName, "catenary: Richardson H (N=20,40) [N]", res[3].H_oracle,
+                                   richardson,
+                                   std::abs(richardson / richardson_coarse - 1.0) / 15.0, 0.0));
 }
 
 struct DieTensions {
   double t_low = 0.0, t_high = 0.0;  // first and last element [N]
+  double residual = 0.0;             // KINSOL's max |r_i| at the solution [N]
+  int nodes = 0;
   double wall = 0.0;
   std::string stats;
 };
 
-DieSetup FrictionlessDie(double pull_time) {
+DieSetup FrictionlessDie(double pull_time, int elements = 120) {
   DieSetup d;  // the capstan case's frictionless run: 120 elements of 0.1675 mm
   d.mu = 0.0;
-  d.elements = 120;
-  d.element_length = 0.67e-3 / 4;
+  d.elements = elements;
+  d.element_length = 0.67e-3 / 4 * 120 / elements;
   d.pull_time = pull_time;
   return d;
 }
 
-DieTensions ImplicitDie(int load_steps) {
-  const DieSetup d = FrictionlessDie(0.01);
+DieTensions ImplicitDie(int load_steps, int elements = 120) {
+  const DieSetup d = FrictionlessDie(0.01, elements);
   DieGeometry g;
   Model m = BuildModel(DieScene(d, &g));
   StaticSettings settings;
@@ -363,7 +375,14 @@ DieTensions ImplicitDie(int load_steps) {
   settings.jacobian = StaticSettings::Jacobian::kBandDifference;  // contact has no analytic J
   const StaticResult r = SolveStatic(m, settings);
   const std::vector<double> N = m.trusses[0].AxialForces(m.nodes);
-  return {N.front(), N.back(), r.wall_seconds, Stats(r)};
+  DieTensions out;
+  out.t_low = N.front();
+  out.t_high = N.back();
+  out.residual = r.residual;
+  out.nodes = static_cast<int>(m.nodes.size());
+  out.wall = r.wall_seconds;
+  out.stats = Stats(r);
+  return out;
 }
 
 DieTensions ExplicitDie(double pull_time) {
@@ -391,22 +410,46 @@ DieTensions ExplicitDie(double pull_time) {
 void DieRows(std::vector<CheckRow>* rows) {
   const DieTensions imp = ImplicitDie(10);
   const DieTensions imp5 = ImplicitDie(5), imp20 = ImplicitDie(20);
+  const DieTensions imp60 = ImplicitDie(10, 60);  // the mesh twice as coarse
   const DieSetup d = FrictionlessDie(0.01);
-  DieGeometry g;
+  DieGeometry g, g60;
   DieScene(d, &g);
+  DieScene(FrictionlessDie(0.01, 60), &g60);
   const double ea = 3e9 * M_PI * d.fibre_radius * d.fibre_radius;
-  rows->push_back(MakeRow(kName, "die mu=0: KINSOL T_low vs Hooke E A delta/L [N]" + imp.stats,
-                          ea * g.delta / g.length, imp.t_low, 2e-3, imp.wall));
-  rows->push_back(MakeRow(kName, "die mu=0: KINSOL T_low, 5 vs 20 load steps [N]", imp20.t_low,
-                          imp5.t_low, 1e-8, imp5.wall + imp20.wall));
+  const double hooke = ea * g.delta / g.length, hooke60 = ea * g60.delta / g60.length;
+  // KINSOL's own error: both solutions meet max |r_i| <= 1e-10 force_scale; the tension of the
+  // first element balances the residuals of the nodes beyond it, so the difference is at most
+  // the nodes' count times the two residuals (a strict bound), plus the tensions' round-off.
+  const double kinsol_bound =
+      imp5.nodes * (imp5.residual + imp20.residual) / imp20.t_low + RoundoffEstimate(16.0);
+  const double kinsol = std::abs(imp5.t_low / imp20.t_low - 1.0);
+  // The static answer differs from Hooke's law by the penalty penetration (see the capstan
+  // case), second order in the element length: the estimate is the 60-element solution's
+  // deviation over 4, plus KINSOL's own error. Its deviation from a uniform tension does not
+  // fall with the element length (printed): a bound.
+  const double e60_hooke = std::abs(imp60.t_low / hooke60 - 1.0);
+  const double e60_ratio = std::abs(imp60.t_high / imp60.t_low - 1.0);
+  std::fprintf(stderr,
+               "  die mu=0 KINSOL: |T_low/Hooke - 1| %.3g (120), %.3g (60); |T_high/T_low - 1| "
+               "%.3g (120), %.3g (60); 5 vs 20 load steps %.3g (bound %.3g)\n",
+               std::abs(imp.t_low / hooke - 1.0), e60_hooke, std::abs(imp.t_high / imp.t_low - 1.0),
+               e60_ratio, kinsol, kinsol_bound);
   rows->push_back(
-      MakeRow(kName, "die mu=0: KINSOL T_high/T_low", 1.0, imp.t_high / imp.t_low, 2e-4, 0.0));
+      MakeEstimatedRow(kName, "die mu=0: KINSOL T_low vs Hooke E A delta/L [N]" + imp.stats, hooke,
+                       imp.t_low, e60_hooke / 4.0 + kinsol_bound, imp.wall + imp60.wall));
+  rows->push_back(MakeBoundedErrorRow(kName, "die mu=0: KINSOL T_low, 5 vs 20 load steps [N]",
+                                      imp20.t_low, imp5.t_low, kinsol_bound,
+                                      imp5.wall + imp20.wall));
+  rows->push_back(MakeBoundRow(kName, "die mu=0: KINSOL T_high/T_low", 1.0, imp.t_high / imp.t_low,
+                               2e-4, 0.0,
+                               "a static deviation from a uniform tension that does not fall with "
+                               "the element length (1.1e-5 at 60 elements, 1.9e-5 at 120): not "
+                               "derived"));
   // The explicit runs' quasi-static error falls at least as 1 / T (inertia as 1 / T^2, the
   // contact damping as 1 / T): e(T) = C T^-p with p >= 1 gives e(T) = |x(T/2) - x(T)| /
   // (2^p - 1) <= |x(T/2) - x(T)|, the estimate, from the explicit runs alone; KINSOL's own error
   // is the change from 5 to 20 load steps (the Newton tolerance). The first run (0.00125 s) only
   // serves the estimate of the second.
-  const double kinsol = std::abs(imp5.t_low / imp20.t_low - 1.0);
   const double pull_times[4] = {0.00125, 0.0025, 0.005, 0.01};
   DieTensions exp[4];
   double diff[3];
