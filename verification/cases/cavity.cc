@@ -55,6 +55,10 @@
 //    tip at n = 8: 1.0097 against 1.0130 at n = 4 (3..8 mm, density x 2). (A density x 160 at
 //    48 mm, the same inertia as x 10 at 12 mm by the radial speed v tan(theta), lowered its
 //    pressure by 0.8 %: KE/IE says little about this error, the runs at two densities do.)
+// Each oracle row's tolerance is a sum of bounds, each the bound of one error (the mesh's by
+// the change from the coarser mesh, the quasi-static one by the change at half the speed or
+// twice the density, the oracle's own, the bracket's width), stated as the row's estimate with
+// no margin (MakeBoundedErrorRow).
 // A factor 1.05 on the solver's sigma_c (the oracle's unchanged) fails the four oracle rows
 // (4.9, 4.8, 6.3, 5.4 % against tolerances of 0.07 to 2.1 %).
 // THE CONTACT PENALTY: the foam at the wall is crushed radially about 30 times (lambda_r = 0.03
@@ -290,10 +294,11 @@ std::vector<CheckRow> RunCavity() {
   const double qs_w = std::abs(slow.work - st[1].work) / w0;
   const double tol_p = std::abs(st[2].pressure - st[1].pressure) / p0 + qs_p + 5e-4;
   const double tol_w = std::abs(st[2].work - st[1].work) / w0 + qs_w + 1e-4;
-  rows.push_back(MakeRow(kName, "strip n=20: wall pressure p(R) [sigma_c0] vs oracle", p0 / sc0,
-                         st[2].pressure / sc0, tol_p, strip_wall + oracle_wall));
-  rows.push_back(
-      MakeRow(kName, "strip n=20: work per length W(R) [N] vs oracle", w0, st[2].work, tol_w, 0.0));
+  rows.push_back(MakeBoundedErrorRow(kName, "strip n=20: wall pressure p(R) [sigma_c0] vs oracle",
+                                     p0 / sc0, st[2].pressure / sc0, tol_p,
+                                     strip_wall + oracle_wall));
+  rows.push_back(MakeBoundedErrorRow(kName, "strip n=20: work per length W(R) [N] vs oracle", w0,
+                                     st[2].work, tol_w, 0.0));
   const double strip_order = std::log2((st[0].work - st[1].work) / (st[1].work - st[2].work));
   rows.push_back(MakeAtLeastRow(kName, "strip: observed order of W, n = 5, 10, 20 (bilinear: 2)",
                                 1.5, strip_order, 0.0, RowKind::kBound,
@@ -344,8 +349,8 @@ std::vector<CheckRow> RunCavity() {
                "plane strain W0 %.5f N, p %.6f sigma_c0\n",
                w1, p1 / sc0, w0, p0 / sc0);
   const double tol_cone = (w1 - w0) / w0 + std::abs(c6.crushing - c4.crushing) / w0;
-  rows.push_back(MakeRow(kName, "cone n=6: crushing part, tip inside [N] vs slice W(R)", w0,
-                         c6.crushing, tol_cone, c4.wall + c6.wall));
+  rows.push_back(MakeBoundedErrorRow(kName, "cone n=6: crushing part, tip inside [N] vs slice W(R)",
+                                     w0, c6.crushing, tol_cone, c4.wall + c6.wall));
   rows.push_back(MakeInfoRow(kName, "cone n=6: body pressure [sigma_c0] vs slice p(R)", p0 / sc0,
                              c6.body_pressure / sc0, 0.0));
 
@@ -394,12 +399,11 @@ std::vector<CheckRow> RunCavity() {
                "density x %.0f: %.5f sigma_c0\n",
                two_term / sc0, one_term / sc0, order, f12.body_pressure / sc0,
                needle_scene::kMassScaling, l12.body_pressure / sc0);
-  rows.push_back(MakeRow(kName,
-                         "slender cones 7.1/3.6/1.8 deg: body pressure at the slender limit "
-                         "[sigma_c0] vs slice p(R)",
-                         p0 / sc0, two_term / sc0,
-                         (1.25 * std::abs(two_term - one_term) + mesh + inertia) / p0 + 5e-4,
-                         slender_wall));
+  rows.push_back(MakeBoundedErrorRow(
+      kName,
+      "slender cones 7.1/3.6/1.8 deg: body pressure at the slender limit [sigma_c0] vs slice p(R)",
+      p0 / sc0, two_term / sc0, (1.25 * std::abs(two_term - one_term) + mesh + inertia) / p0 + 5e-4,
+      slender_wall));
   if (CaseOutputWanted()) {
     std::string text = "depth_mm,body_pressure_n4_mpa,body_pressure_n6_mpa\n";
     char line[128];

@@ -30,21 +30,23 @@
 //
 // ROWS and their tolerances.
 //  1. IDA's books: the reaction's displacement average over the plateau against dE_W/dd over
-//     the same accepted steps, tolerance 1e-9 (as the needle case's row (c): the contact books
-//     E_W as the trapezoid of that force over the committed steps, and IDA commits the contact
-//     once per accepted step; measured 4e-16).
+//     the same accepted steps (as the needle case's row (c): the contact books E_W as the
+//     trapezoid of that force over the committed steps, and IDA commits the contact once per
+//     accepted step), estimate the same round-off as there (needle_scene::ReactionRoundOff).
 //  2. Before the first deletion, at d = 0.2 mm (NaN if any run has deleted by then): the work
 //     less the speed-dependent energies, E_W - E_KE - E_VD (E_VD: bulk viscosity and contact
 //     damping), explicit against IDA, which is what the crushing, friction, hourglass and contact
-//     springs hold. Tolerance 3e-3, the needle case's ledger closure (its row (b)); IDA's own
-//     uncertainty here is 7e-4 (E_W(0.2 mm) moved by 7.2e-4 from atol 1e-8 to 3e-9 m and by
-//     2.5e-4 from 0.05 to 0.025 m/s). Measured 3.5e-4 (2.5 m/s) and 9.6e-5 (1.25 m/s). At the
-//     case's 5 m/s it is 2.8e-3 and reported only: there the impact's inertia moves the crushing
-//     path itself (the contact starts at full speed; rho c v = 0.63 MPa, 40 % of the crush
-//     stress; E_I(0.2 mm) is 0.6 % below IDA's), and the difference falls 8-fold to 2.5 m/s
-//     (asserted to shrink; from 2.5 to 1.25 m/s both are below IDA's 7e-4: not asserted). The raw
-//     |E_W explicit / IDA - 1| (4.1e-2, 1.1e-2, 6.2e-3: the explicit's KE + E_VD, 3.7e-2,
-//     1.1e-2, 6.3e-3 of E_W, is nearly all of it) is asserted to shrink at each halving.
+//     springs hold. Estimate: IDA's own uncertainty here, 7.2e-4 (E_W(0.2 mm) moved by 7.2e-4
+//     from atol 1e-8 to 3e-9 m and by 2.5e-4 from 0.05 to 0.025 m/s; measured once, a constant
+//     of the case), plus the explicit run's quasi-static error, which falls at least as v: at
+//     most D = |x(2.5) - x(1.25)| at 1.25 m/s and 2 D at 2.5 m/s. Measured 3.5e-4 (2.5 m/s)
+//     and 9.6e-5 (1.25 m/s). At the case's 5 m/s it is 2.8e-3 and reported only: there the impact's
+//     inertia moves the crushing path itself (the contact starts at full speed; rho c v = 0.63 MPa,
+//     40 % of the crush stress; E_I(0.2 mm) is 0.6 % below IDA's), and the difference falls 8-fold
+//     to 2.5 m/s (asserted to shrink; from 2.5 to 1.25 m/s both are below IDA's 7e-4: not
+//     asserted). The raw |E_W explicit / IDA - 1| (4.1e-2, 1.1e-2, 6.2e-3: the explicit's KE +
+//     E_VD, 3.7e-2, 1.1e-2, 6.3e-3 of E_W, is nearly all of it) is asserted to shrink at each
+//     halving.
 //  3. The plateau d = 1..3 mm (the needle case's 1..4 mm, cut at this twin's end): the
 //     energy-derived force F_W = dE_W/dd and its crushing part dE_I/dd, explicit against IDA.
 //     The saw-tooth: each deletion releases a layer, and the rates over 0.5 mm windows scatter
@@ -54,7 +56,8 @@
 //     windows, by up to sd / sqrt 4: 3.3 % and 4.6 %, computed from IDA's run at every run of the
 //     case. Rows: F_W at 5 m/s with the tolerance that plus the difference of the two runs' rate
 //     terms (dE_VD + dE_KE)/dd over F_W (0.54 N explicit, 0.22 N IDA: 2.6 %); at every speed
-//     F_W less its rate terms, and the crushing part, each with the saw-tooth tolerance.
+//     F_W less its rate terms, and the crushing part, each with the saw-tooth tolerance (these
+//     are sums of upper estimates, the row's estimate with no margin: MakeBoundedErrorRow).
 //     Measured F_W +2.9 %, +1.05 %, +0.51 %; F_W less rate terms +0.30 %, -0.65 %, -0.90 %;
 //     crushing +0.82 %, +1.06 %, +0.46 %. |F_W explicit / IDA - 1| is asserted to shrink at each
 //     halving (ratios 2.8 and 2.1). IDA's own plateau F_W: 12.186 N; 12.203 at 0.025 m/s, 12.197
@@ -116,6 +119,9 @@ constexpr double kIdaSpeed = 0.05;
 constexpr double kExplicitSpeeds[3] = {5.0, 2.5, 1.25};
 constexpr double kD1 = 0.2e-3;   // before the first deletion in every run [m]
 constexpr double kAtolU = 1e-8;  // IDA's displacement tolerance [m] (see the header)
+// IDA's own uncertainty of E_W - E_KE - E_VD at kD1 (relative): E_W(0.2 mm) moved by 7.2e-4 from
+// atol 1e-8 to 3e-9 m (measured once; see the header).
+constexpr double kIdaEnergyUncertainty = 7.2e-4;
 constexpr double kA = 1.0e-3, kB = 3.0e-3;
 constexpr double kWindow = 0.5e-3, kStep = 0.05e-3;
 
@@ -323,12 +329,14 @@ std::vector<CheckRow> RunImplicitNeedle() {
                 "s, explicit %.3g s)%s",
                 who.c_str(), kIdaSpeed, kA * 1e3, kB * 1e3, ida.wall, exp[0].wall,
                 ida.stats.c_str());
-  rows.push_back(MakeRow(kName, q, work_rate, reaction, 1e-9, ida.wall));
+  rows.push_back(MakeEstimatedRow(kName, q, work_rate, reaction,
+                                  ns::ReactionRoundOff(ida.s, kA, kB), ida.wall));
 
   // 2. Before the first deletion: the work up to d1 less the rate-dependent energies.
   const double w_ida = WorkAt(ida, kD1);
   const double qs_ida = w_ida - RateEnergyAt(ida, kD1);
-  double diff_w[3], diff_qs[3];
+  double diff_w[3], diff_qs[3], qs_exp[3];
+  for (int k = 0; k < 3; ++k) qs_exp[k] = WorkAt(exp[k], kD1) - RateEnergyAt(exp[k], kD1);
   for (int k = 0; k < 3; ++k) {
     const double w = WorkAt(exp[k], kD1);
     const double qs = w - RateEnergyAt(exp[k], kD1);
@@ -346,8 +354,14 @@ std::vector<CheckRow> RunImplicitNeedle() {
                   "[J]%s%s",
                   who.c_str(), name[k], kD1 * 1e3, k == 0 ? " (inertia: not asserted)" : "",
                   exp[k].stats.c_str());
+    // The estimate: IDA's own uncertainty here (kIdaEnergyUncertainty, measured: see the
+    // header) plus the explicit run's quasi-static error. That falls at least as v, so with
+    // D = |x(2.5 m/s) - x(1.25 m/s)| it is at most D at 1.25 m/s and at most 2 D at 2.5 m/s.
+    const double change = std::abs(qs_exp[1] - qs_exp[2]) / qs_ida;
     rows.push_back(k == 0 ? MakeInfoRow(kName, q, qs_ida, qs, exp[k].wall)
-                          : MakeRow(kName, q, qs_ida, qs, 3e-3, exp[k].wall));
+                          : MakeEstimatedRow(kName, q, qs_ida, qs,
+                                             kIdaEnergyUncertainty + (k == 1 ? 2.0 : 1.0) * change,
+                                             exp[k].wall));
   }
   for (int k = 0; k + 1 < 3; ++k) {
     std::snprintf(q, sizeof q,
@@ -395,17 +409,18 @@ std::vector<CheckRow> RunImplicitNeedle() {
                     "rate terms %.2g + saw-tooth %.2g)",
                     who.c_str(), name[k], kA * 1e3, kB * 1e3,
                     std::abs(p.rate_terms - pi.rate_terms) / pi.fw, s_fw);
-      rows.push_back(MakeRow(kName, q, pi.fw, p.fw,
-                             std::abs(p.rate_terms - pi.rate_terms) / pi.fw + s_fw, 0.0));
+      rows.push_back(MakeBoundedErrorRow(
+          kName, q, pi.fw, p.fw, std::abs(p.rate_terms - pi.rate_terms) / pi.fw + s_fw, 0.0));
     }
     std::snprintf(q, sizeof q,
                   "%s: %s vs IDA: F_W - (dE_VD + dE_KE)/dd, d=%.1f..%.1f mm [N] (tol: saw-tooth)",
                   who.c_str(), name[k], kA * 1e3, kB * 1e3);
-    rows.push_back(MakeRow(kName, q, pi.fw - pi.rate_terms, p.fw - p.rate_terms, s_fw, 0.0));
+    rows.push_back(
+        MakeBoundedErrorRow(kName, q, pi.fw - pi.rate_terms, p.fw - p.rate_terms, s_fw, 0.0));
     std::snprintf(q, sizeof q,
                   "%s: %s vs IDA: crushing part dE_I/dd, d=%.1f..%.1f mm [N] (tol: saw-tooth)",
                   who.c_str(), name[k], kA * 1e3, kB * 1e3);
-    rows.push_back(MakeRow(kName, q, pi.crush, p.crush, s_crush, 0.0));
+    rows.push_back(MakeBoundedErrorRow(kName, q, pi.crush, p.crush, s_crush, 0.0));
   }
   for (int k = 0; k + 1 < 3; ++k) {
     std::snprintf(

@@ -55,10 +55,11 @@
 //  (b) The energy split (Eq. 6.7, Figure 6.25): F_W = dE_W/dy, friction dE_FD/dy, crushing
 //      dE_I/dy, and the kinetic, viscous, artificial and contact rates. Row: the largest
 //      |F_W - their sum| / mean F_W over the windows, and |balance error| / largest energy at the
-//      end; tolerance 3e-3 for both: the difference is the balance error's rate, and what the
-//      ledger cannot hold is the removal of elements still under stress (README: deletion at
-//      D = 1 closes to ~0.3 % of the eroded energy), with eroded <= E_I <= E_W (eroded / E_I =
-//      0.82 blunt, 0.87 cone). Measured 8e-4 and 5e-4 (blunt), 6e-5 and 5e-5 (cone).
+//      end; bounds of 3e-3 for both: the difference is the balance error's rate, and what the
+//      ledger cannot hold is the removal of elements still under stress (deletion at D = 1
+//      closes to about 0.3 % of the eroded energy, measured, not derived), with eroded <= E_I
+//      <= E_W (eroded / E_I = 0.82 blunt, 0.87 cone). Measured 8e-4 and 5e-4 (blunt), 6e-5 and
+//      5e-5 (cone).
 //  (c) The reaction (the contact's force on the needle, y) against the energy-derived force:
 //      its displacement average over the plateau (trapezoidal, step by step) against dE_W/dy
 //      over the same steps: the contact books E_W as the trapezoid of exactly that force over
@@ -68,13 +69,14 @@
 //      1.4e-13; measured 3.0e-15 and 9.7e-15).
 //  (d) Quasi-static: KE / IE over the second half, below the thesis's 5 % (measured 2.8 %, 2.2 %).
 //  (e) Cone only: the crushing part is constant while the whole tip is inside (Section 6.3.2):
-//      dE_I / dd over the two halves of the window, |difference| / mean; tolerance 2 %: the oracle
+//      dE_I / dd over the two halves of the window, |difference| / mean; a bound of 2 %: the oracle
 //      predicts 0 (a steady, self-similar crushing zone; the hardening does not enter, every
 //      slice being crushed along the same path); the mesh: crushing advances layer by layer
 //      (0.2-0.24 mm) and the rate over 0.5 mm windows varies by +-2 % about its mean (measured),
 //      which a half of 1.25 mm averages further; the elements grow by 11 % between the halves'
 //      centres and a 1.5 x finer mesh (45 x 75) moves the crushing part by 0.5 % (8.17 -> 8.13 N),
-//      so <= 0.2 %. Measured 0.53 % (8.146 and 8.190 N).
+//      so <= 0.2 %; the scatter is not an error estimate, so the row is a bound. Measured 0.53 %
+//      (8.146 and 8.190 N).
 // REPORTED, NOT ASSERTED: the blunt crushing part against Eq. 6.5, sigma_c pi r^2. The band the
 // hardening table allows is sigma_c0 = 1.600 MPa (the virgin foam, where crushing starts; the
 // plateau rises 0.1 % by eps_vol_pl = 0.3) to sigma_c(eps_D = 1.1) = 1.738 MPa (the most compacted
@@ -297,24 +299,6 @@ Plateau Analyse(const std::vector<Sample>& s, double a, double b) {
   return p;
 }
 
-// The round-off of the reaction's average against dE_W/dy over [a, b]: the trapezoid sum over
-// the window's steps, and the ledger's E_W, a sum over every step since t = 0 whose difference
-// over the window loses W(b) / (W(b) - W(a)); rounding errors that do not correlate add up as
-// sqrt(n) u (Higham's rule of thumb; n u is the worst case).
-double ReactionRoundOff(const std::vector<Sample>& s, double a, double b) {
-  double n_window = 0.0, wa = 0.0, wb = 0.0, n_total = 0.0;
-  for (const Sample& x : s) {
-    if (x.d > b) break;
-    n_total += 1.0;
-    if (x.d < a) continue;
-    if (n_window == 0.0) wa = x.W;
-    wb = x.W;
-    n_window += 1.0;
-  }
-  const double u = 0.5 * DBL_EPSILON;
-  return u * (std::sqrt(n_window) + std::sqrt(n_total) * std::abs(wb) / std::abs(wb - wa));
-}
-
 // dE_W/dy over [d0, d1] from the ledger, the interval the reaction's integral covers.
 double WorkRate(const std::vector<Sample>& s, double a, double b) {
   double d0 = b, d1 = a, w0 = 0.0, w1 = 0.0;
@@ -402,14 +386,21 @@ void CommonRows(const std::string& who, const NeedleRun& r, const Plateau& p, do
                                   coulomb_estimate, wall, 1.0));
   std::snprintf(q, sizeof q, "%s: max |F_W - sum of ledger rates| / F_W, %.1f mm windows",
                 who.c_str(), kWindow * 1e3);
-  rows.push_back(MakeRow(kName, q, 0.0, ok ? p.split_error : NAN, 3e-3, 0.0, 1.0));
+  // The ledger's closure in a scene with contact and deletion has no derived estimate (the
+  // energy_balance case derives it for an elastic string): bounds.
+  rows.push_back(MakeBoundRow(kName, q, 0.0, ok ? p.split_error : NAN, 3e-3, 0.0,
+                              "the ledger's rates against the needle's work rate with contact "
+                              "and deletion: no derived estimate",
+                              1.0));
   std::snprintf(q, sizeof q, "%s: |balance error| / largest energy at the end", who.c_str());
-  rows.push_back(
-      MakeRow(kName, q, 0.0, ok ? r.result.ledger.relative_error() : NAN, 3e-3, 0.0, 1.0));
+  rows.push_back(MakeBoundRow(kName, q, 0.0, ok ? r.result.ledger.relative_error() : NAN, 3e-3, 0.0,
+                              "the ledger's balance with contact and deletion: no derived "
+                              "estimate",
+                              1.0));
   std::snprintf(q, sizeof q, "%s: mean reaction vs dE_W/dy, d=%.1f..%.1f mm [N]", who.c_str(),
                 a * 1e3, b * 1e3);
   rows.push_back(MakeEstimatedRow(kName, q, WorkRate(r.s, a, b), ok ? p.reaction_mean : NAN,
-                                  ReactionRoundOff(r.s, a, b), 0.0));
+                                  needle_scene::ReactionRoundOff(r.s, a, b), 0.0));
   std::snprintf(q, sizeof q, "%s: KE/IE over the second half (thesis: 5 %%)", who.c_str());
   rows.push_back(MakeCriterionRow(kName, q, ok ? r.result.kinetic_over_internal_late : NAN, 0.05,
                                   "thesis Section 6.3: KE/IE below 5 % (quasi-static)", 0.0));
@@ -488,8 +479,12 @@ std::vector<CheckRow> RunNeedle() {
                "  cone: crushing part %.4f N (d=%.2f..%.3f mm) and %.4f N (%.3f..%.2f mm); "
                "Section 6.3.2 with sigma_c0: %.3f N\n",
                h1, ca * 1e3, cm * 1e3, h2, cm * 1e3, cb * 1e3, sharp.Crushing(cm));
-  rows.push_back(MakeRow(kName, "cone: crushing part, tip inside: |2nd half - 1st half| / mean",
-                         0.0, std::abs(h2 - h1) / (0.5 * (h1 + h2)), 0.02, cr.wall, 1.0));
+  rows.push_back(MakeBoundRow(kName,
+                              "cone: crushing part, tip inside: |2nd half - 1st half| / mean", 0.0,
+                              std::abs(h2 - h1) / (0.5 * (h1 + h2)), 0.02, cr.wall,
+                              "a steady crushing force; the deletions' saw-tooth scatters the "
+                              "0.5 mm windows by about 4 % (max - min), no estimate derived",
+                              1.0));
   CommonRows("cone", cr, p, ca, cb, 0.0, rows);  // the run's time is on the crushing row
   WriteCurves(cr, "needle_cone.csv");
 

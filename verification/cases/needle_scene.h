@@ -2,7 +2,9 @@
 #define STITCHSIM_VERIFICATION_CASES_NEEDLE_SCENE_H_
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -133,6 +135,26 @@ double AtPenetration(const std::vector<S>& s, double d, F f) {
   if (it == s.end()) return f(s.back());
   const S &b = *it, &a = *(it - 1);
   return f(a) + (d - a.d) / (b.d - a.d) * (f(b) - f(a));
+}
+
+// The round-off of a reaction's average against dE_W/dd over [a, b] (samples of any type with
+// the penetration `d` [m] and the needle's work `W` [J]): the trapezoid sum over the window's
+// samples, and the ledger's E_W, a sum over every step since t = 0 whose difference over the
+// window loses W(b) / (W(b) - W(a)); rounding errors that do not correlate add up as sqrt(n) u
+// (Higham's rule of thumb; n u is the worst case).
+template <typename S>
+double ReactionRoundOff(const std::vector<S>& s, double a, double b) {
+  double n_window = 0.0, wa = 0.0, wb = 0.0, n_total = 0.0;
+  for (const S& x : s) {
+    if (x.d > b) break;
+    n_total += 1.0;
+    if (x.d < a) continue;
+    if (n_window == 0.0) wa = x.W;
+    wb = x.W;
+    n_window += 1.0;
+  }
+  const double u = 0.5 * std::numeric_limits<double>::epsilon();
+  return u * (std::sqrt(n_window) + std::sqrt(n_total) * std::abs(wb) / std::abs(wb - wa));
 }
 
 }  // namespace stitchsim::cases::needle_scene
