@@ -33,8 +33,9 @@
 // rtol 1e-6, atol_u 1e-11 m (as the frictional die in cases/implicit_ida.cc: 1e-4 of a 0.1 %
 // element stretch; a tighter atol only makes IDA resolve the leads' transverse vibration).
 // Rows:
-//  - IDA's sum T_out / sum T_in against exp(mu alpha), tolerance 1e-2 (the bundle case's: the
-//    30-element chord error, outer radii up to 1.6 times the inner);
+//  - IDA's sum T_out / sum T_in against exp(mu alpha): the 30-element chord error (outer radii
+//    up to 1.6 times the inner), second order, estimated as 4/3 of the explicit ratio's change
+//    from 30 to 60 elements (the bundle case measures 3.3e-3 and 9.5e-4);
 //  - the explicit run at pull times 0.0025, 0.005 and 0.01 s (the bundle case's default) against
 //    IDA: sum T_out / sum T_in and sum T_in, a bound of 5e-3 (not derived). Reason: the
 //    explicit bundle carries, besides the one-fibre die's quasi-static error (2e-4), the
@@ -91,10 +92,12 @@ struct BundleTensions {
   }
 };
 
-DieSetup BundleDie(double pull_time) {
+DieSetup BundleDie(double pull_time, int refine = 1) {
   DieSetup d;  // the bundle case's: mu = 0.3, 30 elements of 0.67 mm per fibre
   d.mu = 0.3;
   d.pull_time = pull_time;
+  d.elements *= refine;
+  d.element_length /= refine;
   return d;
 }
 
@@ -126,8 +129,8 @@ BundleTensions IdaBundle() {
   return out;
 }
 
-BundleTensions ExplicitBundle(double pull_time) {
-  const SceneSpec s = DieBundleScene(BundleDie(pull_time), kFibres, 1.05);
+BundleTensions ExplicitBundle(double pull_time, int refine = 1) {
+  const SceneSpec s = DieBundleScene(BundleDie(pull_time, refine), kFibres, 1.05);
   Model m = BuildModel(s);
   ExplicitSolver solver(m, s.solver);
   Stopwatch w;
@@ -162,7 +165,18 @@ std::vector<CheckRow> RunImplicitBundle() {
                 "(wall: IDA %.3g s, explicit %.3g s)%s",
                 kIdaTime, imp.wall, exp[2].wall, imp.stats.c_str());
   const double ratio = imp.SumOut() / imp.SumIn();
-  rows.push_back(MakeRow(kName, q, oracles::CapstanRatio(d.mu, d.alpha), ratio, 1e-2, imp.wall));
+  // IDA's error is the 30-element mesh's: second order, so 4/3 of the change to 60 elements,
+  // measured on the explicit pair (whose quasi-static errors are alike).
+  const BundleTensions fine = ExplicitBundle(0.01, 2);
+  const double mesh =
+      4.0 / 3.0 * std::abs(fine.SumOut() / fine.SumIn() / (exp[2].SumOut() / exp[2].SumIn()) - 1.0);
+  std::fprintf(
+      stderr, "  7 fibres: explicit ratio error %.3g (30 elements), %.3g (60); IDA %.3g\n",
+      std::abs(exp[2].SumOut() / exp[2].SumIn() / oracles::CapstanRatio(d.mu, d.alpha) - 1.0),
+      std::abs(fine.SumOut() / fine.SumIn() / oracles::CapstanRatio(d.mu, d.alpha) - 1.0),
+      std::abs(ratio / oracles::CapstanRatio(d.mu, d.alpha) - 1.0));
+  rows.push_back(MakeEstimatedRow(kName, q, oracles::CapstanRatio(d.mu, d.alpha), ratio, mesh,
+                                  imp.wall + fine.wall));
   for (int i = 0; i < 3; ++i) {
     std::snprintf(q, sizeof q,
                   "7 fibres mu=0.3: explicit (pull %.4g s) sum T_out / sum T_in vs IDA%s",

@@ -37,9 +37,9 @@
 // 1. Frictional die benchmark (the capstan case's mu = 0.3 run at 120 elements of 0.1675 mm,
 //    segment contact, k_n = k_t = E A / L0, contact damping 0.2, pulled by 0.1 % of the length
 //    with a smooth step), IDA with T_ida = 0.25 s (25 times the scene's 0.01 s). Rows:
-//    - IDA's T_high / T_low against the capstan oracle exp(mu alpha), tolerance 1e-3 (as the
-//      capstan case: ten times the chord discretisation estimate mu alpha (a/R)^2 / 12 = 1e-4;
-//      there is no quasi-static error to add here);
+//    - IDA's T_high / T_low against the capstan oracle exp(mu alpha): the mesh's error, second
+//      order (the capstan case), estimated as the explicit run's on 60 elements over 4, plus
+//      IDA's own (kIdaRatio); there is no quasi-static error to add here;
 //    - the explicit run at pull times 0.0025, 0.005 and 0.01 s (the scene's default) against
 //      IDA: T_high / T_low and T_low, tolerance 3 x an estimate of the explicit run's
 //      quasi-static error from the explicit runs alone: it falls as 1 / T (below), e(T) = C / T,
@@ -62,28 +62,27 @@
 //    with T_ida = 1 s, stepping onto e = 0.1, 0.2, ..., 0.8 (IDASetStopTime). Rows: IDA's
 //    largest |s / oracle - 1| over those strains, s = sum of top reactions / (pi R^2), against
 //    the model's uniaxial response from its own table (the foam case's oracle; exact for the
-//    held disc, which strains uniformly), tolerance 1e-3 (the IDA tolerance and the bulk
-//    viscosity, q / sigma_c ~ 1e-5 at 1 s); and the explicit run's largest |s_explicit / s_IDA
-//    - 1| over the same strains, tolerance 5e-3 (the foam case's tolerance for the explicit
-//    disc against the oracle: its bulk viscosity, q / sigma_c ~ 7e-4, and the inertia of the
-//    10 ms smooth step).
+//    held disc, which strains uniformly); and the explicit run's largest |s_explicit / s_IDA
+//    - 1| over the same strains. Estimates (RateError): the rate-dependent errors (IDA's
+//    tolerance and bulk viscosity, q / sigma_c ~ 1e-5 at 1 s; the explicit run's bulk
+//    viscosity, q / sigma_c ~ 7e-4, and the inertia of the 10 ms smooth step) from the same
+//    disc loaded twice as slowly (IDA also at rtol 1e-7): they fall at least as 1 / T, so
+//    e(T) <= 2 |x(T) - x(2 T)|; explicit against IDA adds the two.
 // 3. Foam disc compression laterally FREE (the thesis's set-up; the foam case's free disc: the
 //    held disc above without u_r = 0 off the axis). Explicit at 10 ms; IDA with T_ida = 1 s
 //    up to the yield point only, stepping onto e = 1/4, 1/2, 3/4 and 1 of e_y = 1 - exp(-sigma_c0
 //    / E) = 0.0106. Before yield the exact solution is the uniform one (nu = 0), the oracle
 //    above. Rows, each the largest over the four strains, at each sample's own strain:
-//    - IDA against the oracle, tolerance 1e-3 (as the held disc: IDA's tolerance and the bulk
-//      viscosity at 1 s; measured 2e-6);
-//    - the explicit run against the oracle, tolerance 2e-3: the inertia of the 10 ms smooth
-//      step, rho H^2 e'' / (2 sigma) ~ 3e-4 at e = e_y / 4 (t = 0.07 T, where the acceleration
-//      is largest against the stress), and the bulk viscosity, rho L b1 c_d e' / sigma ~ 2e-4
-//      there (measured 4.3e-4 in all), with a margin of 4;
+//    - IDA against the oracle (IDA's tolerance and the bulk viscosity at 1 s; measured 2e-6);
+//    - the explicit run against the oracle: the inertia of the 10 ms smooth step, rho H^2 e'' /
+//      (2 sigma) ~ 3e-4 at e = e_y / 4 (t = 0.07 T, where the acceleration is largest against
+//      the stress), and the bulk viscosity, rho L b1 c_d e' / sigma ~ 2e-4 there (measured
+//      4.3e-4 in all); both estimates from the runs twice as slow, as the held disc's;
 //    - explicit against IDA, (s / oracle)_exp / (s / oracle)_IDA - 1 (the explicit sample
 //      overshoots its target strain by one increment, ~1e-3 of e in the elastic range, which
-//      the oracle's ratio removes), tolerance 2e-3, the explicit row's (IDA's error is 1e-3 of
-//      it). The quantity names the lateral bulge max |u_r outer| / |u_z top| of both (the
-//      bulk viscosity's lateral pressure, which falls with the rate: measured 2e-4 explicit,
-//      2e-6 IDA).
+//      the oracle's ratio removes), the two estimates added. The quantity names the lateral bulge
+//      max |u_r outer| / |u_z top| of both (the bulk viscosity's lateral pressure, which falls with
+//      the rate: measured 2e-4 explicit, 2e-6 IDA).
 //    AFTER YIELD IDA at T_ida = 1 s does not get past the bifurcation (see the foam case: on
 //    the plateau the non-associated flow's tangent fails Hill's condition and loses
 //    ellipticity, so the uniform path is unstable with growth rates of the order of the mesh's
@@ -165,11 +164,11 @@ struct DieTensions {
   std::string stats;
 };
 
-DieSetup FrictionalDie(double pull_time) {
+DieSetup FrictionalDie(double pull_time, int elements = 120) {
   DieSetup d;  // the capstan case's fine run: mu = 0.3, 120 elements of 0.1675 mm
   d.mu = 0.3;
-  d.elements = 120;
-  d.element_length = 0.67e-3 / 4;
+  d.elements = elements;
+  d.element_length = 0.67e-3 / 4 * 120 / elements;
   d.pull_time = pull_time;
   return d;
 }
@@ -193,9 +192,9 @@ DieTensions IdaDie(double pull_time) {
   return {N.front(), N.back(), r.wall_seconds, Stats(r)};
 }
 
-DieTensions ExplicitDie(double pull_time) {
+DieTensions ExplicitDie(double pull_time, int elements = 120) {
   DieGeometry g;
-  const SceneSpec s = DieScene(FrictionalDie(pull_time), &g);
+  const SceneSpec s = DieScene(FrictionalDie(pull_time, elements), &g);
   Model m = BuildModel(s);
   Stopwatch w;
   ExplicitSolver solver(m, s.solver);
@@ -230,8 +229,14 @@ void DieRows(std::vector<CheckRow>* rows) {
   char q[240];
   std::snprintf(q, sizeof q, "die mu=0.3: IDA (pull %.3g s) T_high/T_low vs exp(mu alpha)%s%s",
                 t_ida, Walls(imp.wall, exp[4].wall).c_str(), imp.stats.c_str());
-  rows->push_back(MakeRow(kName, q, oracles::CapstanRatio(d.mu, d.alpha), imp.t_high / imp.t_low,
-                          1e-3, imp.wall));
+  // IDA solves the quasi-static problem of the same discrete model, so its error against the
+  // oracle is the mesh's: second order (the capstan case), estimated as the explicit run's on
+  // the mesh twice as coarse over 4, plus IDA's own.
+  const DieTensions coarse = ExplicitDie(0.01, 60);
+  const double ratio = oracles::CapstanRatio(d.mu, d.alpha);
+  const double e60 = std::abs(coarse.t_high / coarse.t_low / ratio - 1.0);
+  rows->push_back(MakeEstimatedRow(kName, q, ratio, imp.t_high / imp.t_low, e60 / 4.0 + kIdaRatio,
+                                   imp.wall + coarse.wall));
   double diff[5];
   for (int i = 0; i < 5; ++i) {
     diff[i] = std::abs(exp[i].t_low / imp.t_low - 1.0);
@@ -365,12 +370,12 @@ void Sample(const Disc& d, const std::vector<double>& reactions, DiscCurve* out)
 // Integrates over [0, t_end] of the smooth step over [0, t_load] (t_end <= t_load; the targets
 // reached by t_end).
 DiscCurve IdaDisc(const CrushableFoamParameters& par, double t_load, double t_end, bool hold_radial,
-                  const std::vector<double>& targets, long max_steps = 100000) {
+                  const std::vector<double>& targets, long max_steps = 100000, double rtol = 1e-6) {
   Disc d;
   BuildDisc(par, t_load, hold_radial, &d);
   IdaSettings s;
   s.time = t_end;
-  s.rtol = 1e-6;
+  s.rtol = rtol;
   s.max_steps = max_steps;
   for (double e : targets)
     s.stop_times.push_back(std::min(SmoothStepTime(e / kFinalStrain, t_load), t_end));
@@ -433,6 +438,24 @@ double WorstAgainstOracle(const CrushableFoamParameters& par, const DiscCurve& c
   return worst;
 }
 
+// The rate-dependent error of a disc curve (inertia, bulk viscosity; for IDA its tolerance too)
+// from the same disc loaded twice as slowly (IDA also at rtol / 10): both fall at least as
+// 1 / T, so e(T) <= 2 |x(T) - x(2 T)|, with x = s / oracle at each sample's own strain (the
+// samples' overshoot of their targets differs between the runs); the largest over [first,
+// last), plus the 1e-8 of the element's strain integration (the foam case's estimate). NaN
+// unless both have every sample.
+double RateError(const CrushableFoamParameters& par, const DiscCurve& c, const DiscCurve& slow,
+                 std::size_t first, std::size_t last) {
+  if (c.stress.size() < last || slow.stress.size() < last) return NAN;
+  double worst = 0.0;
+  for (std::size_t k = first; k < last; ++k) {
+    const double x = c.stress[k] / oracles::FoamUniaxialStress(par, c.strain[k]);
+    const double y = slow.stress[k] / oracles::FoamUniaxialStress(par, slow.strain[k]);
+    worst = std::max(worst, std::abs(x / y - 1.0));
+  }
+  return 2.0 * worst + 1e-8;
+}
+
 double Largest(const std::vector<double>& v, std::size_t first, std::size_t last) {
   if (v.size() < last) return NAN;
   double worst = 0.0;
@@ -451,6 +474,18 @@ void HeldDiscRows(const CrushableFoamParameters& par, std::vector<CheckRow>* row
     return;
   }
   const DiscCurve exp = ExplicitDisc(par, t_exp, /*hold_radial=*/true, targets);
+  DiscCurve imp_slow;
+  try {
+    imp_slow = IdaDisc(par, 2.0 * t_ida, 2.0 * t_ida, /*hold_radial=*/true, targets, 100000, 1e-7);
+  } catch (const Error& e) {
+    rows->push_back(FailedRow("foam disc held, twice as slow: IDA", e.what()));
+    return;
+  }
+  const DiscCurve exp_slow = ExplicitDisc(par, 2.0 * t_exp, /*hold_radial=*/true, targets);
+  const double e_ida = RateError(par, imp, imp_slow, 0, kStrainPoints);
+  const double e_exp = RateError(par, exp, exp_slow, 0, kStrainPoints);
+  std::fprintf(stderr, "  held disc: rate-dependent error estimate IDA %.3g, explicit %.3g\n",
+               e_ida, e_exp);
   double worst_oracle = imp.stress.size() == kStrainPoints ? 0.0 : NAN;
   double worst_exp = exp.stress.size() == kStrainPoints && !std::isnan(worst_oracle) ? 0.0 : NAN;
   for (std::size_t k = 0; k < imp.stress.size(); ++k) {
@@ -463,11 +498,13 @@ void HeldDiscRows(const CrushableFoamParameters& par, std::vector<CheckRow>* row
   std::snprintf(q, sizeof q,
                 "51WF disc 8x8 u_r held: IDA (T %.3g s) max |s/oracle-1|, e=0.1..0.8%s%s", t_ida,
                 Walls(imp.wall, exp.wall).c_str(), imp.stats.c_str());
-  rows->push_back(MakeRow(kName, q, 0.0, worst_oracle, 1e-3, imp.wall, 1.0));
+  rows->push_back(
+      MakeEstimatedRow(kName, q, 0.0, worst_oracle, e_ida, imp.wall + imp_slow.wall, 1.0));
   std::snprintf(q, sizeof q,
                 "51WF disc 8x8 u_r held: explicit (T %.3g s) max |s_exp/s_IDA-1|, e=0.1..0.8%s",
                 t_exp, exp.stats.c_str());
-  rows->push_back(MakeRow(kName, q, 0.0, worst_exp, 5e-3, exp.wall, 1.0));
+  rows->push_back(
+      MakeEstimatedRow(kName, q, 0.0, worst_exp, e_exp + e_ida, exp.wall + exp_slow.wall, 1.0));
 }
 
 // The laterally free disc up to its yield point (see the header for why not beyond).
@@ -488,6 +525,23 @@ void FreeDiscRows(const CrushableFoamParameters& par, std::vector<CheckRow>* row
   for (double e : PlasticTargets()) targets.push_back(e);
   const std::size_t all = targets.size();
   const DiscCurve exp = ExplicitDisc(par, t_exp, /*hold_radial=*/false, targets);
+  DiscCurve imp_slow;
+  try {
+    imp_slow = IdaDisc(par, 2.0 * t_ida, SmoothStepTime(e_y / kFinalStrain, 2.0 * t_ida),
+                       /*hold_radial=*/false,
+                       std::vector<double>(targets.begin(), targets.begin() + n), 100000, 1e-7);
+  } catch (const Error& e) {
+    rows->push_back(FailedRow("foam disc free, twice as slow: IDA", e.what()));
+    return;
+  }
+  const DiscCurve exp_slow =
+      ExplicitDisc(par, 2.0 * t_exp, /*hold_radial=*/false,
+                   std::vector<double>(targets.begin(), targets.begin() + n));
+  const double e_ida = RateError(par, imp, imp_slow, 0, n);
+  const double e_exp = RateError(par, exp, exp_slow, 0, n);
+  std::fprintf(stderr,
+               "  free disc to e_y: rate-dependent error estimate IDA %.3g, explicit %.3g\n", e_ida,
+               e_exp);
   // s / oracle at each sample's own strain, so that the explicit sample's overshoot of its
   // target (one increment) does not enter the difference.
   double diff = exp.stress.size() == all && imp.stress.size() == n ? 0.0 : NAN;
@@ -501,16 +555,18 @@ void FreeDiscRows(const CrushableFoamParameters& par, std::vector<CheckRow>* row
                 "51WF disc 8x8 free: IDA (T %.3g s, to e_y = %.4g) max |s/oracle-1|, "
                 "e=0.25..1 e_y%s%s",
                 t_ida, e_y, Walls(imp.wall, exp.wall).c_str(), imp.stats.c_str());
-  rows->push_back(MakeRow(kName, q, 0.0, WorstAgainstOracle(par, imp, 0, n), 1e-3, imp.wall, 1.0));
+  rows->push_back(MakeEstimatedRow(kName, q, 0.0, WorstAgainstOracle(par, imp, 0, n), e_ida,
+                                   imp.wall + imp_slow.wall, 1.0));
   std::snprintf(q, sizeof q,
                 "51WF disc 8x8 free: explicit (T %.3g s) max |s/oracle-1|, e=0.25..1 e_y%s", t_exp,
                 exp.stats.c_str());
-  rows->push_back(MakeRow(kName, q, 0.0, WorstAgainstOracle(par, exp, 0, n), 2e-3, exp.wall, 1.0));
+  rows->push_back(MakeEstimatedRow(kName, q, 0.0, WorstAgainstOracle(par, exp, 0, n), e_exp,
+                                   exp.wall + exp_slow.wall, 1.0));
   std::snprintf(q, sizeof q,
                 "51WF disc 8x8 free: explicit vs IDA max |(s/oracle)_exp/(s/oracle)_IDA-1|, "
                 "e=0.25..1 e_y (bulge |u_r|/|u_z|: IDA %.2g, explicit %.2g)",
                 Largest(imp.bulge, 0, n), Largest(exp.bulge, 0, n));
-  rows->push_back(MakeRow(kName, q, 0.0, diff, 2e-3, 0.0, 1.0));
+  rows->push_back(MakeEstimatedRow(kName, q, 0.0, diff, e_exp + e_ida, 0.0, 1.0));
 
   // After yield: IDA at the explicit loading time (see the header).
   DiscCurve late;
