@@ -70,10 +70,10 @@
 //    run's rate error, 6 to 7 times smaller per halving), above IDA's floor (~3e-6); from 0.2 m/s
 //    down it is at that floor, not ordered, so those are shown against the tolerance only.
 //    The locking case's run at 0.1 m/s is thus quasi-static to a few 1e-6 in the ratio.
-//  - the same runs' T_in against IDA's T_in + c v (the dashpot's force at the pull speed),
-//    tolerance 5e-5 of T_in: the feed moves slower than the pull end by the strain difference
-//    (ratio - 1) T_in / (E A) = 2.6e-4 (mass flux over the edge), so c v overstates the dashpot's
-//    force by 1.8e-5 of T_in at 0.1 m/s.
+//  - the same runs' T_in against IDA's T_in + c v_feed (the dashpot's force): the feed moves
+//    slower than the pull end, v_feed = v (1 + eps_in) / (1 + eps_out) (mass flux over the
+//    edge; (ratio - 1) T_in / (E A) = 2.6e-4 slower, 1.8e-5 of T_in at 0.1 m/s), estimate the
+//    change from the run at twice the speed plus IDA's floor.
 //  - no dashpot, 0.025 m/s (the slowest): the explicit ratio without it against IDA, and against
 //    the run with it, tolerance 1e-4 each (as above). Without the dashpot the axial waves ring
 //    (the locking case's +-20 % stick-slip) and bias the mean ratio low: measured -4.9e-5,
@@ -233,8 +233,11 @@ void NodeFine(std::vector<CheckRow>* rows) {
     exp[i] = locking::RunExplicitEdge(a, kFillet, Variant::kNode, speeds[i]);
   rows->push_back(PolygonRow(a, imp, Walls(imp.wall, exp[3].wall)));
   // The dashpot's coefficient [N s/m] (it does not depend on the speed given to EdgeDie).
-  const double c =
-      locking::FeedDashpotCoefficient(locking::EdgeDie(a, kFillet, Variant::kNode, kIdaSpeed));
+  const DieSetup die = locking::EdgeDie(a, kFillet, Variant::kNode, kIdaSpeed);
+  const double c = locking::FeedDashpotCoefficient(die);
+  DieGeometry geometry;
+  const TrussMaterial yarn = DieScene(die, &geometry).chains.at(0).material;
+  const double ea = yarn.youngs_modulus * yarn.area;
   char q[260];
   double diff[kSpeeds];
   for (int i = 0; i < kSpeeds; ++i) {
@@ -253,10 +256,21 @@ void NodeFine(std::vector<CheckRow>* rows) {
                                    "the difference shrinks as the load slows (one-sided)"));
   }
   for (int i : {3, 5}) {
-    std::snprintf(q, sizeof q, "node a=0.1mm: explicit (v %.3g m/s) T_in vs IDA T_in + c v [N]",
-                  speeds[i]);
-    rows->push_back(MakeRow(kName, q, imp.t_in + c * speeds[i],
-                            exp[i].completed ? exp[i].t_in : NAN, 5e-5, 0.0));
+    std::snprintf(q, sizeof q,
+                  "node a=0.1mm: explicit (v %.3g m/s) T_in vs IDA T_in + c v_feed [N]", speeds[i]);
+    // The dashpot's force is c times the feed's speed, which is the pull's times (1 + eps_in) /
+    // (1 + eps_out) (the yarn's mass flux over the edge, eps = T / E A). The explicit run's rate
+    // error in T_in - c v_feed falls at least as v: at most its change from the run at twice
+    // the speed; plus IDA's floor.
+    const auto feed = [&](double v) {
+      return v * (1.0 + imp.t_in / ea) / (1.0 + imp.ratio * imp.t_in / ea);
+    };
+    const double expected = imp.t_in + c * feed(speeds[i]);
+    const double change = std::abs((exp[i - 1].t_in - c * feed(speeds[i - 1])) -
+                                   (exp[i].t_in - c * feed(speeds[i]))) /
+                          expected;
+    rows->push_back(MakeEstimatedRow(kName, q, expected, exp[i].completed ? exp[i].t_in : NAN,
+                                     change + kIdaFloor, 0.0));
   }
   // The dashpot check at the slowest speed.
   const double slow = speeds[kSpeeds - 1];
