@@ -20,6 +20,7 @@ add_library(stitchsim_verification
   check.cc
   needle_sim.cc
   oracles/cavity_expansion.cc
+  oracles/polygon_wrap.cc
   reports/convergence.cc
   reports/mass_scaling_study.cc
   reports/needle_runs.cc

@@ -7,6 +7,7 @@
 #include "verification/oracles/capstan.h"
 #include "verification/oracles/foam_uniaxial.h"
 #include "verification/oracles/needle.h"
+#include "verification/oracles/polygon_wrap.h"
 #include "verification/oracles/standing_wave.h"
 
 namespace stitchsim::oracles {
@@ -66,6 +67,82 @@ TEST(PolygonCapstan, TendsToTheCapstanAtSecondOrderWithTheStatedCoefficient) {
     EXPECT_NEAR(excess / leading, 1.0, beta * beta) << beta;
   }
   EXPECT_NEAR(oracles::PolygonKink(0.2, 0.6), 2.0 * std::asin(1.0 / 6.0), 1e-15);
+}
+
+// A chain of n equal elements of length a over the circle of radius r with leads of l_in and
+// l_out (the lead-in's length at zero pull), inextensible.
+oracles::PolygonChain Chain(double mu, double a, double r, double l_in, double l_out) {
+  oracles::PolygonChain c;
+  c.mu = mu;
+  c.alpha = M_PI / 2;
+  c.radius = r;
+  c.lead_out = l_out;
+  c.t_in = 1.0;
+  const int n = static_cast<int>(std::ceil((l_in + r * c.alpha + l_out) / a));
+  c.rest_length.assign(n, a);
+  return c;
+}
+
+// Frictionless and inextensible, the power balance F_pull v_pull = F_feed v_feed holds at every
+// instant (the ends' forces along their lines of motion; their ratio moves with the phase, as
+// the path over the edge does), so its mean over a pull is the feed end's travel over the
+// pull's.
+TEST(PolygonChain, FrictionlessRatioIsTheFeedSpeedOverThePullSpeed) {
+  const oracles::PolygonChain c = Chain(0.0, 0.2e-3, 0.6e-3, 3e-3, 2e-3);
+  const double p1 = 0.8e-3;
+  const oracles::PolygonChainState s0 = oracles::PolygonChainAt(c, 0.0);
+  const oracles::PolygonChainState s1 = oracles::PolygonChainAt(c, p1);
+  ASSERT_TRUE(s0.valid && s1.valid);
+  EXPECT_LT(s0.first, s0.last);
+  const double travel = (s1.feed - s0.feed) / p1;
+  // The midpoint rule with 20000 pulls over 4 kinks: the ratio jumps by up to ~1e-3 where a node
+  // enters or leaves (8 times), each costing at most its jump times one interval.
+  const auto mean = [&](int n) {
+    double m = 0.0;
+    for (int i = 0; i < n; ++i) m += oracles::PolygonChainAt(c, (i + 0.5) * p1 / n).end_force_ratio;
+    return m / n;
+  };
+  // The midpoint rule is second order here (the ratio is continuous: a node enters and leaves
+  // with a zero kink): the error with 20000 pulls is that with 5000 over 16 (measured 2.4e-9
+  // and 5.7e-11); 3 times that, plus round-off.
+  const double coarse = std::abs(mean(5000) - travel);
+  EXPECT_NEAR(mean(20000), travel, 3.0 * coarse / 16.0 + 1e-12);
+  EXPECT_GT(std::abs(travel - 1.0), 10.0 * coarse);  // the identity is not 1 = 1
+  EXPECT_GT(std::abs(oracles::PolygonChainAt(c, 0.13e-3).ratio - 1.0), 1e-5);  // moves
+}
+
+TEST(PolygonChain, LongLeadsGiveThePolygonCapstanAndShortOnesTilt) {
+  const double mu = 0.3, r = 0.6e-3, alpha = M_PI / 2;
+  for (double a : {0.1e-3, 0.2e-3}) {
+    const double beta = oracles::PolygonKink(a, r);
+    const double formula = oracles::PolygonCapstanRatio(mu, alpha, beta);
+    const auto tilt = [&](double l_in, double l_out, double p1) {
+      return mu * r * beta * beta / 24.0 * (1.0 / (l_in - 0.5 * p1) + 1.0 / (l_out + 0.5 * p1));
+    };
+    // Leads of 20 mm: over whole kinks of the pull, with the tilt taken out, the time mean is
+    // the formula's phase average, which it meets to within its phase bound (the bound is of
+    // the partial kinks' cubes; the mean is much closer).
+    const double p1 = 4.0 * a;
+    const oracles::PolygonChain far = Chain(mu, a, r, 20e-3, 20e-3);
+    const double mean_far = oracles::PolygonChainMeanRatio(far, 0.0, p1, 1000);
+    EXPECT_NEAR(mean_far * std::exp(tilt(20e-3, 20e-3, p1)) / formula - 1.0, 0.0,
+                0.05 * oracles::PolygonCapstanPhaseBound(mu, beta))
+        << a;
+    // Leads of 2-3 mm: lower by the tilt's mu r beta^2 / 24 (1 / l_in + 1 / l_out) in the log,
+    // to within a tenth of that (the O(beta^3) terms).
+    const oracles::PolygonChain near = Chain(mu, a, r, 3e-3, 2e-3);
+    const double mean_near = oracles::PolygonChainMeanRatio(near, 0.0, p1, 1000);
+    const double shift = tilt(3e-3, 2e-3, p1) - tilt(20e-3, 20e-3, p1);
+    EXPECT_NEAR(std::log(mean_near / mean_far), -shift, 0.1 * shift) << a;
+  }
+}
+
+TEST(PolygonChain, ShortElementsTendToTheCapstan) {
+  // beta = 0.01: the excess mu (1 + mu^2) alpha beta^2 / 12 is 4.3e-6, the tilt of 10 mm
+  // leads 1.5e-7.
+  const oracles::PolygonChain c = Chain(0.3, 0.006e-3, 0.6e-3, 10e-3, 10e-3);
+  const double mean = oracles::PolygonChainMeanRatio(c, 0.0, 2 * 0.006e-3, 200);
+  EXPECT_NEAR(mean / oracles::CapstanRatio(0.3, M_PI / 2) - 1.0, 4.3e-6, 1e-6);
 }
 
 }  // namespace

@@ -43,20 +43,12 @@
 // case's step means.
 //
 // Rows, and why each tolerance (rho = 0.1 mm throughout):
-//  - node a = 0.1 and 0.2 mm: IDA's ratio against the polygon capstan (oracles/capstan.h),
-//    tolerance the locking case's own for the same row, c3 beta^3 + 2e-4. Found: that 2e-4 is
-//    not quasi-static error, as the locking case names it: IDA and the explicit speed sweep put
-//    the explicit run's quasi-static error at 2e-6. IDA's ratio at a = 0.1 mm is 1.72e-4 below
-//    the formula, as the explicit one is, while the formula's phase-averaging bound c3 beta^3 is
-//    1.27e-4: the discrete model sits 4.5e-5 beyond the oracle's bound, whichever solver. Not
-//    the oracle's algebra: a phase average of the rigid polygon with the end nodes' asymmetric
-//    kinks (entry deviation theta_0 in (-beta/2, beta/2], exit likewise; computed while building
-//    this case) agrees with the formula to 2.3e-6 (a = 0.1 mm) and 2.9e-5 (0.2 mm). Not the
-//    penalty's penetration (g = f_n / k_n = 9 um, 1.5 % of R): penalty_factor 10 changes the
-//    explicit ratio by 2e-6. The model realises 0.86-0.87 of the polygon's excess over exp(mu
-//    alpha) at both element lengths (1.02e-3 of 1.20e-3, 4.2e-3 of 4.9e-3), a second-order deficit
-//    of unknown cause. The row keeps the locking case's tolerance so that the two solvers are held
-//    to the same oracle test, and the gap is stated here rather than hidden in a new tolerance.
+//  - node a = 0.1 and 0.2 mm: IDA's ratio against the locking case's oracle, the polygon
+//    chain with its leads (verification/oracles/polygon_wrap.h; see cases/locking.cc for why
+//    the leads' length matters: the polygon capstan with infinite leads stood 1.7e-4 above
+//    both solvers at a = 0.1 mm, the gap an earlier version of these rows covered with a pad
+//    of 2e-4). Estimate: IDA's floor (kIdaFloor) plus the oracle's elastic part, as the
+//    locking case's (measured 1.8e-6 and 1.1e-5 above the oracle).
 //  - node a = 0.1 mm: the explicit run with the dashpot (the locking case's run) at 0.8, 0.4,
 //    0.2, 0.1 (the locking case's speed), 0.05 and 0.025 m/s against IDA: the ratio, rows at
 //    0.1, 0.05 and 0.025 m/s (measured 1.2e-7, 3.7e-7, 1.3e-6 without -march=native;
@@ -196,15 +188,15 @@ bool IdaFailed(const std::string& what, const IdaEdge& imp, std::vector<CheckRow
   return true;
 }
 
-// IDA's ratio against the polygon capstan, with the locking case's tolerance (see the header).
+// IDA's ratio against the polygon chain with its leads, the locking case's oracle (see the
+// header): estimate IDA's floor plus the oracle's elastic part.
 CheckRow PolygonRow(double a, const IdaEdge& imp, const std::string& walls) {
-  const double beta = oracles::PolygonKink(a, kFillet + 0.5e-3);
+  const locking::NodeOracle oracle = locking::NodeChainOracle(a, kFillet, imp.t_in);
   char q[260];
   std::snprintf(q, sizeof q,
-                "node a=%.1fmm: IDA (v %.2g m/s) T_out/T_in vs polygon capstan (locking's tol)%s%s",
+                "node a=%.1fmm: IDA (v %.2g m/s) T_out/T_in vs polygon chain with its leads%s%s",
                 a * 1e3, kIdaSpeed, walls.c_str(), imp.stats.c_str());
-  return MakeRow(kName, q, oracles::PolygonCapstanRatio(locking::kMu, M_PI / 2, beta), imp.ratio,
-                 oracles::PolygonCapstanPhaseBound(locking::kMu, beta) + 2e-4, imp.wall);
+  return MakeEstimatedRow(kName, q, oracle.ratio, imp.ratio, kIdaFloor + oracle.elastic, imp.wall);
 }
 
 // The explicit ratio against IDA's: a bound (kQuasiStatic) when no faster run is given; with

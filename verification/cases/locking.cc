@@ -17,15 +17,27 @@
 //    the yarn held behind the edge for part of a passing time, takes it to 0; the path length
 //    over the edge changes with the polygon's phase, so it dips, to 0.53 of the pull speed at
 //    worst, segment contact at 0.67 mm elements over the 0.02 mm fillet).
-//  - node variant (a node sphere on the edge at a time): its mean ratio against the polygon
-//    capstan (verification/oracles/capstan.h: kinks beta = 2 asin(a / 2R), R = rho + r_f) at
-//    a = 0.2 and 0.1 mm, tolerance the oracle's phase-averaging bound c3 beta^3 plus 2e-4,
-//    written as the quasi-static error; the IDA twin (cases/implicit_locking.cc) since showed
-//    that error to be ~2e-6, and that the 2e-4 in fact covers a gap between the discrete model
-//    and the oracle that neither solver closes (the model realises 0.86-0.87 of the polygon's
-//    excess over exp(mu alpha) at both element lengths, 4.5e-5 beyond c3 beta^3 at a = 0.1 mm;
-//    not the oracle's algebra, not the penalty's penetration): cause not found, an open finding
-//    (README, "Implicit twins").
+//  - node variant (a node sphere on the edge at a time): its mean ratio at a = 0.2 and 0.1 mm
+//    against the polygon chain with its leads (verification/oracles/polygon_wrap.h: this
+//    scene's own elements as a chain of straight elements whose contact nodes lie on the
+//    circle R = rho + r_f, pulled quasi-statically, Coulomb friction along the radius's
+//    normal at each contact node, the leads straight and of their real length, the stretch
+//    T / E A; the time mean over the same span of the pull). The leads matter: the polygon
+//    capstan of capstan.h (kinks beta = 2 asin(a / 2R), infinitely long leads) is 1.7e-4 (a =
+//    0.1 mm) and 6.5e-4 (0.2 mm) above the model, which realises only 0.86-0.87 of its excess
+//    over exp(mu alpha). A lead runs from its end to the first (last) contact node, which sits
+//    up to beta / 2 past the tangent point, so it tilts towards the edge by R (1 - cos theta)
+//    / L: a turning at the yarn's end, without friction, of mu R beta^2 / 24 (1 / L_in + 1 /
+//    L_out) in the log-ratio on average, 14 % of the excess at the case's 2-3 mm leads
+//    (checked: leads of 1, 4 and 8 mm give 0.75, 0.93 and 0.97 of the excess, as predicted to
+//    1.8e-7, 7.7e-6 and 1.4e-5; the longer leads' transverse waves are slower than the
+//    element passing). Against the chain the model is 4.3e-6 / 2.8e-6 (a = 0.1 mm) and 1.5e-5
+//    (0.2 mm) above. Estimate: the explicit run's quasi-static error as its IDA twin measures
+//    it (cases/implicit_locking.cc: 2.4e-6 and 4.0e-6; kQuasiStaticError), plus the size of the
+//    oracle's elastic part (the stretch it includes, 4.1e-6 and 1.2e-5), for what remains is
+//    of that size and about half of it scales with 1 / E (E x 10: 1.2e-6 and 9.5e-6 above):
+//    the elastic effects the rigid-node oracle leaves out (the contact's compliance, the
+//    stretch's effect on the phase), not derived further.
 //  - segment variant (capsules): its mean ratio falls below exp(mu alpha) by a second-order
 //    amount (1.0 % at a / R = 0.33, 0.24 % at 0.17; a likely cause, not confirmed: several
 //    samples of one straight chord touch the edge at once with normals tilted from the chord's
@@ -43,7 +55,8 @@
 // radius, or a rounded needle profile, as the thesis concluded.
 // The scene, the dashpot and the explicit run are in cases/locking_scene.{h,cc}, shared with the
 // IDA twin cases/implicit_locking.cc (whose header reports what the twin found: this run's
-// quasi-static error in the ratio is ~2e-6 at 0.1 m/s; see the node rows above).
+// quasi-static error in the ratio is ~2e-6 at 0.1 m/s; see the node rows above). The oracle
+// of the node rows is computed from the scene (locking::NodeChainOracle).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -58,6 +71,10 @@ namespace stitchsim::cases {
 using locking::EdgeRun;
 using locking::kMu;
 using locking::RunExplicitEdge;
+
+// The explicit run's quasi-static error in the node variant's ratio at 0.1 m/s, as its IDA twin
+// measures it (cases/implicit_locking.cc: 2.4e-6 at a = 0.1 mm, 4.0e-6 at 0.2 mm).
+constexpr double kQuasiStaticError = 4e-6;
 
 std::vector<CheckRow> RunLocking() {
   const std::string name = "locking";
@@ -90,11 +107,17 @@ std::vector<CheckRow> RunLocking() {
       if (node) {
         for (const auto& [a, r] : {std::pair{0.2e-3, &coarse}, std::pair{0.1e-3, &fine}}) {
           const double beta = oracles::PolygonKink(a, R);
-          std::snprintf(q, sizeof q, "rho=%.2fmm node a=%.1fmm: T_out/T_in vs polygon capstan",
+          const double formula = oracles::PolygonCapstanRatio(kMu, M_PI / 2, beta);
+          const locking::NodeOracle oracle = locking::NodeChainOracle(a, rho, r->t_in);
+          std::fprintf(stderr,
+                       "  rho %.2f mm node a = %.1f mm: T_out/T_in %.7f; polygon chain with its "
+                       "leads %.7f (elastic part %.2g); infinite-lead polygon capstan %.7f\n",
+                       rho * 1e3, a * 1e3, r->ratio, oracle.ratio, oracle.elastic, formula);
+          std::snprintf(q, sizeof q,
+                        "rho=%.2fmm node a=%.1fmm: T_out/T_in vs polygon chain with its leads",
                         rho * 1e3, a * 1e3);
-          rows.push_back(MakeRow(name, q, oracles::PolygonCapstanRatio(kMu, M_PI / 2, beta),
-                                 r->completed ? r->ratio : NAN,
-                                 oracles::PolygonCapstanPhaseBound(kMu, beta) + 2e-4, 0.0));
+          rows.push_back(MakeEstimatedRow(name, q, oracle.ratio, r->completed ? r->ratio : NAN,
+                                          kQuasiStaticError + oracle.elastic, 0.0));
         }
       } else {
         const double e_coarse = std::abs(coarse.ratio / capstan - 1.0);

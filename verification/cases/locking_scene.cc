@@ -7,6 +7,7 @@
 
 #include "core/explicit_solver.h"
 #include "verification/cases/common.h"
+#include "verification/oracles/polygon_wrap.h"
 
 namespace stitchsim::cases::locking {
 
@@ -90,6 +91,28 @@ EdgeRun RunExplicitEdge(double a, double edge_radius, ContactSpec::Variant varia
   out.t_in = t_in / static_cast<double>(time.size());
   out.ratio = mean / out.t_in;
   out.oscillation = (hi - lo) / mean;
+  return out;
+}
+
+NodeOracle NodeChainOracle(double a, double edge_radius, double t_in) {
+  const DieSetup d = EdgeDie(a, edge_radius, ContactSpec::Variant::kNode, kSpeed);
+  DieGeometry g;
+  const SceneSpec s = DieScene(d, &g);
+  const Model m = BuildModel(s);
+  oracles::PolygonChain c;
+  c.mu = d.mu;
+  c.alpha = d.alpha;
+  c.radius = g.path_radius;
+  c.lead_out = g.lead_out;
+  c.t_in = t_in;
+  const TrussGroup& yarn = m.trusses.at(0);
+  for (int e = 0; e < yarn.num_elements(); ++e) c.rest_length.push_back(yarn.rest_length(e));
+  NodeOracle out;
+  c.ea = s.chains.at(0).material.youngs_modulus * s.chains.at(0).material.area;
+  out.ratio = oracles::PolygonChainMeanRatio(c, 0.25 * d.pull_distance, d.pull_distance);
+  c.ea = 0.0;
+  const double rigid = oracles::PolygonChainMeanRatio(c, 0.25 * d.pull_distance, d.pull_distance);
+  out.elastic = std::abs(out.ratio / rigid - 1.0);
   return out;
 }
 

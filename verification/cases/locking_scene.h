@@ -61,6 +61,17 @@ struct EdgeRun {
 EdgeRun RunExplicitEdge(double a, double edge_radius, ContactSpec::Variant variant,
                         double speed = kSpeed, bool dashpot = true);
 
+// The node variant's quasi-static oracle (oracles::PolygonChain on this scene's own chain:
+// its elements' stress-free lengths, its leads, E A, fed at t_in [N]): the time mean of
+// T_out / T_in over the last three quarters of the pull, and the size of the elastic
+// correction it includes, |elastic / inextensible - 1| (the estimate of what it approximates:
+// see cases/locking.cc).
+struct NodeOracle {
+  double ratio = 0.0;
+  double elastic = 0.0;
+};
+NodeOracle NodeChainOracle(double a, double edge_radius, double t_in);
+
 }  // namespace stitchsim::cases::locking
 
 #endif  // STITCHSIM_VERIFICATION_CASES_LOCKING_SCENE_H_
