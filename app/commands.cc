@@ -118,6 +118,7 @@ int Verify(const Args& args) {
     }
     rows.insert(rows.end(), r.begin(), r.end());
   }
+  RequireEstimates(rows);
   std::fputs(FormatTable(rows).c_str(), stdout);
   if (!json.empty()) WriteFileAtomic(json, RowsToJson(rows));
   if (cases::CaseOutputFailed()) {

@@ -86,6 +86,18 @@ CheckRow MakeExactRow(const std::string& case_name, const std::string& quantity,
   return r;
 }
 
+int RequireEstimates(std::vector<CheckRow>& rows) {
+  int failed = 0;
+  for (CheckRow& r : rows) {
+    if (r.kind != RowKind::kOracle || r.informational || !r.pass || std::isfinite(r.estimate))
+      continue;
+    r.pass = false;
+    r.quantity += " [oracle without an error estimate]";
+    ++failed;
+  }
+  return failed;
+}
+
 double RoundoffEstimate(double terms, double amplification) {
   return terms * amplification * std::numeric_limits<double>::epsilon();
 }

@@ -49,7 +49,8 @@ struct CheckRow {
 // than 3 times its estimate.
 constexpr double kEstimateMargin = 3.0;
 
-// An oracle row.
+// An oracle row with a tolerance and no error estimate: for a computation that failed (NaN);
+// `stitchsim verify` fails a passing one (RequireEstimates).
 CheckRow MakeRow(const std::string& case_name, const std::string& quantity, double expected,
                  double got, double tolerance, double wall_s, double scale = 0.0);
 
@@ -105,6 +106,11 @@ CheckRow MakeAtLeastRow(const std::string& case_name, const std::string& quantit
 // An informational row (see CheckRow::informational).
 CheckRow MakeInfoRow(const std::string& case_name, const std::string& quantity, double reference,
                      double got, double wall_s);
+
+// Fails every passing oracle row that states no error estimate (a tolerance must rest on one;
+// MakeRow's rows are for computations that failed), marking its quantity
+// " [oracle without an error estimate]". Returns how many it failed.
+int RequireEstimates(std::vector<CheckRow>& rows);
 
 // The table `stitchsim verify` prints, one line per row with its kind, ending with the counts
 // (passed, failed, of each kind, and the oracle rows that state an error estimate), and its JSON

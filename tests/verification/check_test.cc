@@ -119,6 +119,24 @@ TEST(Check, PrintedValueRowsAllowHalfTheLastDigit) {
   EXPECT_FALSE(MakePrintedValueRow("c", "q", 503.24, 503.24, 0.0, 0.0).pass);
 }
 
+// A passing oracle row without an estimate fails; the other kinds, failed rows and rows with
+// an estimate are left alone.
+TEST(Check, OracleRowsMustStateAnEstimate) {
+  std::vector<CheckRow> rows = {
+      MakeRow("c", "bare", 1.0, 1.0, 0.1, 0.0),
+      MakeRow("c", "failed", 1.0, NAN, 0.1, 0.0),
+      MakeEstimatedRow("c", "estimated", 1.0, 1.0, 0.1, 0.0),
+      MakeExactRow("c", "count", 2.0, 2.0, 0.0),
+      MakeBoundRow("c", "bound", 1.0, 1.0, 0.1, 0.0, "what it bounds"),
+      MakeInfoRow("c", "info", 1.0, 1.1, 0.0),
+  };
+  EXPECT_EQ(RequireEstimates(rows), 1);
+  EXPECT_FALSE(rows[0].pass);
+  EXPECT_NE(rows[0].quantity.find("without an error estimate"), std::string::npos);
+  EXPECT_FALSE(rows[1].pass);
+  for (std::size_t k = 2; k < rows.size(); ++k) EXPECT_TRUE(rows[k].pass) << rows[k].quantity;
+}
+
 // A strict bound is the estimate and the tolerance; an exact row allows no difference; the
 // round-off estimate is terms x amplification x epsilon.
 TEST(Check, BoundedErrorExactAndRoundoffRows) {
