@@ -118,13 +118,22 @@ void WriteFileAtomic(const std::string& path, std::string_view text) {
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     if (!f) throw Error("cannot write '" + tmp + "'");
+    errno = 0;
     f.write(text.data(), static_cast<std::streamsize>(text.size()));
     f.flush();
-    if (!f) throw Error("writing '" + tmp + "' failed");
+    if (!f) {
+      const int err = errno ? errno : EIO;
+      f.close();
+      std::remove(tmp.c_str());  // no partial file left behind
+      throw Error("writing '" + path + "' failed: " + std::strerror(err));
+    }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw Error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw Error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+  }
 }
 
 namespace {

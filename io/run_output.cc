@@ -1,6 +1,10 @@
 #include "io/run_output.h"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 
@@ -60,7 +64,7 @@ RunOutput::RunOutput(const std::string& dir, const Model& model, const SceneSpec
                  moving_[0]->name().c_str());
   if (!model.axisym.empty()) std::fprintf(history_, ",deleted_elements");
   std::fprintf(history_, "\n");
-  std::fflush(history_);
+  CommitHistory(-1, 0.0);
   if (scene.output.vtk_frames > 0) vtk_interval_ = scene.solver.duration / scene.output.vtk_frames;
 }
 
@@ -92,6 +96,31 @@ void RunOutput::RemoveEarlierRun() const {
       if (ec) throw Error("cannot remove the earlier run's '" + f.string() + "': " + ec.message());
     }
   }
+}
+
+void RunOutput::CommitHistory(long step, double t) {
+  errno = 0;
+  if (std::fflush(history_) == 0 && !std::ferror(history_)) {
+    history_bytes_ = std::ftell(history_);
+    return;
+  }
+  const int err = errno ? errno : EIO;
+  // Close it (what is still buffered may or may not get out) and cut the line that did not get
+  // through, so that the file holds complete lines only.
+  std::fclose(history_);
+  history_ = nullptr;
+  const std::string path = (fs::path(dir_) / "history.csv").string();
+  if (truncate(path.c_str(), history_bytes_) != 0) {
+    // Nothing more can be done for the file; the error below says what happened.
+  }
+  char where[96];
+  if (step < 0)
+    std::snprintf(where, sizeof where, "its header");
+  else
+    std::snprintf(where, sizeof where, "step %ld, t = %.6e s", step, t);
+  throw Error("writing '" + path + "' failed at " + where + ": " + std::strerror(err) +
+              "; the run stops there (the file keeps the " + std::to_string(history_lines_) +
+              " complete lines written before)");
 }
 
 RunOutput::~RunOutput() {
@@ -142,10 +171,16 @@ void RunOutput::Observe(const StepInfo& s) {
     std::fprintf(history_, ",%ld", deleted);
   }
   std::fprintf(history_, "\n");
-  std::fflush(history_);
+  CommitHistory(s.step, s.time);
   ++history_lines_;
   if (vtk_interval_ > 0.0 && (s.time >= next_vtk_ * (1.0 - 1e-12) || s.final)) {
-    WriteVtkFrame(s);
+    try {
+      WriteVtkFrame(s);
+    } catch (const Error& e) {
+      char where[96];
+      std::snprintf(where, sizeof where, " (step %ld, t = %.6e s)", s.step, s.time);
+      throw Error(e.what() + std::string(where) + "; the run stops there");
+    }
     next_vtk_ += vtk_interval_;
     if (next_vtk_ <= s.time) next_vtk_ = s.time + vtk_interval_;
   }

@@ -30,6 +30,9 @@ namespace stitchsim {
 //                 per element;
 //   summary.json  the run's status, message, increments, added mass, final ledger, quasi-static
 //                 ratios and timings, written atomically at the end (also after an early stop).
+// A write error (a full disk, say) stops the run at once with Error (exit 3): history.csv is cut
+// back to its last complete line, a frame or collection that failed leaves no partial file (see
+// WriteFileAtomic), and summary.json is not written.
 // A run into a folder first removes what an earlier run wrote there (the files above, the
 // frames of either kind included), so no stale frame or collection outlives it; other files in
 // the folder are left alone.
@@ -49,6 +52,9 @@ class RunOutput {
 
  private:
   void RemoveEarlierRun() const;
+  // Flushes history.csv; on a write error cuts it back to its last complete line and throws
+  // Error naming the file, the step (-1: the header) and the reason.
+  void CommitHistory(long step, double t);
   void WriteVtkFrame(const StepInfo& s);
   void WriteChainFrame(const StepInfo& s, int frame);
   void WriteSolidFrame(const StepInfo& s, int frame);
@@ -65,6 +71,7 @@ class RunOutput {
   double next_vtk_ = 0.0;
   std::vector<double> frame_times_;
   long history_lines_ = 0;
+  long history_bytes_ = 0;                   // the size of history.csv after its last complete line
   std::vector<const RigidSurface*> moving_;  // rigid surfaces with a prescribed motion
   double last_travel_ = 0.0, last_work_ = 0.0, last_frictional_ = 0.0, last_internal_ = 0.0;
 };

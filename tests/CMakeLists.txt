@@ -171,6 +171,13 @@ add_test(NAME app.run_interrupted
           ${CMAKE_CURRENT_BINARY_DIR}/run_interrupted)
 set_tests_properties(app.run_interrupted PROPERTIES LABELS unit)
 
+# A write error during a run stops it at once with exit 3 and complete files.
+add_test(NAME app.run_write_error
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/write_error_test.sh $<TARGET_FILE:stitchsim>
+          ${PROJECT_SOURCE_DIR}/data/scenes/free_chain_pulse.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/run_write_error)
+set_tests_properties(app.run_write_error PROPERTIES LABELS unit)
+
 # Every report at a reduced size (--quick): a report that breaks fails here.
 foreach(report stability convergence mass-scaling speed-vs-error)
   add_test(NAME report.quick.${report}
