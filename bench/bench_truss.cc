@@ -1,5 +1,6 @@
 // Google Benchmark: the truss force kernel and one full explicit step (forces + update +
-// ledger) for straight prestressed chains of 1e3 .. 1e6 elements. The counter per_elem_step is
+// ledger) for straight prestressed chains of 1e3 .. 1e6 elements, and the set-up of chains of
+// 1e5 .. 1e7 elements. The counter per_elem_step is
 // wall time per element and step. Run: ./stitchsim bench  (or build/release/bench/bench_truss)
 #include <benchmark/benchmark.h>
 
@@ -72,6 +73,21 @@ BENCHMARK(BM_ExplicitStep)
     ->RangeMultiplier(10)
     ->Range(1000, 1000000)
     ->Unit(benchmark::kMillisecond);
+
+// The set-up of a chain scene (BuildModel: path, nodes, elements, node sets, constraints, mass)
+// per element: constant per element when the set-up is linear in the model (it was not while
+// every array grew by doubling: 1e7 elements took 10 s against 0.4 s for 1e6).
+void BM_ChainSetUp(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    Model m = Chain(n);
+    benchmark::DoNotOptimize(m.nodes.mass.data());
+  }
+  state.counters["per_element"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ChainSetUp)->Arg(100000)->Arg(1000000)->Arg(10000000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace stitchsim

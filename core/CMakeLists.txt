@@ -14,6 +14,7 @@ add_library(stitchsim_core
   foam_curve.cc
   mass_scaling.cc
   modal.cc
+  memory.cc
   model.cc
   needle_surface.cc
   operator.cc

@@ -123,6 +123,7 @@ std::vector<Vec3> PathPoints(const ChainSpec& chain, const std::string& source) 
   double total = 0.0;
   for (const Piece& p : pieces) total += p.length;
   std::vector<Vec3> points;
+  points.reserve(static_cast<std::size_t>(chain.elements) + 1);
   std::size_t k = 0;
   double before = 0.0;  // path length before piece k
   for (int i = 0; i <= chain.elements; ++i) {

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/memory.h"
 #include "core/operator.h"
 
 namespace stitchsim {
@@ -236,7 +237,10 @@ RunResult ExplicitSolver::Run() {
     r.warnings.push_back(buf);
   }
   for (ConstrainedDof& c : model_.constraints) c.u_initial = n.u[c.dof][c.node];
-  for (int d = 0; d < 3; ++d) v_output_[d].assign(n.size(), 0.0);
+  for (int d = 0; d < 3; ++d) {
+    ReserveLarge(v_output_[d], n.size());
+    v_output_[d].assign(n.size(), 0.0);
+  }
 
   double dt_next = StableTimeIncrement(&r);
   if (!(dt_next > 0.0) || !std::isfinite(dt_next))

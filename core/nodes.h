@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/memory.h"
+
 namespace stitchsim {
 
 // Nodal data as structure of arrays, one contiguous array per component, SI units.
@@ -20,6 +22,15 @@ struct Nodes {
   std::vector<double> inv_mass;          // 1 / mass, 0 for a massless node [1/kg]
 
   std::size_t size() const { return mass.size(); }
+
+  // Makes room for n nodes in all (one allocation per array instead of growth by doubling,
+  // huge pages advised for large ones: core/memory.h).
+  void Reserve(std::size_t n) {
+    for (int d = 0; d < 3; ++d)
+      for (std::vector<double>* a : {&X[d], &u[d], &v[d], &f[d]}) ReserveLarge(*a, n);
+    ReserveLarge(mass, n);
+    ReserveLarge(inv_mass, n);
+  }
 
   // Appends a node at reference position (x, y, z) with zero state; returns its index.
   int Add(double x, double y, double z) {

@@ -159,19 +159,19 @@ Model BuildModel(const SceneSpec& scene) {
   for (const ChainSpec& c : scene.chains) {
     if (c.elements < 1) throw Error(src + ": chain '" + c.name + "' needs >= 1 element");
     const int first = static_cast<int>(model.nodes.size());
-    for (const Vec3& x : PathPoints(c, src)) model.nodes.Add(x[0], x[1], x[2]);
+    const std::vector<Vec3> points = PathPoints(c, src);
+    model.nodes.Reserve(model.nodes.size() + points.size());
+    for (const Vec3& x : points) model.nodes.Add(x[0], x[1], x[2]);
     TrussGroup g(c.name, c.material);
     g.AddChain(model.nodes, first, c.elements, c.prestrain);
     model.trusses.push_back(std::move(g));
-    std::vector<int> all, interior;
-    for (int i = 0; i <= c.elements; ++i) {
-      all.push_back(first + i);
-      if (i > 0 && i < c.elements) interior.push_back(first + i);
-    }
+    std::vector<int> all(c.elements + 1), interior(c.elements - 1 > 0 ? c.elements - 1 : 0);
+    for (int i = 0; i <= c.elements; ++i) all[i] = first + i;
+    for (std::size_t i = 0; i < interior.size(); ++i) interior[i] = first + 1 + static_cast<int>(i);
     model.node_sets[c.name + ".start"] = {first};
     model.node_sets[c.name + ".end"] = {first + c.elements};
-    model.node_sets[c.name + ".all"] = all;
-    model.node_sets[c.name + ".interior"] = interior;
+    model.node_sets[c.name + ".all"] = std::move(all);
+    model.node_sets[c.name + ".interior"] = std::move(interior);
     info.push_back({first, c.elements, PathLength(c)});
   }
   for (const AxisymSolidSpec& solid : scene.solids) {

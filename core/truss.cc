@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/memory.h"
 
 namespace stitchsim {
 
@@ -18,6 +19,11 @@ int TrussGroup::AddChain(const Nodes& nodes, int first_node, int num_elements, d
     throw Error("truss group '" + name_ + "': chain nodes out of range");
   if (!(prestrain > -1.0)) throw Error("truss group '" + name_ + "': prestrain must be > -1");
   Chain c{first_node, num_elements, this->num_elements()};
+  // One allocation per array (a chain of 1e7 elements would otherwise grow each by doubling,
+  // copying and first-touching twice its final size).
+  const std::size_t total = mesh_length_.size() + static_cast<std::size_t>(num_elements);
+  for (std::vector<double>* v : {&mesh_length_, &prestrain_, &rest_length_, &density_scale_})
+    ReserveLarge(*v, total);
   for (int j = 0; j < num_elements; ++j) {
     const int a = first_node + j;
     double l2 = 0.0;
