@@ -65,6 +65,25 @@ int Constrain(Model& m, const std::string& set, int dof, bool prescribed, double
               const Amplitude& a) {
   static const char* kDof[3] = {"x", "y", "z"};
   const std::vector<int>& nodes = m.NodeSet(set);
+  // A prescribed DOF must not be constrained otherwise (fixed, or prescribed by another set):
+  // the two would fight, and the reaction's work would be booked twice. Fixing a DOF twice is
+  // harmless (both hold u = 0) and allowed.
+  {
+    std::vector<int> owner(m.nodes.size(), -1);  // constraint index of dof at each node
+    for (std::size_t k = 0; k < m.constraints.size(); ++k) {
+      const ConstrainedDof& c = m.constraints[k];
+      if (c.dof == dof && (prescribed || c.prescribed) && c.node < static_cast<int>(owner.size()))
+        owner[c.node] = static_cast<int>(k);
+    }
+    for (int n : nodes) {
+      if (n < 0 || n >= static_cast<int>(owner.size()) || owner[n] < 0) continue;
+      const ConstrainedDof& c = m.constraints[owner[n]];
+      throw Error("node " + std::to_string(n) + " of set '" + set + "': its " + kDof[dof] + " is " +
+                  (prescribed ? "prescribed" : "fixed") + " here and already " +
+                  (c.prescribed ? "prescribed" : "fixed") + " by '" + m.constraint_labels[c.label] +
+                  "'; a prescribed DOF takes no other constraint (leave one out)");
+    }
+  }
   const int label = static_cast<int>(m.constraint_labels.size());
   m.constraint_labels.push_back(set + "." + kDof[dof]);
   for (int n : nodes) m.constraints.push_back({n, dof, prescribed, magnitude, a, 0.0, label});

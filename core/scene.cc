@@ -192,12 +192,21 @@ Model BuildModel(const SceneSpec& scene) {
 
   for (const BoundarySpec& b : scene.boundaries) {
     node_set(b.node_set, "[[boundary]]");  // a clear error for an unknown set
-    for (int d = 0; d < 3; ++d)
-      if (b.fixed[d]) model.Fix(b.node_set, d);
+    for (int d = 0; d < 3; ++d) {
+      try {
+        if (b.fixed[d]) model.Fix(b.node_set, d);
+      } catch (const Error& e) {
+        throw Error(src + ": [[boundary]] on '" + b.node_set + "': " + e.what());
+      }
+    }
   }
   for (const PrescribedSpec& p : scene.prescribed) {
     node_set(p.node_set, "[[prescribed]]");
-    model.Prescribe(p.node_set, p.dof, p.displacement, p.amplitude);
+    try {
+      model.Prescribe(p.node_set, p.dof, p.displacement, p.amplitude);
+    } catch (const Error& e) {
+      throw Error(src + ": [[prescribed]] on '" + p.node_set + "': " + e.what());
+    }
   }
   for (const LoadSpec& l : scene.loads)
     for (int node : node_set(l.node_set, "[[load]]"))

@@ -36,6 +36,35 @@ TEST(ModelNodeSets, PerNodeSetsOfAChainResolveOnDemand) {
   EXPECT_EQ(m.node_sets.count("yarn.7"), 0u);  // not listed
 }
 
+// A prescribed DOF takes no other constraint (the two would fight and the reaction's work be
+// booked twice); fixing a DOF twice is allowed. The scene's error names the file and the set.
+TEST(ModelConstraints, APrescribedDofCannotAlsoBeFixedOrPrescribedAgain) {
+  Model m = BuildModel(testing::StringScene(10, 1e-3));
+  m.Fix("yarn.start", 0);
+  EXPECT_NO_THROW(m.Fix("yarn.all", 0));  // yarn.start's x fixed twice: allowed
+  EXPECT_NO_THROW(m.Prescribe("yarn.5", 1, 1e-3, {}));
+  try {
+    m.Fix("yarn.interior", 1);  // holds yarn.5's y, which is prescribed
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("already prescribed by 'yarn.5.y'"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(m.Prescribe("yarn.all", 1, 2e-3, {}), Error);  // yarn.5's y again
+  EXPECT_THROW(m.Prescribe("yarn.end", 0, 1e-3, {}), Error);  // x fixed by yarn.all
+  SceneSpec s = testing::StringScene(10, 1e-3);
+  s.source = "scene.toml";
+  s.prescribed.push_back({"yarn.end", 0, 1e-3, {}});  // yarn.end is fixed in x,y,z there
+  try {
+    BuildModel(s);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("scene.toml: [[prescribed]] on 'yarn.end'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ExplicitSolver, ConstantForceOnAFreeMassIsIntegratedExactly) {
   Model m = FreeElement();
   const double F = 2.5e-3;

@@ -220,5 +220,176 @@ TEST(Fuzz, MutatedScenesAndFoamsRunOrAreRefused) {
   EXPECT_GE(tally.ran, 400);
 }
 
+// A random valid scene: one chain held in tension, both ends fixed or the far end pulled by
+// its prestress as a point load, an initial velocity pulse or sine shape small against the
+// tension (its transverse strain a tenth of the prestrain at most), optionally gravity,
+// mass-proportional damping, a prescribed end motion that stretches, and a rigid plane or
+// cylinder in contact (node or segment, with friction). Sizes are small: a few dozen elements.
+// Left out: chains that go slack or into compression (a free chain releasing its prestrain, a
+// slack one shaken): a chain of trusses in compression buckles, its shortest waves first,
+// and the ledger's balance error then grows to several per cent (second order in dt: 2.8e-2,
+// 7.7e-3, 1.2e-3, 2.3e-4 at safety factors 0.9 .. 0.11); that is an open point, not a scene
+// for this test.
+SceneSpec RandomScene(std::mt19937& rng, std::string* how) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const auto uni = [&](double lo, double hi) { return lo + (hi - lo) * u01(rng); };
+  const auto log_uni = [&](double lo, double hi) {
+    return std::exp(std::log(lo) + (std::log(hi) - std::log(lo)) * u01(rng));
+  };
+  SceneSpec s;
+  s.name = "random";
+  ChainSpec c;
+  c.name = "yarn";
+  const double length = uni(10e-3, 200e-3);
+  c.end = {length, 0.0, 0.0};
+  c.elements = 5 + static_cast<int>(u01(rng) * 56);
+  c.material = {log_uni(1e8, 1e11), uni(500.0, 3000.0), uni(0.1e-6, 2e-6)};
+  c.prestrain = log_uni(1e-4, 5e-3);
+  s.chains.push_back(c);
+  const int ends = u01(rng) < 0.5 ? 0 : 1;           // 0: both fixed, 1: the far end pulled
+  const bool stretch = ends == 0 && u01(rng) < 0.3;  // the far end's x prescribed instead
+  s.boundaries.push_back({"yarn.start", {true, true, true}});
+  if (ends == 0) s.boundaries.push_back({"yarn.end", {!stretch, true, true}});
+  const double tension = c.material.youngs_modulus * c.material.area * c.prestrain;
+  if (ends == 1) s.loads.push_back({"yarn.end", {tension, 0.0, 0.0}, {}});
+  const double c0 = std::sqrt(c.material.youngs_modulus / c.material.density);
+  const double ct = c0 * std::sqrt(c.prestrain);  // the transverse wave speed
+  InitialFieldSpec f;
+  f.chain = "yarn";
+  f.direction = {uni(-0.3, 0.3), 1.0, uni(-1.0, 1.0)};
+  if (u01(rng) < 0.5) {
+    f.quantity = InitialFieldSpec::Quantity::kVelocity;
+    f.shape = InitialFieldSpec::Shape::kHalfSinePulse;
+    f.value = log_uni(1e-3, 0.3) * ct;  // transverse strain (v / c_t)^2 <= 0.1 eps0
+    f.width = uni(0.1, 0.5) * length;
+  } else {
+    f.quantity = InitialFieldSpec::Quantity::kDisplacement;
+    f.shape = InitialFieldSpec::Shape::kSine;
+    f.mode = 1 + static_cast<int>(u01(rng) * 4);
+    // slope pi m A / L at most 0.3 sqrt(eps0): transverse strain <= 0.05 eps0
+    f.value = log_uni(1e-3, 0.3) * std::sqrt(c.prestrain) * length / (M_PI * f.mode);
+  }
+  s.initial.push_back(f);
+  if (u01(rng) < 0.5) s.gravity = {0.0, -9.81, 0.0};
+  if (u01(rng) < 0.3) s.damping_alpha = log_uni(1.0, 1e3);
+  const double transit = length / c0;
+  const double duration = uni(2.0, 20.0) * transit;
+  if (stretch) {
+    // Stretched further by a smooth step whose peak speed (1.9 d / t_r) launches a strain
+    // wave of at most 0.3 eps0, so the chain stays in tension.
+    const double ramp = uni(0.2, 1.0) * duration;
+    const double d = uni(0.0, 1.0) * std::min(1e-3 * length, 0.15 * c.prestrain * c0 * ramp);
+    s.prescribed.push_back({"yarn.end", 0, d, {AmplitudeShape::kSmoothStep, 0.0, ramp}});
+  }
+  if (u01(rng) < 0.5) {
+    const double rf = uni(0.05e-3, 0.5e-3);
+    // Half of them start touching a plane, pressed by gravity and sliding along it (the initial
+    // field along the plane): friction does work.
+    const bool sliding = u01(rng) < 0.5;
+    if (sliding) {
+      s.gravity = {0.0, -9.81, 0.0};
+      s.initial[0].direction = {uni(-1.0, 1.0), 0.0, uni(-1.0, 1.0)};
+    }
+    RigidSpec r;
+    r.name = "rigid";
+    // Clear of the initial shape too (a scene that starts inside a surface is refused).
+    const double shape =
+        f.quantity == InitialFieldSpec::Quantity::kDisplacement
+            ? f.value * std::sqrt(f.direction[0] * f.direction[0] +
+                                  f.direction[1] * f.direction[1] + f.direction[2] * f.direction[2])
+            : 0.0;
+    const double gap = sliding ? 0.0 : uni(0.0, 1.0) * rf + shape;
+    if (sliding || u01(rng) < 0.5) {
+      r.shape = RigidSpec::Shape::kPlane;
+      r.point = {0.0, -rf - gap, 0.0};
+      r.normal = {0.0, 1.0, 0.0};
+    } else {
+      r.shape = RigidSpec::Shape::kCylinder;
+      r.radius = uni(0.5e-3, 5e-3);
+      const double y = -rf - gap - r.radius;
+      r.axis_start = {0.5 * length, y, -0.1};
+      r.axis_end = {0.5 * length, y, 0.1};
+    }
+    s.rigids.push_back(r);
+    ContactSpec k;
+    k.chain = "yarn";
+    k.rigid = "rigid";
+    k.variant = u01(rng) < 0.5 ? ContactSpec::Variant::kNode : ContactSpec::Variant::kSegment;
+    k.fibre_radius = rf;
+    k.friction = u01(rng) < 0.3 ? 0.0 : uni(0.05, 0.5);
+    s.contacts.push_back(k);
+  }
+  s.solver.duration = duration;
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "%d elements, L %.3g m, E %.3g Pa, eps0 %.3g, ends %d, %s %.3g, gravity %d, alpha "
+                "%.3g, prescribed %zu, loads %zu, rigid %s%s, mu %.2f",
+                c.elements, length, c.material.youngs_modulus, c.prestrain, ends,
+                f.quantity == InitialFieldSpec::Quantity::kVelocity ? "pulse" : "sine", f.value,
+                s.gravity[1] != 0.0 ? 1 : 0, s.damping_alpha, s.prescribed.size(), s.loads.size(),
+                s.rigids.empty()                                ? "none"
+                : s.rigids[0].shape == RigidSpec::Shape::kPlane ? "plane"
+                                                                : "cylinder",
+                s.contacts.empty()                                     ? ""
+                : s.contacts[0].variant == ContactSpec::Variant::kNode ? " (node)"
+                                                                       : " (segment)",
+                s.contacts.empty() ? 0.0 : s.contacts[0].friction);
+  *how = buf;
+  return s;
+}
+
+// The largest balance error of the scene run with the given safety factor (the guard off).
+double BalanceAt(const SceneSpec& scene, double safety_factor) {
+  Model model = BuildModel(scene);
+  ExplicitSettings settings = scene.solver;
+  settings.safety_factor = safety_factor;
+  settings.energy_guard = 1e9;
+  settings.max_steps = 200000;
+  const RunResult r = ExplicitSolver(model, settings).Run();
+  return Finite(r.ledger) ? r.max_relative_error : NAN;
+}
+
+// 200 random valid scenes run to their end (at most 20,000 steps each). Each must complete with
+// finite energies and keep its energy balance under the solver's guard (5 % of the largest
+// energy), or, where it does not, show that the excess is the central-difference ledger's own
+// error, which falls at least as dt^1.6 (to a third each time the increment is halved, twice):
+// an energy booked wrongly does not fall with dt. The count of those is printed.
+TEST(Fuzz, RandomValidScenesKeepTheirBalance) {
+  std::mt19937 rng(20261223);
+  double worst = 0.0;
+  std::string worst_how;
+  int contact = 0, over_guard = 0;
+  for (int k = 0; k < 200; ++k) {
+    std::string how;
+    const SceneSpec scene = RandomScene(rng, &how);
+    contact += scene.contacts.empty() ? 0 : 1;
+    Model model = BuildModel(scene);
+    ExplicitSettings settings = scene.solver;
+    settings.max_steps = 20000;
+    const RunResult r = ExplicitSolver(model, settings).Run();
+    EXPECT_TRUE(Finite(r.ledger)) << "scene " << k << " (" << how << ")";
+    if (r.max_relative_error >= settings.energy_guard) {
+      ++over_guard;
+      const double e1 = BalanceAt(scene, settings.safety_factor);
+      const double e2 = BalanceAt(scene, 0.5 * settings.safety_factor);
+      const double e4 = BalanceAt(scene, 0.25 * settings.safety_factor);
+      EXPECT_TRUE(e2 <= e1 / 3.0 && e4 <= e2 / 3.0)
+          << "scene " << k << " (" << how << "): balance error " << e1 << ", " << e2 << ", " << e4
+          << " at dt, dt/2, dt/4: does not fall with dt";
+    } else {
+      EXPECT_TRUE(r.status == RunStatus::kCompleted || r.status == RunStatus::kStepLimit)
+          << "scene " << k << " (" << how << "): " << ToString(r.status) << ": " << r.message;
+    }
+    if (r.max_relative_error > worst) {
+      worst = r.max_relative_error;
+      worst_how = how;
+    }
+  }
+  std::printf(
+      "fuzz: 200 random valid scenes (%d with contact): %d over the guard, each with a balance "
+      "error that falls with dt; largest %.3g (%s)\n",
+      contact, over_guard, worst, worst_how.c_str());
+}
+
 }  // namespace
 }  // namespace stitchsim
