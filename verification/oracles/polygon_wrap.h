@@ -18,9 +18,11 @@ namespace stitchsim::oracles {
 // T / (E A) (T_in before the edge, the tension at each contact node after it).
 //
 // Kinematics: the contact nodes j..m lie on the circle, node k+1 at theta_k + b_k, b_k =
-// 2 asin(l_k / 2r) (l_k the element's length); node k is in contact when its angle lies past
-// the entry -b_(k-1)/2 and before the exit alpha + b_k/2 (where the kink with a tangent lead
-// vanishes). The leads are straight from the feed end to node j and from node m to the pulled
+// 2 asin(l_k / 2r) (l_k the element's length); the contact nodes are those whose kink is
+// convex with the leads as they are (first found with tangent leads: past the entry
+// -b_(k-1)/2 and before the exit alpha + b_k/2, where the kink with a tangent lead vanishes;
+// then moved by one node while the first or last kink is concave or the next one would be
+// convex). The leads are straight from the feed end to node j and from node m to the pulled
 // end, each of its elements' total length; the lead-out's length fixes the polygon's angle
 // for each p (solved by bisection), and the lead-in's the feed end. A lead runs from its end
 // to the first (last) contact node, not along the tangent, so it tilts towards the edge by
