@@ -10,6 +10,11 @@
 
 namespace stitchsim::cases {
 
+// The source of the two-sided order criterion (|p - 2| / 2 <= 0.1 for a second-order quantity).
+inline constexpr const char* kOrderBand =
+    "the project's verification specification: a second-order quantity's observed order within "
+    "1.8 .. 2.2 and its error constant within a factor 2 of its estimate";
+
 // Reads data/scenes/<file>.
 SceneSpec LoadDataScene(const std::string& file);
 

@@ -271,10 +271,6 @@ double PositionConstant(const oracles::ElasticCatenary& c, double rest) {
   return rest * worst / 24.0;
 }
 
-constexpr const char* kOrderBand =
-    "the project's verification specification: a second-order quantity's observed order within "
-    "1.8 .. 2.2 and its error constant within a factor 2 of its estimate";
-
 void CatenaryRows(std::vector<CheckRow>* rows) {
   // N = 5 only as the coarse mesh of N = 10's estimate.
   const int counts[4] = {5, 10, 20, 40};

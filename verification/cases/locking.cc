@@ -42,8 +42,12 @@
 //    amount (1.0 % at a / R = 0.33, 0.24 % at 0.17; a likely cause, not confirmed: several
 //    samples of one straight chord touch the edge at once with normals tilted from the chord's
 //    perpendicular by up to a / 2R, so their friction resists the chord's sliding by cos(tilt)
-//    of mu f_n); asserted as the observed order of that error between a = 0.2 and 0.1 mm,
-//    >= 1.9 (measured 2.09 and 1.99).
+//    of mu f_n; the leads' tilt of the node rows adds its share, also second order). Three
+//    meshes, a = 0.2, 0.1 and 0.05 mm: the observed order on both pairs within 1.8 .. 2.2 (a
+//    criterion; measured 2.09, 1.88 at rho = 0.1 mm and 1.99, 2.02 at 0.02 mm; with a = 0.4 mm
+//    too, 2.05 and 1.91), and the finest ratio against exp(mu alpha), estimate the a = 0.1 mm
+//    error over 4 plus the quasi-static error (measured 6.4e-4 against 5.9e-4, 8.4e-4 against
+//    8.6e-4). No error constant is predicted for it (its cause is not confirmed).
 //  - smoothness: with elements no longer than R / 5 (a = 0.1 mm), the tension oscillation of
 //    both variants is below 1 % of the mean (a requirement, not a derived bound).
 // Found, and reported in the README rather than asserted: at the thesis's 0.67 mm elements,
@@ -63,6 +67,7 @@
 #include <utility>
 
 #include "verification/cases/cases.h"
+#include "verification/cases/common.h"
 #include "verification/cases/locking_scene.h"
 #include "verification/oracles/capstan.h"
 
@@ -120,12 +125,28 @@ std::vector<CheckRow> RunLocking() {
                                           kQuasiStaticError + oracle.elastic, 0.0));
         }
       } else {
-        const double e_coarse = std::abs(coarse.ratio / capstan - 1.0);
-        const double e_fine = std::abs(fine.ratio / capstan - 1.0);
-        std::snprintf(q, sizeof q, "rho=%.2fmm segment: order of the ratio error, a=0.2->0.1mm",
+        // Three meshes, a = 0.2, 0.1, 0.05 mm: the order two-sided on both pairs, and the
+        // finest ratio against exp(mu alpha) with the middle mesh's error over 4 as estimate.
+        const EdgeRun finest = RunExplicitEdge(0.05e-3, rho, variant);
+        const double e[3] = {coarse.ratio / capstan - 1.0, fine.ratio / capstan - 1.0,
+                             finest.ratio / capstan - 1.0};
+        const bool all = ok && finest.completed;
+        std::fprintf(stderr,
+                     "  rho %.2f mm segment: ratio error %+.4e %+.4e %+.4e (a = 0.2 / 0.1 / "
+                     "0.05 mm)\n",
+                     rho * 1e3, e[0], e[1], e[2]);
+        for (int k = 0; k < 2; ++k) {
+          std::snprintf(q, sizeof q,
+                        "rho=%.2fmm segment: |order of the ratio error - 2| / 2, a=%.2g->%.2gmm",
+                        rho * 1e3, 0.2 / (1 << k), 0.1 / (1 << k));
+          rows.push_back(MakeCriterionRow(
+              name, q, all ? std::abs(std::log2(e[k] / e[k + 1]) - 2.0) / 2.0 : NAN, 0.1,
+              kOrderBand, k == 0 ? finest.wall : 0.0));
+        }
+        std::snprintf(q, sizeof q, "rho=%.2fmm segment a=0.05mm: T_out/T_in vs exp(mu alpha)",
                       rho * 1e3);
-        rows.push_back(MakeAtLeastRow(name, q, 1.9, ok ? std::log2(e_coarse / e_fine) : NAN, 0.0,
-                                      RowKind::kBound, "one-sided, two meshes; order 2"));
+        rows.push_back(MakeEstimatedRow(name, q, capstan, all ? finest.ratio : NAN,
+                                        std::abs(e[1]) / 4.0 + kQuasiStaticError, 0.0));
       }
       std::snprintf(q, sizeof q, "rho=%.2fmm %s a=0.1mm: tension oscillation p-p/mean", rho * 1e3,
                     v);
