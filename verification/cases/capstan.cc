@@ -13,8 +13,9 @@
 //    by one or two of a chord's four samples (k_n / 4 each), so the wrap radius drops by about
 //    4 T a / (R k_n) and the path by alpha times that, 4 alpha a^2 / (R L) = 1.6e-3 of the pull
 //    at this mesh (measured 1.6e-3; 3.9e-4 with penalty_factor 4, 4.2e-5 with 16, and it falls
-//    as a^2). Tolerance 2e-3. The ratio's estimate: see the row (the capsule's tilted normals,
-//    second order in a / R, read at 60 elements).
+//    as a^2). Estimate: the 60-element run's deviation over 4 (measured 6.2e-3 -> 1.6e-3),
+//    plus 1e-5. The ratio's estimate: see the row (the capsule's tilted normals, second order
+//    in a / R, read at 60 elements).
 //  - with friction, mu in {0.1, 0.3, 0.5}: the ratio at 120 elements against exp(mu alpha),
 //    and the distribution T(theta) = T_low exp(mu theta) over the wrap at 120 elements
 //    (elements whose midpoint lies on the wrap, one element in from each end: an element's
@@ -29,7 +30,14 @@
 //    pull also depends on how the motion stopped: held 5 ms more, the 240-element ratio falls
 //    by a further 1.2e-4, and with no contact damping at all the ratio at the end of the pull
 //    is 27 % low: the wrap relaxes under the yarn's residual vibration, which the measured
-//    errors carry.
+//    errors carry. Where the sequence flattens: at mu = 0.3 the IDA twin (cases/implicit_ida.cc,
+//    the same 120-element model solved quasi-statically) is 7.6e-5 off exp(mu alpha) and the
+//    explicit run 9.3e-5, so about 2-3e-5 of the explicit error at 120 elements is the 0.01 s
+//    pull's quasi-static error (the twin measures 2.8e-5 in the ratio; it falls as 1 / T), the
+//    floor the finer meshes run into. Below it the mesh error itself does not fall at order 2
+//    either: 60 -> 120 elements, explicit 5.4e-4 less its ~3e-5 against IDA's 7.6e-5, order
+//    2.7. A second-order constant plus a large higher-order term at these a / R (0.12 .. 0.03),
+//    or a term of the capsule's sampling; not resolved, so the orders stay a one-sided bound.
 #include "verification/cases/capstan.h"
 
 #include <algorithm>
