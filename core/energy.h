@@ -8,9 +8,10 @@ namespace stitchsim {
 //   Eq. 5.2, with ABAQUS's artificial energy).
 // E_I is the exact stored energy of the trusses at u_n plus the incrementally integrated work
 // of the solid elements' stress (elastic + plastic, as ABAQUS's ALLIE); E_KE uses
-// v_n = (v_(n-1/2) + v_(n+1/2)) / 2; E_W and E_VD integrate the powers F . v_n with the
-// trapezoidal rule over the steps, which makes the balance exact for a constant force on a
-// free mass.
+// v_n = v_(n-1/2) + (dt_(n-1) / 2) a_n, the velocity at t_n also when the increment changes
+// (the mean (v_(n-1/2) + v_(n+1/2)) / 2 when it does not); E_W and E_VD integrate the powers
+// F . v_n with the trapezoidal rule over the steps, which makes the balance exact for a
+// constant force on a free mass.
 struct EnergyLedger {
   double internal = 0.0;    // E_I  (ALLIE): element energy, eroded elements' included
   double kinetic = 0.0;     // E_KE (ALLKE)

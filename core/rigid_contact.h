@@ -74,7 +74,6 @@ class RigidContact : public ForceContributor {
 
   double friction() const { return settings_.friction; }  // mu
   double normal_stiffness() const { return kn_; }
-  double tangential_stiffness() const { return kt_; }
   // Smallest gap of any node or segment in the current state with the surface placed as at
   // t = 0 [m] (< 0: the yarn starts inside the surface).
   double SmallestGap(const Model& model) const;

@@ -44,19 +44,6 @@ inline double CapstanTension(double t_low, double mu, double theta) {
   return t_low * std::exp(mu * theta);
 }
 
-// The low-side tension implied by pulling the high-side end out by delta, by Hooke's law over
-// the straight lead-in (length l_in, tension T_low), the wrap (radius r, tension
-// T_low exp(mu theta)) and the straight lead-out (l_out, T_high):
-//   delta E A = T_low (l_in + r (exp(mu alpha) - 1) / mu + exp(mu alpha) l_out),
-// with the mu -> 0 limit r alpha for the wrap term (the frictionless Hooke's law, thesis
-// Eq. 4.4). The lengths are stress-free lengths; the wrap geometry is taken as fixed.
-inline double CapstanLowTension(double delta, double ea, double l_in, double r, double alpha,
-                                double l_out, double mu) {
-  const double ratio = CapstanRatio(mu, alpha);
-  const double wrap = mu > 0.0 ? r * (ratio - 1.0) / mu : r * alpha;
-  return delta * ea / (l_in + wrap + ratio * l_out);
-}
-
 }  // namespace stitchsim::oracles
 
 #endif  // STITCHSIM_VERIFICATION_ORACLES_CAPSTAN_H_
