@@ -299,8 +299,8 @@ void ReadBody(const Source& src, const toml::table& tt, SceneSpec* scene) {
   Table t(src, tt, "[body]", {"gravity_m_s2", "damping_alpha_1_s"});
   if (std::optional<Vec3> g = t.Vector("gravity_m_s2")) scene->gravity = *g;
   scene->damping_alpha = t.Number("damping_alpha_1_s").value_or(0.0);
-  t.Require(scene->damping_alpha >= 0.0, "damping_alpha_1_s",
-            "must be >= 0 (mass-proportional damping [1/s])");
+  t.Require(scene->damping_alpha >= 0.0 && scene->damping_alpha <= 1e9, "damping_alpha_1_s",
+            "must be in 0 .. 1e9 1/s (mass-proportional damping)");
   t.Finish();
 }
 
@@ -312,14 +312,14 @@ void ReadSolver(const Source& src, const toml::table& tt, SceneSpec* scene) {
   s.duration = t.RequiredNumber("duration_s", "simulated time [s], > 0");
   t.Require(s.duration > 0.0, "duration_s", "must be > 0 (simulated time [s])");
   s.safety_factor = t.Number("safety_factor").value_or(s.safety_factor);
-  t.Require(s.safety_factor > 0.0, "safety_factor",
-            "must be > 0 (fraction of the stable increment; above 1 the solver warns)");
+  t.Require(s.safety_factor > 0.0 && s.safety_factor <= 10.0, "safety_factor",
+            "must be in (0, 10] (fraction of the stable increment; above 1 the solver warns)");
   s.dt_update_interval = t.Integer("dt_update_interval").value_or(s.dt_update_interval);
   t.Require(s.dt_update_interval >= 1, "dt_update_interval",
             "must be >= 1 (steps between recomputations of the stable increment)");
   s.energy_guard = t.Number("energy_guard").value_or(s.energy_guard);
-  t.Require(s.energy_guard > 0.0, "energy_guard",
-            "must be > 0 (largest energy balance error, relative to the largest energy)");
+  t.Require(s.energy_guard > 0.0 && s.energy_guard <= 1.0, "energy_guard",
+            "must be in (0, 1] (largest energy balance error, relative to the largest energy)");
   const long max_steps = t.Integer("max_steps").value_or(0);
   t.Require(max_steps >= 0, "max_steps",
             "must be >= 0 (stop after this many steps; 0 = no limit of your own, and a run "
@@ -327,7 +327,8 @@ void ReadSolver(const Source& src, const toml::table& tt, SceneSpec* scene) {
   s.max_steps = max_steps;
   MassScalingSettings& m = scene->mass_scaling;
   m.factor = t.Number("mass_scaling_factor").value_or(m.factor);
-  t.Require(m.factor >= 1.0, "mass_scaling_factor", "must be >= 1 (density multiplier)");
+  t.Require(m.factor >= 1.0 && m.factor <= 1e8, "mass_scaling_factor",
+            "must be in 1 .. 1e8 (density multiplier)");
   m.target_dt = t.Number("mass_scaling_target_dt_s").value_or(m.target_dt);
   t.Require(m.target_dt >= 0.0, "mass_scaling_target_dt_s",
             "must be >= 0 (target element increment [s]; 0 = off)");

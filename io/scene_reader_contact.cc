@@ -214,7 +214,8 @@ RigidSpec ReadRigid(const Source& src, const toml::table& tt, std::size_t index,
     n.tip = tip == 0 ? NeedleProfile::Tip::kBlunt
                      : (tip == 1 ? NeedleProfile::Tip::kCone : NeedleProfile::Tip::kOgive);
     const Given<double> radius = t.RequiredQuantity(kRadiusUnits, "radius of the needle's body");
-    t.Require(radius.value > 0.0, radius.key, "must be > 0 (radius of the needle's body)");
+    t.Require(radius.value > 0.0 && radius.si <= 10.0, radius.key,
+              "must be > 0 and at most 10 m (radius of the needle's body)");
     n.radius = radius.si;
     if (tip != 0) {
       const Given<double> l = t.RequiredQuantity(kTipLengthUnits, "length of the sharp tip");
@@ -267,7 +268,8 @@ RigidSpec ReadRigid(const Source& src, const toml::table& tt, std::size_t index,
                                           "end point of the axis; equal to its start for a sphere")
                      .si;
     const Given<double> radius = t.RequiredQuantity(kRadiusUnits, "radius of the cylinder");
-    t.Require(radius.value > 0.0, radius.key, "must be > 0 (radius of the cylinder)");
+    t.Require(radius.value > 0.0 && radius.si <= 10.0, radius.key,
+              "must be > 0 and at most 10 m (radius of the cylinder)");
     r.radius = radius.si;
   }
 
@@ -321,11 +323,12 @@ void ReadContactLaw(Table& t, double* friction, double* penalty_factor, double* 
   t.Require(*friction >= 0.0 && *friction <= 10.0, "friction",
             "must be in 0 .. 10 (Coulomb friction coefficient)");
   *penalty_factor = t.Number("penalty_factor").value_or(*penalty_factor);
-  t.Require(*penalty_factor > 0.0, "penalty_factor",
-            "must be > 0 (normal penalty stiffness = penalty_factor * max E A / L0)");
+  t.Require(*penalty_factor > 0.0 && *penalty_factor <= 1e6, "penalty_factor",
+            "must be in (0, 1e6] (normal penalty stiffness = penalty_factor * max E A / L0)");
   *stick_factor = t.Number("stick_factor").value_or(*stick_factor);
-  t.Require(*stick_factor > 0.0, "stick_factor",
-            "must be > 0 (tangential stick stiffness = stick_factor * normal penalty stiffness)");
+  t.Require(*stick_factor > 0.0 && *stick_factor <= 1e6, "stick_factor",
+            "must be in (0, 1e6] (tangential stick stiffness = stick_factor * normal penalty "
+            "stiffness)");
   *damping_ratio = t.Number("damping_ratio").value_or(*damping_ratio);
   t.Require(*damping_ratio >= 0.0 && *damping_ratio < 1.0, "damping_ratio",
             "must be >= 0 and < 1 (normal contact damping as a fraction of critical)");
@@ -372,7 +375,8 @@ ContactSpec ReadContact(const Source& src, const toml::table& tt, std::size_t in
   c.variant = t.Enum("variant", variants).value_or(0) == 0 ? ContactSpec::Variant::kSegment
                                                            : ContactSpec::Variant::kNode;
   const Given<double> radius = t.RequiredQuantity(kFibreRadiusUnits, "radius of the fibre");
-  t.Require(radius.value > 0.0, radius.key, "must be > 0 (radius of the fibre)");
+  t.Require(radius.value > 0.0 && radius.si <= 0.1, radius.key,
+            "must be > 0 and at most 0.1 m (radius of the fibre)");
   c.fibre_radius = radius.si;
   ReadContactLaw(t, &c.friction, &c.penalty_factor, &c.stick_factor, &c.damping_ratio);
   c.samples_per_segment = t.Integer("samples_per_segment").value_or(c.samples_per_segment);
@@ -397,7 +401,8 @@ FibreContactSpec ReadFibreContact(const Source& src, const toml::table& tt, std:
   for (const std::string& name : *chains) RequireDefined(t, "chains", name, defined, "chain");
   c.chains = *chains;
   const Given<double> radius = t.RequiredQuantity(kFibreRadiusUnits, "radius of the fibres");
-  t.Require(radius.value > 0.0, radius.key, "must be > 0 (radius of the fibres)");
+  t.Require(radius.value > 0.0 && radius.si <= 0.1, radius.key,
+            "must be > 0 and at most 0.1 m (radius of the fibres)");
   c.fibre_radius = radius.si;
   ReadContactLaw(t, &c.friction, &c.penalty_factor, &c.stick_factor, &c.damping_ratio);
   t.Finish();
@@ -422,7 +427,8 @@ BundleSpec ReadBundle(const Source& src, const toml::table& tt, std::size_t inde
   t.Require(b.fibres == 1 || b.fibres == 7 || b.fibres == 19 || b.fibres == 37, "fibres",
             "must be 1, 7, 19 or 37 (a hexagon of 0 .. 3 rings)");
   const Given<double> radius = t.RequiredQuantity(kFibreRadiusUnits, "radius of each fibre");
-  t.Require(radius.value > 0.0, radius.key, "must be > 0 (radius of each fibre)");
+  t.Require(radius.value > 0.0 && radius.si <= 0.1, radius.key,
+            "must be > 0 and at most 0.1 m (radius of each fibre)");
   b.fibre_radius = radius.si;
   b.spacing = t.Number("spacing").value_or(b.spacing);
   t.Require(b.spacing >= 1.0, "spacing",

@@ -138,11 +138,11 @@ AxisymSolidSpec ReadAxisymSolid(const Source& src, const toml::table& tt, std::s
                     ? HourglassForm::kViscous
                     : HourglassForm::kStiffness;
   q.hourglass_stiffness = t.Number("hourglass_stiffness").value_or(q.hourglass_stiffness);
-  t.Require(q.hourglass_stiffness >= 0.0, "hourglass_stiffness",
-            "must be >= 0 (k = factor G V b.b, default 0.005)");
+  t.Require(q.hourglass_stiffness >= 0.0 && q.hourglass_stiffness <= 10.0, "hourglass_stiffness",
+            "must be in 0 .. 10 (k = factor G V b.b, default 0.005)");
   q.hourglass_viscosity = t.Number("hourglass_viscosity").value_or(q.hourglass_viscosity);
-  t.Require(q.hourglass_viscosity >= 0.0, "hourglass_viscosity",
-            "must be >= 0 (damping fraction at the element frequency, default 0.1)");
+  t.Require(q.hourglass_viscosity >= 0.0 && q.hourglass_viscosity <= 10.0, "hourglass_viscosity",
+            "must be in 0 .. 10 (damping fraction at the element frequency, default 0.1)");
   q.bulk_linear = t.Number("bulk_linear").value_or(q.bulk_linear);
   t.Require(q.bulk_linear >= 0.0, "bulk_linear", "must be >= 0 (linear bulk viscosity, 0.06)");
   q.bulk_quadratic = t.Number("bulk_quadratic").value_or(q.bulk_quadratic);

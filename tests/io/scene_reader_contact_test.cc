@@ -130,7 +130,9 @@ TEST(SceneReaderTest, RadiusOnAPlane) {
 TEST(SceneReaderTest, NonPositiveCylinderRadius) {
   const std::string m = ErrorOf(With(WithRigids(), "radius_mm = 4.0", "radius_mm = 0.0"));
   EXPECT_THAT(m, HasSubstr("scenes/test.toml: [[rigid]] #2 'die': key 'radius_mm' = 0.0: must be "
-                           "> 0 (radius of the cylinder)"));
+                           "> 0 and at most 10 m (radius of the cylinder)"));
+  ExpectMentions(ErrorOf(With(WithRigids(), "radius_mm = 4.0", "radius_mm = 4e4")),
+                 {"key 'radius_mm' = 4e4", "at most 10 m"});
   ExpectMentions(ErrorOf(Without(WithRigids(), "radius_mm = 4.0")),
                  {"[[rigid]] #2 'die'", "missing key 'radius_mm' or 'radius_m'"});
 }
@@ -214,17 +216,22 @@ TEST(SceneReaderTest, ContactRanges) {
                  {"key 'friction' = inf", "finite"});
   ExpectMentions(ErrorOf(With(WithRigids(), "fibre_radius_mm = 0.25",
                               "fibre_radius_mm = 0.25\npenalty_factor = 0")),
-                 {"key 'penalty_factor' = 0", "must be > 0"});
+                 {"key 'penalty_factor' = 0", "must be in (0, 1e6]"});
+  ExpectMentions(ErrorOf(With(WithRigids(), "fibre_radius_mm = 0.25",
+                              "fibre_radius_mm = 0.25\npenalty_factor = 1e7")),
+                 {"key 'penalty_factor' = 1e7", "must be in (0, 1e6]"});
   ExpectMentions(ErrorOf(With(WithRigids(), "fibre_radius_mm = 0.25",
                               "fibre_radius_mm = 0.25\nstick_factor = -1.0")),
-                 {"key 'stick_factor' = -1.0", "must be > 0"});
+                 {"key 'stick_factor' = -1.0", "must be in (0, 1e6]"});
 }
 
 TEST(SceneReaderTest, NonPositiveFibreRadius) {
   const std::string m =
       ErrorOf(With(WithRigids(), "fibre_radius_mm = 0.25", "fibre_radius_mm = -0.25"));
   EXPECT_THAT(m, HasSubstr("scenes/test.toml: [[contact]] #1: key 'fibre_radius_mm' = -0.25: "
-                           "must be > 0 (radius of the fibre)"));
+                           "must be > 0 and at most 0.1 m (radius of the fibre)"));
+  ExpectMentions(ErrorOf(With(WithRigids(), "fibre_radius_mm = 0.25", "fibre_radius_mm = 1e6")),
+                 {"key 'fibre_radius_mm' = 1e6", "at most 0.1 m"});
   ExpectMentions(ErrorOf(Without(WithRigids(), "fibre_radius_mm = 0.25")),
                  {"[[contact]] #1", "missing key 'fibre_radius_mm' or 'fibre_radius_m'"});
 }

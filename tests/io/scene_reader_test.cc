@@ -319,9 +319,13 @@ TEST(SceneReaderTest, SolverRanges) {
   ExpectMentions(ErrorOf(With(kBase, "duration_s = 0.01", "duration_s = -1")),
                  {"[solver]", "key 'duration_s' = -1", "must be > 0"});
   ExpectMentions(ErrorOf(With(kBase, "safety_factor = 0.8", "safety_factor = 0")),
-                 {"key 'safety_factor' = 0", "must be > 0"});
+                 {"key 'safety_factor' = 0", "must be in (0, 10]"});
+  ExpectMentions(ErrorOf(With(kBase, "safety_factor = 0.8", "safety_factor = 1e300")),
+                 {"key 'safety_factor' = 1e300", "must be in (0, 10]"});
   ExpectMentions(ErrorOf(With(kBase, "mass_scaling_factor = 2.0", "mass_scaling_factor = 0.5")),
-                 {"key 'mass_scaling_factor' = 0.5", "must be >= 1"});
+                 {"key 'mass_scaling_factor' = 0.5", "must be in 1 .. 1e8"});
+  ExpectMentions(ErrorOf(With(kBase, "mass_scaling_factor = 2.0", "mass_scaling_factor = 1e9")),
+                 {"key 'mass_scaling_factor' = 1e9", "must be in 1 .. 1e8"});
   ExpectMentions(ErrorOf(With(kBase, "dt_update_interval = 50", "dt_update_interval = 0")),
                  {"key 'dt_update_interval' = 0", "must be >= 1"});
   ExpectMentions(ErrorOf(With(kBase, "vtk_frames = 10", "vtk_frames = -2")),
