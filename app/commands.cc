@@ -70,10 +70,12 @@ int Verify(const Args& args) {
         "thesis or a requirement sets), bound (a regression bound), info (no tolerance).\n"
         "--json writes the rows as a JSON array of objects with keys case, quantity, expected,\n"
         "got, rel_error, tolerance, pass, informational, kind, basis (a criterion's source,\n"
-        "what a bound bounds), estimate (the error estimate an oracle row's tolerance is 3 x,\n"
-        "or null), wall_s. --out DIR keeps the curves some cases compute (foam: the disc's\n"
-        "engineering stress-strain, CSV) in DIR (the environment variable STITCHSIM_VERIFY_OUT\n"
-        "does the same). A case whose run stops with an error fails as a row of its own.\n"
+        "what a bound bounds), estimate (the error estimate of an oracle row: its tolerance\n"
+        "is 3 x it, or equal to it when it is a strict bound; 0 for an exact count; null for\n"
+        "the other kinds; a passing oracle row without one fails), wall_s. --out DIR keeps\n"
+        "the curves some cases compute (foam: the disc's engineering stress-strain, CSV) in\n"
+        "DIR (the environment variable STITCHSIM_VERIFY_OUT does the same). A case whose run\n"
+        "stops with an error fails as a row of its own.\n"
         "The --json file and the --out folder are checked for writing before any case runs.\n"
         "Exit code 1 when any check fails, 3 when an output cannot be written.");
     return kOk;
