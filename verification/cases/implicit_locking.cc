@@ -72,12 +72,14 @@
 //    -5.4e-5, -3.5e-5, -1.9e-5 against IDA at 0.1, 0.05, 0.025, 0.01 m/s (falling, not
 //    monotonically), so the dashpot does not change the quasi-static ratio: it only removes
 //    that ringing.
-//  - segment variant (capsules), a = 0.1 and 0.2 mm: IDA copes (61,000 and 293,000 steps).
-//    The explicit run (0.1 m/s) against IDA, tolerance 1e-4 (as above; measured 2.6e-7 and
-//    1.0e-5), and IDA's observed order of the ratio's error against exp(mu alpha), >= 1.9, the
-//    locking case's row (IDA 2.09, as the explicit run's 2.09).
-// Wall time (one core, shared machine): 18 to 22 s in all (14 s CPU); IDA 13 to 15 s (node
-// a = 0.1, 0.2 mm: 2.9-4.5, 1.9 s; segment 2.3, 5.9-6.2 s), the explicit runs 5 to 7 s (0.33-0.5 s
+//  - segment variant (capsules), a = 0.2, 0.1 and 0.05 mm: IDA copes (293,000, 48,000 and
+//    35,000 steps). The explicit run (0.1 m/s) against IDA, a bound of 1e-4 (as above;
+//    measured 1.0e-5, 2.5e-7, 3.9e-6), and IDA's observed order of the ratio's error against
+//    exp(mu alpha) on both pairs within 1.8 .. 2.2, the locking case's criterion (IDA 2.09 and
+//    1.89, as the explicit run's 2.09 and 1.88).
+// Wall time (one core): 17 s in all on an idle machine, up to 25 s on a shared one; IDA about
+// 12 s (node a = 0.1, 0.2 mm: 2.9-4.5, 1.9 s; segment a = 0.2, 0.1, 0.05 mm: 3.8, 1.1, 1.6 s),
+// the explicit runs 5 to 7 s (0.33-0.5 s
 // at the locking case's 0.1 m/s, a = 0.1 mm; 1.3-2 s at 0.025 m/s). Each explicit row's wall_s is
 // its run's, each IDA row's IDA's, and the rows that name an IDA run give both wall times.
 //
@@ -288,27 +290,31 @@ void NodeCoarse(std::vector<CheckRow>* rows) {
 
 void Segment(std::vector<CheckRow>* rows) {
   const double capstan = oracles::CapstanRatio(locking::kMu, M_PI / 2);
-  double error[2] = {NAN, NAN};
+  double error[3] = {NAN, NAN, NAN};
   double wall = 0.0;
   int k = 0;
-  for (double a : {0.2e-3, 0.1e-3}) {
+  for (double a : {0.2e-3, 0.1e-3, 0.05e-3}) {
     const IdaEdge imp = RunIdaEdge(a, Variant::kSegment);
     char q[260];
-    std::snprintf(q, sizeof q, "segment a=%.1fmm", a * 1e3);
+    std::snprintf(q, sizeof q, "segment a=%.2gmm", a * 1e3);
     if (IdaFailed(q, imp, rows)) return;
     const EdgeRun e = locking::RunExplicitEdge(a, kFillet, Variant::kSegment);
-    std::snprintf(q, sizeof q, "segment a=%.1fmm: explicit (v 0.1 m/s)", a * 1e3);
+    std::snprintf(q, sizeof q, "segment a=%.2gmm: explicit (v 0.1 m/s)", a * 1e3);
     rows->push_back(AgainstIdaRow(q, imp, e, Walls(imp.wall, e.wall) + imp.stats));
     error[k++] = std::abs(imp.ratio / capstan - 1.0);
     wall += imp.wall;
   }
-  char q[200];
-  std::snprintf(q, sizeof q,
-                "segment: IDA order of the ratio error vs exp(mu alpha), a=0.2->0.1mm "
-                "(%.3g -> %.3g)",
-                error[0], error[1]);
-  rows->push_back(MakeAtLeastRow(kName, q, 1.9, std::log2(error[0] / error[1]), wall,
-                                 RowKind::kBound, "one-sided, two meshes; order 2"));
+  // The order on both pairs, two-sided (as the locking case's explicit one).
+  for (int i = 0; i < 2; ++i) {
+    char q[200];
+    std::snprintf(q, sizeof q,
+                  "segment: IDA |order of the ratio error vs exp(mu alpha) - 2| / 2, "
+                  "a=%.2g->%.2gmm (%.3g -> %.3g)",
+                  0.2 / (1 << i), 0.1 / (1 << i), error[i], error[i + 1]);
+    rows->push_back(MakeCriterionRow(kName, q,
+                                     std::abs(std::log2(error[i] / error[i + 1]) - 2.0) / 2.0, 0.1,
+                                     kOrderBand, i == 0 ? wall : 0.0));
+  }
 }
 
 }  // namespace
