@@ -54,9 +54,13 @@ stitchsim_add_test(verification_test
     verification/check_test.cc
   LABELS unit)
 
-# The verification suite, one ctest per case, through the same command users run.
-foreach(case table_5_6 fig_5_16 energy_balance bar_wave capstan pull_speed bundle locking foam needle
-    cavity contact_laws)
+# The verification suite, one ctest per case, through the same command users run; the cases are
+# those registered in verification/cases/cases.def.
+set(cases_def ${PROJECT_SOURCE_DIR}/verification/cases/cases.def)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${cases_def})
+file(STRINGS ${cases_def} case_lines REGEX "^STITCHSIM_CASE\\(")
+foreach(line IN LISTS case_lines)
+  string(REGEX REPLACE "^STITCHSIM_CASE\\(([a-z0-9_]+),.*" "\\1" case "${line}")
   add_test(NAME verify.${case} COMMAND stitchsim verify --case ${case})
   set_tests_properties(verify.${case} PROPERTIES LABELS verification)
 endforeach()
@@ -94,7 +98,7 @@ set_tests_properties(app.modes_refuses_a_solid_scene PROPERTIES WILL_FAIL TRUE)
 set_tests_properties(app.help app.run_scene app.run_solid_scene app.modes_refuses_a_solid_scene
   PROPERTIES LABELS unit)
 
-# The implicit (SUNDIALS) cross-check and the elastic-catenary oracle (issue 7).
+# The implicit (SUNDIALS) cross-check and the elastic-catenary oracle.
 stitchsim_add_test(implicit_test
   SOURCES
     verification/catenary_test.cc
@@ -102,15 +106,6 @@ stitchsim_add_test(implicit_test
     verification/implicit_ida_test.cc
     verification/implicit_test.cc
   LABELS unit)
-add_test(NAME verify.implicit COMMAND stitchsim verify --case implicit)
-add_test(NAME verify.implicit_ida COMMAND stitchsim verify --case implicit_ida)
-add_test(NAME verify.implicit_bundle COMMAND stitchsim verify --case implicit_bundle)
-add_test(NAME verify.implicit_locking COMMAND stitchsim verify --case implicit_locking)
-add_test(NAME verify.implicit_needle COMMAND stitchsim verify --case implicit_needle)
-set_tests_properties(verify.implicit verify.implicit_ida verify.implicit_bundle
-  verify.implicit_locking
-  verify.implicit_needle
-  PROPERTIES LABELS verification)
 
 stitchsim_add_test(calibration_test
   SOURCES
