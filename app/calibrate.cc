@@ -1,4 +1,4 @@
-// stitchsim calibrate: Ceres fits against a needle force-displacement curve (issue 8).
+// stitchsim calibrate: Ceres fits against a needle force-displacement curve.
 #include <unistd.h>
 
 #include <chrono>
@@ -57,7 +57,7 @@ constexpr const char* kHelp =
     "  or N=K,... for some; default eps_D 8, log10_G_f_J_m2 3, mu 4), Ceres with central\n"
     "  differences, cost slices; --threads (default: cores) runs independent simulations in\n"
     "  parallel; a progress line per simulation (--quiet).\n"
-    "  --bootstrap B (default 0: none; 10 for the README's round trip): B refits to curves the\n"
+    "  --bootstrap B (default 0: none; 10 for the round trips of docs/calibration.md): B refits to curves the\n"
     "  fitted model makes plus Gaussian noise of the fit's residual deviation (--bootstrap-seed\n"
     "  K, default 1): the rms of refit - fitted is the standard error that includes the\n"
     "  deletion jitter (the covariance errors do not: read those as a lower bound); B = 10 took\n"

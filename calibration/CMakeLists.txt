@@ -1,4 +1,4 @@
-# calibration: Ceres fits of the needle laws and (issue 8) of the foam damage parameters.
+# calibration: Ceres fits of the needle laws and of the foam damage parameters.
 find_package(Ceres 2.1 REQUIRED)
 add_library(stitchsim_calibration
   force_curve.cc

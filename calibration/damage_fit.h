@@ -55,7 +55,7 @@ namespace stitchsim::calibration {
 // minimum (synthetic curve at G_f = 316 J/m^2: the refits' mean 0.042 above the fitted log10
 // G_f, 3.5 of their standard deviations), and on fits of that curve made with five noise seeds
 // the standard deviation was 1.9-2.0 times smaller than the scatter of the fits about the truth,
-// the rms within 11 % of it (README, "Which bootstrap error"). For an unbiased estimator the two
+// the rms within 11 % of it (docs/calibration.md, the bootstrap). For an unbiased estimator the two
 // agree (the linear model's test). It inherits the noise model's assumption (independent Gaussian
 // residuals), which a smoothed or reconstructed curve does not meet. Nor does it measure the
 // length of a flat valley: the refits share the scan's start and stop near where the fit did

@@ -18,7 +18,7 @@ struct Foam {
   bool damage;
 };
 
-constexpr double kExponent = 3.0;  // n of the densification term (our choice, see README)
+constexpr double kExponent = 3.0;  // n of the densification term (our choice, see data/foam/README.md)
 
 void Write(const std::string& dir, const Foam& f) {
   const std::string path = dir + "/" + f.file;

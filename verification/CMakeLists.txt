@@ -40,7 +40,7 @@ target_compile_definitions(stitchsim_verification PRIVATE
 # See core/CMakeLists.txt: GCC 12's false positive in Eigen's AVX-512 kernels.
 set_source_files_properties(signal/frequency.cc PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 
-# The implicit cross-check (issue 7): the same Model solved by SUNDIALS (verification/implicit/).
+# The implicit cross-check: the same Model solved by SUNDIALS (verification/implicit/).
 find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS kinsol ida nvecserial sunmatrixband sunlinsolband)
 target_sources(stitchsim_verification PRIVATE
   cases/implicit.cc

@@ -21,7 +21,7 @@ Not part of CI: a peer comparison that needs ccx, installed here when absent (it
    increment each code chose against L_e/c.
 
 Usage: bench/calculix/peer.py [--out DIR] [--quick]
-Writes DIR/peer.md (the tables the README quotes) and DIR/frequencies.csv, DIR/cost.csv;
+Writes DIR/peer.md (the tables docs/calculix.md quotes) and DIR/frequencies.csv, DIR/cost.csv;
 DIR defaults to bench/calculix/results (committed, so the README figures have their source).
 """
 import argparse

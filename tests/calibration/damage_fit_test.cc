@@ -226,7 +226,7 @@ TEST(DamageFit, ProfilesOfASmoothModelDetermineBothParameters) {
 }
 
 // A parameter the force hardly depends on below a level (as G_f below a few tens of J/m^2 in
-// the needle scene: README, "G_f is not determined from below"): its profile is flat from the lower
+// the needle scene: docs/calibration.md, "G_f not determined"): its profile is flat from the lower
 // bound to that level and rises above it, so the curve gives only an upper bound, which must hold
 // the truth; the slope parameter stays determined. The weak dependence below the level (0.002 per
 // decade) keeps the covariance computable; its cost change over the flat range, at most about

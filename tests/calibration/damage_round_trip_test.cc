@@ -1,4 +1,4 @@
-// The synthetic round trip of the damage fit (issue 8, item 4) on a coarse needle scene: a curve
+// The synthetic round trip of the damage fit on a coarse needle scene: a curve
 // made by the scene at known parameters plus recorded noise is fitted, and the parameter must
 // come back within two reported standard errors. The scene is small and mass scaled x100 so
 // that one run takes about 0.1 s: what is tested is the fit against the model it inverts, for

@@ -389,7 +389,7 @@ TEST(AxisymRun, AnInvertingElementThatMayFailIsDeletedWithAWarning) {
   // The run reaches its end, but the ledger does not close: the element inverts within one
   // step (its mid-step configuration is inverted too), so the work the forces of the step
   // before did over that step is not booked (25 % of the largest energy here), and the
-  // end-of-run energy check reports it. A known defect (issue 5 note): when the inverting step
+  // end-of-run energy check reports it. A known defect: when the inverting step
   // is booked this must become kCompleted with the balance closed.
   ASSERT_EQ(r.status, RunStatus::kEnergyBalance) << ToString(r.status) << ": " << r.message;
   EXPECT_EQ(m.axisym[0].num_deleted(), 1);

@@ -1,4 +1,4 @@
-// The hard-case stability suite (issue 9, item 5): each case's expected outcome asserted. The
+// The hard-case stability suite: each case's expected outcome asserted. The
 // cases and their scenes are in verification/reports/stability.h; `stitchsim report stability`
 // lists the same cases with the same criteria (and runs the free vibration for 1e7 steps).
 #include "verification/reports/stability.h"

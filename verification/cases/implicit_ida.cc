@@ -95,7 +95,7 @@
 //    against 0.08 s). It bulges as the explicit run does (max |u_r| / |u_z| 0.081 against
 //    0.075): it follows a bifurcated branch of the same shear-and-bulge type, not the uniform
 //    one. Its reaction is 3.1-3.8 % off the oracle (explicit 4.0-4.2 %: round-off seeds the
-//    bulge, see the README) and up to 3.9 % off the
+//    bulge, see docs/verification.md) and up to 3.9 % off the
 //    explicit one. That post-bifurcation response depends on what seeds the bifurcation (the
 //    integrator's own error): the same run with the elastic stop times added gives 4.1 %
 //    (bulge 0.073), rtol 1e-5 3.4 % (0.063), rtol 1e-4 10.6 % (0.078). So the rows after

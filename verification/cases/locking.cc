@@ -50,7 +50,7 @@
 //    8.6e-4). No error constant is predicted for it (its cause is not confirmed).
 //  - smoothness: with elements no longer than R / 5 (a = 0.1 mm), the tension oscillation of
 //    both variants is below 1 % of the mean (a requirement, not a derived bound).
-// Found, and reported in the README rather than asserted: at the thesis's 0.67 mm elements,
+// Found, and reported in docs/design.md rather than asserted: at the thesis's 0.67 mm elements,
 // longer than R, both variants stutter, by 33 % (node) and 35 % (segment) peak-to-peak over the
 // 0.1 mm fillet and 20 % and 50 % over the 0.02 mm one; neither locks. The stutter comes from
 // the chord polygon itself, which cannot follow an edge sharper than its element: the capsule

@@ -32,7 +32,7 @@ StaticProblem::StaticProblem(Model& model, Solids solids) : model_(model), op_(m
     throw Error("implicit static solve: the model has axisymmetric solid groups ('" +
                 model.axisym.front().name() +
                 "'); their history is path-dependent, which KINSOL's static solve does not "
-                "follow (IDA, issue 7 item 3)");
+                "follow (solve it with IDA)");
   double fibre_radius = 0.0;  // largest r_f of the model's fibre contacts, 0 = none
   for (const auto& c : model.contributors)
     if (const auto* f = dynamic_cast<const FibreContact*>(c.get()))

@@ -11,7 +11,7 @@
 
 namespace stitchsim::reports {
 
-// The hard cases of issue 9 (item 5). Each function builds its scene, runs it and returns
+// The hard cases of the stability report. Each function builds its scene, runs it and returns
 // what the test (tests/verification/stability_test.cc) asserts and the report lists. The
 // expected outcome of each is in its comment; StabilitySuite checks the same criteria.
 
