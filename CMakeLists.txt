@@ -28,6 +28,7 @@ find_package(GSL REQUIRED)
 # Dependencies point one way: app -> calibration -> verification -> io -> core.
 add_subdirectory(core)
 add_subdirectory(io)
+add_subdirectory(scenes)
 add_subdirectory(verification)
 add_subdirectory(calibration)
 add_subdirectory(app)

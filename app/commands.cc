@@ -23,9 +23,9 @@
 #include "io/run_checks.h"
 #include "io/run_output.h"
 #include "io/scene_reader.h"
-#include "verification/cases/common.h"
 #include "verification/check.h"
 #include "verification/suite.h"
+#include "verification/support/common.h"
 #include "verification/time_domain.h"
 
 namespace stitchsim::app {

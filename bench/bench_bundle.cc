@@ -11,7 +11,7 @@
 #include <cmath>
 
 #include "core/explicit_solver.h"
-#include "verification/cases/bundle.h"
+#include "scenes/die_bundle.h"
 
 namespace stitchsim {
 namespace {
@@ -20,13 +20,13 @@ void BM_DieBundle(benchmark::State& state) {
   const int fibres = static_cast<int>(state.range(0));
   const bool stacked = state.range(2) == 1;
   const double spacing = state.range(2) == 2 ? 1.25 : 1.05;  // open packing: 25 % clearance
-  cases::DieSetup d;
+  scenes::DieSetup d;
   d.mu = 0.3;
   d.pull_time = 1e-3 * static_cast<double>(state.range(1));
   RunResult r;
   Model m;
   for (auto _ : state) {
-    const SceneSpec s = cases::DieBundleScene(d, fibres, spacing, stacked);
+    const SceneSpec s = scenes::DieBundleScene(d, fibres, spacing, stacked);
     m = BuildModel(s);
     ExplicitSolver solver(m, s.solver);
     r = solver.Run();

@@ -3,11 +3,8 @@
 add_library(stitchsim_verification
   cases/bar_wave.cc
   cases/bundle.cc
-  cases/bundle_case.cc
   cases/cavity.cc
   cases/capstan.cc
-  cases/common.cc
-  cases/die_scene.cc
   cases/energy_balance.cc
   cases/foam.cc
   cases/foam_modes.cc
@@ -32,9 +29,10 @@ add_library(stitchsim_verification
   reports/stability_cases.cc
   signal/frequency.cc
   suite.cc
+  support/common.cc
   time_domain.cc
 )
-target_link_libraries(stitchsim_verification PUBLIC stitchsim_io GSL::gsl)
+target_link_libraries(stitchsim_verification PUBLIC stitchsim_io stitchsim_scenes GSL::gsl)
 target_compile_definitions(stitchsim_verification PRIVATE
   STITCHSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 # See core/CMakeLists.txt: GCC 12's false positive in Eigen's AVX-512 kernels.
@@ -47,14 +45,13 @@ target_sources(stitchsim_verification PRIVATE
   cases/implicit_bundle.cc
   cases/implicit_ida.cc
   cases/implicit_locking.cc
-  cases/locking_scene.cc
   cases/implicit_needle.cc
-  cases/needle_scene.cc
   cases/contact_laws.cc
   implicit/ida_quasistatic.cc
   implicit/kinsol_static.cc
   implicit/scenes.cc
   implicit/static_problem.cc
+  support/locking_edge.cc
 )
 target_link_libraries(stitchsim_verification PUBLIC
   SUNDIALS::kinsol SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband)

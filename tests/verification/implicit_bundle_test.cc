@@ -6,8 +6,8 @@
 #include "core/error.h"
 #include "core/fibre_contact.h"
 #include "core/scene.h"
+#include "scenes/die_bundle.h"
 #include "tests/verification/implicit_test_util.h"
-#include "verification/cases/bundle.h"
 #include "verification/implicit/ida_quasistatic.h"
 #include "verification/implicit/kinsol_static.h"
 #include "verification/implicit/static_problem.h"
@@ -18,9 +18,9 @@ namespace {
 using testing_util::ErrorText;
 
 Model BundleModel(double mu) {
-  cases::DieSetup d;
+  scenes::DieSetup d;
   d.mu = mu;
-  return BuildModel(cases::DieBundleScene(d, 7, 1.05));
+  return BuildModel(scenes::DieBundleScene(d, 7, 1.05));
 }
 
 // With fibre contact the unknowns are interleaved by station: 7 fibres x 3 DOFs = 21 per
@@ -63,9 +63,9 @@ TEST(StaticProblem, ResidualCouplingStaysWithinTheBand) {
 // Only the fibre contact frictional (the die contacts at mu = 0, which SolveStatic would
 // otherwise refuse first, implicit_test.cc).
 TEST(SolveStatic, RefusesFrictionalFibreContact) {
-  cases::DieSetup d;
+  scenes::DieSetup d;
   d.mu = 0.3;
-  SceneSpec spec = cases::DieBundleScene(d, 7, 1.05);
+  SceneSpec spec = scenes::DieBundleScene(d, 7, 1.05);
   for (ContactSpec& c : spec.contacts) c.friction = 0.0;
   ASSERT_EQ(spec.fibre_contacts.size(), 1u);
   ASSERT_EQ(spec.fibre_contacts[0].friction, 0.3);

@@ -15,8 +15,8 @@
 #include "core/scene.h"
 #include "core/solid_contact.h"
 #include "core/solid_material.h"
+#include "scenes/die.h"
 #include "tests/verification/implicit_test_util.h"
-#include "verification/cases/capstan.h"
 #include "verification/implicit/kinsol_static.h"
 #include "verification/implicit/scenes.h"
 #include "verification/implicit/static_problem.h"
@@ -189,10 +189,10 @@ TEST(SolveStatic, ContributorsNeedTheDifferenceJacobianAndAreIncludedByIt) {
 // frictionless without saying so: refused, naming the contact and its mu. The die (RigidContact)
 // with mu = 0 is the frictionless benchmark KINSOL solves (cases/implicit.cc).
 TEST(SolveStatic, RefusesFrictionalRigidContact) {
-  cases::DieSetup d;
+  scenes::DieSetup d;
   d.mu = 0.3;
-  cases::DieGeometry g;
-  Model m = BuildModel(cases::DieScene(d, &g));
+  scenes::DieGeometry g;
+  Model m = BuildModel(scenes::DieScene(d, &g));
   ASSERT_EQ(m.contributors.size(), 1u);
   ASSERT_NE(dynamic_cast<const RigidContact*>(m.contributors[0].get()), nullptr);
   StaticSettings s;

@@ -5,7 +5,7 @@
 // quasi-static; tripling the pull time changes the ratio by < 2e-4 at 60 elements and 1e-5 at
 // 120). Segment (capsule) contact with 4 samples per segment, penalty k_n = E A / L0, stick
 // stiffness k_t = k_n, contact damping 0.2 of critical. Geometry and oracle:
-// verification/cases/die_scene.cc and verification/oracles/capstan.h. Rows, and why each tolerance:
+// scenes/die.cc and verification/oracles/capstan.h. Rows, and why each tolerance:
 //  - frictionless (mu = 0): T_high / T_low = 1 and T_low against Hooke's law over the path,
 //    T = E A delta / L (our version of the thesis's Eq. 4.4, 51.1 MPa Hooke against 49.1 MPa
 //    simulated). Both at 120 elements (L_e = 0.1675 mm). The tension falls short of Hooke's
@@ -38,16 +38,16 @@
 //    either: 60 -> 120 elements, explicit 5.4e-4 less its ~3e-5 against IDA's 7.6e-5, order
 //    2.7. A second-order constant plus a large higher-order term at these a / R (0.12 .. 0.03),
 //    or a term of the capsule's sampling; not resolved, so the orders stay a one-sided bound.
-#include "verification/cases/capstan.h"
+#include "verification/oracles/capstan.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "core/explicit_solver.h"
+#include "scenes/die.h"
 #include "verification/cases/cases.h"
-#include "verification/cases/common.h"
-#include "verification/oracles/capstan.h"
+#include "verification/support/common.h"
 
 namespace stitchsim::cases {
 
@@ -56,15 +56,15 @@ namespace {
 struct CapstanRun {
   double t_low = 0.0, t_high = 0.0;
   double worst_distribution = 0.0;  // max |T_e / (T_low exp(mu theta_e)) - 1| on the wrap
-  DieGeometry geometry;
+  scenes::DieGeometry geometry;
   double alpha = 0.0;  // the wrap angle run [rad]
   bool completed = false;
   double wall = 0.0;
 };
 
-CapstanRun Run(const DieSetup& d) {
+CapstanRun Run(const scenes::DieSetup& d) {
   CapstanRun out;
-  const SceneSpec s = DieScene(d, &out.geometry);
+  const SceneSpec s = scenes::DieScene(d, &out.geometry);
   out.alpha = d.alpha;
   Model m = BuildModel(s);
   Stopwatch w;
@@ -97,8 +97,8 @@ CapstanRun Run(const DieSetup& d) {
 // pair), so extrapolating with it under-estimates the finest error by up to 3 (mu = 0.5).
 double ChordEstimate(double e_middle) { return e_middle / 4.0 + 1e-5; }
 
-DieSetup Setup(double mu, int refine) {
-  DieSetup d;
+scenes::DieSetup Setup(double mu, int refine) {
+  scenes::DieSetup d;
   d.mu = mu;
   d.elements = 30 * refine;
   d.element_length = 0.67e-3 / refine;
@@ -112,7 +112,7 @@ std::vector<CheckRow> RunCapstan() {
   std::vector<CheckRow> rows;
   char q[128];
   {  // Frictionless: Hooke's law and a uniform tension.
-    const DieSetup d = Setup(0.0, 4);
+    const scenes::DieSetup d = Setup(0.0, 4);
     const CapstanRun r = Run(d);
     const double ea = 3e9 * M_PI * d.fibre_radius * d.fibre_radius;
     const double hooke = ea * r.geometry.delta / r.geometry.length;
@@ -142,7 +142,7 @@ std::vector<CheckRow> RunCapstan() {
                                     h60 / 4.0 + 1e-5, 0.0));
   }
   for (double mu : {0.1, 0.3, 0.5}) {
-    const DieSetup coarse = Setup(mu, 1), middle = Setup(mu, 2), fine = Setup(mu, 4);
+    const scenes::DieSetup coarse = Setup(mu, 1), middle = Setup(mu, 2), fine = Setup(mu, 4);
     const CapstanRun rc = Run(coarse), rm = Run(middle), rf = Run(fine);
     const double ratio = oracles::CapstanRatio(mu, fine.alpha);
     const double e_coarse = std::abs(rc.t_high / rc.t_low / ratio - 1.0);
@@ -166,11 +166,11 @@ std::vector<CheckRow> RunCapstan() {
   // exp(mu alpha cos psi), 0.4 % below the planar exp(mu alpha), which the tolerance resolves).
   // Same tolerances and reasons as above.
   for (int helix = 0; helix < 2; ++helix) {
-    DieSetup coarse = Setup(0.3, 1);
+    scenes::DieSetup coarse = Setup(0.3, 1);
     coarse.alpha = helix ? 1.5 * M_PI : M_PI;
     coarse.elements = helix ? 60 : 45;
     coarse.helix_advance = helix ? 2e-3 : 0.0;
-    DieSetup middle = coarse, fine = coarse;
+    scenes::DieSetup middle = coarse, fine = coarse;
     middle.elements *= 2;
     middle.element_length /= 2;
     fine.elements *= 4;

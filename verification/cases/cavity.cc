@@ -82,20 +82,20 @@
 #include "core/explicit_solver.h"
 #include "core/needle_surface.h"
 #include "io/material_reader.h"
+#include "scenes/needle.h"
 #include "verification/cases/cases.h"
-#include "verification/cases/common.h"
-#include "verification/cases/needle_scene.h"
 #include "verification/oracles/cavity_expansion.h"
 #include "verification/suite.h"
+#include "verification/support/common.h"
 
 namespace stitchsim::cases {
 
 namespace {
 
 const char* const kName = "cavity";
-constexpr double kR = needle_scene::kRadius;  // 1.5 mm
-constexpr double kA0 = 0.25 * kR;             // the predrilled hole
-constexpr double kB0 = 7.5e-3;                // outer radius, fixed
+constexpr double kR = scenes::needle::kRadius;  // 1.5 mm
+constexpr double kA0 = 0.25 * kR;               // the predrilled hole
+constexpr double kB0 = 7.5e-3;                  // outer radius, fixed
 constexpr double kStripHeight = 0.1e-3;
 constexpr double kPushTime = 2e-3;  // the strip's smooth step [s]
 constexpr double kConePenalty = 1.0;
@@ -115,7 +115,7 @@ struct StripResult {
 
 StripResult RunStrip(const CrushableFoamParameters& foam_in, int n, double push_time) {
   CrushableFoamParameters foam = foam_in;
-  foam.density *= needle_scene::kMassScaling;
+  foam.density *= scenes::needle::kMassScaling;
   Model m;
   AxisymMeshSpec s;
   s.name = "strip";
@@ -180,13 +180,13 @@ struct ConeResult {
 struct ConeSpec {
   int n = 4;                 // core elements over [a0, R]
   double tip_length = 6e-3;  // L [m]
-  double mass_scaling = needle_scene::kMassScaling;
+  double mass_scaling = scenes::needle::kMassScaling;
   double window_lo = 0.0, window_hi = 0.0;  // d range of the crushing part [m], or none
 };
 constexpr double kBandLo = 2e-3, kBandHi = 4e-3;  // depth below the top [m]
 
 ConeResult RunCone(const CrushableFoamParameters& foam, const ConeSpec& cs) {
-  needle_scene::NeedleSetup c;
+  scenes::needle::NeedleSetup c;
   c.profile.tip = NeedleProfile::Tip::kCone;
   c.profile.radius = kR;
   c.profile.tip_length = cs.tip_length;
@@ -194,24 +194,24 @@ ConeResult RunCone(const CrushableFoamParameters& foam, const ConeSpec& cs) {
   c.d_end = std::max(cs.tip_length + 5.2e-3, cs.window_hi + 0.2e-3);
   const double height = c.d_end + 1.5e-3;
   const double h = (kR - kA0) / cs.n;
-  c.mesh = needle_scene::Disc(height, static_cast<int>(std::lround(height / h)), 1.0,
-                              cs.n + static_cast<int>(std::lround(2.5 * cs.n)));
+  c.mesh = scenes::needle::Disc(height, static_cast<int>(std::lround(height / h)), 1.0,
+                                cs.n + static_cast<int>(std::lround(2.5 * cs.n)));
   c.mesh.r_inner = kA0;
   c.mesh.r_core = kR;
   c.mesh.elements_core = cs.n;
   c.mesh.grading_r = 6.0;
   c.mass_scaling = cs.mass_scaling;
   Model m;
-  const needle_scene::SplitContact* split = nullptr;
-  const needle_scene::Scene scene = needle_scene::Build(
-      foam, c, needle_scene::kSpeed, m,
+  const scenes::needle::SplitContact* split = nullptr;
+  const scenes::needle::Scene scene = scenes::needle::Build(
+      foam, c, scenes::needle::kSpeed, m,
       [&split](const Model& model, const std::string& set,
                std::shared_ptr<const NeedleSurface> needle,
                const SolidNodeContact::Settings& s0) -> std::unique_ptr<ForceContributor> {
         SolidNodeContact::Settings s = s0;
         s.friction = 0.0;
         s.penalty_factor = kConePenalty;
-        auto contact = std::make_unique<needle_scene::SplitContact>(model, set, needle, s);
+        auto contact = std::make_unique<scenes::needle::SplitContact>(model, set, needle, s);
         split = contact.get();
         return contact;
       });
@@ -228,10 +228,10 @@ ConeResult RunCone(const CrushableFoamParameters& foam, const ConeSpec& cs) {
     s.push_back({scene.Penetration(i.time), i.ledger->internal});
     if (!i.final) return;
     for (double z = 0.0; z + 1e-3 <= height + 1e-12; z += 1e-3)
-      out.profile.push_back(
-          needle_scene::BodyPressure(split->body_nodes(), kR, scene.top - z - 1e-3, scene.top - z));
-    out.body_pressure = needle_scene::BodyPressure(split->body_nodes(), kR, scene.top - kBandHi,
-                                                   scene.top - kBandLo);
+      out.profile.push_back(scenes::needle::BodyPressure(split->body_nodes(), kR,
+                                                         scene.top - z - 1e-3, scene.top - z));
+    out.body_pressure = scenes::needle::BodyPressure(split->body_nodes(), kR, scene.top - kBandHi,
+                                                     scene.top - kBandLo);
   });
   Stopwatch w;
   const RunResult r = solver.Run();
@@ -244,7 +244,7 @@ ConeResult RunCone(const CrushableFoamParameters& foam, const ConeSpec& cs) {
   }
   if (cs.window_hi > cs.window_lo) {
     auto ie = [&](double d) {
-      return needle_scene::AtPenetration(s, d, [](const Sample& x) { return x.ie; });
+      return scenes::needle::AtPenetration(s, d, [](const Sample& x) { return x.ie; });
     };
     out.crushing = (ie(cs.window_hi) - ie(cs.window_lo)) / (cs.window_hi - cs.window_lo);
   }
@@ -325,10 +325,10 @@ std::vector<CheckRow> RunCavity() {
   ConeSpec thesis6 = thesis;
   thesis6.n = 6;
   const ConeResult c4 = RunCone(foam, thesis), c6 = RunCone(foam, thesis6);
-  needle_scene::NeedleSetup probe;
+  scenes::needle::NeedleSetup probe;
   probe.profile.tip = NeedleProfile::Tip::kCone;
   probe.profile.radius = kR;
-  probe.profile.tip_length = needle_scene::kTipLength;
+  probe.profile.tip_length = scenes::needle::kTipLength;
   probe.profile.length = 30e-3;
   const NeedleSurface needle("needle", probe.profile, {0.0, 0.0, 0.0}, Amplitude{});
   oracles::CavityExpansionSpec slanted = spec;
@@ -378,7 +378,7 @@ std::vector<CheckRow> RunCavity() {
   const ConeResult f12 = RunCone(foam, fine);
   ConeSpec light = fine;
   light.n = 4;
-  light.mass_scaling = needle_scene::kMassScaling;
+  light.mass_scaling = scenes::needle::kMassScaling;
   const ConeResult l12 = RunCone(foam, light);
   slender_wall += f12.wall + l12.wall;
   // The body pressure is a smooth function of the slope t = tan(theta) = R / L: p0 + a1 t +
@@ -398,7 +398,7 @@ std::vector<CheckRow> RunCavity() {
                "observed order over the three %.3f; L = 12 mm at n = 6: %.5f sigma_c0, at "
                "density x %.0f: %.5f sigma_c0\n",
                two_term / sc0, one_term / sc0, order, f12.body_pressure / sc0,
-               needle_scene::kMassScaling, l12.body_pressure / sc0);
+               scenes::needle::kMassScaling, l12.body_pressure / sc0);
   rows.push_back(MakeBoundedErrorRow(
       kName,
       "slender cones 7.1/3.6/1.8 deg: body pressure at the slender limit [sigma_c0] vs slice p(R)",

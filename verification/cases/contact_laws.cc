@@ -27,8 +27,8 @@
 #include "core/solid_contact.h"
 #include "io/material_reader.h"
 #include "verification/cases/cases.h"
-#include "verification/cases/common.h"
 #include "verification/suite.h"
+#include "verification/support/common.h"
 
 namespace stitchsim::cases {
 

@@ -26,7 +26,7 @@
 
 #include "core/explicit_solver.h"
 #include "verification/cases/cases.h"
-#include "verification/cases/common.h"
+#include "verification/support/common.h"
 
 namespace stitchsim::cases {
 

@@ -19,8 +19,8 @@
 #include <cstdio>
 
 #include "verification/cases/cases.h"
-#include "verification/cases/common.h"
 #include "verification/oracles/standing_wave.h"
+#include "verification/support/common.h"
 
 namespace stitchsim::cases {
 

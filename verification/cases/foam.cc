@@ -102,9 +102,9 @@
 #include "core/foam_curve.h"
 #include "io/material_reader.h"
 #include "verification/cases/cases.h"
-#include "verification/cases/common.h"
 #include "verification/oracles/foam_uniaxial.h"
 #include "verification/suite.h"
+#include "verification/support/common.h"
 
 namespace stitchsim::cases {
 

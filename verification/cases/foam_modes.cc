@@ -36,9 +36,9 @@
 #include <memory>
 
 #include "core/explicit_solver.h"
-#include "verification/cases/common.h"
 #include "verification/cases/foam.h"
 #include "verification/signal/frequency.h"
+#include "verification/support/common.h"
 
 namespace stitchsim::cases::foam {
 

@@ -76,8 +76,8 @@
 #include "core/axisym_mesh.h"
 #include "core/crushable_foam.h"
 #include "core/explicit_solver.h"
-#include "verification/cases/common.h"
 #include "verification/cases/foam.h"
+#include "verification/support/common.h"
 
 namespace stitchsim::cases::foam {
 

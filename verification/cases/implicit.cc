@@ -69,12 +69,12 @@
 
 #include "core/explicit_solver.h"
 #include "core/scene.h"
-#include "verification/cases/capstan.h"
+#include "scenes/die.h"
 #include "verification/cases/cases.h"
-#include "verification/cases/common.h"
 #include "verification/implicit/kinsol_static.h"
 #include "verification/implicit/scenes.h"
 #include "verification/oracles/catenary.h"
+#include "verification/support/common.h"
 
 namespace stitchsim::cases {
 
@@ -352,8 +352,8 @@ struct DieTensions {
   std::string stats;
 };
 
-DieSetup FrictionlessDie(double pull_time, int elements = 120) {
-  DieSetup d;  // the capstan case's frictionless run: 120 elements of 0.1675 mm
+scenes::DieSetup FrictionlessDie(double pull_time, int elements = 120) {
+  scenes::DieSetup d;  // the capstan case's frictionless run: 120 elements of 0.1675 mm
   d.mu = 0.0;
   d.elements = elements;
   d.element_length = 0.67e-3 / 4 * 120 / elements;
@@ -362,9 +362,9 @@ DieSetup FrictionlessDie(double pull_time, int elements = 120) {
 }
 
 DieTensions ImplicitDie(int load_steps, int elements = 120) {
-  const DieSetup d = FrictionlessDie(0.01, elements);
-  DieGeometry g;
-  Model m = BuildModel(DieScene(d, &g));
+  const scenes::DieSetup d = FrictionlessDie(0.01, elements);
+  scenes::DieGeometry g;
+  Model m = BuildModel(scenes::DieScene(d, &g));
   StaticSettings settings;
   settings.time = d.pull_time;  // the end of the smooth step: the full pull
   settings.load_steps = load_steps;
@@ -383,8 +383,8 @@ DieTensions ImplicitDie(int load_steps, int elements = 120) {
 
 DieTensions ExplicitDie(double pull_time) {
   const SceneSpec s = [&] {
-    DieGeometry g;
-    return DieScene(FrictionlessDie(pull_time), &g);
+    scenes::DieGeometry g;
+    return scenes::DieScene(FrictionlessDie(pull_time), &g);
   }();
   Model m = BuildModel(s);
   Stopwatch w;
@@ -407,10 +407,10 @@ void DieRows(std::vector<CheckRow>* rows) {
   const DieTensions imp = ImplicitDie(10);
   const DieTensions imp5 = ImplicitDie(5), imp20 = ImplicitDie(20);
   const DieTensions imp60 = ImplicitDie(10, 60);  // the mesh twice as coarse
-  const DieSetup d = FrictionlessDie(0.01);
-  DieGeometry g, g60;
-  DieScene(d, &g);
-  DieScene(FrictionlessDie(0.01, 60), &g60);
+  const scenes::DieSetup d = FrictionlessDie(0.01);
+  scenes::DieGeometry g, g60;
+  scenes::DieScene(d, &g);
+  scenes::DieScene(FrictionlessDie(0.01, 60), &g60);
   const double ea = 3e9 * M_PI * d.fibre_radius * d.fibre_radius;
   const double hooke = ea * g.delta / g.length, hooke60 = ea * g60.delta / g60.length;
   // KINSOL's own error: both solutions meet max |r_i| <= 1e-10 force_scale; the tension of the

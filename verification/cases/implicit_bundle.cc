@@ -1,5 +1,5 @@
 // Verification case implicit_bundle: the 7-fibre die bundle of the bundle case (thesis Section
-// 5.3; cases/bundle_case.cc: closed hexagonal packing with 5 % clearance, fibre radius
+// 5.3; cases/bundle.cc: closed hexagonal packing with 5 % clearance, fibre radius
 // 0.5 mm / 3, 30 elements per fibre, mu = 0.3 on the die and between fibres, lead-in ends
 // clamped, lead-out ends pulled 0.1 % of the length by a smooth step, free in z) solved by IDA
 // (verification/implicit/ida_quasistatic.h) on the same Model: the same RigidContact and
@@ -58,11 +58,11 @@
 #include "core/error.h"
 #include "core/explicit_solver.h"
 #include "core/scene.h"
-#include "verification/cases/bundle.h"
+#include "scenes/die_bundle.h"
 #include "verification/cases/cases.h"
-#include "verification/cases/common.h"
 #include "verification/implicit/ida_quasistatic.h"
 #include "verification/oracles/capstan.h"
+#include "verification/support/common.h"
 
 namespace stitchsim::cases {
 
@@ -92,8 +92,8 @@ struct BundleTensions {
   }
 };
 
-DieSetup BundleDie(double pull_time, int refine = 1) {
-  DieSetup d;  // the bundle case's: mu = 0.3, 30 elements of 0.67 mm per fibre
+scenes::DieSetup BundleDie(double pull_time, int refine = 1) {
+  scenes::DieSetup d;  // the bundle case's: mu = 0.3, 30 elements of 0.67 mm per fibre
   d.mu = 0.3;
   d.pull_time = pull_time;
   d.elements *= refine;
@@ -112,7 +112,7 @@ void Collect(const Model& m, BundleTensions* out) {
 }
 
 BundleTensions IdaBundle() {
-  Model m = BuildModel(DieBundleScene(BundleDie(kIdaTime), kFibres, 1.05));
+  Model m = BuildModel(scenes::DieBundleScene(BundleDie(kIdaTime), kFibres, 1.05));
   IdaSettings s;
   s.time = kIdaTime;
   s.rtol = 1e-6;
@@ -130,7 +130,7 @@ BundleTensions IdaBundle() {
 }
 
 BundleTensions ExplicitBundle(double pull_time, int refine = 1) {
-  const SceneSpec s = DieBundleScene(BundleDie(pull_time, refine), kFibres, 1.05);
+  const SceneSpec s = scenes::DieBundleScene(BundleDie(pull_time, refine), kFibres, 1.05);
   Model m = BuildModel(s);
   ExplicitSolver solver(m, s.solver);
   Stopwatch w;
@@ -155,7 +155,7 @@ std::vector<CheckRow> RunImplicitBundle() {
         MakeRow(kName, std::string("7 fibres mu=0.3: IDA: ") + e.what(), 0.0, NAN, 0.0, 0.0));
     return rows;
   }
-  const DieSetup d = BundleDie(0.01);
+  const scenes::DieSetup d = BundleDie(0.01);
   const double pull_times[3] = {0.0025, 0.005, 0.01};
   BundleTensions exp[3];
   for (int i = 0; i < 3; ++i) exp[i] = ExplicitBundle(pull_times[i]);
@@ -204,7 +204,7 @@ std::vector<CheckRow> RunImplicitBundle() {
                 n_loaded, kFibres - n_loaded);
   // Estimate: the tension IDA resolves, E A atol_u / L_e (its error test holds each
   // displacement to atol_u), over the loaded mean.
-  const ChainSpec& chain = DieBundleScene(d, kFibres, 1.05).chains.at(0);
+  const ChainSpec& chain = scenes::DieBundleScene(d, kFibres, 1.05).chains.at(0);
   const double length = std::sqrt(std::pow(chain.end[0] - chain.start[0], 2) +
                                   std::pow(chain.end[1] - chain.start[1], 2) +
                                   std::pow(chain.end[2] - chain.start[2], 2));

@@ -123,13 +123,13 @@
 #include "core/explicit_solver.h"
 #include "core/scene.h"
 #include "io/material_reader.h"
-#include "verification/cases/capstan.h"
+#include "scenes/die.h"
 #include "verification/cases/cases.h"
-#include "verification/cases/common.h"
 #include "verification/implicit/ida_quasistatic.h"
 #include "verification/oracles/capstan.h"
 #include "verification/oracles/foam_uniaxial.h"
 #include "verification/suite.h"
+#include "verification/support/common.h"
 
 namespace stitchsim::cases {
 
@@ -164,8 +164,8 @@ struct DieTensions {
   std::string stats;
 };
 
-DieSetup FrictionalDie(double pull_time, int elements = 120) {
-  DieSetup d;  // the capstan case's fine run: mu = 0.3, 120 elements of 0.1675 mm
+scenes::DieSetup FrictionalDie(double pull_time, int elements = 120) {
+  scenes::DieSetup d;  // the capstan case's fine run: mu = 0.3, 120 elements of 0.1675 mm
   d.mu = 0.3;
   d.elements = elements;
   d.element_length = 0.67e-3 / 4 * 120 / elements;
@@ -180,8 +180,8 @@ constexpr double kDieAtolU = 1e-11;
 constexpr double kIdaLow = 7e-7, kIdaRatio = 4e-6;
 
 DieTensions IdaDie(double pull_time) {
-  DieGeometry g;
-  Model m = BuildModel(DieScene(FrictionalDie(pull_time), &g));
+  scenes::DieGeometry g;
+  Model m = BuildModel(scenes::DieScene(FrictionalDie(pull_time), &g));
   IdaSettings s;
   s.time = pull_time;  // the end of the smooth step: the full pull
   s.rtol = 1e-7;       // see the header: 1e-6 moves the ratio by 3e-4
@@ -193,8 +193,8 @@ DieTensions IdaDie(double pull_time) {
 }
 
 DieTensions ExplicitDie(double pull_time, int elements = 120) {
-  DieGeometry g;
-  const SceneSpec s = DieScene(FrictionalDie(pull_time, elements), &g);
+  scenes::DieGeometry g;
+  const SceneSpec s = scenes::DieScene(FrictionalDie(pull_time, elements), &g);
   Model m = BuildModel(s);
   Stopwatch w;
   ExplicitSolver solver(m, s.solver);
@@ -225,7 +225,7 @@ void DieRows(std::vector<CheckRow>* rows) {
   const double pull_times[5] = {0.000625, 0.00125, 0.0025, 0.005, 0.01};
   DieTensions exp[5];
   for (int i = 0; i < 5; ++i) exp[i] = ExplicitDie(pull_times[i]);
-  const DieSetup d = FrictionalDie(0.01);
+  const scenes::DieSetup d = FrictionalDie(0.01);
   char q[240];
   std::snprintf(q, sizeof q, "die mu=0.3: IDA (pull %.3g s) T_high/T_low vs exp(mu alpha)%s%s",
                 t_ida, Walls(imp.wall, exp[4].wall).c_str(), imp.stats.c_str());

@@ -3,7 +3,7 @@
 // edge of fillet radius rho = 0.1 mm wrapped by pi/2, the feed end held back by 1 N, the
 // lead-out end pulled 8 elements at constant speed; mean T_out / T_in over the last three
 // quarters of the pull). Both solvers take the Model from the same builder
-// (cases/locking_scene.h: EdgeDie, DieScene, BuildModel), so the elements, the RigidContact
+// (cases/locking_scene.h: EdgeDie, scenes::DieScene, BuildModel), so the elements, the RigidContact
 // (node spheres or capsules, penalty, elastic-slip friction, contact damping) and the loading
 // are the same code and the same numbers.
 //
@@ -95,12 +95,12 @@
 
 #include "core/error.h"
 #include "core/scene.h"
-#include "verification/cases/capstan.h"
+#include "scenes/die.h"
 #include "verification/cases/cases.h"
-#include "verification/cases/common.h"
-#include "verification/cases/locking_scene.h"
 #include "verification/implicit/ida_quasistatic.h"
 #include "verification/oracles/capstan.h"
+#include "verification/support/common.h"
+#include "verification/support/locking_edge.h"
 
 namespace stitchsim::cases {
 
@@ -130,9 +130,9 @@ struct IdaEdge {
 };
 
 IdaEdge RunIdaEdge(double a, Variant variant) {
-  const DieSetup d = locking::EdgeDie(a, kFillet, variant, kIdaSpeed);
-  DieGeometry g;
-  Model m = BuildModel(DieScene(d, &g));  // no FeedDashpot: SolveIda refuses it
+  const scenes::DieSetup d = locking::EdgeDie(a, kFillet, variant, kIdaSpeed);
+  scenes::DieGeometry g;
+  Model m = BuildModel(scenes::DieScene(d, &g));  // no FeedDashpot: SolveIda refuses it
   m.damping_alpha = kIdaAlpha;
   IdaSettings s;
   s.time = d.pull_time;
@@ -227,10 +227,10 @@ void NodeFine(std::vector<CheckRow>* rows) {
     exp[i] = locking::RunExplicitEdge(a, kFillet, Variant::kNode, speeds[i]);
   rows->push_back(PolygonRow(a, imp, Walls(imp.wall, exp[3].wall)));
   // The dashpot's coefficient [N s/m] (it does not depend on the speed given to EdgeDie).
-  const DieSetup die = locking::EdgeDie(a, kFillet, Variant::kNode, kIdaSpeed);
+  const scenes::DieSetup die = locking::EdgeDie(a, kFillet, Variant::kNode, kIdaSpeed);
   const double c = locking::FeedDashpotCoefficient(die);
-  DieGeometry geometry;
-  const TrussMaterial yarn = DieScene(die, &geometry).chains.at(0).material;
+  scenes::DieGeometry geometry;
+  const TrussMaterial yarn = scenes::DieScene(die, &geometry).chains.at(0).material;
   const double ea = yarn.youngs_modulus * yarn.area;
   char q[260];
   double diff[kSpeeds];

@@ -3,7 +3,7 @@
 // deletion included, against explicit runs of the same discrete model at three speeds.
 //
 // SCENE. The needle case's blunt scene, built by the same code (verification/cases/
-// needle_scene.h: Rohacell 71 RIST with its damage, deleted at D = 1 or when inverted, mass
+// scenes/needle.h: Rohacell 71 RIST with its damage, deleted at D = 1 or when inverted, mass
 // scaling x2, disc radius 7.5 mm and height 8 mm graded 4 radially and 2 axially, outer surface
 // fixed, bottom supported, SolidNodeContact on every foam node with mu = 0.3, the needle R = 1.5
 // mm with the 0.15 mm fillet starting 60 um above the top, kSpeedRamp start over 50 um at every
@@ -32,7 +32,7 @@
 //  1. IDA's books: the reaction's displacement average over the plateau against dE_W/dd over
 //     the same accepted steps (as the needle case's row (c): the contact books E_W as the
 //     trapezoid of that force over the committed steps, and IDA commits the contact once per
-//     accepted step), estimate the same round-off as there (needle_scene::ReactionRoundOff).
+//     accepted step), estimate the same round-off as there (scenes::needle::ReactionRoundOff).
 //  2. Before the first deletion, at d = 0.2 mm (NaN if any run has deleted by then): the work
 //     less the speed-dependent energies, E_W - E_KE - E_VD (E_VD: bulk viscosity and contact
 //     damping), explicit against IDA, which is what the crushing, friction, hourglass and contact
@@ -100,17 +100,17 @@
 #include "core/error.h"
 #include "core/explicit_solver.h"
 #include "io/material_reader.h"
+#include "scenes/needle.h"
 #include "verification/cases/cases.h"
-#include "verification/cases/common.h"
-#include "verification/cases/needle_scene.h"
 #include "verification/implicit/ida_quasistatic.h"
 #include "verification/suite.h"
+#include "verification/support/common.h"
 
 namespace stitchsim::cases {
 
 namespace {
 
-namespace ns = needle_scene;
+namespace ns = scenes::needle;
 
 const char kName[] = "implicit_needle";
 constexpr int kElementsR = 15, kElementsZ = 20;
@@ -219,8 +219,8 @@ Curve RunIda(const CrushableFoamParameters& foam, const ns::NeedleSetup& setup, 
 }
 
 double Rate(const std::vector<Sample>& s, double a, double b, double Sample::*m) {
-  return (needle_scene::AtPenetration(s, b, [m](const Sample& x) { return x.*m; }) -
-          needle_scene::AtPenetration(s, a, [m](const Sample& x) { return x.*m; })) /
+  return (scenes::needle::AtPenetration(s, b, [m](const Sample& x) { return x.*m; }) -
+          scenes::needle::AtPenetration(s, a, [m](const Sample& x) { return x.*m; })) /
          (b - a);
 }
 
@@ -276,10 +276,10 @@ Plateau Analyse(const Curve& c, double a, double b) {
 
 double WorkAt(const Curve& c, double d) {
   if (!c.completed || c.s.empty() || !(c.first_deletion_d > d)) return NAN;
-  return needle_scene::AtPenetration(c.s, d, [](const Sample& x) { return x.W; });
+  return scenes::needle::AtPenetration(c.s, d, [](const Sample& x) { return x.W; });
 }
 double RateEnergyAt(const Curve& c, double d) {
-  return needle_scene::AtPenetration(c.s, d, [](const Sample& x) { return x.KE + x.VD; });
+  return scenes::needle::AtPenetration(c.s, d, [](const Sample& x) { return x.KE + x.VD; });
 }
 
 }  // namespace

@@ -67,9 +67,9 @@
 #include <utility>
 
 #include "verification/cases/cases.h"
-#include "verification/cases/common.h"
-#include "verification/cases/locking_scene.h"
 #include "verification/oracles/capstan.h"
+#include "verification/support/common.h"
+#include "verification/support/locking_edge.h"
 
 namespace stitchsim::cases {
 

@@ -39,7 +39,7 @@
 //
 // ROWS (each for both needles unless said), and why each tolerance:
 //  (a) Coulomb sliding on the body. The contact's forces are split node by node (SplitContact,
-//      needle_scene.h): the body nodes (nearest profile piece the body cylinder, normal exactly
+//      scenes/needle.h): the body nodes (nearest profile piece the body cylinder, normal exactly
 //      radial) give N_body and their axial friction. At every step of the plateau at which every
 //      body node slides (|f_t| = mu f_n, pulling the needle up): |friction / (mu N_body) - 1|, its
 //      largest value: the return mapping puts |f_t| at mu f_n to round-off and the normal is
@@ -98,7 +98,7 @@
 // need the damage, as the thesis found.
 // CSV: with STITCHSIM_VERIFY_OUT set, needle_blunt.csv and needle_cone.csv (penetration, the
 // smoothed rates and the window-averaged reaction) are written there.
-// The scene is built by verification/cases/needle_scene.h, shared with the implicit twin of the
+// The scene is built by scenes/needle.h, shared with the implicit twin of the
 // blunt needle (verification/cases/implicit_needle.cc, on a coarser mesh).
 #include "verification/oracles/needle.h"
 
@@ -116,11 +116,11 @@
 #include "core/needle_surface.h"
 #include "core/solid_contact.h"
 #include "io/material_reader.h"
+#include "scenes/needle.h"
 #include "verification/cases/cases.h"
-#include "verification/cases/common.h"
-#include "verification/cases/needle_scene.h"
 #include "verification/needle_sim.h"
 #include "verification/suite.h"
+#include "verification/support/common.h"
 
 namespace stitchsim::cases {
 
@@ -128,13 +128,13 @@ namespace {
 
 using Vec = RigidSurface::Vec;
 
-// The scene (verification/cases/needle_scene.h, shared with the implicit twin).
-using needle_scene::kMu;
-using needle_scene::kRadius;
-using needle_scene::kSpeed;
-using needle_scene::kTipLength;
-using needle_scene::NeedleSetup;
-using needle_scene::SplitContact;
+// The scene (scenes/needle.h, shared with the implicit twin).
+using scenes::needle::kMu;
+using scenes::needle::kRadius;
+using scenes::needle::kSpeed;
+using scenes::needle::kTipLength;
+using scenes::needle::NeedleSetup;
+using scenes::needle::SplitContact;
 
 const char* const kName = "needle";
 constexpr double kWindow = 0.5e-3;      // smoothing window of the energy rates [m]
@@ -162,7 +162,7 @@ struct NeedleRun {
 NeedleRun RunNeedle(const CrushableFoamParameters& foam, const NeedleSetup& c) {
   Model m;
   const SplitContact* split = nullptr;
-  const needle_scene::Scene scene = needle_scene::Build(
+  const scenes::needle::Scene scene = scenes::needle::Build(
       foam, c, kSpeed, m,
       [&split](const Model& model, const std::string& set,
                std::shared_ptr<const NeedleSurface> needle,
@@ -216,8 +216,8 @@ Rates RatesOver(const std::vector<Sample>& s, double a, double b) {
   Rates r;
   const double l = b - a;
   auto rate = [&](double Sample::*m) {
-    return (needle_scene::AtPenetration(s, b, [m](const Sample& x) { return x.*m; }) -
-            needle_scene::AtPenetration(s, a, [m](const Sample& x) { return x.*m; })) /
+    return (scenes::needle::AtPenetration(s, b, [m](const Sample& x) { return x.*m; }) -
+            scenes::needle::AtPenetration(s, a, [m](const Sample& x) { return x.*m; })) /
            l;
   };
   r.W = rate(&Sample::W);
@@ -400,7 +400,7 @@ void CommonRows(const std::string& who, const NeedleRun& r, const Plateau& p, do
   std::snprintf(q, sizeof q, "%s: mean reaction vs dE_W/dy, d=%.1f..%.1f mm [N]", who.c_str(),
                 a * 1e3, b * 1e3);
   rows.push_back(MakeEstimatedRow(kName, q, WorkRate(r.s, a, b), ok ? p.reaction_mean : NAN,
-                                  needle_scene::ReactionRoundOff(r.s, a, b), 0.0));
+                                  scenes::needle::ReactionRoundOff(r.s, a, b), 0.0));
   std::snprintf(q, sizeof q, "%s: KE/IE over the second half (thesis: 5 %%)", who.c_str());
   rows.push_back(MakeCriterionRow(kName, q, ok ? r.result.kinetic_over_internal_late : NAN, 0.05,
                                   "thesis Section 6.3: KE/IE below 5 % (quasi-static)", 0.0));
@@ -415,7 +415,7 @@ std::vector<CheckRow> RunNeedle() {
   const double area = M_PI * kRadius * kRadius;
 
   // 1. Blunt needle.
-  const NeedleSetup blunt = needle_scene::Blunt();
+  const NeedleSetup blunt = scenes::needle::Blunt();
   const double ba = 1.0e-3, bb = 4.0e-3;
   const NeedleRun br = RunNeedle(foam, blunt);
   PrintRun("blunt", br);
@@ -460,7 +460,7 @@ std::vector<CheckRow> RunNeedle() {
   cone.profile.radius = kRadius;
   cone.profile.tip_length = kTipLength;
   cone.profile.length = 30e-3;
-  cone.mesh = needle_scene::Disc(10e-3, 50, 1.5);
+  cone.mesh = scenes::needle::Disc(10e-3, 50, 1.5);
   cone.d_end = 9.2e-3;
   const double ca = 6.5e-3, cb = 9.0e-3, cm = 0.5 * (ca + cb);
   const NeedleRun cr = RunNeedle(foam, cone);

@@ -23,9 +23,9 @@
 #include <cstdio>
 
 #include "core/explicit_solver.h"
-#include "verification/cases/capstan.h"
+#include "scenes/die.h"
 #include "verification/cases/cases.h"
-#include "verification/cases/common.h"
+#include "verification/support/common.h"
 
 namespace stitchsim::cases {
 
@@ -33,7 +33,7 @@ namespace {
 
 // The pulled end's mean tension over the window 1.5..6 us [N] (NaN if the run stopped).
 double EndTension(double pull_time, int refine, double* wall) {
-  DieSetup d;
+  scenes::DieSetup d;
   d.mu = 0.3;
   d.feed_tension = 1e-3;
   d.pull_distance = 12e-3;
@@ -42,8 +42,8 @@ double EndTension(double pull_time, int refine, double* wall) {
   d.elements = 44 * refine;  // 29.5 mm: a 15 mm lead-in, so that 12 mm can be fed
   d.element_length /= refine;
   d.lead_out = 5.72e-3;
-  DieGeometry g;
-  SceneSpec s = DieScene(d, &g);
+  scenes::DieGeometry g;
+  SceneSpec s = scenes::DieScene(d, &g);
   s.solver.duration = 6e-6;  // only the front matters here
   s.solver.output_interval = 1e-300;
   Model m = BuildModel(s);
@@ -66,7 +66,7 @@ double EndTension(double pull_time, int refine, double* wall) {
 std::vector<CheckRow> RunPullSpeed() {
   const std::string name = "pull_speed";
   std::vector<CheckRow> rows;
-  const DieSetup d;
+  const scenes::DieSetup d;
   const double area = M_PI * d.fibre_radius * d.fibre_radius;
   const double c = std::sqrt(3e9 / 1153.0);
   for (double pull_time : {0.01, 0.1, 1.0}) {

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "core/error.h"
-#include "verification/cases/common.h"
+#include "verification/support/common.h"
 
 namespace stitchsim::implicit {
 

@@ -7,12 +7,12 @@
 #include <vector>
 
 #include "core/explicit_solver.h"
-#include "verification/cases/capstan.h"
-#include "verification/cases/common.h"
+#include "scenes/die.h"
 #include "verification/oracles/capstan.h"
 #include "verification/oracles/standing_wave.h"
 #include "verification/reports/needle_runs.h"
 #include "verification/reports/reports.h"
+#include "verification/support/common.h"
 #include "verification/time_domain.h"
 
 namespace stitchsim::reports {
@@ -101,14 +101,14 @@ std::string CapstanSection(const ReportContext& ctx) {
   const double mu = 0.3;
   std::vector<double> ratio(refine.size()), dist(refine.size()), wall(refine.size());
   std::vector<std::string> status(refine.size());
-  cases::DieSetup base;
+  scenes::DieSetup base;
   ParallelFor(static_cast<int>(refine.size()), ctx.jobs, [&](int k) {
-    cases::DieSetup d = base;
+    scenes::DieSetup d = base;
     d.mu = mu;
     d.elements = 30 * refine[k];
     d.element_length = base.element_length / refine[k];
-    cases::DieGeometry g;
-    const SceneSpec sc = cases::DieScene(d, &g);
+    scenes::DieGeometry g;
+    const SceneSpec sc = scenes::DieScene(d, &g);
     Model m = BuildModel(sc);
     ExplicitSolver solver(m, sc.solver);
     const RunResult r = solver.Run();

@@ -93,7 +93,7 @@ void WriteSpeedVsErrorReport(const ReportContext& ctx) {
                 "time-step safety factor (N = 120).",
                 DiePoints(ctx), &cheapest);
   body += Scene(ctx, "bundle",
-                "The die with a bundle of 7 fibres (verification/cases/bundle.h: closed "
+                "The die with a bundle of 7 fibres (scenes/die_bundle.h: closed "
                 "hexagonal packing, 5 % clearance, mu = 0.3 on the die and between fibres): "
                 "sum T_out / sum T_in against exp(mu alpha) (the forces between fibres are "
                 "internal to the bundle); knobs: elements per fibre (pull 10 ms), loading time, "

@@ -5,12 +5,12 @@
 
 #include "core/explicit_solver.h"
 #include "core/mass_scaling.h"
-#include "verification/cases/bundle.h"
-#include "verification/cases/capstan.h"
-#include "verification/cases/common.h"
+#include "scenes/die.h"
+#include "scenes/die_bundle.h"
 #include "verification/oracles/capstan.h"
 #include "verification/oracles/standing_wave.h"
 #include "verification/reports/speed_vs_error.h"
+#include "verification/support/common.h"
 #include "verification/time_domain.h"
 
 namespace stitchsim::reports {
@@ -31,13 +31,13 @@ std::string SafetyLabel(double s) { return "safety " + Num(s, 3); }
 // Runs the die (fibres = 1) or the bundle (fibres = 7) and returns the point: the error of
 // sum T_out / sum T_in against exp(mu alpha), NaN when the run did not complete.
 SpeedPoint RunDie(const DieSetting& s, int fibres) {
-  cases::DieSetup d;
+  scenes::DieSetup d;
   d.mu = 0.3;
   d.elements = 30 * s.refine;
   d.element_length /= s.refine;
   d.pull_time = s.pull_time;
-  cases::DieGeometry g;
-  SceneSpec sc = fibres == 1 ? cases::DieScene(d, &g) : cases::DieBundleScene(d, fibres, 1.05);
+  scenes::DieGeometry g;
+  SceneSpec sc = fibres == 1 ? scenes::DieScene(d, &g) : scenes::DieBundleScene(d, fibres, 1.05);
   sc.solver.safety_factor = s.safety;
   Model m = BuildModel(sc);
   ApplyMassScaling(m, {s.factor, 0.0});

@@ -13,7 +13,7 @@
 #include "core/solid_material.h"
 #include "io/material_reader.h"
 #include "io/scene_reader.h"
-#include "verification/cases/capstan.h"
+#include "scenes/die.h"
 #include "verification/oracles/capstan.h"
 #include "verification/reports/stability.h"
 
@@ -195,14 +195,14 @@ CaseRun SteelOnFoam() {
 }
 
 HelixCase HelicalWrap(double turns) {
-  cases::DieSetup d;
+  scenes::DieSetup d;
   d.mu = 1.0;
   d.alpha = 2.0 * M_PI * turns;
   d.helix_advance = 2e-3 * turns;
   const double wrap = d.alpha * (d.die_radius + d.fibre_radius);
   d.elements = static_cast<int>(std::ceil((wrap + 24e-3) / d.element_length));
-  cases::DieGeometry g;
-  const SceneSpec sc = cases::DieScene(d, &g);
+  scenes::DieGeometry g;
+  const SceneSpec sc = scenes::DieScene(d, &g);
   Model m = BuildModel(sc);
   ExplicitSolver solver(m, sc.solver);
   RunResult r = solver.Run();
@@ -234,10 +234,10 @@ HelixCase HelicalWrap(double turns) {
 }
 
 MassScaledDie MassScaledDieRun(double factor, double pull_time) {
-  cases::DieSetup d;
+  scenes::DieSetup d;
   d.pull_time = pull_time;
-  cases::DieGeometry g;
-  const SceneSpec sc = cases::DieScene(d, &g);
+  scenes::DieGeometry g;
+  const SceneSpec sc = scenes::DieScene(d, &g);
   Model m = BuildModel(sc);
   ApplyMassScaling(m, {factor, 0.0});
   ExplicitSolver solver(m, sc.solver);

@@ -1,5 +1,5 @@
-#ifndef STITCHSIM_VERIFICATION_CASES_NEEDLE_SCENE_H_
-#define STITCHSIM_VERIFICATION_CASES_NEEDLE_SCENE_H_
+#ifndef STITCHSIM_SCENES_NEEDLE_H_
+#define STITCHSIM_SCENES_NEEDLE_H_
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +18,7 @@
 // The discrete model of the needle case (verification/cases/needle.cc, whose header states the
 // scene and the reasons for its choices), shared by that case and by its implicit twin
 // (verification/cases/implicit_needle.cc), so that both solve the same model.
-namespace stitchsim::cases::needle_scene {
+namespace stitchsim::scenes::needle {
 
 constexpr double kMu = 0.3;
 constexpr double kRadius = 1.5e-3;        // needle radius [m]
@@ -157,6 +157,6 @@ double ReactionRoundOff(const std::vector<S>& s, double a, double b) {
   return u * (std::sqrt(n_window) + std::sqrt(n_total) * std::abs(wb) / std::abs(wb - wa));
 }
 
-}  // namespace stitchsim::cases::needle_scene
+}  // namespace stitchsim::scenes::needle
 
-#endif  // STITCHSIM_VERIFICATION_CASES_NEEDLE_SCENE_H_
+#endif  // STITCHSIM_SCENES_NEEDLE_H_

@@ -1,5 +1,5 @@
-#ifndef STITCHSIM_VERIFICATION_CASES_COMMON_H_
-#define STITCHSIM_VERIFICATION_CASES_COMMON_H_
+#ifndef STITCHSIM_VERIFICATION_SUPPORT_COMMON_H_
+#define STITCHSIM_VERIFICATION_SUPPORT_COMMON_H_
 
 #include <chrono>
 #include <string>
@@ -45,4 +45,4 @@ class Stopwatch {
 
 }  // namespace stitchsim::cases
 
-#endif  // STITCHSIM_VERIFICATION_CASES_COMMON_H_
+#endif  // STITCHSIM_VERIFICATION_SUPPORT_COMMON_H_

@@ -1,8 +1,8 @@
+#include "scenes/die.h"
+
 #include <cmath>
 
-#include "verification/cases/capstan.h"
-
-namespace stitchsim::cases {
+namespace stitchsim::scenes {
 
 SceneSpec DieScene(const DieSetup& d, DieGeometry* geo) {
   const double rc = d.die_radius + d.fibre_radius;  // yarn axis on the die
@@ -31,7 +31,7 @@ SceneSpec DieScene(const DieSetup& d, DieGeometry* geo) {
 
   SceneSpec s;
   s.name = "die";
-  s.source = "die benchmark (verification/cases/die_scene.cc)";
+  s.source = "die benchmark (scenes/die.cc)";
   ChainSpec c;
   c.name = "yarn";
   c.start = {top[0] - geo->lead_in * t_in[0], top[1], top[2] - geo->lead_in * t_in[2]};
@@ -82,4 +82,4 @@ SceneSpec DieScene(const DieSetup& d, DieGeometry* geo) {
   return s;
 }
 
-}  // namespace stitchsim::cases
+}  // namespace stitchsim::scenes

@@ -1,12 +1,12 @@
-#ifndef STITCHSIM_VERIFICATION_CASES_BUNDLE_H_
-#define STITCHSIM_VERIFICATION_CASES_BUNDLE_H_
+#ifndef STITCHSIM_SCENES_DIE_BUNDLE_H_
+#define STITCHSIM_SCENES_DIE_BUNDLE_H_
 
 #include <vector>
 
 #include "core/scene.h"
-#include "verification/cases/capstan.h"
+#include "scenes/die.h"
 
-namespace stitchsim::cases {
+namespace stitchsim::scenes {
 
 // On the wrap a polygonal fibre's chords sag inwards by a^2 / (8 R) (10 um for a = 0.67 mm at
 // 5.5 mm), so touching fibres would overlap there: closed packing uses spacing 1.05.
@@ -22,6 +22,6 @@ namespace stitchsim::cases {
 // rows lie along the die and each row sits in the grooves of the one below.
 SceneSpec DieBundleScene(const DieSetup& setup, int fibres, double spacing, bool stacked = false);
 
-}  // namespace stitchsim::cases
+}  // namespace stitchsim::scenes
 
-#endif  // STITCHSIM_VERIFICATION_CASES_BUNDLE_H_
+#endif  // STITCHSIM_SCENES_DIE_BUNDLE_H_

@@ -1,4 +1,4 @@
-#include "verification/cases/locking_scene.h"
+#include "verification/support/locking_edge.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,13 +6,13 @@
 #include <vector>
 
 #include "core/explicit_solver.h"
-#include "verification/cases/common.h"
 #include "verification/oracles/polygon_wrap.h"
+#include "verification/support/common.h"
 
 namespace stitchsim::cases::locking {
 
-DieSetup EdgeDie(double a, double edge_radius, ContactSpec::Variant variant, double speed) {
-  DieSetup d;
+scenes::DieSetup EdgeDie(double a, double edge_radius, ContactSpec::Variant variant, double speed) {
+  scenes::DieSetup d;
   d.mu = kMu;
   d.die_radius = edge_radius;
   d.element_length = a;
@@ -27,7 +27,7 @@ DieSetup EdgeDie(double a, double edge_radius, ContactSpec::Variant variant, dou
   return d;
 }
 
-double FeedDashpotCoefficient(const DieSetup& d) {
+double FeedDashpotCoefficient(const scenes::DieSetup& d) {
   const double area = M_PI * d.fibre_radius * d.fibre_radius;
   return 0.5 * kRho * std::sqrt(kE / kRho) * area;
 }
@@ -42,9 +42,9 @@ double FeedDashpot::AddForces(double t, Model& m) {
 
 EdgeRun RunExplicitEdge(double a, double edge_radius, ContactSpec::Variant variant, double speed,
                         bool dashpot) {
-  const DieSetup d = EdgeDie(a, edge_radius, variant, speed);
-  DieGeometry g;
-  SceneSpec s = DieScene(d, &g);
+  const scenes::DieSetup d = EdgeDie(a, edge_radius, variant, speed);
+  scenes::DieGeometry g;
+  SceneSpec s = scenes::DieScene(d, &g);
   s.solver.output_interval = 1e-300;  // every step
   Model m = BuildModel(s);
   const int feed = m.NodeSet("yarn.start")[0];
@@ -95,9 +95,9 @@ EdgeRun RunExplicitEdge(double a, double edge_radius, ContactSpec::Variant varia
 }
 
 NodeOracle NodeChainOracle(double a, double edge_radius, double t_in) {
-  const DieSetup d = EdgeDie(a, edge_radius, ContactSpec::Variant::kNode, kSpeed);
-  DieGeometry g;
-  const SceneSpec s = DieScene(d, &g);
+  const scenes::DieSetup d = EdgeDie(a, edge_radius, ContactSpec::Variant::kNode, kSpeed);
+  scenes::DieGeometry g;
+  const SceneSpec s = scenes::DieScene(d, &g);
   const Model m = BuildModel(s);
   oracles::PolygonChain c;
   c.mu = d.mu;

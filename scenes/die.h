@@ -1,11 +1,11 @@
-#ifndef STITCHSIM_VERIFICATION_CASES_CAPSTAN_H_
-#define STITCHSIM_VERIFICATION_CASES_CAPSTAN_H_
+#ifndef STITCHSIM_SCENES_DIE_H_
+#define STITCHSIM_SCENES_DIE_H_
 
 #include <vector>
 
 #include "core/scene.h"
 
-namespace stitchsim::cases {
+namespace stitchsim::scenes {
 
 // The die benchmark's geometry in code (thesis Section 5.2 one-fibre settings): a rigid die of
 // radius 5 mm (a capsule along z), a yarn of fibre radius 0.5 mm, E = 3 GPa,
@@ -45,6 +45,6 @@ struct DieGeometry {
 
 SceneSpec DieScene(const DieSetup& setup, DieGeometry* geometry);
 
-}  // namespace stitchsim::cases
+}  // namespace stitchsim::scenes
 
-#endif  // STITCHSIM_VERIFICATION_CASES_CAPSTAN_H_
+#endif  // STITCHSIM_SCENES_DIE_H_

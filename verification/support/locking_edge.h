@@ -1,12 +1,12 @@
-#ifndef STITCHSIM_VERIFICATION_CASES_LOCKING_SCENE_H_
-#define STITCHSIM_VERIFICATION_CASES_LOCKING_SCENE_H_
+#ifndef STITCHSIM_VERIFICATION_SUPPORT_LOCKING_EDGE_H_
+#define STITCHSIM_VERIFICATION_SUPPORT_LOCKING_EDGE_H_
 
 #include <string>
 
 #include "core/model.h"
 #include "core/operator.h"
 #include "core/scene.h"
-#include "verification/cases/capstan.h"
+#include "scenes/die.h"
 
 // The scene of the locking case (cases/locking.cc, whose header describes it and its rows): a
 // yarn fed over a sharp rigid edge, shared by the explicit case and its IDA twin
@@ -21,10 +21,10 @@ constexpr double kE = 3e9, kRho = 1153.0;
 
 // The die set-up: element length a [m], fillet radius edge_radius [m], pulled at speed [m/s]
 // by kPasses elements at constant speed, the feed held back by kFeedTension.
-DieSetup EdgeDie(double a, double edge_radius, ContactSpec::Variant variant, double speed);
+scenes::DieSetup EdgeDie(double a, double edge_radius, ContactSpec::Variant variant, double speed);
 
 // The feed dashpot's coefficient c [N s/m]: half the yarn's axial impedance rho c A.
-double FeedDashpotCoefficient(const DieSetup& d);
+double FeedDashpotCoefficient(const scenes::DieSetup& d);
 
 // A dashpot from the feed end to the ground along the lead-in (x): force -c v_x, c = half the
 // yarn's axial impedance rho c A (reflection coefficient 1/3; the full impedance would put the
@@ -74,4 +74,4 @@ NodeOracle NodeChainOracle(double a, double edge_radius, double t_in);
 
 }  // namespace stitchsim::cases::locking
 
-#endif  // STITCHSIM_VERIFICATION_CASES_LOCKING_SCENE_H_
+#endif  // STITCHSIM_VERIFICATION_SUPPORT_LOCKING_EDGE_H_

@@ -1,4 +1,4 @@
-#include "verification/cases/common.h"
+#include "verification/support/common.h"
 
 #include <atomic>
 #include <cfloat>

@@ -1,4 +1,4 @@
-#include "verification/cases/needle_scene.h"
+#include "scenes/needle.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <string>
 #include <utility>
 
-namespace stitchsim::cases::needle_scene {
+namespace stitchsim::scenes::needle {
 
 SplitContact::SplitContact(const Model& m, const std::string& set,
                            std::shared_ptr<const NeedleSurface> s,
@@ -123,4 +123,4 @@ Scene Build(const CrushableFoamParameters& foam_in, const NeedleSetup& c, double
   return s;
 }
 
-}  // namespace stitchsim::cases::needle_scene
+}  // namespace stitchsim::scenes::needle
