@@ -39,6 +39,11 @@ HardeningCurve ReadTable(const Source& src, Table& t) {
     if (!e || !s || !std::isfinite(*e) || !std::isfinite(*s))
       t.FailKey(key, "row " + std::to_string(i + 1) + " = " + src.Show((*rows)[i]) +
                          ": every row must be a pair of finite numbers [eps_vol_pl, sigma_c_mpa]");
+    // Plausible ranges, as for [material]; the order of the rows is checked by CrushableFoam.
+    if (!(*e >= 0.0 && *e <= 10.0 && *s > 0.0 && *s < 1e4))
+      t.FailKey(key, "row " + std::to_string(i + 1) + " = " + src.Show((*rows)[i]) +
+                         ": eps_vol_pl must be in 0 .. 10 (plastic volumetric strain) and "
+                         "sigma_c_mpa in (0, 1e4) MPa (compression yield stress)");
     c.eps_vol_pl.push_back(*e);
     c.sigma_c.push_back(*s * 1e6);
   }
@@ -75,9 +80,16 @@ FoamMaterialFile ParseFoamMaterial(std::string_view toml_text, const std::string
     out.densification_strain = t.RequiredNumber("densification_strain", "e_d, engineering [-]");
     p.k = t.RequiredNumber("yield_ratio_k", "k = sigma_c0 / pc0");
     p.kt = t.RequiredNumber("tension_ratio_kt", "kt = pt / pc0");
-    // Plausible ranges; the model's own limits (k in (0, 3), ...) are checked by CrushableFoam.
+    // Plausible ranges, and the model's own limits (k in (0, 3), ...) with the key named;
+    // CrushableFoam checks these again.
     t.Require(p.youngs_modulus >= 1.0 && p.youngs_modulus <= 1e13, "youngs_modulus_mpa",
               "must be in 1e-6 .. 1e7 MPa (Young's modulus)");
+    t.Require(p.poisson_ratio >= 0.0 && p.poisson_ratio < 0.5, "poisson_ratio",
+              "must be in [0, 0.5) (elastic Poisson's ratio of the crushable foam model)");
+    t.Require(p.k > 0.0 && p.k < 3.0, "yield_ratio_k",
+              "must be in (0, 3) (k = sigma_c0 / pc0, the crushable foam model's limit)");
+    t.Require(p.kt >= 0.0 && p.kt <= 10.0, "tension_ratio_kt",
+              "must be in 0 .. 10 (kt = pt / pc0, hydrostatic tension over compression yield)");
     t.Require(p.density >= 1.0 && p.density <= 1e5, "density_kg_m3",
               "must be in 1 .. 1e5 kg/m^3 (density)");
     t.Require(sigma_c0 > 0.0 && sigma_c0 < 1e10, "initial_yield_stress_mpa",
@@ -94,12 +106,24 @@ FoamMaterialFile ParseFoamMaterial(std::string_view toml_text, const std::string
     dp.initiation_strain =
         t.RequiredNumber("initiation_plastic_strain", "eps_D, the PEEQ at damage initiation");
     dp.fracture_energy = t.RequiredNumber("fracture_energy_j_m2", "G_f [J/m^2]");
+    t.Require(dp.initiation_strain > 0.0 && dp.initiation_strain <= 10.0,
+              "initiation_plastic_strain",
+              "must be in (0, 10] (eps_D, the equivalent plastic strain at damage initiation)");
+    t.Require(dp.fracture_energy > 0.0 && dp.fracture_energy <= 1e7, "fracture_energy_j_m2",
+              "must be in (0, 1e7] J/m^2 (G_f, fracture energy per unit area)");
     dp.evolution = t.Enum("evolution", {"linear", "exponential"}).value_or(0) == 1
                        ? DuctileDamageParameters::Evolution::kExponential
                        : DuctileDamageParameters::Evolution::kLinear;
     dp.max_degradation = t.Number("max_degradation").value_or(dp.max_degradation);
-    t.Number("stress_triaxiality");  // for the record: not modelled (data/foam/README.md)
-    t.Number("strain_rate_per_s");
+    t.Require(dp.max_degradation > 0.0 && dp.max_degradation <= 1.0, "max_degradation",
+              "must be in (0, 1] (D_max; the element is deleted at D_max)");
+    // For the record: not modelled (data/foam/README.md), but read and range checked.
+    const double triaxiality = t.Number("stress_triaxiality").value_or(0.0);
+    t.Require(triaxiality >= -10.0 && triaxiality <= 10.0, "stress_triaxiality",
+              "must be in -10 .. 10 (stress triaxiality -p / q; recorded, not modelled)");
+    const double rate = t.Number("strain_rate_per_s").value_or(0.0);
+    t.Require(rate >= 0.0 && rate <= 1e8, "strain_rate_per_s",
+              "must be in 0 .. 1e8 1/s (equivalent plastic strain rate; recorded, not modelled)");
     t.Finish();
     p.damage = dp;
   }
@@ -110,7 +134,13 @@ FoamMaterialFile ParseFoamMaterial(std::string_view toml_text, const std::string
              "table_eps_vol_pl_sigma_c_mpa"});
     t.String("law");  // the generator's record
     out.densification_exponent = t.Number("densification_exponent").value_or(0.0);
+    t.Require(out.densification_exponent >= 0.0 && out.densification_exponent <= 100.0,
+              "densification_exponent",
+              "must be in 0 .. 100 (n of the hardening law; 0 = not recorded)");
     out.densification_coefficient = 1e6 * t.Number("densification_coefficient_mpa").value_or(0.0);
+    t.Require(out.densification_coefficient >= 0.0 && out.densification_coefficient <= 1e10,
+              "densification_coefficient_mpa",
+              "must be in 0 .. 1e4 MPa (B of the hardening law; 0 = not recorded)");
     p.hardening = ReadTable(src, t);
     if (!p.hardening.sigma_c.empty() &&
         std::abs(p.hardening.sigma_c[0] - sigma_c0) > 1e-9 * sigma_c0)

@@ -55,7 +55,8 @@ void RequireDefined(const Table& t, std::string_view key, const std::string& val
 
 void ReadTimeWindow(Table& t, bool ramp, const std::string& amplitude, Amplitude* a) {
   a->t_start = t.Number("start_s").value_or(0.0);
-  t.Require(a->t_start >= 0.0, "start_s", "must be >= 0 (start time of the amplitude [s])");
+  t.Require(a->t_start >= 0.0 && a->t_start <= kMaxTime, "start_s",
+            "must be in 0 .. 1e6 s (start time of the amplitude [s])");
   std::optional<double> end = t.Number("end_s");
   if (ramp) {
     if (!end)
@@ -64,10 +65,32 @@ void ReadTimeWindow(Table& t, bool ramp, const std::string& amplitude, Amplitude
     t.Require(*end > a->t_start, "end_s",
               "must be > start_s = " + t.Shown("start_s", "0 (default)") +
                   " (end time of the amplitude = \"" + amplitude + "\")");
+    t.Require(*end <= kMaxTime, "end_s",
+              "must be in (start_s, 1e6] s (end time of the amplitude = \"" + amplitude + "\")");
   } else if (end) {
-    t.Require(*end >= 0.0, "end_s", "must be >= 0 (unused by amplitude = \"constant\")");
+    t.Require(*end >= 0.0 && *end <= kMaxTime, "end_s",
+              "must be in 0 .. 1e6 s (unused by amplitude = \"constant\")");
   }
   a->t_end = end.value_or(0.0);
+}
+
+void RequirePoint(const Table& t, const Given<Vec3>& p, const std::string& what) {
+  for (double x : p.si)
+    t.Require(std::abs(x) <= kMaxCoordinate, p.key,
+              "entries must be in -1e3 .. 1e3 m (" + what + ", coordinates [m])");
+}
+
+void RequireDirection(const Table& t, std::string_view key, const Vec3& v,
+                      const std::string& what) {
+  const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  t.Require(
+      n >= 1e-6 && n <= 1e6, key,
+      "must be a non-zero vector of length 1e-6 .. 1e6 (" + what + "; only its direction is used)");
+}
+
+void RequireMagnitude(const Table& t, std::string_view key, const Vec3& v, double max,
+                      const std::string& message) {
+  t.Require(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) <= max, key, message);
 }
 
 }  // namespace scene_reader_internal
@@ -77,6 +100,9 @@ namespace {
 using scene_reader_internal::IsChainName;
 using scene_reader_internal::kDisplacementUnits;
 using scene_reader_internal::kEndUnits;
+using scene_reader_internal::kMaxLength;
+using scene_reader_internal::kMaxSpeed;
+using scene_reader_internal::kMaxTime;
 using scene_reader_internal::kModulusUnits;
 using scene_reader_internal::Label;
 using scene_reader_internal::NamedLabel;
@@ -88,6 +114,9 @@ using scene_reader_internal::ReadPath;
 using scene_reader_internal::ReadRigid;
 using scene_reader_internal::ReadTimeWindow;
 using scene_reader_internal::RequireDefined;
+using scene_reader_internal::RequireDirection;
+using scene_reader_internal::RequireMagnitude;
+using scene_reader_internal::RequirePoint;
 using scene_reader_internal::Str;
 
 const Units kStartUnits = {{"start_mm", 1e-3}, {"start_m", 1.0}};
@@ -130,6 +159,7 @@ ChainSpec ReadChain(const Source& src, const toml::table& tt, std::size_t index,
               "duplicate chain name (also " + Label("chain", i) + "); chain names must be unique");
 
   const Given<Vec3> start = t.RequiredVectorQuantity(kStartUnits, "start point of the chain");
+  RequirePoint(t, start, "start point of the chain");
   c.start = start.si;
   const std::optional<Given<Vec3>> end = t.VectorQuantity(kEndUnits);
   const toml::node* path = t.Take("path");
@@ -141,6 +171,7 @@ ChainSpec ReadChain(const Source& src, const toml::table& tt, std::size_t index,
   if (!end && path == nullptr)
     t.Fail("missing key " + Alternatives(kEndUnits) + " or [[chain.path]]: " + straight_or_path);
   if (end) {
+    RequirePoint(t, *end, "end point of the chain");
     c.end = end->si;
     const double dx = c.end[0] - c.start[0], dy = c.end[1] - c.start[1], dz = c.end[2] - c.start[2];
     t.Require(std::sqrt(dx * dx + dy * dy + dz * dz) > 0.0, end->key,
@@ -151,7 +182,9 @@ ChainSpec ReadChain(const Source& src, const toml::table& tt, std::size_t index,
   }
 
   c.elements = t.RequiredInteger("elements", "number of elements, an integer >= 1");
-  t.Require(c.elements >= 1, "elements", "must be >= 1 (number of elements)");
+  t.Require(c.elements >= 1 && c.elements <= 100000000, "elements",
+            "must be in 1 .. 1e8 (number of elements; a model too big for the memory is refused "
+            "before the run)");
 
   // Plausible ranges (SI), wide enough for anything a user of ABAQUS or LS-DYNA would model.
   const Given<double> area = t.RequiredQuantity(kAreaUnits, "cross-section area");
@@ -208,7 +241,10 @@ PrescribedSpec ReadPrescribed(const Source& src, const toml::table& tt, std::siz
   PrescribedSpec p;
   p.node_set = NodeSet(t);
   p.dof = t.RequiredEnum("dof", kDofNames, "direction of the prescribed displacement");
-  p.displacement = t.RequiredQuantity(kDisplacementUnits, "final prescribed displacement").si;
+  const Given<double> u = t.RequiredQuantity(kDisplacementUnits, "final prescribed displacement");
+  t.Require(std::abs(u.si) <= kMaxLength, u.key,
+            "must be in -1e3 .. 1e3 m (final prescribed displacement)");
+  p.displacement = u.si;
   const Keys shapes = {"linear", "smooth_step"};
   const int shape = t.RequiredEnum("amplitude", shapes, "time history of the displacement");
   p.amplitude.shape = shape == 0 ? AmplitudeShape::kLinear : AmplitudeShape::kSmoothStep;
@@ -222,7 +258,11 @@ LoadSpec ReadLoad(const Source& src, const toml::table& tt, std::size_t index) {
           {"node_set", "force_n", "force_mn", "amplitude", "start_s", "end_s"});
   LoadSpec l;
   l.node_set = NodeSet(t);
-  l.force = t.RequiredVectorQuantity(kForceUnits, "force on each node of the set, [x, y, z]").si;
+  const Given<Vec3> force =
+      t.RequiredVectorQuantity(kForceUnits, "force on each node of the set, [x, y, z]");
+  RequireMagnitude(t, force.key, force.si, 1e9,
+                   "|F| must be in 0 .. 1e9 N (force on each node of the set)");
+  l.force = force.si;
   const Keys shapes = {"constant", "linear", "smooth_step"};
   const int shape = t.Enum("amplitude", shapes).value_or(0);
   const AmplitudeShape kShapes[] = {AmplitudeShape::kConstant, AmplitudeShape::kLinear,
@@ -259,14 +299,20 @@ InitialFieldSpec ReadInitial(const Source& src, const toml::table& tt, std::size
 
   if (f.shape == Spec::Shape::kSine) {
     f.mode = t.Integer("mode").value_or(1);
-    t.Require(f.mode >= 1, "mode", "must be >= 1 (number of half waves of the sine)");
+    int elements = 0;
+    for (const ChainSpec& c : chains)
+      if (c.name == f.chain) elements = c.elements;
+    t.Require(f.mode >= 1 && f.mode < elements, "mode",
+              "must be >= 1 and < the elements of chain \"" + f.chain +
+                  "\" = " + std::to_string(elements) +
+                  " (number of half waves of the sine; from mode = elements on, the sine at the "
+                  "nodes is zero or a lower mode)");
   } else if (t.Has("mode")) {
     t.FailKey("mode", "only allowed with shape = \"sine\"" + shape_text);
   }
 
   if (std::optional<Vec3> d = t.Vector("direction")) {
-    t.Require((*d)[0] != 0.0 || (*d)[1] != 0.0 || (*d)[2] != 0.0, "direction",
-              "must be a non-zero vector");
+    RequireDirection(t, "direction", *d, "direction of the field");
     f.direction = *d;
   }
 
@@ -275,18 +321,26 @@ InitialFieldSpec ReadInitial(const Source& src, const toml::table& tt, std::size
              "only allowed with quantity = \"velocity\"; a displacement "
              "amplitude is given as " +
                  Alternatives(kInitialDisplacementUnits));
-    f.value = t.RequiredQuantity(kInitialDisplacementUnits, "amplitude of the displacement").si;
+    const Given<double> a =
+        t.RequiredQuantity(kInitialDisplacementUnits, "amplitude of the displacement");
+    t.Require(std::abs(a.si) <= kMaxLength, a.key,
+              "must be in -1e3 .. 1e3 m (amplitude of the initial displacement)");
+    f.value = a.si;
   } else {
     t.Forbid(kInitialDisplacementUnits,
              "only allowed with quantity = \"displacement\"; a "
              "velocity amplitude is given as " +
                  Alternatives(kInitialVelocityUnits));
-    f.value = t.RequiredQuantity(kInitialVelocityUnits, "amplitude of the velocity").si;
+    const Given<double> a = t.RequiredQuantity(kInitialVelocityUnits, "amplitude of the velocity");
+    t.Require(std::abs(a.si) <= kMaxSpeed, a.key,
+              "must be in -1e4 .. 1e4 m/s (amplitude of the initial velocity)");
+    f.value = a.si;
   }
 
   if (f.shape == Spec::Shape::kHalfSinePulse) {
     const Given<double> w = t.RequiredQuantity(kWidthUnits, "width of the half-sine pulse");
-    t.Require(w.value > 0.0, w.key, "must be > 0 (width of the half-sine pulse)");
+    t.Require(w.value > 0.0 && w.si <= kMaxLength, w.key,
+              "must be > 0 and at most 1e3 m (width of the half-sine pulse)");
     f.width = w.si;
   } else {
     t.Forbid(kWidthUnits, "only allowed with shape = \"half_sine_pulse\"" + shape_text);
@@ -297,7 +351,11 @@ InitialFieldSpec ReadInitial(const Source& src, const toml::table& tt, std::size
 
 void ReadBody(const Source& src, const toml::table& tt, SceneSpec* scene) {
   Table t(src, tt, "[body]", {"gravity_m_s2", "damping_alpha_1_s"});
-  if (std::optional<Vec3> g = t.Vector("gravity_m_s2")) scene->gravity = *g;
+  if (std::optional<Vec3> g = t.Vector("gravity_m_s2")) {
+    RequireMagnitude(t, "gravity_m_s2", *g, 1e7,
+                     "|g| must be in 0 .. 1e7 m/s^2 (gravity; 1e6 g, an ultracentrifuge)");
+    scene->gravity = *g;
+  }
   scene->damping_alpha = t.Number("damping_alpha_1_s").value_or(0.0);
   t.Require(scene->damping_alpha >= 0.0 && scene->damping_alpha <= 1e9, "damping_alpha_1_s",
             "must be in 0 .. 1e9 1/s (mass-proportional damping)");
@@ -309,20 +367,22 @@ void ReadSolver(const Source& src, const toml::table& tt, SceneSpec* scene) {
           {"duration_s", "safety_factor", "dt_update_interval", "energy_guard",
            "mass_scaling_factor", "mass_scaling_target_dt_s", "max_steps"});
   ExplicitSettings& s = scene->solver;
+  // No upper bound here: a run's length is checked before it starts, in steps (io/run_checks.h;
+  // [solver] max_steps allows a longer one).
   s.duration = t.RequiredNumber("duration_s", "simulated time [s], > 0");
   t.Require(s.duration > 0.0, "duration_s", "must be > 0 (simulated time [s])");
   s.safety_factor = t.Number("safety_factor").value_or(s.safety_factor);
   t.Require(s.safety_factor > 0.0 && s.safety_factor <= 10.0, "safety_factor",
             "must be in (0, 10] (fraction of the stable increment; above 1 the solver warns)");
   s.dt_update_interval = t.Integer("dt_update_interval").value_or(s.dt_update_interval);
-  t.Require(s.dt_update_interval >= 1, "dt_update_interval",
-            "must be >= 1 (steps between recomputations of the stable increment)");
+  t.Require(s.dt_update_interval >= 1 && s.dt_update_interval <= 100000000, "dt_update_interval",
+            "must be in 1 .. 1e8 (steps between recomputations of the stable increment)");
   s.energy_guard = t.Number("energy_guard").value_or(s.energy_guard);
   t.Require(s.energy_guard > 0.0 && s.energy_guard <= 1.0, "energy_guard",
             "must be in (0, 1] (largest energy balance error, relative to the largest energy)");
   const long max_steps = t.Integer("max_steps").value_or(0);
-  t.Require(max_steps >= 0, "max_steps",
-            "must be >= 0 (stop after this many steps; 0 = no limit of your own, and a run "
+  t.Require(max_steps >= 0 && max_steps <= 1000000000, "max_steps",
+            "must be in 0 .. 1e9 (stop after this many steps; 0 = no limit of your own, and a run "
             "estimated above 1e8 steps is refused before it starts)");
   s.max_steps = max_steps;
   MassScalingSettings& m = scene->mass_scaling;
@@ -330,8 +390,8 @@ void ReadSolver(const Source& src, const toml::table& tt, SceneSpec* scene) {
   t.Require(m.factor >= 1.0 && m.factor <= 1e8, "mass_scaling_factor",
             "must be in 1 .. 1e8 (density multiplier)");
   m.target_dt = t.Number("mass_scaling_target_dt_s").value_or(m.target_dt);
-  t.Require(m.target_dt >= 0.0, "mass_scaling_target_dt_s",
-            "must be >= 0 (target element increment [s]; 0 = off)");
+  t.Require(m.target_dt >= 0.0 && m.target_dt <= 1.0, "mass_scaling_target_dt_s",
+            "must be in 0 .. 1 s (target element increment [s]; 0 = off)");
   t.Finish();
 }
 
@@ -339,10 +399,11 @@ void ReadOutput(const Source& src, const toml::table& tt, SceneSpec* scene) {
   Table t(src, tt, "[output]", {"history_interval_s", "vtk_frames", "probes"});
   OutputSpec& o = scene->output;
   o.history_interval = t.Number("history_interval_s").value_or(o.history_interval);
-  t.Require(o.history_interval >= 0.0, "history_interval_s",
-            "must be >= 0 (time between history rows [s]; 0 = default)");
+  t.Require(o.history_interval >= 0.0 && o.history_interval <= kMaxTime, "history_interval_s",
+            "must be in 0 .. 1e6 s (time between history rows [s]; 0 = default)");
   o.vtk_frames = t.Integer("vtk_frames").value_or(o.vtk_frames);
-  t.Require(o.vtk_frames >= 0, "vtk_frames", "must be >= 0 (number of VTK snapshots; 0 = none)");
+  t.Require(o.vtk_frames >= 0 && o.vtk_frames <= 100000, "vtk_frames",
+            "must be in 0 .. 1e5 (number of VTK snapshots, a file each; 0 = none)");
   if (std::optional<std::vector<std::string>> p = t.StringArray("probes")) o.probes = *p;
   t.Finish();
 }

@@ -130,6 +130,7 @@ std::vector<PathSegment> ReadPath(const Source& src, const Table& chain, const t
     if (line) {
       s.kind = PathSegment::Kind::kLine;
       const Given<Vec3> to = t.RequiredVectorQuantity(kLineToUnits, "end point of the line");
+      RequirePoint(t, to, "end point of the line");
       s.to = to.si;
       t.Require(!Coincide(s.to, p), to.key,
                 "zero-length line: it ends where it starts, at " +
@@ -140,12 +141,12 @@ std::vector<PathSegment> ReadPath(const Source& src, const Table& chain, const t
       s.kind = PathSegment::Kind::kArc;
       const Given<Vec3> center =
           t.RequiredVectorQuantity(kArcCenterUnits, "a point on the axis of the arc");
+      RequirePoint(t, center, "a point on the axis of the arc");
       s.center = center.si;
       const std::optional<Vec3> axis = t.Vector("arc_axis");
       if (!axis)
         t.Fail("missing key 'arc_axis' (direction of the axis of the arc, [x, y, z], non-zero)");
-      t.Require(Norm(*axis) > 0.0, "arc_axis",
-                "must be a non-zero vector (direction of the axis of the arc)");
+      RequireDirection(t, "arc_axis", *axis, "direction of the axis of the arc");
       s.axis = *axis;
       const Given<double> angle = t.RequiredQuantity(
           kArcAngleUnits, "angle of the arc, > 0, right-hand rule about 'arc_axis'");
@@ -166,6 +167,8 @@ std::vector<PathSegment> ReadPath(const Source& src, const Table& chain, const t
       p = Rotate(p, s.center, s.axis, s.angle);
       // Optional axial advance over the arc: a helix.
       if (const std::optional<Given<double>> adv = t.Quantity(kArcAdvanceUnits)) {
+        t.Require(std::abs(adv->si) <= kMaxLength, adv->key,
+                  "must be in -1e3 .. 1e3 m (advance along the axis over the arc: a helix)");
         s.advance = adv->si;
         for (int d = 0; d < 3; ++d) p[d] += s.advance * s.axis[d] / Norm(s.axis);
       }
@@ -219,23 +222,32 @@ RigidSpec ReadRigid(const Source& src, const toml::table& tt, std::size_t index,
     n.radius = radius.si;
     if (tip != 0) {
       const Given<double> l = t.RequiredQuantity(kTipLengthUnits, "length of the sharp tip");
-      t.Require(l.value > 0.0, l.key, "must be > 0 (apex to body)");
+      t.Require(l.value > 0.0 && l.si <= kMaxLength, l.key,
+                "must be > 0 and at most 1e3 m (length of the sharp tip, apex to body)");
       n.tip_length = l.si;
     } else {
       t.Forbid(kTipLengthUnits, "a blunt needle has no tip length");
       t.Forbid(kTipRadiusUnits, "a blunt needle has no apex (its face's edge has fillet_mm)");
     }
     if (const std::optional<Given<double>> f = t.Quantity(kFilletUnits)) {
-      t.Require(f->value > 0.0, f->key, "must be > 0 (omit it for the default)");
+      t.Require(f->value > 0.0 && f->si <= 10.0, f->key,
+                "must be > 0 and at most 10 m (radius of the fillet; omit it for the default)");
       n.fillet = f->si;
     }
     if (const std::optional<Given<double>> f = t.Quantity(kTipRadiusUnits)) {
-      t.Require(f->value > 0.0, f->key, "must be > 0 (omit it for the default R / 30)");
+      t.Require(f->value > 0.0 && f->si <= 10.0, f->key,
+                "must be > 0 and at most 10 m (radius of the rounded apex; omit it for the "
+                "default R / 30)");
       n.tip_radius = f->si;
     }
-    n.tip_y = t.RequiredQuantity(kTipYUnits, "height y of the needle's lowest point at t = 0").si;
+    const Given<double> tip_y =
+        t.RequiredQuantity(kTipYUnits, "height y of the needle's lowest point at t = 0");
+    t.Require(std::abs(tip_y.si) <= kMaxCoordinate, tip_y.key,
+              "must be in -1e3 .. 1e3 m (height y of the needle's lowest point at t = 0)");
+    n.tip_y = tip_y.si;
     const Given<double> len = t.RequiredQuantity(kLengthUnits, "length of the needle from its tip");
-    t.Require(len.value > 0.0, len.key, "must be > 0");
+    t.Require(len.value > 0.0 && len.si <= kMaxLength, len.key,
+              "must be > 0 and at most 1e3 m (length of the needle from its tip)");
     n.length = len.si;
   } else if (shape == 0) {
     r.shape = RigidSpec::Shape::kPlane;
@@ -246,14 +258,15 @@ RigidSpec ReadRigid(const Source& src, const toml::table& tt, std::size_t index,
     t.Forbid(kAxisStartUnits, reason);
     t.Forbid(kAxisEndUnits, reason);
     t.Forbid(kRadiusUnits, reason);
-    r.point = t.RequiredVectorQuantity(kPointUnits, "a point of the plane").si;
+    const Given<Vec3> point = t.RequiredVectorQuantity(kPointUnits, "a point of the plane");
+    RequirePoint(t, point, "a point of the plane");
+    r.point = point.si;
     const std::optional<Vec3> normal = t.Vector("normal");
     if (!normal)
       t.Fail(
           "missing key 'normal' (normal of the plane, pointing to the free side, [x, y, z], "
           "non-zero)");
-    t.Require(Norm(*normal) > 0.0, "normal",
-              "must be a non-zero vector (normal of the plane, pointing to the free side)");
+    RequireDirection(t, "normal", *normal, "normal of the plane, pointing to the free side");
     r.normal = *normal;
   } else {
     r.shape = RigidSpec::Shape::kCylinder;
@@ -263,10 +276,14 @@ RigidSpec ReadRigid(const Source& src, const toml::table& tt, std::size_t index,
         Alternatives(kRadiusUnits) + ")";
     t.Forbid(kPointUnits, reason);
     t.Forbid(kNormalUnits, reason);
-    r.axis_start = t.RequiredVectorQuantity(kAxisStartUnits, "start point of the axis").si;
-    r.axis_end = t.RequiredVectorQuantity(kAxisEndUnits,
-                                          "end point of the axis; equal to its start for a sphere")
-                     .si;
+    const Given<Vec3> axis_start =
+        t.RequiredVectorQuantity(kAxisStartUnits, "start point of the axis");
+    RequirePoint(t, axis_start, "start point of the axis");
+    r.axis_start = axis_start.si;
+    const Given<Vec3> axis_end = t.RequiredVectorQuantity(
+        kAxisEndUnits, "end point of the axis; equal to its start for a sphere");
+    RequirePoint(t, axis_end, "end point of the axis");
+    r.axis_end = axis_end.si;
     const Given<double> radius = t.RequiredQuantity(kRadiusUnits, "radius of the cylinder");
     t.Require(radius.value > 0.0 && radius.si <= 10.0, radius.key,
               "must be > 0 and at most 10 m (radius of the cylinder)");
@@ -282,8 +299,11 @@ RigidSpec ReadRigid(const Source& src, const toml::table& tt, std::size_t index,
     for (std::string_view key : {"amplitude", "start_s", "end_s"})
       if (t.Has(key)) t.FailKey(key, reason);
     const double ramp = t.RequiredNumber("ramp_s", "duration of the smooth start to the speed [s]");
-    t.Require(ramp > 0.0, "ramp_s", "must be > 0 (duration of the smooth start [s])");
+    t.Require(ramp > 0.0 && ramp <= kMaxTime, "ramp_s",
+              "must be > 0 and at most 1e6 s (duration of the smooth start [s])");
     t.Require(Norm(*v) > 0.0, "velocity_m_s", "must be non-zero ([vx, vy, vz] in m/s)");
+    RequireMagnitude(t, "velocity_m_s", *v, kMaxSpeed,
+                     "|v| must be in (0, 1e4] m/s (constant speed of the rigid surface)");
     for (int d = 0; d < 3; ++d) r.displacement[d] = 0.5 * (*v)[d] * ramp;
     r.amplitude = {AmplitudeShape::kSpeedRamp, 0.0, ramp};
     t.Finish();
@@ -291,7 +311,11 @@ RigidSpec ReadRigid(const Source& src, const toml::table& tt, std::size_t index,
   }
   if (t.Has("ramp_s")) t.FailKey("ramp_s", "only allowed with 'velocity_m_s'");
   const std::optional<Given<Vec3>> displacement = t.VectorQuantity(kDisplacementUnits);
-  if (displacement) r.displacement = displacement->si;
+  if (displacement) {
+    RequireMagnitude(t, displacement->key, displacement->si, kMaxLength,
+                     "|u| must be in 0 .. 1e3 m (final displacement of the rigid surface)");
+    r.displacement = displacement->si;
+  }
   const Keys amplitudes = {"linear", "smooth_step"};
   std::optional<int> amplitude;
   if (displacement && Norm(displacement->si) > 0.0)
@@ -431,9 +455,9 @@ BundleSpec ReadBundle(const Source& src, const toml::table& tt, std::size_t inde
             "must be > 0 and at most 0.1 m (radius of each fibre)");
   b.fibre_radius = radius.si;
   b.spacing = t.Number("spacing").value_or(b.spacing);
-  t.Require(b.spacing >= 1.0, "spacing",
-            "must be >= 1 (centre distance over fibre diameter: 1 touching, closed packing; more "
-            "is open packing)");
+  t.Require(b.spacing >= 1.0 && b.spacing <= 10.0, "spacing",
+            "must be in 1 .. 10 (centre distance over fibre diameter: 1 touching, closed packing; "
+            "more is open packing; beyond 10 diameters apart the fibres are no bundle)");
   b.columns = t.Enum("packing", {"rows", "columns"}).value_or(0) == 1;
   b.reference = t.Enum("reference", {"centre", "inner"}).value_or(0) == 1
                     ? BundleSpec::Reference::kInner

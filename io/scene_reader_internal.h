@@ -43,8 +43,27 @@ std::string NamedLabel(const toml::table& tt, std::string_view table, std::size_
 void RequireDefined(const Table& t, std::string_view key, const std::string& value,
                     const Keys& names, std::string_view table);
 
-// start_s and end_s of an amplitude; ramp: end_s is required and > start_s.
+// start_s and end_s of an amplitude, in 0 .. kMaxTime; ramp: end_s is required and > start_s.
 void ReadTimeWindow(Table& t, bool ramp, const std::string& amplitude, Amplitude* a);
+
+// Plausible ranges shared by the scene tables (SI), wide enough for anything a user of ABAQUS or
+// LS-DYNA would model; the table of every key is in docs/scenes.md, "Plausible ranges".
+inline constexpr double kMaxCoordinate = 1e3;  // |x|, |y|, |z| of a point [m]
+inline constexpr double kMaxLength = 1e3;      // a length, size or displacement [m]
+inline constexpr double kMaxTime = 1e6;        // a time of an amplitude or a ramp [s]
+inline constexpr double kMaxSpeed = 1e4;       // a speed [m/s]
+
+// p (a point, what it is) has every coordinate in -kMaxCoordinate .. kMaxCoordinate m.
+void RequirePoint(const Table& t, const Given<Vec3>& p, const std::string& what);
+
+// v (of key: a direction, what it is) has a length in 1e-6 .. 1e6; only its direction is used,
+// and outside that range its length under- or overflows.
+void RequireDirection(const Table& t, std::string_view key, const Vec3& v, const std::string& what);
+
+// The length |v| of v (in SI, of key) is at most max; else message, e.g. "|F| must be in 0 ..
+// 1e9 N (force on each node of the set)".
+void RequireMagnitude(const Table& t, std::string_view key, const Vec3& v, double max,
+                      const std::string& message);
 
 // Defined in scene_reader_contact.cc.
 

@@ -1,4 +1,5 @@
 // The [[axisym_solid]] table of scene files (see io/scene_reader.h).
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -64,23 +65,34 @@ AxisymSolidSpec ReadAxisymSolid(const Source& src, const toml::table& tt, std::s
   for (const AxisymSolidSpec& o : scene.solids)
     t.Require(o.mesh.name != m.name, "name", "duplicate [[axisym_solid]] name");
   if (const std::optional<Given<double>> r0 = t.Quantity(kRInnerUnits)) {
-    t.Require(r0->value >= 0.0, r0->key, "must be >= 0 (inner radius; 0 = a solid disc)");
+    t.Require(r0->value >= 0.0 && r0->si <= kMaxLength, r0->key,
+              "must be in 0 .. 1e3 m (inner radius; 0 = a solid disc)");
     m.r_inner = r0->si;
   }
   const Given<double> r1 = t.RequiredQuantity(kROuterUnits, "outer radius");
-  t.Require(r1.si > m.r_inner, r1.key, "must be > the inner radius (outer radius)");
+  t.Require(r1.si > m.r_inner && r1.si <= kMaxLength, r1.key,
+            "must be > the inner radius and at most 1e3 m (outer radius)");
   m.r_outer = r1.si;
-  if (const std::optional<Given<double>> zb = t.Quantity(kZBottomUnits)) m.z_bottom = zb->si;
+  if (const std::optional<Given<double>> zb = t.Quantity(kZBottomUnits)) {
+    t.Require(std::abs(zb->si) <= kMaxCoordinate, zb->key,
+              "must be in -1e3 .. 1e3 m (axial position of the bottom)");
+    m.z_bottom = zb->si;
+  }
   const Given<double> h = t.RequiredQuantity(kHeightUnits, "height");
-  t.Require(h.value > 0.0, h.key, "must be > 0 (height)");
+  t.Require(h.value > 0.0 && h.si <= kMaxLength, h.key, "must be > 0 and at most 1e3 m (height)");
   m.height = h.si;
+  // At most 1e4 x 1e4 = 1e8 elements (45 GB; the memory check refuses what does not fit).
+  const std::string elements = " (number of elements along ";
   m.elements_r = t.RequiredInteger("elements_r", "number of elements along r, >= 1");
-  t.Require(m.elements_r >= 1, "elements_r", "must be >= 1");
+  t.Require(m.elements_r >= 1 && m.elements_r <= 10000, "elements_r",
+            "must be in 1 .. 1e4" + elements + "r)");
   m.elements_z = t.RequiredInteger("elements_z", "number of elements along z, >= 1");
-  t.Require(m.elements_z >= 1, "elements_z", "must be >= 1");
+  t.Require(m.elements_z >= 1 && m.elements_z <= 10000, "elements_z",
+            "must be in 1 .. 1e4" + elements + "z)");
   m.grading_r = t.Number("grading_r").value_or(1.0);
-  t.Require(m.grading_r >= 1.0, "grading_r",
-            "must be >= 1 (largest over smallest radial element size; the smallest at the axis)");
+  t.Require(m.grading_r >= 1.0 && m.grading_r <= 1e4, "grading_r",
+            "must be in 1 .. 1e4 (largest over smallest radial element size; the smallest at the "
+            "axis)");
   if (const std::optional<Given<double>> rc = t.Quantity(kRCoreUnits)) {
     t.Require(rc->si > m.r_inner && rc->si < m.r_outer, rc->key,
               "must lie between the inner and the outer radius (core: uniform elements inside)");
@@ -92,8 +104,9 @@ AxisymSolidSpec ReadAxisymSolid(const Source& src, const toml::table& tt, std::s
     t.Require(!tt.contains("elements_core"), "elements_core", "needs core_radius_mm");
   }
   m.grading_z = t.Number("grading_z").value_or(1.0);
-  t.Require(m.grading_z >= 1.0, "grading_z",
-            "must be >= 1 (largest over smallest axial element size; the smallest at the top)");
+  t.Require(m.grading_z >= 1.0 && m.grading_z <= 1e4, "grading_z",
+            "must be in 1 .. 1e4 (largest over smallest axial element size; the smallest at the "
+            "top)");
 
   const std::optional<std::string> file = t.String("material_file");
   const std::optional<Given<double>> modulus = t.Quantity(kModulusUnits);
@@ -121,8 +134,15 @@ AxisymSolidSpec ReadAxisymSolid(const Source& src, const toml::table& tt, std::s
     s.material = std::make_shared<CrushableFoam>(foam.parameters);
   } else {
     t.Forbid({{"damage", 1.0}}, "damage applies to a foam material_file only");
+    // As for a [[chain]]; the material's own check (LinearElastic) stays as a safety net.
+    t.Require(modulus->si >= 1.0 && modulus->si <= 1e13, modulus->key,
+              "must be in 1 Pa .. 1e13 Pa (Young's modulus)");
     const double nu = t.RequiredNumber("poisson_ratio", "Poisson's ratio, in (-1, 0.5)");
+    t.Require(nu > -1.0 && nu < 0.5, "poisson_ratio",
+              "must be in (-1, 0.5) (Poisson's ratio; 0.5 is incompressible, which an explicit "
+              "solver cannot step)");
     const double rho = t.RequiredNumber("density_kg_m3", "density [kg/m^3]");
+    t.Require(rho >= 1.0 && rho <= 1e5, "density_kg_m3", "must be in 1 .. 1e5 kg/m^3 (density)");
     try {
       s.material = std::make_shared<LinearElastic>(modulus->si, nu, rho);
     } catch (const Error& e) {
@@ -144,10 +164,11 @@ AxisymSolidSpec ReadAxisymSolid(const Source& src, const toml::table& tt, std::s
   t.Require(q.hourglass_viscosity >= 0.0 && q.hourglass_viscosity <= 10.0, "hourglass_viscosity",
             "must be in 0 .. 10 (damping fraction at the element frequency, default 0.1)");
   q.bulk_linear = t.Number("bulk_linear").value_or(q.bulk_linear);
-  t.Require(q.bulk_linear >= 0.0, "bulk_linear", "must be >= 0 (linear bulk viscosity, 0.06)");
+  t.Require(q.bulk_linear >= 0.0 && q.bulk_linear <= 10.0, "bulk_linear",
+            "must be in 0 .. 10 (linear bulk viscosity coefficient, default 0.06)");
   q.bulk_quadratic = t.Number("bulk_quadratic").value_or(q.bulk_quadratic);
-  t.Require(q.bulk_quadratic >= 0.0, "bulk_quadratic",
-            "must be >= 0 (quadratic bulk viscosity, 1.2)");
+  t.Require(q.bulk_quadratic >= 0.0 && q.bulk_quadratic <= 10.0, "bulk_quadratic",
+            "must be in 0 .. 10 (quadratic bulk viscosity coefficient, default 1.2)");
   q.delete_inverted = can_fail;  // a foam with damage loses an inverted element, else an error
   t.Finish();
   return s;

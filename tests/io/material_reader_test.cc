@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "io/toml_table.h"
+#include "tests/io/scene_test_util.h"
 #include "verification/suite.h"
 
 namespace stitchsim {
@@ -94,6 +95,62 @@ TEST(MaterialReader, BadInputNamesTheFileKeyAndValue) {
               AllOf(HasSubstr("densification_strain' = -5"), HasSubstr("must be in (0, 1)")));
   EXPECT_THAT(ErrorOf(Replace(kFoam, "youngs_modulus_mpa = 75.0", "youngs_modulus_mpa = 1e-300")),
               HasSubstr("must be in 1e-6 .. 1e7 MPa"));
+}
+
+// Each plausible range just outside (refused, naming the file, the key, the value and the range)
+// and just inside (read, and a valid material).
+TEST(MaterialReader, PlausibleRanges) {
+  using scene_test::ExpectRanges;
+  ExpectRanges(
+      kFoam, "foam/test.toml", ParseFoamMaterial,
+      {
+          {"poisson_ratio = 0.0", "poisson_ratio", "0.5", "0.4999", "must be in [0, 0.5)"},
+          {"poisson_ratio = 0.0", "poisson_ratio", "-0.001", "0.0", "must be in [0, 0.5)"},
+          {"yield_ratio_k = 1.0", "yield_ratio_k", "3.0", "2.999", "must be in (0, 3)"},
+          {"yield_ratio_k = 1.0", "yield_ratio_k", "0.0", "0.001", "must be in (0, 3)"},
+          {"tension_ratio_kt = 0.1", "tension_ratio_kt", "10.001", "10.0", "must be in 0 .. 10"},
+          {"tension_ratio_kt = 0.1", "tension_ratio_kt", "-0.001", "0.0", "must be in 0 .. 10"},
+          {"[hardening]", "densification_exponent", "100.001", "100.0", "must be in 0 .. 100"},
+          {"[hardening]", "densification_exponent", "-0.001", "0.0", "must be in 0 .. 100"},
+          {"[hardening]", "densification_coefficient_mpa", "1.001e4", "1.0e4",
+           "must be in 0 .. 1e4 MPa"},
+          {"[hardening]", "densification_coefficient_mpa", "-0.001", "0.0",
+           "must be in 0 .. 1e4 MPa"},
+          {"table_eps_vol_pl_sigma_c_mpa = [[0.0, 0.8], [0.5, 0.9], [1.0, 2.0]]",
+           "table_eps_vol_pl_sigma_c_mpa", "[[0.0, 0.8], [0.5, 0.9], [10.001, 2.0]]",
+           "[[0.0, 0.8], [0.5, 0.9], [10.0, 2.0]]",
+           "row 3 = [10.001, 2.0]: eps_vol_pl must be in 0 .. 10"},
+          {"table_eps_vol_pl_sigma_c_mpa = [[0.0, 0.8], [0.5, 0.9], [1.0, 2.0]]",
+           "table_eps_vol_pl_sigma_c_mpa", "[[0.0, 0.8], [0.5, 0.9], [1.0, 1.0e4]]",
+           "[[0.0, 0.8], [0.5, 0.9], [1.0, 9999.0]]",
+           "row 3 = [1.0, 1.0e4]: eps_vol_pl must be in 0 .. 10 (plastic volumetric "
+           "strain) and sigma_c_mpa in (0, 1e4) MPa"},
+      });
+  const std::string damage = std::string(kFoam) +
+                             "[damage]\ninitiation_plastic_strain = 1.1\nfracture_energy_j_m2 = "
+                             "1.0\n";
+  ExpectRanges(
+      damage, "foam/test.toml", ParseFoamMaterial,
+      {
+          {"initiation_plastic_strain = 1.1", "initiation_plastic_strain", "10.001", "10.0",
+           "must be in (0, 10]"},
+          {"initiation_plastic_strain = 1.1", "initiation_plastic_strain", "0.0", "0.001",
+           "must be in (0, 10]"},
+          {"fracture_energy_j_m2 = 1.0", "fracture_energy_j_m2", "1.001e7", "1.0e7",
+           "must be in (0, 1e7] J/m^2"},
+          {"fracture_energy_j_m2 = 1.0", "fracture_energy_j_m2", "0.0", "0.001",
+           "must be in (0, 1e7] J/m^2"},
+          {"fracture_energy_j_m2 = 1.0", "max_degradation", "1.001", "1.0", "must be in (0, 1]"},
+          {"fracture_energy_j_m2 = 1.0", "max_degradation", "0.0", "0.001", "must be in (0, 1]"},
+          {"fracture_energy_j_m2 = 1.0", "stress_triaxiality", "10.001", "10.0",
+           "must be in -10 .. 10"},
+          {"fracture_energy_j_m2 = 1.0", "stress_triaxiality", "-10.001", "-10.0",
+           "must be in -10 .. 10"},
+          {"fracture_energy_j_m2 = 1.0", "strain_rate_per_s", "1.001e8", "1.0e8",
+           "must be in 0 .. 1e8 1/s"},
+          {"fracture_energy_j_m2 = 1.0", "strain_rate_per_s", "-0.001", "0.0",
+           "must be in 0 .. 1e8 1/s"},
+      });
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/model.h"
 #include "core/scene.h"
+#include "io/material_reader.h"
 #include "io/scene_reader.h"
 #include "tests/io/scene_test_util.h"
 #include "verification/suite.h"
@@ -225,6 +226,34 @@ TEST(SceneReaderTest, ContactRanges) {
                  {"key 'stick_factor' = -1.0", "must be in (0, 1e6]"});
 }
 
+TEST(SceneReaderTest, PlausibleRangesOfRigidSurfaces) {
+  const std::string point = "entries must be in -1e3 .. 1e3 m";
+  const std::string direction = "must be a non-zero vector of length 1e-6 .. 1e6";
+  ExpectSceneRanges(
+      WithRigids(),
+      {
+          {"point_mm = [0.0, -5.0, 0.0]", "point_mm", "[0.0, -1.001e6, 0.0]", "[0.0, -1.0e6, 0.0]",
+           point + " (a point of the plane"},
+          {"normal = [0.0, 2.0, 0.0]", "normal", "[0.0, 1.001e6, 0.0]", "[0.0, 1.0e6, 0.0]",
+           direction + " (normal of the plane"},
+          {"normal = [0.0, 2.0, 0.0]", "normal", "[0.0, 0.999e-6, 0.0]", "[0.0, 1.001e-6, 0.0]",
+           direction},
+          {"axis_start_mm = [50.0, 10.0, -5.0]", "axis_start_mm", "[50.0, 10.0, -1.001e6]",
+           "[50.0, 10.0, -1.0e6]", point + " (start point of the axis"},
+          {"axis_end_mm = [50.0, 10.0, 5.0]", "axis_end_mm", "[50.0, 10.0, 1.001e6]",
+           "[50.0, 10.0, 1.0e6]", point + " (end point of the axis"},
+      });
+  const std::string moving = With(WithRigids(), "radius_mm = 4.0",
+                                  "radius_mm = 4.0\ndisplacement_mm = [0.0, -8.0, 0.0]\n"
+                                  "amplitude = \"linear\"\nend_s = 0.01");
+  ExpectSceneRanges(
+      moving, {
+                  {"displacement_mm = [0.0, -8.0, 0.0]", "displacement_mm", "[0.0, -1.001e6, 0.0]",
+                   "[0.0, -1.0e6, 0.0]", "|u| must be in 0 .. 1e3 m (final displacement"},
+                  {"end_s = 0.01", "end_s", "1.001e6", "1.0e6", "must be in (start_s, 1e6] s"},
+              });
+}
+
 TEST(SceneReaderTest, NonPositiveFibreRadius) {
   const std::string m =
       ErrorOf(With(WithRigids(), "fibre_radius_mm = 0.25", "fibre_radius_mm = -0.25"));
@@ -293,6 +322,23 @@ TEST(SceneReaderTest, ReadsAFile) {
     EXPECT_THAT(std::string(e.what()), HasSubstr(path.string() + ": [[chain]] #1 'yarn'"));
   }
   std::filesystem::remove(path);
+}
+
+// The plausible ranges refuse none of the shipped inputs.
+TEST(SceneReaderTest, EveryShippedSceneAndFoamFileReads) {
+  int scenes = 0, foams = 0;
+  for (const auto& e : std::filesystem::directory_iterator(DataPath("scenes")))
+    if (e.path().extension() == ".toml") {
+      EXPECT_NO_THROW(ReadScene(e.path().string())) << e.path();
+      ++scenes;
+    }
+  for (const auto& e : std::filesystem::directory_iterator(DataPath("foam")))
+    if (e.path().extension() == ".toml") {
+      EXPECT_NO_THROW(ReadFoamMaterial(e.path().string())) << e.path();
+      ++foams;
+    }
+  EXPECT_GE(scenes, 5);
+  EXPECT_GE(foams, 2);
 }
 
 TEST(SceneReaderContactDamping, DefaultAndRange) {

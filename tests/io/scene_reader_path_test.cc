@@ -176,6 +176,25 @@ TEST(SceneReaderTest, PathPieceKeysAreChecked) {
                  {"[[chain.path]] #2", "unknown key 'arc_axle'", "did you mean 'arc_axis'?"});
 }
 
+TEST(SceneReaderTest, PlausibleRangesOfPathPieces) {
+  const std::string point = "entries must be in -1e3 .. 1e3 m";
+  const std::string direction = "must be a non-zero vector of length 1e-6 .. 1e6";
+  ExpectSceneRanges(
+      WithPath(kLineArcLine),
+      {
+          {"line_to_mm = [50.0, 0.0, 0.0]", "line_to_mm", "[1.001e6, 0.0, 0.0]",
+           "[1.0e6, 0.0, 0.0]", point + " (end point of the line"},
+          {"arc_center_mm = [50.0, 10.0, 0.0]", "arc_center_mm", "[50.0, 10.0, 1.001e6]",
+           "[50.0, 10.0, 1.0e6]", point + " (a point on the axis of the arc"},
+          {"arc_axis = [0.0, 0.0, 1.0]", "arc_axis", "[0.0, 0.0, 1.001e6]", "[0.0, 0.0, 1.0e6]",
+           direction + " (direction of the axis of the arc"},
+          {"arc_axis = [0.0, 0.0, 1.0]", "arc_axis", "[0.0, 0.0, 0.999e-6]", "[0.0, 0.0, 1.001e-6]",
+           direction},
+          {"arc_angle_deg = 180.0", "arc_advance_mm", "-1.001e6", "-1.0e6",
+           "must be in -1e3 .. 1e3 m (advance along the axis"},
+      });
+}
+
 TEST(SceneReaderHelix, ArcAdvanceMakesAHelix) {
   const SceneSpec s = ParseScene(R"(
 [scene]
@@ -227,7 +246,9 @@ TEST(SceneReaderBundle, BadValuesNameTheKeyAndWhatIsAllowed) {
   ExpectMentions(ErrorOf(std::string(kBase) + With(kBundle, "fibres = 7", "fibres = 6")),
                  {kSource, "[[bundle]]", "fibres", "6", "1, 7, 19 or 37"});
   ExpectMentions(ErrorOf(std::string(kBase) + kBundle + "spacing = 0.9\n"),
-                 {"spacing", "0.9", ">= 1"});
+                 {"spacing", "0.9", "must be in 1 .. 10"});
+  ExpectSceneRanges(std::string(kBase) + kBundle,
+                    {{"fibres = 7", "spacing", "10.001", "10.0", "must be in 1 .. 10"}});
   ExpectMentions(ErrorOf(std::string(kBase) + kBundle + "packing = \"square\"\n"),
                  {"packing", "square", "rows", "columns"});
   ExpectMentions(ErrorOf(std::string(kBase) + With(kBundle, "\"yarn\"", "\"rope\"")),

@@ -74,11 +74,12 @@ TEST(SceneReaderSolid, DamageOnlyWhereTheFoamHasIt) {
 TEST(SceneReaderSolid, BadInputNamesTheKeyValueAndWhatIsAllowed) {
   ExpectMentions(ErrorOf(With(kDisc, "r_outer_mm = 10.0", "r_outer_mm = -1.0")),
                  {kSource, "[[axisym_solid]]", "r_outer_mm", "-1.0", "inner radius"});
-  ExpectMentions(ErrorOf(With(kDisc, "elements_z = 2", "elements_z = 0")), {"elements_z", ">= 1"});
+  ExpectMentions(ErrorOf(With(kDisc, "elements_z = 2", "elements_z = 0")),
+                 {"elements_z", "must be in 1 .. 1e4"});
   ExpectMentions(ErrorOf(With(kDisc, "elements_z = 2", "elements_z = 2\ngrading_r = 0.5")),
-                 {"grading_r", "0.5", ">= 1"});
+                 {"grading_r", "0.5", "must be in 1 .. 1e4"});
   ExpectMentions(ErrorOf(With(kDisc, "poisson_ratio = 0.0", "poisson_ratio = 0.5")),
-                 {"youngs_modulus_mpa", "Poisson", "0.5"});
+                 {"key 'poisson_ratio' = 0.5", "Poisson", "must be in (-1, 0.5)"});
   ExpectMentions(ErrorOf(With(kDisc, "youngs_modulus_mpa = 75.0",
                               "youngs_modulus_mpa = 75.0\nmaterial_file = \"x.toml\"")),
                  {"material_file", "not both"});
@@ -96,6 +97,40 @@ TEST(SceneReaderSolid, BadInputNamesTheKeyValueAndWhatIsAllowed) {
                               "0.0]\nend_mm = [1.0, 0.0, 0.0]\nelements = 1\narea_mm2 = 1.0\n"
                               "youngs_modulus_gpa = 1.0\ndensity_kg_m3 = 1.0\n\n[solver]")),
                  {"[[chain]] and [[axisym_solid]] together"});
+}
+
+TEST(SceneReaderSolid, PlausibleRanges) {
+  const std::string m = "must be > 0 and at most 1e3 m";
+  ExpectSceneRanges(
+      kDisc,
+      {
+          {"r_outer_mm = 10.0", "r_outer_mm", "1.001e6", "1.0e6",
+           "must be > the inner radius and at most 1e3 m (outer radius)"},
+          {"r_outer_mm = 10.0", "z_bottom_mm", "-1.001e6", "-1.0e6",
+           "must be in -1e3 .. 1e3 m (axial position of the bottom)"},
+          {"height_mm = 5.0", "height_mm", "1.001e6", "1.0e6", m + " (height)"},
+          {"elements_r = 4", "elements_r", "10001", "10000", "must be in 1 .. 1e4"},
+          {"elements_z = 2", "elements_z", "10001", "10000", "must be in 1 .. 1e4"},
+          {"elements_z = 2", "grading_r", "10000.5", "10000.0", "must be in 1 .. 1e4"},
+          {"elements_z = 2", "grading_z", "10000.5", "10000.0", "must be in 1 .. 1e4"},
+          {"elements_z = 2", "grading_z", "0.999", "1.0", "must be in 1 .. 1e4"},
+          {"youngs_modulus_mpa = 75.0", "youngs_modulus_mpa", "1.001e7", "1.0e7",
+           "must be in 1 Pa .. 1e13 Pa (Young's modulus)"},
+          {"youngs_modulus_mpa = 75.0", "youngs_modulus_mpa", "0.999e-6", "1.0e-6",
+           "must be in 1 Pa .. 1e13 Pa"},
+          {"poisson_ratio = 0.0", "poisson_ratio", "0.5", "0.4999", "must be in (-1, 0.5)"},
+          {"poisson_ratio = 0.0", "poisson_ratio", "-1.0", "-0.9999", "must be in (-1, 0.5)"},
+          {"density_kg_m3 = 52.0", "density_kg_m3", "1.001e5", "1.0e5",
+           "must be in 1 .. 1e5 kg/m^3 (density)"},
+          {"density_kg_m3 = 52.0", "density_kg_m3", "0.999", "1.0", "must be in 1 .. 1e5 kg/m^3"},
+          {"density_kg_m3 = 52.0", "bulk_linear", "10.001", "10.0", "must be in 0 .. 10"},
+          {"density_kg_m3 = 52.0", "bulk_quadratic", "10.001", "10.0", "must be in 0 .. 10"},
+          {"density_kg_m3 = 52.0", "bulk_quadratic", "-0.001", "0.0", "must be in 0 .. 10"},
+      });
+  // The inner radius, below an outer radius of 1e3 m.
+  ExpectSceneRanges(With(kDisc, "r_outer_mm = 10.0", "r_outer_mm = 1.0e6"),
+                    {{"r_outer_mm = 1.0e6", "r_inner_mm", "1.001e6", "0.999e6",
+                      "must be in 0 .. 1e3 m (inner radius"}});
 }
 
 }  // namespace
@@ -135,6 +170,24 @@ TEST(SceneReaderNeedle, ReadsANeedleItsMotionAndANodeSetContact) {
   const Model m = BuildModel(s);
   EXPECT_EQ(m.contributors.size(), 1u);
   EXPECT_EQ(m.rigids.size(), 1u);
+}
+
+TEST(SceneReaderNeedle, PlausibleRanges) {
+  const std::string m = "must be > 0 and at most ";
+  ExpectSceneRanges(
+      WithNeedle(kCone),
+      {
+          {"velocity_m_s = [0.0, -5.0, 0.0]", "velocity_m_s", "[0.0, -1.001e4, 0.0]",
+           "[0.0, -1.0e4, 0.0]", "|v| must be in (0, 1e4] m/s"},
+          {"ramp_s = 4.0e-5", "ramp_s", "1.001e6", "1.0e6", m + "1e6 s"},
+          {"tip_length_mm = 6.0", "tip_length_mm", "1.001e6", "1.0e6", m + "1e3 m"},
+          {"ramp_s = 4.0e-5", "fillet_mm", "1.001e4", "1.0e4", m + "10 m (radius of the fillet"},
+          {"ramp_s = 4.0e-5", "tip_radius_mm", "1.001e4", "1.0e4",
+           m + "10 m (radius of the rounded apex"},
+          {"tip_y_mm = 5.5", "tip_y_mm", "-1.001e6", "-1.0e6", "must be in -1e3 .. 1e3 m"},
+          {"length_mm = 20.0", "length_mm", "1.001e6", "1.0e6",
+           m + "1e3 m (length of the needle from its tip)"},
+      });
 }
 
 TEST(SceneReaderNeedle, BadNeedleInputIsRefusedWithTheReason) {

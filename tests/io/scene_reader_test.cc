@@ -295,7 +295,7 @@ TEST(SceneReaderTest, NonPositiveModulus) {
 
 TEST(SceneReaderTest, ZeroElements) {
   const std::string m = ErrorOf(With(kBase, "elements = 100", "elements = 0"));
-  ExpectMentions(m, {"key 'elements' = 0", "must be >= 1"});
+  ExpectMentions(m, {"key 'elements' = 0", "must be in 1 .. 1e8"});
 }
 
 TEST(SceneReaderTest, NonFiniteNumber) {
@@ -327,13 +327,70 @@ TEST(SceneReaderTest, SolverRanges) {
   ExpectMentions(ErrorOf(With(kBase, "mass_scaling_factor = 2.0", "mass_scaling_factor = 1e9")),
                  {"key 'mass_scaling_factor' = 1e9", "must be in 1 .. 1e8"});
   ExpectMentions(ErrorOf(With(kBase, "dt_update_interval = 50", "dt_update_interval = 0")),
-                 {"key 'dt_update_interval' = 0", "must be >= 1"});
+                 {"key 'dt_update_interval' = 0", "must be in 1 .. 1e8"});
   ExpectMentions(ErrorOf(With(kBase, "vtk_frames = 10", "vtk_frames = -2")),
-                 {"[output]", "key 'vtk_frames' = -2", "must be >= 0"});
+                 {"[output]", "key 'vtk_frames' = -2", "must be in 0 .. 1e5"});
   // A safety factor above 1 is allowed (the solver warns).
   EXPECT_DOUBLE_EQ(ParseScene(With(kBase, "safety_factor = 0.8", "safety_factor = 1.5"), kSource)
                        .solver.safety_factor,
                    1.5);
+}
+
+// Each plausible range just outside (refused, naming the file, the key, the value and the range)
+// and just inside (read).
+TEST(SceneReaderTest, PlausibleRangesOfTheGeneralTables) {
+  ExpectSceneRanges(
+      kBase,
+      {
+          {"start_mm = [0.0, 0.0, 0.0]", "start_mm", "[0.0, 1.001e6, 0.0]", "[0.0, 1.0e6, 0.0]",
+           "entries must be in -1e3 .. 1e3 m (start point of the chain"},
+          {"end_mm = [100.0, 0.0, 0.0]", "end_mm", "[-1.001e6, 0.0, 0.0]", "[-1.0e6, 0.0, 0.0]",
+           "entries must be in -1e3 .. 1e3 m (end point of the chain"},
+          {"elements = 100", "elements", "100000001", "100000000", "must be in 1 .. 1e8"},
+          {"displacement_mm = -12.16", "displacement_mm", "-1.001e6", "-1.0e6",
+           "must be in -1e3 .. 1e3 m (final prescribed displacement)"},
+          {"end_s = 0.1", "end_s", "1.001e6", "1.0e6", "must be in (start_s, 1e6] s"},
+          {"force_n = [0.001, 0.0, 0.0]", "force_n", "[0.0, 0.0, -1.001e9]", "[0.0, 0.0, -1.0e9]",
+           "|F| must be in 0 .. 1e9 N"},
+          {"amplitude = \"constant\"", "start_s", "1.001e6", "1.0e6",
+           "must be in 0 .. 1e6 s (start time"},
+          {"amplitude = \"constant\"", "start_s", "-1.0e-9", "0.0", "must be in 0 .. 1e6 s"},
+          {"amplitude = \"constant\"", "end_s", "1.001e6", "1.0e6",
+           "must be in 0 .. 1e6 s (unused by amplitude = \"constant\")"},
+          {"mode = 4", "mode", "100", "99",
+           "must be >= 1 and < the elements of chain \"yarn\" = 100"},
+          {"mode = 4", "mode", "0", "1", "must be >= 1"},
+          {"direction = [0.0, 1.0, 0.0]", "direction", "[0.0, 1.001e6, 0.0]", "[0.0, 1.0e6, 0.0]",
+           "must be a non-zero vector of length 1e-6 .. 1e6"},
+          {"direction = [0.0, 1.0, 0.0]", "direction", "[0.0, 0.999e-6, 0.0]",
+           "[0.0, 1.001e-6, 0.0]", "must be a non-zero vector of length 1e-6 .. 1e6"},
+          {"amplitude_mm = 1.0e-6", "amplitude_mm", "1.001e6", "-1.0e6",
+           "must be in -1e3 .. 1e3 m (amplitude of the initial displacement)"},
+          {"gravity_m_s2 = [0.0, -9.81, 0.0]", "gravity_m_s2", "[0.0, -1.001e7, 0.0]",
+           "[0.0, -1.0e7, 0.0]", "|g| must be in 0 .. 1e7 m/s^2"},
+          {"dt_update_interval = 50", "dt_update_interval", "100000001", "100000000",
+           "must be in 1 .. 1e8"},
+          {"energy_guard = 0.02", "max_steps", "1000000001", "1000000000", "must be in 0 .. 1e9"},
+          {"energy_guard = 0.02", "max_steps", "-1", "0", "must be in 0 .. 1e9"},
+          {"mass_scaling_target_dt_s = 1.0e-8", "mass_scaling_target_dt_s", "1.001", "1.0",
+           "must be in 0 .. 1 s"},
+          {"history_interval_s = 1.0e-5", "history_interval_s", "1.001e6", "1.0e6",
+           "must be in 0 .. 1e6 s"},
+          {"history_interval_s = 1.0e-5", "history_interval_s", "-1.0e-9", "0.0",
+           "must be in 0 .. 1e6 s"},
+          {"vtk_frames = 10", "vtk_frames", "100001", "100000", "must be in 0 .. 1e5"},
+      });
+  // A velocity pulse: its amplitude in m/s and its width.
+  const std::string pulse = With(
+      With(kBase, "shape = \"sine\"\nmode = 4\ndirection = [0.0, 1.0, 0.0]\namplitude_mm = 1.0e-6",
+           "shape = \"half_sine_pulse\"\namplitude_m_s = 0.5\nwidth_mm = 5.0"),
+      "quantity = \"displacement\"", "quantity = \"velocity\"");
+  ExpectSceneRanges(pulse, {
+                               {"amplitude_m_s = 0.5", "amplitude_m_s", "-1.001e4", "1.0e4",
+                                "must be in -1e4 .. 1e4 m/s (amplitude of the initial velocity)"},
+                               {"width_mm = 5.0", "width_mm", "1.001e6", "1.0e6",
+                                "must be > 0 and at most 1e3 m (width of the half-sine pulse)"},
+                           });
 }
 
 // --- syntax, unit variants, enumerations, chains ----------------------------------------------

@@ -131,6 +131,46 @@ inline void ExpectMentions(const std::string& message, const std::vector<std::st
   for (const std::string& p : parts) EXPECT_THAT(message, HasSubstr(p)) << "missing: " << p;
 }
 
+// One key's plausible range, for table-driven tests: the text with `key = outside` must be
+// refused with an error "<file>: ...key '<key>' = <outside>: <range>...", and the text with
+// `key = inside` must read. The key's line replaces `anchor` when anchor is that key's line
+// ("elements = 100"), else it is added after anchor (a line of the same table).
+struct RangeCase {
+  std::string anchor, key, outside, inside, range;
+};
+
+// text with the case's key set to value.
+inline std::string WithValue(std::string_view text, const RangeCase& c, const std::string& value) {
+  const std::string line = c.key + " = " + value;
+  return With(text, c.anchor,
+              c.anchor.rfind(c.key + " = ", 0) == 0 ? line : c.anchor + "\n" + line);
+}
+
+// Every case on text, read by parse(text, source), which throws Error.
+template <class Parse>
+void ExpectRanges(std::string_view text, const std::string& source, Parse parse,
+                  const std::vector<RangeCase>& cases) {
+  for (const RangeCase& c : cases) {
+    try {
+      parse(WithValue(text, c, c.outside), source);
+      ADD_FAILURE() << "no Error for " << c.key << " = " << c.outside;
+    } catch (const Error& e) {
+      EXPECT_THAT(e.what(), HasSubstr(source + ": ")) << c.key << " = " << c.outside;
+      EXPECT_THAT(e.what(), HasSubstr("key '" + c.key + "' = " + c.outside + ": " + c.range));
+    }
+    try {
+      parse(WithValue(text, c, c.inside), source);
+    } catch (const Error& e) {
+      ADD_FAILURE() << c.key << " = " << c.inside << " refused: " << e.what();
+    }
+  }
+}
+
+// ExpectRanges for a scene text, read by ParseScene as kSource.
+inline void ExpectSceneRanges(std::string_view text, const std::vector<RangeCase>& cases) {
+  ExpectRanges(text, kSource, ParseScene, cases);
+}
+
 }  // namespace stitchsim::scene_test
 
 #endif  // STITCHSIM_TESTS_IO_SCENE_TEST_UTIL_H_
