@@ -150,29 +150,29 @@ namespace {
 // arithmetic passes vectorise; "~" marks values not yet divided by 2A.
 enum TileField {
   // Phase 1 (gather), mid-step configuration.
-  kAct,  // 1 for an element updated now, 0 for a deleted or inverted one
-  kTam,  // 2A
-  kRcm,  // r_c
-  kLrr,  // ~ d(du_r)/dr
-  kLrz,  // ~ d(du_r)/dz
-  kLzr,  // ~ d(du_z)/dr
-  kLzz,  // ~ d(du_z)/dz
-  kSdr,  // sum_a du_ra
-  kHdr,  // h . du_r
-  kHdz,  // h . du_z
-  kHrm,  // h . r
-  kHzm,  // h . z
-  kBbm,  // ~~ b.b (times (2A)^2)
-  kD2m,  // longest diagonal squared
+  kAct,         // 1 for an element updated now, 0 for a deleted or inverted one
+  kTwoAreaMid,  // 2A
+  kRcMid,       // r_c
+  kLrr,         // ~ d(du_r)/dr
+  kLrz,         // ~ d(du_r)/dz
+  kLzr,         // ~ d(du_z)/dr
+  kLzz,         // ~ d(du_z)/dz
+  kSdr,         // sum_a du_ra
+  kHdr,         // h . du_r
+  kHdz,         // h . du_z
+  kHrMid,       // h . r
+  kHzMid,       // h . z
+  kBDotBMid,    // ~~ b.b (times (2A)^2)
+  kDiag2Mid,    // longest diagonal squared
   // Phase 1, current configuration.
-  kTan,  // 2A
-  kRcn,  // r_c
-  kBr0,  // ~ b_r0 (b_r2 = -b_r0)
-  kBr1,  // ~ b_r1 (b_r3 = -b_r1)
-  kBz0,  // ~ b_z0
-  kBz1,  // ~ b_z1
-  kHrn,  // h . r
-  kHzn,  // h . z
+  kTwoAreaNow,  // 2A
+  kRcNow,       // r_c
+  kBr0,         // ~ b_r0 (b_r2 = -b_r0)
+  kBr1,         // ~ b_r1 (b_r3 = -b_r1)
+  kBz0,         // ~ b_z0
+  kBz1,         // ~ b_z1
+  kHrNow,       // h . r
+  kHzNow,       // h . z
   // Phase 2 (update) results.
   kVmid,    // V at mid-step
   kWork0,   // sigma_n (rotated) : deps
@@ -239,8 +239,8 @@ SolidEnergies AxisymQuadGroup::AddInternalForces(Nodes& nodes, double t, bool co
   double* __restrict W = t_work_.data();
   auto F = [W](int field) { return W + field * kTile; };
   double* __restrict act = F(kAct);
-  double* __restrict tam = F(kTam);
-  double* __restrict rcm = F(kRcm);
+  double* __restrict two_area_mid = F(kTwoAreaMid);
+  double* __restrict rc_mid = F(kRcMid);
   double* __restrict lrr = F(kLrr);
   double* __restrict lrz = F(kLrz);
   double* __restrict lzr = F(kLzr);
@@ -248,18 +248,18 @@ SolidEnergies AxisymQuadGroup::AddInternalForces(Nodes& nodes, double t, bool co
   double* __restrict sdr = F(kSdr);
   double* __restrict hdr = F(kHdr);
   double* __restrict hdz = F(kHdz);
-  double* __restrict hrm = F(kHrm);
-  double* __restrict hzm = F(kHzm);
-  double* __restrict bbm = F(kBbm);
-  double* __restrict d2m = F(kD2m);
-  double* __restrict tac = F(kTan);
-  double* __restrict rcn = F(kRcn);
+  double* __restrict hr_mid = F(kHrMid);
+  double* __restrict hz_mid = F(kHzMid);
+  double* __restrict bb_mid = F(kBDotBMid);
+  double* __restrict diag2_mid = F(kDiag2Mid);
+  double* __restrict two_area_now = F(kTwoAreaNow);
+  double* __restrict rc_now = F(kRcNow);
   double* __restrict br0 = F(kBr0);
   double* __restrict br1 = F(kBr1);
   double* __restrict bz0 = F(kBz0);
   double* __restrict bz1 = F(kBz1);
-  double* __restrict hrn = F(kHrn);
-  double* __restrict hzn = F(kHzn);
+  double* __restrict hr_now = F(kHrNow);
+  double* __restrict hz_now = F(kHzNow);
   double* __restrict vmid = F(kVmid);
   double* __restrict work0 = F(kWork0);
   double* __restrict qbv = F(kQbv);
@@ -321,8 +321,8 @@ SolidEnergies AxisymQuadGroup::AddInternalForces(Nodes& nodes, double t, bool co
       const double two_am = c1 * b0 - c0 * b1r;
       const double r02 = dur[0] - dur[2], r13 = dur[1] - dur[3];
       const double z02 = duz[0] - duz[2], z13 = duz[1] - duz[3];
-      tam[j] = two_am;
-      rcm[j] = 0.25 * (mr[0] + mr[1] + mr[2] + mr[3]);
+      two_area_mid[j] = two_am;
+      rc_mid[j] = 0.25 * (mr[0] + mr[1] + mr[2] + mr[3]);
       lrr[j] = b0 * r02 + b1r * r13;
       lrz[j] = c0 * r02 + c1 * r13;
       lzr[j] = b0 * z02 + b1r * z13;
@@ -330,20 +330,20 @@ SolidEnergies AxisymQuadGroup::AddInternalForces(Nodes& nodes, double t, bool co
       sdr[j] = dur[0] + dur[1] + dur[2] + dur[3];
       hdr[j] = dur[0] - dur[1] + dur[2] - dur[3];
       hdz[j] = duz[0] - duz[1] + duz[2] - duz[3];
-      hrm[j] = mr[0] - mr[1] + mr[2] - mr[3];
-      hzm[j] = mz[0] - mz[1] + mz[2] - mz[3];
+      hr_mid[j] = mr[0] - mr[1] + mr[2] - mr[3];
+      hz_mid[j] = mz[0] - mz[1] + mz[2] - mz[3];
       const double d02 = c1 * c1 + b1r * b1r, d13 = c0 * c0 + b0 * b0;
-      bbm[j] = 2.0 * (d02 + d13);
-      d2m[j] = std::max(d02, d13);
+      bb_mid[j] = 2.0 * (d02 + d13);
+      diag2_mid[j] = std::max(d02, d13);
       br0[j] = xz[1] - xz[3];
       br1[j] = xz[2] - xz[0];
       bz0[j] = xr[3] - xr[1];
       bz1[j] = xr[0] - xr[2];
-      tac[j] = bz1[j] * br0[j] - bz0[j] * br1[j];
-      rcn[j] = 0.25 * (xr[0] + xr[1] + xr[2] + xr[3]);
-      hrn[j] = xr[0] - xr[1] + xr[2] - xr[3];
-      hzn[j] = xz[0] - xz[1] + xz[2] - xz[3];
-      flag[j] = deleted_[e] ? 2 : (two_am > 0.0 && tac[j] > 0.0 ? 0 : 1);
+      two_area_now[j] = bz1[j] * br0[j] - bz0[j] * br1[j];
+      rc_now[j] = 0.25 * (xr[0] + xr[1] + xr[2] + xr[3]);
+      hr_now[j] = xr[0] - xr[1] + xr[2] - xr[3];
+      hz_now[j] = xz[0] - xz[1] + xz[2] - xz[3];
+      flag[j] = deleted_[e] ? 2 : (two_am > 0.0 && two_area_now[j] > 0.0 ? 0 : 1);
       act[j] = flag[j] == 0 ? 1.0 : 0.0;
       s0[j] = S[6 * j];
       s1[j] = S[6 * j + 1];
@@ -358,17 +358,17 @@ SolidEnergies AxisymQuadGroup::AddInternalForces(Nodes& nodes, double t, bool co
 #pragma omp simd reduction(+ : dE_A, dE_V)
     for (int j = 0; j < n; ++j) {
       const double on = act[j];
-      const double inv = on / (on * tam[j] + (1.0 - on));  // 1/2A, 0 when inactive
+      const double inv = on / (on * two_area_mid[j] + (1.0 - on));  // 1/2A, 0 when inactive
       const double Lrr = lrr[j] * inv, Lrz = lrz[j] * inv;
       const double Lzr = lzr[j] * inv, Lzz = lzz[j] * inv;
-      const double rc = on * rcm[j] + (1.0 - on);
+      const double rc = on * rc_mid[j] + (1.0 - on);
       const double dtt = 0.25 * on * sdr[j] / rc;
       const double drz = 0.5 * (Lrz + Lzr);
       d0[j] = Lrr;
       d1[j] = Lzz;
       d2[j] = dtt;
       d3[j] = drz;
-      const double v = M_PI * on * rcm[j] * tam[j];
+      const double v = M_PI * on * rc_mid[j] * two_area_mid[j];
       vmid[j] = v;
       const axisym_geometry::InPlaneRotation rot = axisym_geometry::HughesWinget(Lrz, Lzr);
       const double cs = rot.cs, sn = rot.sn;
@@ -380,9 +380,9 @@ SolidEnergies AxisymQuadGroup::AddInternalForces(Nodes& nodes, double t, bool co
       work0[j] = nrr * Lrr + nzz * Lzz + s2[j] * dtt + 2.0 * nrz * drz;
 
       // Hourglass: dq_i = gamma_a du_ia = h . du_i - (h . r) L_ir - (h . z) L_iz.
-      const double dqr = on * hdr[j] - hrm[j] * Lrr - hzm[j] * Lrz;
-      const double dqz = on * hdz[j] - hrm[j] * Lzr - hzm[j] * Lzz;
-      const double bb = bbm[j] * inv * inv;
+      const double dqr = on * hdr[j] - hr_mid[j] * Lrr - hz_mid[j] * Lrz;
+      const double dqz = on * hdz[j] - hr_mid[j] * Lzr - hz_mid[j] * Lzz;
+      const double bb = bb_mid[j] * inv * inv;
       const double qr = cs * q0[j] + sn * q1[j], qz = -sn * q0[j] + cs * q1[j];
       double nr, nz;
       if (stiffness_hg) {
@@ -403,7 +403,7 @@ SolidEnergies AxisymQuadGroup::AddInternalForces(Nodes& nodes, double t, bool co
       // scaling, rho as scale).
       const double dvol = Lrr + Lzz + dtt;
       const double rt = dvol * inv_dt;
-      const double Lb = 0.5 * on * tam[j] / std::sqrt(on * d2m[j] + (1.0 - on));
+      const double Lb = 0.5 * on * two_area_mid[j] / std::sqrt(on * diag2_mid[j] + (1.0 - on));
       const double rho_e = rho_ * sqs[j] * sqs[j];
       const double c_e = wave_speed_ / sqs[j];
       const double qv = rho_e * Lb * (b1 * c_e * rt + b2sq * Lb * std::abs(rt) * std::min(0.0, rt));
@@ -449,14 +449,14 @@ SolidEnergies AxisymQuadGroup::AddInternalForces(Nodes& nodes, double t, bool co
       const double dei = 0.5 * vmid[j] * (work0[j] + w1);
       de[j] = dei;
       dE_I += dei;
-      const double inv = on / (on * tac[j] + (1.0 - on));
-      const double p = M_PI * on * rcn[j];
+      const double inv = on / (on * two_area_now[j] + (1.0 - on));
+      const double p = M_PI * on * rc_now[j];
       pr[j] = p * (s0[j] + qbv[j]);
       pz[j] = p * (s1[j] + qbv[j]);
       prz[j] = p * s3[j];
-      hoop[j] = (s2[j] + qbv[j]) * (0.25 * M_PI * on * tac[j]);
-      gr[j] = hrn[j] * inv;
-      gz[j] = hzn[j] * inv;
+      hoop[j] = (s2[j] + qbv[j]) * (0.25 * M_PI * on * two_area_now[j]);
+      gr[j] = hr_now[j] * inv;
+      gz[j] = hz_now[j] * inv;
     }
     if (commit)
       for (int j = 0; j < n; ++j) energy_[e0 + j] += de[j];
@@ -468,11 +468,11 @@ SolidEnergies AxisymQuadGroup::AddInternalForces(Nodes& nodes, double t, bool co
         InversionEvent ev;
         ev.element = e;
         ev.time = t;
-        ev.r = rcn[j];
+        ev.r = rc_now[j];
         double z = 0.0;
         for (int a = 0; a < 4; ++a) z += 0.25 * nodes.Position(glob[conn[4 * e + a]], 1);
         ev.z = z;
-        ev.area = 0.5 * tac[j];
+        ev.area = 0.5 * two_area_now[j];
         ev.deleted = settings_.delete_inverted;
         inversions_.push_back(ev);
         if (ev.deleted) Delete(e);
@@ -557,15 +557,6 @@ double AxisymQuadGroup::mises(int e) const {
   const double a = s[0] - p, b = s[1] - p, c = s[2] - p;
   const double ss = a * a + b * b + c * c + 2.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
   return std::sqrt(1.5 * ss);
-}
-
-std::array<double, 2> AxisymQuadGroup::Centroid(const Nodes& nodes, int e) const {
-  std::array<double, 2> c{0.0, 0.0};
-  for (int g : element_nodes(e)) {
-    c[0] += 0.25 * nodes.Position(g, 0);
-    c[1] += 0.25 * nodes.Position(g, 1);
-  }
-  return c;
 }
 
 std::vector<int> AxisymQuadGroup::DeletedElements() const {

@@ -208,10 +208,9 @@ class AxisymQuadGroup {
   const double* point_state(int e, int g) const {
     return !num_state_ ? nullptr : full() ? &point_state_[num_state_ * (4 * e + g)] : state(e);
   }
-  double pressure(int e) const;                                     // p = -tr(sigma) / 3 [Pa]
-  double mises(int e) const;                                        // q = sqrt(3/2 s : s) [Pa]
-  double element_energy(int e) const { return energy_[e]; }         // its share of E_I [J]
-  std::array<double, 2> Centroid(const Nodes& nodes, int e) const;  // node average (r, z) [m]
+  double pressure(int e) const;                              // p = -tr(sigma) / 3 [Pa]
+  double mises(int e) const;                                 // q = sqrt(3/2 s : s) [Pa]
+  double element_energy(int e) const { return energy_[e]; }  // its share of E_I [J]
 
   bool deleted(int e) const { return deleted_[e] != 0; }
   int num_deleted() const { return num_deleted_; }

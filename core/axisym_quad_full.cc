@@ -49,15 +49,15 @@ enum ElementField {
   kAcz,  // current z: A, B, H
   kBcz,
   kHcz,
-  kTam,     // mid-step 2A
-  kD2m,     // mid-step longest diagonal squared
-  kDetMin,  // 16 x the smallest point Jacobian, mid-step or current
-  kQbv,     // bulk viscosity stress
-  kRate,    // mean eps_v
-  kBvHalf,  // half of the bulk-viscosity work that belongs to the force at t_n
-  kDe,      // internal energy increment
-  kBack,    // 0.5 sum_g V_g sigma_(n+1) : deps (taken back if the element is deleted now)
-  kFr0,     // nodal forces f_r0..3, f_z0..3
+  kTwoAreaMid,  // mid-step 2A
+  kDiag2Mid,    // mid-step longest diagonal squared
+  kDetMin,      // 16 x the smallest point Jacobian, mid-step or current
+  kQbv,         // bulk viscosity stress
+  kRate,        // mean eps_v
+  kBvHalf,      // half of the bulk-viscosity work that belongs to the force at t_n
+  kDe,          // internal energy increment
+  kBack,        // 0.5 sum_g V_g sigma_(n+1) : deps (taken back if the element is deleted now)
+  kFr0,         // nodal forces f_r0..3, f_z0..3
   kFr1,
   kFr2,
   kFr3,
@@ -131,8 +131,8 @@ SolidEnergies AxisymQuadGroup::AddInternalForcesFull(Nodes& nodes, double t, boo
   double* __restrict acz = E(kAcz);
   double* __restrict bcz = E(kBcz);
   double* __restrict hcz = E(kHcz);
-  double* __restrict tam = E(kTam);
-  double* __restrict d2m = E(kD2m);
+  double* __restrict two_area_mid = E(kTwoAreaMid);
+  double* __restrict diag2_mid = E(kDiag2Mid);
   double* __restrict detmin = E(kDetMin);
   double* __restrict qbv = E(kQbv);
   double* __restrict rate = E(kRate);
@@ -195,10 +195,10 @@ SolidEnergies AxisymQuadGroup::AddInternalForcesFull(Nodes& nodes, double t, boo
       sabh(mz, nullptr, &amz[j], &bmz[j], &hmz[j]);
       sabh(xr, &scr[j], &acr[j], &bcr[j], &hcr[j]);
       sabh(xz, nullptr, &acz[j], &bcz[j], &hcz[j]);
-      tam[j] = axisym_geometry::TwiceArea(mr, mz);
+      two_area_mid[j] = axisym_geometry::TwiceArea(mr, mz);
       const double d02 = (mr[2] - mr[0]) * (mr[2] - mr[0]) + (mz[2] - mz[0]) * (mz[2] - mz[0]);
       const double d13 = (mr[3] - mr[1]) * (mr[3] - mr[1]) + (mz[3] - mz[1]) * (mz[3] - mz[1]);
-      d2m[j] = std::max(d02, d13);
+      diag2_mid[j] = std::max(d02, d13);
       // 16 det J = c0 + xi c1 + eta c2 (linear for a bilinear quad): its smallest point value.
       auto min_det = [](double ar, double br, double hr, double az, double bz, double hz) {
         const double c0 = ar * bz - br * az, c1 = ar * hz - hr * az, c2 = hr * bz - br * hz;
@@ -258,7 +258,7 @@ SolidEnergies AxisymQuadGroup::AddInternalForcesFull(Nodes& nodes, double t, boo
       }
       const double dvol = vdv * on / (on * vsum + (1.0 - on));
       const double rt = dvol * inv_dt;
-      const double Lb = 0.5 * on * tam[j] / std::sqrt(on * d2m[j] + (1.0 - on));
+      const double Lb = 0.5 * on * two_area_mid[j] / std::sqrt(on * diag2_mid[j] + (1.0 - on));
       const double rho_e = rho_ * sqs[j] * sqs[j];
       const double c_e = wave_speed_ / sqs[j];
       const double qv = rho_e * Lb * (b1 * c_e * rt + b2sq * Lb * std::abs(rt) * std::min(0.0, rt));

@@ -83,10 +83,10 @@ CrushableFoam::CrushableFoam(const CrushableFoamParameters& p)
   bulk_ = e / (3.0 * (1.0 - 2.0 * nu));
   lambda_ = bulk_ - 2.0 * shear_ / 3.0;
   radial_ = nu == 0.0;
-  r_ = 1.5 * bulk_ / shear_;
+  stiffness_ratio_ = 1.5 * bulk_ / shear_;
   alpha_ = 3.0 * p.k / std::sqrt((3.0 * p.kt + p.k) * (3.0 - p.k));
   alpha2_ = alpha_ * alpha_;
-  a1_ = 1.0 / alpha2_ + 1.0 / 9.0;
+  pc_coefficient_ = 1.0 / alpha2_ + 1.0 / 9.0;
   pc0_ = c.sigma_c[0] / p.k;
   pt_ = p.kt * pc0_;
   eps_ = c.eps_vol_pl;
@@ -101,7 +101,7 @@ CrushableFoam::CrushableFoam(const CrushableFoamParameters& p)
 }
 
 double CrushableFoam::PcOfSigmaC(double sc) const {
-  return sc * (a1_ * sc + pt_ / 3.0) / (pt_ + sc / 3.0);
+  return sc * (pc_coefficient_ * sc + pt_ / 3.0) / (pt_ + sc / 3.0);
 }
 
 double CrushableFoam::NormalizedYield(const double* s, double pc) const {
@@ -192,8 +192,8 @@ void CrushableFoam::UpdateBlock(int nb, const double* deps, const double* char_l
   // hardening within the step): one suffices for explicit-sized steps when r = 1, two otherwise.
   constexpr int kNewton = 2;
   const double two_g = 2.0 * shear_, lam = lambda_;
-  const double alpha2 = alpha2_, pt = pt_, a1 = a1_;
-  const double r = kRadial ? 1.0 : r_;
+  const double alpha2 = alpha2_, pt = pt_, a1 = pc_coefficient_;
+  const double r = kRadial ? 1.0 : stiffness_ratio_;
   const double c = 1.5 / shear_, inv3g = 1.0 / (3.0 * shear_);
   const double d_max = kDamaged ? damage_->max_degradation : 2.0;
   const double eps_d = kDamaged ? damage_->initiation_strain : 0.0;
@@ -325,8 +325,8 @@ void CrushableFoam::UpdateBlock(int nb, const double* deps, const double* char_l
 template <bool kRadial, bool kDamaged>
 void CrushableFoam::UpdatePoint(const double* d, double length, double* s, double* st) const {
   const double two_g = 2.0 * shear_, lam = lambda_;
-  const double alpha2 = alpha2_, pt = pt_, a1 = a1_;
-  const double r = kRadial ? 1.0 : r_;
+  const double alpha2 = alpha2_, pt = pt_, a1 = pc_coefficient_;
+  const double r = kRadial ? 1.0 : stiffness_ratio_;
   const double c = 1.5 / shear_;  // d(eps_vol_pl) = c p* (1 - t) / (r + (1 - r) t)
   const double inv3g = 1.0 / (3.0 * shear_);
   const double* eps = eps_.data();

@@ -154,8 +154,12 @@ class CrushableFoam final : public SolidMaterial {
   void UpdatePoint(const double* deps, double char_length, double* stress, double* state) const;
 
   double density_, bulk_, shear_, lambda_;
-  double alpha_, alpha2_, pt_, pc0_, a1_;  // a1 = 1/alpha^2 + 1/9
-  double r_;                               // 1.5 K / G
+  double alpha_, alpha2_, pt_, pc0_;
+  // a1 = 1/alpha^2 + 1/9, in pc = sc (a1 sc + pt/3) / (pt + sc/3) (the uniaxial point on the
+  // ellipse).
+  double pc_coefficient_;
+  // r = 1.5 K / G, the return's ratio of the volumetric to the deviatoric stiffness (1 at nu = 0).
+  double stiffness_ratio_;
   bool radial_;                            // nu == 0: r = 1
   std::vector<double> eps_, sig_, slope_;  // the table, slope_ per segment
   std::vector<double> eps_hi_;             // upper end of each segment (+inf for the last)
