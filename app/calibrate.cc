@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <random>
 #include <sstream>
 #include <thread>
 
@@ -17,6 +16,7 @@
 #include "calibration/force_curve.h"
 #include "calibration/law_fit.h"
 #include "calibration/report.h"
+#include "calibration/synthesize.h"
 #include "core/error.h"
 #include "io/json.h"
 #include "io/plot.h"
@@ -57,7 +57,8 @@ constexpr const char* kHelp =
     "  or N=K,... for some; default eps_D 8, log10_G_f_J_m2 3, mu 4), Ceres with central\n"
     "  differences, cost slices; --threads (default: cores) runs independent simulations in\n"
     "  parallel; a progress line per simulation (--quiet).\n"
-    "  --bootstrap B (default 0: none; 10 for the round trips of docs/calibration.md): B refits to curves the\n"
+    "  --bootstrap B (default 0: none; 10 for the round trips of docs/calibration.md): B refits to "
+    "curves the\n"
     "  fitted model makes plus Gaussian noise of the fit's residual deviation (--bootstrap-seed\n"
     "  K, default 1): the rms of refit - fitted is the standard error that includes the\n"
     "  deletion jitter (the covariance errors do not: read those as a lower bound); B = 10 took\n"
@@ -431,27 +432,20 @@ int Synthesize(const ParsedArgs& a, const Args& args) {
   const NeedleSimulation sim(scene, d, window);
   std::vector<FitParameter> ps = DefaultDamageParameters(sim.scene_parameters());
   ApplyParameterOptions(a, ps);
-  std::vector<double> p;
-  for (const FitParameter& q : ps) p.push_back(q.start);
-  const NeedleSimResult r = sim.Run(ToSimParameters(p));
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> e(0.0, 1.0);
-  ForceCurve c;
-  c.source = path;
-  c.displacement = d;
+  SynthesisSpec spec;
+  for (const FitParameter& q : ps) spec.params.push_back(q.start);
+  spec.noise = noise;
+  spec.seed = seed;
   const ReportStamp st = Stamp(args);
-  c.comments = {
+  spec.provenance = {
       " SYNTHETIC needle force curve made by stitchsim (not a measurement): " + st.command,
-      " commit " + st.commit + ", " + st.date,
-      " scene " + Relative(scene) + " (" + sim.scene().description + ")",
-      " parameters: eps_D " + ShowNumber(p[0]) + ", G_f " + ShowNumber(std::pow(10.0, p[1])) +
-          " J/m^2 (log10_G_f_J_m2 " + ShowNumber(p[1]) + "), mu " + ShowNumber(p[2]),
-      " force: dE_W/dy over a " + ShowNumber(window * 1e3) + " mm window at each displacement; " +
-          std::to_string(r.steps) + " steps, " + std::to_string(r.deleted) + " deleted elements",
-      " noise: independent Gaussian, standard deviation " + ShowNumber(noise) +
-          " N, std::mt19937_64 seed " + std::to_string(seed) +
-          " with std::normal_distribution (libstdc++)"};
-  for (double f : r.force) c.force.push_back(f + noise * e(rng));
+      " commit " + st.commit + ", " + st.date};
+  spec.scene_label = Relative(scene);
+  SynthesisResult syn = SynthesizeCurve(sim, spec);
+  ForceCurve& c = syn.curve;
+  c.source = path;
+  const std::vector<double>& p = spec.params;
+  const NeedleSimResult& r = syn.run;
   WriteForceCurve(path, c);
   std::printf("wrote %s: %zu points, eps_D %g, G_f %g J/m^2, mu %g, noise %g N (%.3g s)\n",
               path.c_str(), d.size(), p[0], std::pow(10.0, p[1]), p[2], noise, r.wall_s);

@@ -8,5 +8,6 @@ add_library(stitchsim_calibration
   report.cc
   least_squares.cc
   minimize_1d.cc
+  synthesize.cc
 )
 target_link_libraries(stitchsim_calibration PUBLIC stitchsim_verification Ceres::ceres)
