@@ -97,6 +97,11 @@ add_test(NAME app.modes_refuses_a_solid_scene
 set_tests_properties(app.modes_refuses_a_solid_scene PROPERTIES WILL_FAIL TRUE)
 set_tests_properties(app.help app.run_scene app.run_solid_scene app.modes_refuses_a_solid_scene
   PROPERTIES LABELS unit)
+# The .vtp, .vtu and .pvd files a run writes, read back with VTK's own readers (python3-vtk9).
+add_test(NAME app.vtk_readers
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/vtk_read_test.py $<TARGET_FILE:stitchsim>
+          ${CMAKE_CURRENT_BINARY_DIR}/vtk_read_out ${PROJECT_SOURCE_DIR})
+set_tests_properties(app.vtk_readers PROPERTIES LABELS unit)
 
 # The implicit (SUNDIALS) cross-check and the elastic-catenary oracle.
 stitchsim_add_test(implicit_test
