@@ -253,8 +253,11 @@ int Run(const Args& args) {
   if (deleted > 0)
     std::printf("deleted elements %ld, eroded energy %.6e J (inside internal)\n", deleted,
                 L.eroded);
-  std::printf("balance error: final %.3e, max %.3e of the largest energy %.6e J\n",
-              L.relative_error(), r.max_relative_error, L.largest);
+  std::printf(
+      "balance error: final %.3e, max %.3e of the largest energy %.6e J; the "
+      "integrator's own energy uncertainty %.3e of it\n",
+      L.relative_error(), r.max_relative_error, L.largest,
+      L.largest > 0.0 ? r.integrator_energy / L.largest : 0.0);
   // The thesis's quasi-static criteria (Section 5.3.2).
   if (r.status == RunStatus::kCompleted) {
     for (const QuasiStaticCheck& q : QuasiStaticChecks(r))

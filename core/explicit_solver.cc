@@ -171,9 +171,9 @@ template <bool kOutput>
 void UpdateComponent(std::size_t count, const double* __restrict m, const double* __restrict im,
                      const double* __restrict f, double* __restrict v, double* __restrict u,
                      double* __restrict vo, double g, double alpha, double dt_avg, double half_prev,
-                     double dt_next, double* ke2, double* pg, double* pd) {
-  double k = 0.0, wg = 0.0, wd = 0.0;
-#pragma omp simd reduction(+ : k, wg, wd)
+                     double dt_next, double* ke2, double* pg, double* pd, double* ma2) {
+  double k = 0.0, wg = 0.0, wd = 0.0, q = 0.0;
+#pragma omp simd reduction(+ : k, wg, wd, q)
   for (std::size_t i = 0; i < count; ++i) {
     const double vm = v[i];
     const double a = f[i] * im[i] + g - alpha * vm;
@@ -182,6 +182,7 @@ void UpdateComponent(std::size_t count, const double* __restrict m, const double
     k += m[i] * vn * vn;
     wg += m[i] * g * vn;
     wd += alpha * m[i] * vm * vn;
+    q += m[i] * a * a;
     v[i] = vp;
     if constexpr (kOutput)
       vo[i] = vn;
@@ -191,20 +192,21 @@ void UpdateComponent(std::size_t count, const double* __restrict m, const double
   *ke2 += k;
   *pg += wg;
   *pd += wd;
+  *ma2 += q;
 }
 
 }  // namespace
 
 void ExplicitSolver::UpdateNodes(double dt_avg, double half_prev, double dt_next,
                                  bool advance_positions, double* kinetic2, double* gravity_power,
-                                 double* damping_power) {
+                                 double* damping_power, double* mass_accel2) {
   Nodes& n = model_.nodes;
-  *kinetic2 = *gravity_power = *damping_power = 0.0;
+  *kinetic2 = *gravity_power = *damping_power = *mass_accel2 = 0.0;
   for (int d = 0; d < 3; ++d) {
     auto* pass = advance_positions ? &UpdateComponent<false> : &UpdateComponent<true>;
     pass(n.size(), n.mass.data(), n.inv_mass.data(), n.f[d].data(), n.v[d].data(), n.u[d].data(),
          v_output_[d].data(), model_.gravity[d], model_.damping_alpha, dt_avg, half_prev, dt_next,
-         kinetic2, gravity_power, damping_power);
+         kinetic2, gravity_power, damping_power, mass_accel2);
   }
 }
 
@@ -261,6 +263,14 @@ RunResult ExplicitSolver::Run() {
   // at step n slot n mod 10 holds step n - 5 and slot (n + 5) mod 10 step n - 10.
   double err_history[2 * kGuardLag];
   std::fill(err_history, err_history + 2 * kGuardLag, 0.0);
+  // The integrator's energy uncertainty (RunResult::integrator_energy): its largest value so far,
+  // and the same as it was 2 kGuardLag steps ago, in the same slots as err_history. The guard
+  // discounts the lagged value, so that an instability, which grows the uncertainty as fast as
+  // the balance error, cannot discount its own growth: under the growth the guard looks for
+  // (x4 per kGuardLag steps) the lagged value is 16 times below the current one.
+  double integrator_max = 0.0;
+  double integrator_history[2 * kGuardLag];
+  std::fill(integrator_history, integrator_history + 2 * kGuardLag, 0.0);
   std::vector<std::size_t> inversions_seen(model_.axisym.size(), 0);
   for (std::size_t g = 0; g < model_.axisym.size(); ++g)
     inversions_seen[g] = model_.axisym[g].inversions().size();
@@ -284,8 +294,11 @@ RunResult ExplicitSolver::Run() {
     const double p_react = ApplyConstraints(t, dt_avg, half_prev, dt_next);
     const double p_load = LoadPower(half_prev);
     const bool output = first || last || (settings_.output_interval > 0.0 && t >= next_output);
-    double ke2, p_grav, p_damp;
-    UpdateNodes(dt_avg, half_prev, dt_next, !output, &ke2, &p_grav, &p_damp);
+    double ke2, p_grav, p_damp, ma2;
+    UpdateNodes(dt_avg, half_prev, dt_next, !output, &ke2, &p_grav, &p_damp, &ma2);
+    // The integrator's energy uncertainty at t_n: E_KE(v_n) - 1/2 v_(n-1/2).M v_(n+1/2) =
+    // (dt^2 / 8) sum m a^2 at a constant increment (v_(n -+ 1/2) = v_n -+ dt/2 a_n).
+    integrator_max = std::max(integrator_max, 0.5 * half_prev * half_prev * ma2);
 
     // Ledger at t_n.
     const double p_ext = p_react + p_load + p_grav;
@@ -336,11 +349,13 @@ RunResult ExplicitSolver::Run() {
     // a ramp from rest, or the first touch of a contact, gives a large relative error on tiny
     // energies once, which is not mistaken for one. (An instability too slow for this, under
     // x1.3 a step, still ends in a non-finite state, which stops the run.)
-    const double rel = L.relative_error();
     const double err = std::abs(L.balance_error);
     const double err_5 = err_history[step % (2 * kGuardLag)];
     const double err_10 = err_history[(step + kGuardLag) % (2 * kGuardLag)];
+    const double integrator_10 = integrator_history[(step + kGuardLag) % (2 * kGuardLag)];
     err_history[(step + kGuardLag) % (2 * kGuardLag)] = err;
+    integrator_history[(step + kGuardLag) % (2 * kGuardLag)] = integrator_max;
+    const double rel = L.largest > 0.0 ? std::max(0.0, err - integrator_10) / L.largest : 0.0;
     if (!std::isfinite(L.kinetic) || !std::isfinite(L.internal) || !std::isfinite(L.total)) {
       r.status = RunStatus::kNonFinite;
     } else if (settings_.guard_enabled && rel > settings_.energy_guard && err_10 > 0.0 &&
@@ -351,12 +366,12 @@ RunResult ExplicitSolver::Run() {
       char buf[600];
       std::snprintf(buf, sizeof buf,
                     "%s at step %ld, t = %.6e s: energy balance error %.3e of the largest energy "
-                    "%.3e J (guard %.3g); dt = %.4e s = %.3g x the smallest element limit %.4e s "
-                    "of element %s",
+                    "%.3e J (guard %.3g, beyond the integrator's own %.3e J); dt = %.4e s = %.3g x "
+                    "the smallest element limit %.4e s of element %s",
                     r.status == RunStatus::kNonFinite ? "non-finite energy (NaN or Inf)"
                                                       : "energy balance error grew past the guard",
-                    step, t, L.relative_error(), L.largest, settings_.energy_guard, dt_prev,
-                    settings_.safety_factor, r.critical_dt, r.critical_element.c_str());
+                    step, t, L.relative_error(), L.largest, settings_.energy_guard, integrator_10,
+                    dt_prev, settings_.safety_factor, r.critical_dt, r.critical_element.c_str());
       r.message = buf;
       break;  // the state has advanced past t_n: the last output written stays the last valid one
     }
@@ -403,16 +418,17 @@ RunResult ExplicitSolver::Run() {
   }
   if (r.status == RunStatus::kCompleted)
     for (int d = 0; d < 3; ++d) n.v[d] = v_output_[d];  // leave v at t_end, not the half step
+  r.integrator_energy = integrator_max;
   if (r.status == RunStatus::kCompleted && settings_.guard_enabled &&
-      L.relative_error() > settings_.energy_guard) {
+      std::abs(L.balance_error) - integrator_max > settings_.energy_guard * L.largest) {
     // The growth test above stops fast instabilities; this catches what it lets through.
-    char buf[400];
+    char buf[500];
     std::snprintf(buf, sizeof buf,
                   "reached t = %.6e s, but the final energy balance error is %.3e of the largest "
-                  "energy %.3e J (guard %.3g): energy was created or lost (an instability slower "
-                  "than the growth test, or a force whose work is not booked); do not trust the "
-                  "result",
-                  t, L.relative_error(), L.largest, settings_.energy_guard);
+                  "energy %.3e J (guard %.3g, beyond the integrator's own %.3e J): energy was "
+                  "created or lost (an instability slower than the growth test, or a force whose "
+                  "work is not booked); do not trust the result",
+                  t, L.relative_error(), L.largest, settings_.energy_guard, integrator_max);
     r.status = RunStatus::kEnergyBalance;
     r.message = buf;
   }

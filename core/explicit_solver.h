@@ -81,6 +81,12 @@ struct RunResult {
   // Largest |balance error| over the run / the largest energy of the run (the final ledger's
   // `largest`), so that the first steps' errors on tiny energies do not dominate it.
   double max_relative_error = 0.0;
+  // The integrator's own energy uncertainty: the largest over the run of (dt^2 / 8) sum m a^2,
+  // the gap between the ledger's E_KE at t_n and the energy central differences conserve,
+  // 1/2 v_(n-1/2).M v_(n+1/2) [J]. For a linear model at a constant increment it bounds
+  // the balance error exactly; in general it is the leading term's size. The guard and the
+  // final check count only the balance error beyond it (see ExplicitSolver::Run).
+  double integrator_energy = 0.0;
   // Largest E_KE / E_I over the second half of the run (the quasi-static check).
   double kinetic_over_internal_late = 0.0;
   double wall_seconds = 0.0;
@@ -104,7 +110,8 @@ class ExplicitSolver {
   // One fused pass over the nodes: velocity update, kinetic energy and the powers of gravity
   // and damping; positions advance by dt_next unless advance_positions is false.
   void UpdateNodes(double dt_avg, double half_prev, double dt_next, bool advance_positions,
-                   double* kinetic2, double* gravity_power, double* damping_power);
+                   double* kinetic2, double* gravity_power, double* damping_power,
+                   double* mass_accel2);
   void AdvancePositions(double dt_next);
   // Constrained DOFs: sets nodes.f so the update gives the prescribed motion, stores the
   // reactions and returns their power R . v_n.

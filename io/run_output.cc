@@ -382,6 +382,8 @@ void RunOutput::Finish(const RunResult& r, const MassScalingReport& mass) {
   j.EndObject();
   j.Field("balance_error_rel_final", L.relative_error());
   j.Field("balance_error_rel_max", r.max_relative_error);
+  // (dt^2 / 8) sum m a^2 at its largest [J]: the balance error the integrator itself can make.
+  j.Field("integrator_energy_J", r.integrator_energy);
   j.Key("quasi_static").BeginArray();
   for (const QuasiStaticCheck& q : QuasiStaticChecks(r)) {
     j.BeginObject().Field("check", q.name).Field("value", q.value).Field("limit", q.limit);

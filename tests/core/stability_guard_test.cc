@@ -102,5 +102,69 @@ TEST(StabilityGuard, ASlowEnergyGainIsFlaggedAtTheEnd) {
   EXPECT_EQ(ok.Run().status, RunStatus::kCompleted);
 }
 
+// A chain under compression (prestrain -0.02 between fixed ends, in the x-y plane, under
+// gravity) buckles, shortest waves first, and central differences do not conserve the ledger's
+// energy there: its balance error is second order in dt (7.7e-2, 2.4e-2, 5.0e-3 of the largest
+// energy at safety factors 0.9, 0.45, 0.225), the integrator's own, not a booking error. The
+// integrator's energy uncertainty (dt^2 / 8) sum m a^2, an exact bound for a linear model at a
+// constant increment, bounds it here too (measured 0.36 .. 0.49 of it; asserted: between a
+// fifth of it and it) and falls as dt^2; the guard counts only the error beyond it, so this run
+// completes, as it should, also under a guard of 1 % (its final error is 1.4 % at safety 0.9,
+// against an uncertainty of 21 %).
+Model BucklingChain() {
+  SceneSpec sc;
+  ChainSpec c;
+  c.name = "yarn";
+  c.end = {0.1, 0.0, 0.0};
+  c.elements = 50;
+  c.material.youngs_modulus = 3e9;
+  c.material.density = 1153.0;
+  c.material.area = 0.785e-6;
+  c.prestrain = -0.02;
+  sc.chains.push_back(c);
+  sc.boundaries.push_back({"yarn.start", {true, true, true}});
+  sc.boundaries.push_back({"yarn.end", {true, true, true}});
+  sc.boundaries.push_back({"yarn.all", {false, false, true}});
+  InitialFieldSpec f;
+  f.shape = InitialFieldSpec::Shape::kSine;
+  f.chain = "yarn";
+  f.value = 1e-6;
+  sc.initial.push_back(f);
+  sc.gravity = {0.0, -9.81, 0.0};
+  return BuildModel(sc);
+}
+
+TEST(StabilityGuard, ABucklingChainsBalanceErrorIsTheIntegratorsOwn) {
+  double previous = 0.0;
+  for (double safety : {0.9, 0.45, 0.225}) {
+    Model m = BucklingChain();
+    ExplicitSettings s = Settings(safety, true);
+    s.max_steps = 0;
+    s.duration = 0.02;
+    s.energy_guard = 0.01;
+    ExplicitSolver solver(m, s);
+    const RunResult r = solver.Run();
+    EXPECT_EQ(r.status, RunStatus::kCompleted) << safety << ": " << r.message;
+    const double integrator = r.integrator_energy / r.ledger.largest;
+    EXPECT_LE(r.max_relative_error, integrator) << "safety factor " << safety;
+    EXPECT_GE(r.max_relative_error, 0.2 * integrator) << "safety factor " << safety;
+    if (previous > 0.0) EXPECT_LT(integrator, previous / 3.0) << "safety factor " << safety;
+    previous = integrator;
+  }
+}
+
+// The allowance does not hide a booking error: the buckling chain with the hidden source of
+// negative damping above is still flagged at its end.
+TEST(StabilityGuard, TheIntegratorsAllowanceDoesNotHideAHiddenSource) {
+  Model m = BucklingChain();
+  m.contributors.push_back(std::make_unique<HiddenSource>());
+  ExplicitSettings s = Settings(0.9, true);
+  s.max_steps = 0;
+  s.duration = 0.02;
+  ExplicitSolver solver(m, s);
+  const RunResult r = solver.Run();
+  EXPECT_NE(r.status, RunStatus::kCompleted) << r.message;
+}
+
 }  // namespace
 }  // namespace stitchsim

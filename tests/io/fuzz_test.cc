@@ -225,11 +225,7 @@ TEST(Fuzz, MutatedScenesAndFoamsRunOrAreRefused) {
 // tension (its transverse strain a tenth of the prestrain at most), optionally gravity,
 // mass-proportional damping, a prescribed end motion that stretches, and a rigid plane or
 // cylinder in contact (node or segment, with friction). Sizes are small: a few dozen elements.
-// Left out: chains that go slack or into compression (a free chain releasing its prestrain, a
-// slack one shaken): a chain of trusses in compression buckles, its shortest waves first,
-// and the ledger's balance error then grows to several per cent (second order in dt: 2.8e-2,
-// 7.7e-3, 1.2e-3, 2.3e-4 at safety factors 0.9 .. 0.11); that is an open point, not a scene
-// for this test.
+// Chains in compression are the next generator's (CompressedScene).
 SceneSpec RandomScene(std::mt19937& rng, std::string* how) {
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   const auto uni = [&](double lo, double hi) { return lo + (hi - lo) * u01(rng); };
@@ -338,6 +334,78 @@ SceneSpec RandomScene(std::mt19937& rng, std::string* how) {
   return s;
 }
 
+// A random chain in compression: both ends fixed, prestrain -1e-3 .. -2e-2, a small initial
+// sine shape or velocity pulse that seeds the buckling, optionally gravity, damping and a plane
+// below it (with friction) that the buckled chain may hit. It buckles, shortest waves first,
+// and central differences do not conserve the ledger's energy there (second order in dt): the
+// balance error is the integrator's own, of the size of its energy uncertainty
+// (RunResult::integrator_energy, which the guard discounts).
+SceneSpec CompressedScene(std::mt19937& rng, std::string* how) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const auto uni = [&](double lo, double hi) { return lo + (hi - lo) * u01(rng); };
+  const auto log_uni = [&](double lo, double hi) {
+    return std::exp(std::log(lo) + (std::log(hi) - std::log(lo)) * u01(rng));
+  };
+  SceneSpec s;
+  s.name = "compressed";
+  ChainSpec c;
+  c.name = "yarn";
+  const double length = uni(10e-3, 200e-3);
+  c.end = {length, 0.0, 0.0};
+  c.elements = 5 + static_cast<int>(u01(rng) * 56);
+  c.material = {log_uni(1e8, 1e11), uni(500.0, 3000.0), uni(0.1e-6, 2e-6)};
+  c.prestrain = -log_uni(1e-3, 2e-2);
+  s.chains.push_back(c);
+  s.boundaries.push_back({"yarn.start", {true, true, true}});
+  s.boundaries.push_back({"yarn.end", {true, true, true}});
+  const double c0 = std::sqrt(c.material.youngs_modulus / c.material.density);
+  InitialFieldSpec f;
+  f.chain = "yarn";
+  f.direction = {0.0, 1.0, uni(-1.0, 1.0)};
+  if (u01(rng) < 0.5) {
+    f.quantity = InitialFieldSpec::Quantity::kVelocity;
+    f.shape = InitialFieldSpec::Shape::kHalfSinePulse;
+    f.value = log_uni(1e-6, 1e-3) * c0;
+    f.width = uni(0.1, 0.5) * length;
+  } else {
+    f.quantity = InitialFieldSpec::Quantity::kDisplacement;
+    f.shape = InitialFieldSpec::Shape::kSine;
+    f.mode = 1 + static_cast<int>(u01(rng) * 4);
+    f.value = log_uni(1e-6, 1e-3) * length;
+  }
+  s.initial.push_back(f);
+  if (u01(rng) < 0.5) s.gravity = {0.0, -9.81, 0.0};
+  if (u01(rng) < 0.3) s.damping_alpha = log_uni(1.0, 1e3);
+  const double rf = uni(0.05e-3, 0.5e-3);
+  const bool plane = u01(rng) < 0.5;
+  if (plane) {
+    RigidSpec r;
+    r.name = "floor";
+    r.point = {
+        0.0,
+        -rf - (f.shape == InitialFieldSpec::Shape::kSine ? f.value : 0.0) - uni(0.0, 0.05) * length,
+        0.0};
+    s.rigids.push_back(r);
+    ContactSpec k;
+    k.chain = "yarn";
+    k.rigid = "floor";
+    k.variant = u01(rng) < 0.5 ? ContactSpec::Variant::kNode : ContactSpec::Variant::kSegment;
+    k.fibre_radius = rf;
+    k.friction = u01(rng) < 0.3 ? 0.0 : uni(0.05, 0.5);
+    s.contacts.push_back(k);
+  }
+  s.solver.duration = uni(5.0, 50.0) * length / c0;
+  char buf[240];
+  std::snprintf(buf, sizeof buf,
+                "%d elements, L %.3g m, E %.3g Pa, eps0 %.3g, %s %.3g, gravity %d, alpha %.3g, "
+                "plane %d",
+                c.elements, length, c.material.youngs_modulus, c.prestrain,
+                f.quantity == InitialFieldSpec::Quantity::kVelocity ? "pulse" : "sine", f.value,
+                s.gravity[1] != 0.0 ? 1 : 0, s.damping_alpha, plane ? 1 : 0);
+  *how = buf;
+  return s;
+}
+
 // The largest balance error of the scene run with the given safety factor (the guard off).
 double BalanceAt(const SceneSpec& scene, double safety_factor) {
   Model model = BuildModel(scene);
@@ -388,6 +456,47 @@ TEST(Fuzz, RandomValidScenesKeepTheirBalance) {
   std::printf(
       "fuzz: 200 random valid scenes (%d with contact): %d over the guard, each with a balance "
       "error that falls with dt; largest %.3g (%s)\n",
+      contact, over_guard, worst, worst_how.c_str());
+}
+
+// 100 random chains in compression, run to their end with the guard on: each must complete
+// (the guard discounts the integrator's energy uncertainty, so buckling is not mistaken for an
+// instability) with finite energies and a balance error within the guard plus that
+// uncertainty; where it exceeds the guard, the excess must fall with dt as in the test above.
+TEST(Fuzz, RandomCompressedChainsStayWithinTheIntegratorsUncertainty) {
+  std::mt19937 rng(20261224);
+  int over_guard = 0, contact = 0;
+  double worst = 0.0;
+  std::string worst_how;
+  for (int k = 0; k < 100; ++k) {
+    std::string how;
+    const SceneSpec scene = CompressedScene(rng, &how);
+    contact += scene.contacts.empty() ? 0 : 1;
+    Model model = BuildModel(scene);
+    ExplicitSettings settings = scene.solver;
+    settings.max_steps = 20000;
+    const RunResult r = ExplicitSolver(model, settings).Run();
+    ASSERT_TRUE(Finite(r.ledger)) << "scene " << k << " (" << how << ")";
+    EXPECT_TRUE(r.status == RunStatus::kCompleted || r.status == RunStatus::kStepLimit)
+        << "scene " << k << " (" << how << "): " << ToString(r.status) << ": " << r.message;
+    const double integrator = r.integrator_energy / r.ledger.largest;
+    EXPECT_LE(r.max_relative_error, settings.energy_guard + integrator)
+        << "scene " << k << " (" << how << "): integrator's uncertainty " << integrator;
+    if (r.max_relative_error >= settings.energy_guard) {
+      ++over_guard;
+      const double e1 = BalanceAt(scene, settings.safety_factor);
+      const double e2 = BalanceAt(scene, 0.5 * settings.safety_factor);
+      EXPECT_LE(e2, e1 / 3.0) << "scene " << k << " (" << how << "): balance error " << e1 << ", "
+                              << e2 << " at dt, dt/2: does not fall with dt";
+    }
+    if (r.max_relative_error > worst) {
+      worst = r.max_relative_error;
+      worst_how = how;
+    }
+  }
+  std::printf(
+      "fuzz: 100 random chains in compression (%d with a plane): %d over the guard, each within "
+      "the integrator's uncertainty and falling with dt; largest %.3g (%s)\n",
       contact, over_guard, worst, worst_how.c_str());
 }
 
