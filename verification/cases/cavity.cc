@@ -22,7 +22,13 @@
 //    error: W to 1e-4 (400 elements, 200 increments; its sequence converges at second order to
 //    within 1e-4), p to 5e-4 (its scatter with the increments, tests/verification/
 //    cavity_expansion_test.cc). Row (bound): the observed order of W over n = 5, 10, 20 at
-//    least 1.5 (bilinear elements: 2; measured 2.79, and 2.13 over 10, 20, 40).
+//    least 1.5 (bilinear elements: 2; measured 2.79). Not two-sided, because the sequence meets
+//    a floor right after n = 20: over 10, 20, 40 the order reads 2.17 and over 20, 40, 80 1.34
+//    (W 11.67777 N at n = 40, 11.67758 at 80). Its cause is the push's quasi-static error, which
+//    changes with the mesh: a push twice as slow moves W by -4.6e-4 N at n = 10 and -3.4e-4 at
+//    n = 20, so between meshes by about 1e-4 N, the size of the mesh change itself beyond n = 20
+//    (20 -> 40: 4.7e-4 N, 40 -> 80: 1.9e-4). Reading the order in its asymptotic range would take
+//    a push about ten times slower (some 40 s of runs for n = 5 .. 40); left as a bound.
 // 2. CONE: the thesis's cone (R = 1.5 mm, tip 6 mm, half-angle 14 degrees, apex sphere and
 //    fillet R as default) widening the same hole frictionless at 5 m/s to d = 11.2 mm through a
 //    disc 1.5 mm deeper, n = 4 and 6 core elements (graded 6 outside, square elements), the
