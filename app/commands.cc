@@ -182,15 +182,11 @@ int Modes(const Args& args) {
     std::fflush(stdout);
   }
   if (!json.empty()) {
-    JsonWriter j;
-    j.BeginObject().Field("scene", scene.name).Field("dofs", m.num_dofs);
-    j.Key("transverse_hz").BeginArray();
-    for (int k = 0; k < shown; ++k) j.Value(m.transverse_frequencies[k]);
-    j.EndArray();
-    j.Key("explicit_hz").BeginArray();
-    for (double f : explicit_hz) j.Value(f);
-    j.EndArray().EndObject();
-    WriteFileAtomic(json, j.str() + "\n");
+    Json j = {{"scene", scene.name}, {"dofs", m.num_dofs}};
+    j["transverse_hz"] = Json::array();
+    for (int k = 0; k < shown; ++k) j["transverse_hz"].push_back(m.transverse_frequencies[k]);
+    j["explicit_hz"] = explicit_hz;
+    WriteFileAtomic(json, DumpJson(j) + "\n");
   }
   return kOk;
 }

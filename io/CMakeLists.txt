@@ -10,4 +10,6 @@ add_library(stitchsim_io
   scene_reader_solid.cc
   toml_table.cc
 )
-target_link_libraries(stitchsim_io PUBLIC stitchsim_core tomlplusplus::tomlplusplus)
+find_package(nlohmann_json 3.11 REQUIRED)
+target_link_libraries(stitchsim_io PUBLIC stitchsim_core tomlplusplus::tomlplusplus
+  nlohmann_json::nlohmann_json)

@@ -1,42 +1,17 @@
 #ifndef STITCHSIM_IO_JSON_H_
 #define STITCHSIM_IO_JSON_H_
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
-#include <vector>
 
 namespace stitchsim {
 
-// A small streaming JSON writer: objects and arrays with proper string escaping; numbers with
-// 17 significant digits (round-trip); NaN and Inf are written as null (JSON has no such value).
-class JsonWriter {
- public:
-  JsonWriter& BeginObject();
-  JsonWriter& EndObject();
-  JsonWriter& BeginArray();
-  JsonWriter& EndArray();
-  JsonWriter& Key(std::string_view k);
-  JsonWriter& Value(double v);
-  JsonWriter& Value(long long v);
-  JsonWriter& Value(int v) { return Value(static_cast<long long>(v)); }
-  JsonWriter& Value(long v) { return Value(static_cast<long long>(v)); }
-  JsonWriter& Value(bool v);
-  JsonWriter& Value(std::string_view v);
-  JsonWriter& Value(const char* v) { return Value(std::string_view(v)); }
-  JsonWriter& Null();
-  template <typename T>
-  JsonWriter& Field(std::string_view k, const T& v) {
-    Key(k);
-    return Value(v);
-  }
-  const std::string& str() const { return out_; }
-
- private:
-  void Separator();
-  std::string out_;
-  std::vector<bool> first_;  // per open container: no element written yet
-  bool after_key_ = false;
-};
+// JSON documents are nlohmann::ordered_json (keys in the order they were set); DumpJson writes
+// one compactly: numbers in their shortest round-trip form, NaN and Inf as null (JSON has no
+// such value), invalid UTF-8 in a string replaced by U+FFFD rather than an error.
+using Json = nlohmann::ordered_json;
+std::string DumpJson(const Json& j);
 
 // Writes text to path atomically (a temporary file renamed over it), so a reader never sees a
 // half-written file; creates the parent folders. Throws Error naming the path on failure.

@@ -353,49 +353,53 @@ void RunOutput::Finish(const RunResult& r, const MassScalingReport& mass) {
   }
   element_count += solid_elements;
   const EnergyLedger& L = r.ledger;
-  JsonWriter j;
-  j.BeginObject();
-  j.Field("scene", scene_.name).Field("source", scene_.source);
-  j.Field("status", ToString(r.status)).Field("message", r.message);
-  j.Key("warnings").BeginArray();
-  for (const std::string& w : r.warnings) j.Value(w);
-  j.EndArray();
-  j.Field("units", "SI: m, kg, s, N, Pa, J");
-  j.Field("steps", r.steps).Field("end_time_s", r.end_time);
-  j.Field("duration_s", scene_.solver.duration);
-  j.Field("safety_factor", scene_.solver.safety_factor);
-  j.Field("dt_initial_s", r.dt_initial).Field("dt_min_s", r.dt_min).Field("dt_max_s", r.dt_max);
-  j.Field("critical_element", r.critical_element).Field("critical_element_dt_s", r.critical_dt);
-  j.Field("nodes", static_cast<long>(model_.nodes.size())).Field("elements", element_count);
-  j.Field("solid_elements", solid_elements).Field("deleted_elements", deleted);
-  j.Key("mass").BeginObject();
-  j.Field("before_scaling_kg", mass.mass_before).Field("total_kg", mass.mass_after);
-  j.Field("added_kg", mass.added_mass).Field("added_fraction", mass.added_fraction);
-  j.Field("elements_scaled", mass.elements_scaled);
-  j.EndObject();
-  j.Key("energy_J").BeginObject();
-  j.Field("internal", L.internal).Field("kinetic", L.kinetic).Field("viscous", L.viscous);
-  j.Field("frictional", L.frictional).Field("contact", L.contact);
-  j.Field("artificial", L.artificial).Field("eroded", L.eroded);
-  j.Field("external_work", L.external_work).Field("total", L.total);
-  j.Field("balance_error", L.balance_error).Field("largest", L.largest);
-  j.EndObject();
-  j.Field("balance_error_rel_final", L.relative_error());
-  j.Field("balance_error_rel_max", r.max_relative_error);
+  Json j;
+  j["scene"] = scene_.name;
+  j["source"] = scene_.source;
+  j["status"] = ToString(r.status);
+  j["message"] = r.message;
+  j["warnings"] = r.warnings;
+  j["units"] = "SI: m, kg, s, N, Pa, J";
+  j["steps"] = r.steps;
+  j["end_time_s"] = r.end_time;
+  j["duration_s"] = scene_.solver.duration;
+  j["safety_factor"] = scene_.solver.safety_factor;
+  j["dt_initial_s"] = r.dt_initial;
+  j["dt_min_s"] = r.dt_min;
+  j["dt_max_s"] = r.dt_max;
+  j["critical_element"] = r.critical_element;
+  j["critical_element_dt_s"] = r.critical_dt;
+  j["nodes"] = static_cast<long>(model_.nodes.size());
+  j["elements"] = element_count;
+  j["solid_elements"] = solid_elements;
+  j["deleted_elements"] = deleted;
+  j["mass"] = {{"before_scaling_kg", mass.mass_before},
+               {"total_kg", mass.mass_after},
+               {"added_kg", mass.added_mass},
+               {"added_fraction", mass.added_fraction},
+               {"elements_scaled", mass.elements_scaled}};
+  j["energy_J"] = {{"internal", L.internal}, {"kinetic", L.kinetic},
+                   {"viscous", L.viscous},   {"frictional", L.frictional},
+                   {"contact", L.contact},   {"artificial", L.artificial},
+                   {"eroded", L.eroded},     {"external_work", L.external_work},
+                   {"total", L.total},       {"balance_error", L.balance_error},
+                   {"largest", L.largest}};
+  j["balance_error_rel_final"] = L.relative_error();
+  j["balance_error_rel_max"] = r.max_relative_error;
   // (dt^2 / 8) sum m a^2 at its largest [J]: the balance error the integrator itself can make.
-  j.Field("integrator_energy_J", r.integrator_energy);
-  j.Key("quasi_static").BeginArray();
-  for (const QuasiStaticCheck& q : QuasiStaticChecks(r)) {
-    j.BeginObject().Field("check", q.name).Field("value", q.value).Field("limit", q.limit);
-    j.Field("result", q.pass ? "PASS" : "WARN").EndObject();
-  }
-  j.EndArray();
-  j.Field("history_lines", history_lines_).Field("vtk_frames", vtk_frames_written());
-  j.Field("wall_s", r.wall_seconds);
+  j["integrator_energy_J"] = r.integrator_energy;
+  j["quasi_static"] = Json::array();
+  for (const QuasiStaticCheck& q : QuasiStaticChecks(r))
+    j["quasi_static"].push_back({{"check", q.name},
+                                 {"value", q.value},
+                                 {"limit", q.limit},
+                                 {"result", q.pass ? "PASS" : "WARN"}});
+  j["history_lines"] = history_lines_;
+  j["vtk_frames"] = vtk_frames_written();
+  j["wall_s"] = r.wall_seconds;
   const double el_steps = static_cast<double>(element_count) * std::max<long>(r.steps, 1);
-  j.Field("ns_per_element_step", 1e9 * r.wall_seconds / el_steps);
-  j.EndObject();
-  WriteFileAtomic((fs::path(dir_) / "summary.json").string(), j.str() + "\n");
+  j["ns_per_element_step"] = 1e9 * r.wall_seconds / el_steps;
+  WriteFileAtomic((fs::path(dir_) / "summary.json").string(), DumpJson(j) + "\n");
 }
 
 }  // namespace stitchsim

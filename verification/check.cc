@@ -193,19 +193,22 @@ std::string FormatTable(const std::vector<CheckRow>& rows) {
 }
 
 std::string RowsToJson(const std::vector<CheckRow>& rows) {
-  JsonWriter j;
-  j.BeginArray();
+  Json j = Json::array();
   for (const CheckRow& r : rows) {
-    j.BeginObject();
-    j.Field("case", r.case_name).Field("quantity", r.quantity);
-    j.Field("expected", r.expected).Field("got", r.got).Field("rel_error", r.rel_error);
-    j.Field("tolerance", r.tolerance).Field("pass", r.pass);
-    j.Field("informational", r.informational).Field("kind", std::string(ToString(r.kind)));
-    j.Field("basis", r.basis).Field("estimate", r.estimate).Field("wall_s", r.wall_s);
-    j.EndObject();
+    j.push_back({{"case", r.case_name},
+                 {"quantity", r.quantity},
+                 {"expected", r.expected},
+                 {"got", r.got},
+                 {"rel_error", r.rel_error},
+                 {"tolerance", r.tolerance},
+                 {"pass", r.pass},
+                 {"informational", r.informational},
+                 {"kind", ToString(r.kind)},
+                 {"basis", r.basis},
+                 {"estimate", r.estimate},
+                 {"wall_s", r.wall_s}});
   }
-  j.EndArray();
-  return j.str() + "\n";
+  return DumpJson(j) + "\n";
 }
 
 }  // namespace stitchsim

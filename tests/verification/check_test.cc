@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "io/json.h"
+
 namespace stitchsim {
 namespace {
 
@@ -100,8 +102,7 @@ TEST(Check, EstimatedRowsKeepTheirEstimate) {
   EXPECT_FALSE(MakeEstimatedRow("c", "q", 1.0, 1.0 + 4e-6, 1e-6, 0.0).pass);
   EXPECT_FALSE(MakeEstimatedRow("c", "q", 1.0, 1.0, NAN, 0.0).pass);
   EXPECT_FALSE(MakeEstimatedRow("c", "q", 1.0, 1.0, 0.0, 0.0).pass);
-  EXPECT_NE(RowsToJson({r}).find("\"estimate\":9.9999999999999995e-07"), std::string::npos)
-      << RowsToJson({r});
+  EXPECT_EQ(Json::parse(RowsToJson({r}))[0]["estimate"].get<double>(), 1e-6) << RowsToJson({r});
   EXPECT_NE(RowsToJson({MakeRow("c", "q", 1.0, 1.0, 0.1, 0.0)}).find("\"estimate\":null"),
             std::string::npos);
   const std::string t = FormatTable({r, MakeRow("c", "q2", 1.0, 1.0, 0.1, 0.0)});
