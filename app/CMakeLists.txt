@@ -1,5 +1,6 @@
 # app: the `stitchsim` command line (thin: parse, dispatch, print).
 add_executable(stitchsim main.cc calibrate.cc commands.cc)
-target_link_libraries(stitchsim PRIVATE stitchsim_calibration)
+find_package(CLI11 2.1 REQUIRED)
+target_link_libraries(stitchsim PRIVATE stitchsim_calibration CLI11::CLI11)
 target_compile_definitions(stitchsim PRIVATE STITCHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_sources(stitchsim PRIVATE report.cc)  # stitchsim report

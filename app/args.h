@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <ctime>
 #include <map>
@@ -38,27 +39,63 @@ struct ParsedArgs {
   }
 };
 
+// Parsed by CLI11; the help texts are our own (WantsHelp, each command's kHelp), so CLI11's help
+// flag is off. An option's value is always the next argument, also when it begins with '-' (a
+// negative bound, say), as a user of these commands expects.
 inline ParsedArgs Parse(const Args& a, const std::set<std::string>& valued,
                         const std::set<std::string>& flags, bool takes_positional) {
-  ParsedArgs p;
+  // CLI11 would read an argument that begins with '-' as an option, not a value: such values
+  // are joined to their option with '=' first, which CLI11 reads as the value.
+  std::vector<std::string> joined;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (valued.count(a[i])) {
-      if (i + 1 >= a.size()) throw UsageError{"option " + a[i] + " needs a value"};
-      p.values.emplace(a[i], a[i + 1]);
+    if (valued.count(a[i]) && i + 1 < a.size() && !a[i + 1].empty() && a[i + 1][0] == '-') {
+      joined.push_back(a[i] + "=" + a[i + 1]);
       ++i;
-    } else if (flags.count(a[i])) {
-      p.flags.insert(a[i]);
-    } else if (!a[i].empty() && a[i][0] == '-') {
-      throw UsageError{"unknown option '" + a[i] + "'"};
-    } else if (!takes_positional) {
-      throw UsageError{"unexpected argument '" + a[i] + "'"};
-    } else if (!p.positional.empty()) {
-      throw UsageError{"more than one scene given"};
     } else {
-      p.positional = a[i];
+      joined.push_back(a[i]);
     }
   }
-  if (takes_positional && p.positional.empty()) throw UsageError{"no scene file given"};
+  CLI::App app;
+  app.set_help_flag();
+  app.allow_windows_style_options(false);
+  std::map<std::string, std::vector<std::string>> values;
+  std::map<std::string, bool> given;
+  for (const std::string& o : valued)
+    app.add_option(o, values[o])
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+        ->allow_extra_args(false);
+  for (const std::string& o : flags) app.add_flag(o, given[o]);
+  std::vector<std::string> positional;
+  app.add_option("positional", positional);
+  std::vector<std::string> reversed(joined.rbegin(), joined.rend());  // CLI11 parses from back
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    // Said in the commands' own words where they name the option.
+    for (std::size_t i = 0; i < joined.size(); ++i) {
+      const std::string& x = joined[i];
+      const std::string name = x.substr(0, x.find('='));
+      if (valued.count(x) && i + 1 == joined.size())
+        throw UsageError{"option " + x + " needs a value"};
+      if (!x.empty() && x[0] == '-' && !valued.count(name) && !flags.count(x))
+        throw UsageError{"unknown option '" + x + "'"};
+    }
+    throw UsageError{e.what()};
+  }
+  ParsedArgs p;
+  // The order in which each option's values were given (CLI11 keeps it per option).
+  for (const auto& [o, vs] : values)
+    for (const std::string& v : vs) p.values.emplace(o, v);
+  for (const auto& [o, on] : given)
+    if (on) p.flags.insert(o);
+  for (const std::string& x : positional) {
+    if (!x.empty() && x[0] == '-') throw UsageError{"unknown option '" + x + "'"};
+    if (!takes_positional) throw UsageError{"unexpected argument '" + x + "'"};
+  }
+  if (positional.size() > 1) throw UsageError{"more than one scene given"};
+  if (takes_positional && positional.empty()) throw UsageError{"no scene file given"};
+  if (!positional.empty()) p.positional = positional.front();
   return p;
 }
 
