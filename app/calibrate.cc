@@ -17,7 +17,7 @@
 #include "calibration/law_fit.h"
 #include "calibration/report.h"
 #include "calibration/synthesize.h"
-#include "core/error.h"
+#include "core/base/error.h"
 #include "io/json.h"
 #include "io/plot.h"
 

@@ -13,12 +13,12 @@
 #include <set>
 
 #include "app/args.h"
-#include "core/error.h"
-#include "core/explicit_solver.h"
-#include "core/mass_scaling.h"
-#include "core/modal.h"
-#include "core/quasi_static.h"
-#include "core/scene.h"
+#include "core/base/error.h"
+#include "core/model/scene.h"
+#include "core/solver/explicit_solver.h"
+#include "core/solver/mass_scaling.h"
+#include "core/solver/modal.h"
+#include "core/solver/quasi_static.h"
 #include "io/json.h"
 #include "io/run_checks.h"
 #include "io/run_output.h"

@@ -8,7 +8,7 @@
 
 #include "app/args.h"
 #include "app/commands.h"
-#include "core/error.h"
+#include "core/base/error.h"
 #include "io/json.h"
 #include "verification/reports/reports.h"
 #include "verification/reports/stability.h"

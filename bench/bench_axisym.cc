@@ -9,9 +9,9 @@
 #include <cmath>
 #include <memory>
 
-#include "core/axisym_mesh.h"
-#include "core/crushable_foam.h"
-#include "core/explicit_solver.h"
+#include "core/elements/axisymmetric/mesh.h"
+#include "core/materials/crushable_foam.h"
+#include "core/solver/explicit_solver.h"
 
 namespace stitchsim {
 namespace {

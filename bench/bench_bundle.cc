@@ -10,7 +10,7 @@
 
 #include <cmath>
 
-#include "core/explicit_solver.h"
+#include "core/solver/explicit_solver.h"
 #include "scenes/die_bundle.h"
 
 namespace stitchsim {

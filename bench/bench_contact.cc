@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "core/operator.h"
-#include "core/scene.h"
+#include "core/model/scene.h"
+#include "core/solver/operator.h"
 
 namespace stitchsim {
 namespace {

@@ -12,8 +12,8 @@
 
 #include <vector>
 
-#include "core/crushable_foam.h"
-#include "core/foam_curve.h"
+#include "core/materials/crushable_foam.h"
+#include "core/materials/foam_curve.h"
 
 namespace stitchsim {
 namespace {

@@ -13,11 +13,11 @@
 #include <memory>
 #include <vector>
 
-#include "core/axisym_mesh.h"
-#include "core/model.h"
-#include "core/needle_surface.h"
-#include "core/solid_contact.h"
-#include "core/solid_material.h"
+#include "core/contact/needle_surface.h"
+#include "core/contact/solid.h"
+#include "core/elements/axisymmetric/mesh.h"
+#include "core/materials/solid_material.h"
+#include "core/model/model.h"
 
 namespace stitchsim {
 namespace {

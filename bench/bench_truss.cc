@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "core/explicit_solver.h"
-#include "core/scene.h"
+#include "core/model/scene.h"
+#include "core/solver/explicit_solver.h"
 
 namespace stitchsim {
 namespace {

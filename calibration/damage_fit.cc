@@ -11,8 +11,8 @@
 
 #include "calibration/least_squares.h"
 #include "calibration/minimize_1d.h"
-#include "core/error.h"
-#include "core/parallel.h"
+#include "core/base/error.h"
+#include "core/base/parallel.h"
 
 namespace stitchsim::calibration {
 

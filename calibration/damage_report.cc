@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/error.h"
+#include "core/base/error.h"
 
 namespace stitchsim::calibration {
 
@@ -84,7 +84,8 @@ std::string BootstrapSection(const DamageFitResult& r, const std::vector<FitPara
   if (b.requested == 0) {
     o << "Not run (--bootstrap B not given): only the covariance errors above, which leave out "
          "the deletion jitter and are a lower bound (4.5 times too small for eps_D in the "
-         "synthetic round trip of docs/calibration.md). Rerun with --bootstrap 10 for errors that include it "
+         "synthetic round trip of docs/calibration.md). Rerun with --bootstrap 10 for errors that "
+         "include it "
          "(about 3.5 times this fit's wall time).\n\n";
     return o.str();
   }
@@ -103,7 +104,8 @@ std::string BootstrapSection(const DamageFitResult& r, const std::vector<FitPara
        "tolerance of "
     << ShowNumber(100.0 * kDamageFitFunctionTolerance) << " % of the cost, leaves up to sqrt("
     << ShowNumber(kDamageFitFunctionTolerance)
-    << " (n - p)) covariance errors per parameter; the deletion jitter more), and on docs/calibration.md's "
+    << " (n - p)) covariance errors per parameter; the deletion jitter more), and on "
+       "docs/calibration.md's "
        "fits of one needle curve with five noise seeds the spread alone was about half the "
        "fits' scatter about the truth (1.9-2.0 times smaller), the rms within 11 %. With B refits "
        "the error is itself uncertain by about 1 / sqrt(2 B) of itself ("
@@ -214,7 +216,8 @@ std::string DamageReportSections(const DamageFitResult& r, const std::vector<Fit
         << " N; over the step itself: " << ShowNumber(r.step_change_rms)
         << " N. The step is justified when the second is much larger than the first. The "
            "standard errors above assume a smooth residual; this one jumps with the deletion "
-           "pattern, so they understate the uncertainty (in the synthetic round trip of docs/calibration.md "
+           "pattern, so they understate the uncertainty (in the synthetic round trip of "
+           "docs/calibration.md "
            "eps_D came back 5.8 of them off, 1.3 bootstrap errors): read them as a lower bound; "
            "the bootstrap errors below include the jitter.\n\n"
         << BootstrapSection(r, truth, have_truth) << "## Coarse scan (" << r.scan.size()

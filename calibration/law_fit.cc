@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "calibration/least_squares.h"
-#include "core/error.h"
+#include "core/base/error.h"
 #include "verification/oracles/needle.h"
 
 namespace stitchsim::calibration {

@@ -10,8 +10,8 @@
 #include <mutex>
 #include <thread>
 
-#include "core/error.h"
-#include "core/parallel.h"
+#include "core/base/error.h"
+#include "core/base/parallel.h"
 
 namespace stitchsim::calibration {
 

@@ -4,7 +4,7 @@
 #include <random>
 
 #include "calibration/damage_fit.h"
-#include "core/error.h"
+#include "core/base/error.h"
 
 namespace stitchsim::calibration {
 

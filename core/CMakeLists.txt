@@ -1,30 +1,30 @@
 # core: the explicit solver library; depends on Eigen only.
 add_library(stitchsim_core
-  axisym_increment.cc
-  axisym_mesh.cc
-  axisym_quad.cc
-  axisym_quad_full.cc
-  bundle.cc
-  chain_path.cc
-  contact_law.cc
-  crushable_foam.cc
-  ductile_damage.cc
-  explicit_solver.cc
-  fibre_contact.cc
-  foam_curve.cc
-  mass_scaling.cc
-  modal.cc
-  memory.cc
-  model.cc
-  needle_surface.cc
-  operator.cc
-  quasi_static.cc
-  rigid_contact.cc
-  rigid_surface.cc
-  scene.cc
-  solid_contact.cc
-  solid_material.cc
-  truss.cc
+  base/memory.cc
+  contact/fibre.cc
+  contact/law.cc
+  contact/needle_surface.cc
+  contact/rigid.cc
+  contact/rigid_surface.cc
+  contact/solid.cc
+  elements/axisymmetric/increment.cc
+  elements/axisymmetric/mesh.cc
+  elements/axisymmetric/quad.cc
+  elements/axisymmetric/quad_full.cc
+  elements/truss.cc
+  materials/crushable_foam.cc
+  materials/ductile_damage.cc
+  materials/foam_curve.cc
+  materials/solid_material.cc
+  model/bundle.cc
+  model/chain_path.cc
+  model/model.cc
+  model/scene.cc
+  solver/explicit_solver.cc
+  solver/mass_scaling.cc
+  solver/modal.cc
+  solver/operator.cc
+  solver/quasi_static.cc
 )
 target_include_directories(stitchsim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stitchsim_core PUBLIC Eigen3::Eigen)
@@ -33,4 +33,4 @@ target_compile_options(stitchsim_core PRIVATE -fopenmp-simd -fno-math-errno)
 # GCC 12 reports -Wmaybe-uninitialized inside its own AVX-512 intrinsics when Eigen's AVX-512
 # matrix-vector kernels are inlined (-march=native on an AVX-512 machine); a known false positive
 # of that compiler, silenced for the files that use Eigen's dense solvers only.
-set_source_files_properties(modal.cc PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(solver/modal.cc PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "core/crushable_foam.h"
+#include "core/materials/crushable_foam.h"
 
 namespace stitchsim {
 

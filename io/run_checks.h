@@ -6,8 +6,8 @@
 // instead of running out of memory or disk.
 #include <string>
 
-#include "core/explicit_solver.h"
-#include "core/scene.h"
+#include "core/model/scene.h"
+#include "core/solver/explicit_solver.h"
 
 namespace stitchsim {
 

@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <sstream>
 
-#include "core/error.h"
-#include "core/operator.h"
-#include "core/quasi_static.h"
+#include "core/base/error.h"
+#include "core/solver/operator.h"
+#include "core/solver/quasi_static.h"
 #include "io/json.h"
 
 namespace stitchsim {

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "core/explicit_solver.h"
-#include "core/mass_scaling.h"
-#include "core/scene.h"
+#include "core/model/scene.h"
+#include "core/solver/explicit_solver.h"
+#include "core/solver/mass_scaling.h"
 
 namespace stitchsim {
 

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/error.h"
+#include "core/base/error.h"
 #include "io/scene_reader_internal.h"
 #include "io/toml_table.h"
 

@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/scene.h"
+#include "core/model/scene.h"
 #include "io/scene_reader_internal.h"
 #include "io/toml_table.h"
 
@@ -365,7 +365,7 @@ ContactSpec ReadContact(const Source& src, const toml::table& tt, std::size_t in
            "penalty_factor", "stick_factor", "damping_ratio", "samples_per_segment"});
   ContactSpec c;
   if (const std::optional<std::string> set = t.String("node_set")) {
-    // A solid's node set against a rigid surface (core/solid_contact.h).
+    // A solid's node set against a rigid surface (core/contact/solid.h).
     if (t.Has("chain")) t.FailKey("chain", "give either 'chain' (a yarn) or 'node_set' (a solid)");
     const std::string reason = "a yarn contact key; 'node_set' contact is node-to-surface";
     for (std::string_view key : {"variant", "samples_per_segment"})

@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/scene.h"
+#include "core/model/scene.h"
 #include "io/toml_table.h"
 
 namespace stitchsim::scene_reader_internal {

@@ -4,9 +4,9 @@
 #include <memory>
 #include <string>
 
-#include "core/crushable_foam.h"
-#include "core/error.h"
-#include "core/solid_material.h"
+#include "core/base/error.h"
+#include "core/materials/crushable_foam.h"
+#include "core/materials/solid_material.h"
 #include "io/material_reader.h"
 #include "io/scene_reader_internal.h"
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include "core/bundle.h"
-#include "core/error.h"
+#include "core/base/error.h"
+#include "core/model/bundle.h"
 
 namespace stitchsim::scenes {
 

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "core/scene.h"
+#include "core/model/scene.h"
 #include "scenes/die.h"
 
 namespace stitchsim::scenes {
@@ -15,7 +15,7 @@ namespace stitchsim::scenes {
 // the thesis's 19 fibres of 0.2 mm in a 1 mm yarn); every fibre follows the yarn's path at its
 // offset, touches the die (segment contact) and the other fibres ([[fibre_contact]]), is
 // clamped on the lead-in and pulled on the lead-out like the one-fibre yarn. Built as a
-// [[bundle]] of the one-fibre die scene's yarn (core/bundle.h), resting on the die; fibres
+// [[bundle]] of the one-fibre die scene's yarn (core/model/bundle.h), resting on the die; fibres
 // "yarn.f0" ...
 // stacked: the hexagon turned by 90 degrees, so that its fibres stand in columns straight on top
 // of each other away from the die (the thesis's "stacked" packing that snagged); otherwise its

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "core/axisym_mesh.h"
-#include "core/crushable_foam.h"
-#include "core/model.h"
-#include "core/needle_surface.h"
-#include "core/solid_contact.h"
+#include "core/contact/needle_surface.h"
+#include "core/contact/solid.h"
+#include "core/elements/axisymmetric/mesh.h"
+#include "core/materials/crushable_foam.h"
+#include "core/model/model.h"
 
 // The discrete model of the needle case (verification/cases/needle.cc, whose header states the
 // scene and the reasons for its choices), shared by that case and by its implicit twin

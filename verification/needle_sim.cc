@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/bundle.h"
-#include "core/crushable_foam.h"
-#include "core/error.h"
-#include "core/explicit_solver.h"
-#include "core/mass_scaling.h"
-#include "core/needle_surface.h"
+#include "core/base/error.h"
+#include "core/contact/needle_surface.h"
+#include "core/materials/crushable_foam.h"
+#include "core/model/bundle.h"
+#include "core/solver/explicit_solver.h"
+#include "core/solver/mass_scaling.h"
 #include "io/material_reader.h"
 #include "io/scene_reader.h"
 

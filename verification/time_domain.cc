@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "core/error.h"
-#include "core/explicit_solver.h"
-#include "core/modal.h"
+#include "core/base/error.h"
+#include "core/solver/explicit_solver.h"
+#include "core/solver/modal.h"
 
 namespace stitchsim {
 

@@ -10,7 +10,7 @@
 #include <random>
 
 #include "calibration/damage_report.h"
-#include "core/error.h"
+#include "core/base/error.h"
 
 namespace stitchsim::calibration {
 namespace {

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "core/error.h"
+#include "core/base/error.h"
 
 namespace stitchsim::calibration {
 namespace {

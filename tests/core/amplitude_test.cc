@@ -1,4 +1,4 @@
-#include "core/amplitude.h"
+#include "core/model/amplitude.h"
 
 #include <gtest/gtest.h>
 

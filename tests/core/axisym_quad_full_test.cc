@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "core/axisym_quad.h"
-#include "core/crushable_foam.h"
-#include "core/explicit_solver.h"
-#include "core/model.h"
+#include "core/elements/axisymmetric/quad.h"
+#include "core/materials/crushable_foam.h"
+#include "core/model/model.h"
+#include "core/solver/explicit_solver.h"
 #include "tests/core/axisym_test_util.h"
 #include "tests/core/foam_test_util.h"
 

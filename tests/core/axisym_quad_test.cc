@@ -1,15 +1,14 @@
 // The axisymmetric one-point quad, one element or a small patch at a time: patch test,
 // objectivity, rigid motion, hourglass, mass, stable increment, power, trial evaluations and
 // the refusal of a bad element. Runs through the solver are in axisym_run_test.cc.
-#include "core/axisym_quad.h"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <string>
 
-#include "core/error.h"
+#include "core/base/error.h"
+#include "core/elements/axisymmetric/quad.h"
 #include "tests/core/axisym_test_util.h"
 
 namespace stitchsim {

@@ -8,10 +8,10 @@
 #include <cmath>
 #include <string>
 
-#include "core/axisym_mesh.h"
-#include "core/error.h"
-#include "core/explicit_solver.h"
-#include "core/mass_scaling.h"
+#include "core/base/error.h"
+#include "core/elements/axisymmetric/mesh.h"
+#include "core/solver/explicit_solver.h"
+#include "core/solver/mass_scaling.h"
 #include "tests/core/axisym_test_util.h"
 
 namespace stitchsim {

@@ -7,9 +7,9 @@
 #include <memory>
 #include <vector>
 
-#include "core/axisym_quad.h"
-#include "core/nodes.h"
-#include "core/solid_material.h"
+#include "core/elements/axisymmetric/quad.h"
+#include "core/materials/solid_material.h"
+#include "core/model/nodes.h"
 
 namespace stitchsim::testing {
 

@@ -1,12 +1,12 @@
-#include "core/bundle.h"
+#include "core/model/bundle.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/chain_path.h"
-#include "core/error.h"
-#include "core/scene.h"
+#include "core/base/error.h"
+#include "core/model/chain_path.h"
+#include "core/model/scene.h"
 
 namespace stitchsim {
 namespace {

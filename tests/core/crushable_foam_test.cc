@@ -1,6 +1,6 @@
-// The crushable foam material point (core/crushable_foam.h): yield surface, returns, flow,
-// step-size independence, input validation.
-#include "core/crushable_foam.h"
+// The crushable foam material point (core/materials/crushable_foam.h): yield surface, returns,
+// flow, step-size independence, input validation.
+#include "core/materials/crushable_foam.h"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/error.h"
-#include "core/foam_curve.h"
+#include "core/base/error.h"
+#include "core/materials/foam_curve.h"
 #include "tests/core/foam_test_util.h"
 
 namespace stitchsim::foam_test {

@@ -1,6 +1,6 @@
-// Ductile damage of the crushable foam (core/ductile_damage.h through CrushableFoam):
+// Ductile damage of the crushable foam (core/materials/ductile_damage.h through CrushableFoam):
 // initiation, linear and exponential evolution, the fracture energy, deletion.
-#include "core/ductile_damage.h"
+#include "core/materials/ductile_damage.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/crushable_foam.h"
+#include "core/materials/crushable_foam.h"
 #include "tests/core/foam_test_util.h"
 
 namespace stitchsim::foam_test {

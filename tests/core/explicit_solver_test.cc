@@ -1,12 +1,12 @@
-#include "core/explicit_solver.h"
+#include "core/solver/explicit_solver.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/error.h"
-#include "core/operator.h"
-#include "core/scene.h"
+#include "core/base/error.h"
+#include "core/model/scene.h"
+#include "core/solver/operator.h"
 #include "tests/core/test_models.h"
 
 namespace stitchsim {

@@ -1,12 +1,11 @@
-#include "core/fibre_contact.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/error.h"
-#include "core/explicit_solver.h"
-#include "core/scene.h"
+#include "core/base/error.h"
+#include "core/contact/fibre.h"
+#include "core/model/scene.h"
+#include "core/solver/explicit_solver.h"
 
 namespace stitchsim {
 namespace {

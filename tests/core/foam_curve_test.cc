@@ -1,6 +1,6 @@
-// The model hardening curves of data/foam/ (core/foam_curve.h) and the data files against
+// The model hardening curves of data/foam/ (core/materials/foam_curve.h) and the data files against
 // their generator.
-#include "core/foam_curve.h"
+#include "core/materials/foam_curve.h"
 
 #include <gtest/gtest.h>
 #include <toml++/toml.h>
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/crushable_foam.h"
+#include "core/materials/crushable_foam.h"
 #include "tests/core/foam_test_util.h"
 #include "verification/suite.h"
 

@@ -7,12 +7,13 @@
 #include <initializer_list>
 #include <vector>
 
-#include "core/crushable_foam.h"
-#include "core/foam_curve.h"
+#include "core/materials/crushable_foam.h"
+#include "core/materials/foam_curve.h"
 
 namespace stitchsim::foam_test {
 
-// Rohacell 71 RIST as in the thesis (Table 6.3) with the model curve of core/foam_curve.h.
+// Rohacell 71 RIST as in the thesis (Table 6.3) with the model curve of
+// core/materials/foam_curve.h.
 inline FoamCurveLaw Law71() {
   FoamCurveLaw law;
   law.youngs_modulus = 105e6;

@@ -1,11 +1,11 @@
-#include "core/mass_scaling.h"
+#include "core/solver/mass_scaling.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/error.h"
-#include "core/scene.h"
+#include "core/base/error.h"
+#include "core/model/scene.h"
 #include "tests/core/test_models.h"
 
 namespace stitchsim {

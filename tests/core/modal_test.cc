@@ -1,10 +1,10 @@
-#include "core/modal.h"
+#include "core/solver/modal.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/scene.h"
+#include "core/model/scene.h"
 #include "tests/core/test_models.h"
 
 namespace stitchsim {

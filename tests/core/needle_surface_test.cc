@@ -2,7 +2,7 @@
 // for each tip, the normal against the numerical gradient, C1 continuity across the pieces, the
 // batched query, the segment query against brute-force sampling, bad input; and the kSpeedRamp
 // amplitude that drives it.
-#include "core/needle_surface.h"
+#include "core/contact/needle_surface.h"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/amplitude.h"
-#include "core/error.h"
+#include "core/base/error.h"
+#include "core/model/amplitude.h"
 
 namespace stitchsim {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/quasi_static.h"
+#include "core/solver/quasi_static.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/rigid_surface.h"
+#include "core/contact/rigid_surface.h"
 
 #include <gtest/gtest.h>
 

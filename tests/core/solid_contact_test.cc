@@ -3,8 +3,6 @@
 // punch with the finite depth's first-order correction), force and energy books, Coulomb
 // sliding of a needle in a tube pressed onto it, free nodes of deleted elements, the stable
 // increment bound, bad input and a solid starting inside the needle.
-#include "core/solid_contact.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,11 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "core/axisym_mesh.h"
-#include "core/error.h"
-#include "core/explicit_solver.h"
-#include "core/needle_surface.h"
-#include "core/solid_material.h"
+#include "core/base/error.h"
+#include "core/contact/needle_surface.h"
+#include "core/contact/solid.h"
+#include "core/elements/axisymmetric/mesh.h"
+#include "core/materials/solid_material.h"
+#include "core/solver/explicit_solver.h"
 
 namespace stitchsim {
 namespace {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <memory>
 
-#include "core/explicit_solver.h"
-#include "core/operator.h"
-#include "core/scene.h"
+#include "core/model/scene.h"
+#include "core/solver/explicit_solver.h"
+#include "core/solver/operator.h"
 #include "tests/core/test_models.h"
 
 namespace stitchsim {

@@ -1,7 +1,7 @@
 #ifndef STITCHSIM_TESTS_CORE_TEST_MODELS_H_
 #define STITCHSIM_TESTS_CORE_TEST_MODELS_H_
 
-#include "core/scene.h"
+#include "core/model/scene.h"
 
 namespace stitchsim::testing {
 

@@ -1,11 +1,11 @@
-#include "core/truss.h"
+#include "core/elements/truss.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "core/model.h"
+#include "core/model/model.h"
 
 namespace stitchsim {
 namespace {

@@ -17,13 +17,13 @@
 #include <string>
 #include <vector>
 
-#include "core/axisym_mesh.h"
-#include "core/bundle.h"
-#include "core/crushable_foam.h"
-#include "core/error.h"
-#include "core/explicit_solver.h"
-#include "core/mass_scaling.h"
-#include "core/scene.h"
+#include "core/base/error.h"
+#include "core/elements/axisymmetric/mesh.h"
+#include "core/materials/crushable_foam.h"
+#include "core/model/bundle.h"
+#include "core/model/scene.h"
+#include "core/solver/explicit_solver.h"
+#include "core/solver/mass_scaling.h"
 #include "io/material_reader.h"
 #include "io/run_checks.h"
 #include "io/scene_reader.h"

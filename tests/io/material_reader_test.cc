@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "core/error.h"
+#include "core/base/error.h"
 #include "io/toml_table.h"
 #include "tests/io/scene_test_util.h"
 #include "verification/suite.h"

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/explicit_solver.h"
-#include "core/scene.h"
+#include "core/model/scene.h"
+#include "core/solver/explicit_solver.h"
 #include "tests/core/test_models.h"
 
 namespace stitchsim {

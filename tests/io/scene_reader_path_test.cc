@@ -10,9 +10,9 @@
 #include <string_view>
 #include <vector>
 
-#include "core/error.h"
-#include "core/model.h"
-#include "core/scene.h"
+#include "core/base/error.h"
+#include "core/model/model.h"
+#include "core/model/scene.h"
 #include "io/scene_reader.h"
 #include "io/toml_table.h"
 #include "tests/io/scene_test_util.h"

@@ -5,10 +5,10 @@
 #include <string>
 #include <tuple>
 
-#include "core/crushable_foam.h"
-#include "core/error.h"
-#include "core/model.h"
-#include "core/scene.h"
+#include "core/base/error.h"
+#include "core/materials/crushable_foam.h"
+#include "core/model/model.h"
+#include "core/model/scene.h"
 #include "io/scene_reader.h"
 #include "tests/io/scene_test_util.h"
 #include "verification/suite.h"

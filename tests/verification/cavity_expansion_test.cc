@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/crushable_foam.h"
-#include "core/error.h"
+#include "core/base/error.h"
+#include "core/materials/crushable_foam.h"
 #include "tests/core/foam_test_util.h"
 #include "verification/oracles/foam_uniaxial.h"
 

@@ -3,9 +3,9 @@
 #include <functional>
 #include <string>
 
-#include "core/error.h"
-#include "core/fibre_contact.h"
-#include "core/scene.h"
+#include "core/base/error.h"
+#include "core/contact/fibre.h"
+#include "core/model/scene.h"
 #include "scenes/die_bundle.h"
 #include "tests/verification/implicit_test_util.h"
 #include "verification/implicit/ida_quasistatic.h"

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "core/axisym_mesh.h"
-#include "core/crushable_foam.h"
-#include "core/error.h"
-#include "core/operator.h"
-#include "core/rigid_contact.h"
-#include "core/scene.h"
+#include "core/base/error.h"
+#include "core/contact/rigid.h"
+#include "core/elements/axisymmetric/mesh.h"
+#include "core/materials/crushable_foam.h"
+#include "core/model/scene.h"
+#include "core/solver/operator.h"
 #include "io/material_reader.h"
 #include "tests/verification/implicit_test_util.h"
 #include "verification/implicit/ida_quasistatic.h"

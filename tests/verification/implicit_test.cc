@@ -7,14 +7,14 @@
 #include <string>
 #include <vector>
 
-#include "core/axisym_mesh.h"
-#include "core/error.h"
-#include "core/operator.h"
-#include "core/rigid_contact.h"
-#include "core/rigid_surface.h"
-#include "core/scene.h"
-#include "core/solid_contact.h"
-#include "core/solid_material.h"
+#include "core/base/error.h"
+#include "core/contact/rigid.h"
+#include "core/contact/rigid_surface.h"
+#include "core/contact/solid.h"
+#include "core/elements/axisymmetric/mesh.h"
+#include "core/materials/solid_material.h"
+#include "core/model/scene.h"
+#include "core/solver/operator.h"
 #include "scenes/die.h"
 #include "tests/verification/implicit_test_util.h"
 #include "verification/implicit/kinsol_static.h"

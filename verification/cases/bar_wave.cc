@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/explicit_solver.h"
+#include "core/solver/explicit_solver.h"
 #include "verification/cases/cases.h"
 #include "verification/support/common.h"
 

@@ -20,7 +20,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/explicit_solver.h"
+#include "core/solver/explicit_solver.h"
 #include "scenes/die_bundle.h"
 #include "verification/cases/cases.h"
 #include "verification/oracles/capstan.h"

@@ -3,9 +3,9 @@
 // weight, so whatever the distribution over the nodes, sum_i k_n,i delta_i = M g (delta_i the
 // node's penetration, the contact damping and friction vanishing with the velocity). Oracle: that
 // statics, with k_n,i from the law each contact states (not from the code's own numbers):
-//  - rigid contact of a truss chain, node variant (core/rigid_contact.h): k_n = penalty_factor
+//  - rigid contact of a truss chain, node variant (core/contact/rigid.h): k_n = penalty_factor
 //    E A / L0, the same at every node; a 10-element chain lying on the plane;
-//  - solid-node contact of the axisymmetric foam (core/solid_contact.h): k_n,i = penalty_factor
+//  - solid-node contact of the axisymmetric foam (core/contact/solid.h): k_n,i = penalty_factor
 //    m_i omega_i^2, omega_i = 2 c_d / L_e of its element, c_d = sqrt((lambda + 2 G) / rho), L_e
 //    the element's characteristic length; one 51 WF element on the axis standing on the plane.
 // Estimate: how far the run is from rest, the largest change of sum k delta / (M g) over the
@@ -19,12 +19,12 @@
 #include <cstdio>
 #include <memory>
 
-#include "core/axisym_mesh.h"
-#include "core/crushable_foam.h"
-#include "core/explicit_solver.h"
-#include "core/rigid_surface.h"
-#include "core/scene.h"
-#include "core/solid_contact.h"
+#include "core/contact/rigid_surface.h"
+#include "core/contact/solid.h"
+#include "core/elements/axisymmetric/mesh.h"
+#include "core/materials/crushable_foam.h"
+#include "core/model/scene.h"
+#include "core/solver/explicit_solver.h"
 #include "io/material_reader.h"
 #include "verification/cases/cases.h"
 #include "verification/suite.h"
@@ -161,7 +161,7 @@ void FoamRow(std::vector<CheckRow>& rows) {
 // Coulomb sliding of a fibre on a fibre: fibre b (20 elements, 20 mm) lies on fibre a (held,
 // 40 mm), pressed onto it by a force F on every node, and is pulled along its length at
 // v = 0.1 m/s by its start node. Once every node slides, the pull is mu sum F (the friction of
-// fibre contact, core/fibre_contact.h, opposing the slip at every contact point) plus the drag
+// fibre contact, core/contact/fibre.h, opposing the slip at every contact point) plus the drag
 // alpha M v of the mass-proportional damping alpha that settles the start's waves (b's inertia
 // is zero at a constant speed). The load comes on smoothly over 5 ms, the pull starts smoothly
 // over the next 10 ms. The pull ripples as b's contact points pass a's nodes, once per element

@@ -24,7 +24,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/explicit_solver.h"
+#include "core/solver/explicit_solver.h"
 #include "verification/cases/cases.h"
 #include "verification/support/common.h"
 

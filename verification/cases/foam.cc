@@ -1,6 +1,7 @@
 // Verification case foam: the crushable foam of thesis Chapter 6 (data/foam/*.toml, model
-// curves built by core/foam_curve.h, see data/foam/README.md) run through the CAX4R-like element
-// group (core/axisym_quad.h) and the explicit solver. Sections, rows and why each tolerance:
+// curves built by core/materials/foam_curve.h, see data/foam/README.md) run through the CAX4R-like
+// element group (core/elements/axisymmetric/quad.h) and the explicit solver. Sections, rows and why
+// each tolerance:
 //
 // ORACLE of the uniaxial rows: the model's own uniaxial response from its input table. With
 // nu = 0 and plastic Poisson's ratio 0 the cross-section stays constant, so the engineering
@@ -96,10 +97,10 @@
 #include <string>
 #include <vector>
 
-#include "core/axisym_mesh.h"
-#include "core/crushable_foam.h"
-#include "core/explicit_solver.h"
-#include "core/foam_curve.h"
+#include "core/elements/axisymmetric/mesh.h"
+#include "core/materials/crushable_foam.h"
+#include "core/materials/foam_curve.h"
+#include "core/solver/explicit_solver.h"
 #include "io/material_reader.h"
 #include "verification/cases/cases.h"
 #include "verification/oracles/foam_uniaxial.h"

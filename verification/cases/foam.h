@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "core/axisym_mesh.h"
-#include "core/crushable_foam.h"
-#include "core/foam_curve.h"
-#include "core/model.h"
+#include "core/elements/axisymmetric/mesh.h"
+#include "core/materials/crushable_foam.h"
+#include "core/materials/foam_curve.h"
+#include "core/model/model.h"
 #include "verification/check.h"
 
 namespace stitchsim::cases::foam {

@@ -35,7 +35,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "core/explicit_solver.h"
+#include "core/solver/explicit_solver.h"
 #include "verification/cases/foam.h"
 #include "verification/signal/frequency.h"
 #include "verification/support/common.h"

@@ -73,9 +73,9 @@
 #include <string>
 #include <vector>
 
-#include "core/axisym_mesh.h"
-#include "core/crushable_foam.h"
-#include "core/explicit_solver.h"
+#include "core/elements/axisymmetric/mesh.h"
+#include "core/materials/crushable_foam.h"
+#include "core/solver/explicit_solver.h"
 #include "verification/cases/foam.h"
 #include "verification/support/common.h"
 

@@ -67,8 +67,8 @@
 #include <cstdio>
 #include <string>
 
-#include "core/explicit_solver.h"
-#include "core/scene.h"
+#include "core/model/scene.h"
+#include "core/solver/explicit_solver.h"
 #include "scenes/die.h"
 #include "verification/cases/cases.h"
 #include "verification/implicit/kinsol_static.h"

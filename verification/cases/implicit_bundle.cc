@@ -55,9 +55,9 @@
 #include <string>
 #include <vector>
 
-#include "core/error.h"
-#include "core/explicit_solver.h"
-#include "core/scene.h"
+#include "core/base/error.h"
+#include "core/model/scene.h"
+#include "core/solver/explicit_solver.h"
 #include "scenes/die_bundle.h"
 #include "verification/cases/cases.h"
 #include "verification/implicit/ida_quasistatic.h"

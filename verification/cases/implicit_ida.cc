@@ -117,11 +117,11 @@
 #include <string>
 #include <vector>
 
-#include "core/axisym_mesh.h"
-#include "core/crushable_foam.h"
-#include "core/error.h"
-#include "core/explicit_solver.h"
-#include "core/scene.h"
+#include "core/base/error.h"
+#include "core/elements/axisymmetric/mesh.h"
+#include "core/materials/crushable_foam.h"
+#include "core/model/scene.h"
+#include "core/solver/explicit_solver.h"
 #include "io/material_reader.h"
 #include "scenes/die.h"
 #include "verification/cases/cases.h"

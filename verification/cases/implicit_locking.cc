@@ -93,8 +93,8 @@
 #include <string>
 #include <vector>
 
-#include "core/error.h"
-#include "core/scene.h"
+#include "core/base/error.h"
+#include "core/model/scene.h"
 #include "scenes/die.h"
 #include "verification/cases/cases.h"
 #include "verification/implicit/ida_quasistatic.h"

@@ -97,8 +97,8 @@
 #include <string>
 #include <vector>
 
-#include "core/error.h"
-#include "core/explicit_solver.h"
+#include "core/base/error.h"
+#include "core/solver/explicit_solver.h"
 #include "io/material_reader.h"
 #include "scenes/needle.h"
 #include "verification/cases/cases.h"

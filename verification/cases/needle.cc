@@ -110,11 +110,11 @@
 #include <string>
 #include <vector>
 
-#include "core/axisym_mesh.h"
-#include "core/crushable_foam.h"
-#include "core/explicit_solver.h"
-#include "core/needle_surface.h"
-#include "core/solid_contact.h"
+#include "core/contact/needle_surface.h"
+#include "core/contact/solid.h"
+#include "core/elements/axisymmetric/mesh.h"
+#include "core/materials/crushable_foam.h"
+#include "core/solver/explicit_solver.h"
 #include "io/material_reader.h"
 #include "scenes/needle.h"
 #include "verification/cases/cases.h"

@@ -22,7 +22,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/explicit_solver.h"
+#include "core/solver/explicit_solver.h"
 #include "scenes/die.h"
 #include "verification/cases/cases.h"
 #include "verification/support/common.h"

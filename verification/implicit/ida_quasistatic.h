@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/model.h"
+#include "core/model/model.h"
 
 namespace stitchsim {
 
@@ -35,7 +35,7 @@ namespace stitchsim {
 // t_prev, the dissipated and viscous energy) and the solids' stress, plastic state and
 // committed displacement are history: each evaluation advances them. commit = false leaves the
 // solids alone (they take du = u - u_committed from their own committed state) but NOT the
-// contributors, whose AddForces always advances their state (core/rigid_contact.cc: the return
+// contributors, whose AddForces always advances their state (core/contact/rigid.cc: the return
 // mapping writes state->ft, t_prev_ and dissipated_ on every call). IDA evaluates F many times
 // per step (Newton iterations, difference-quotient Jacobian columns, steps rejected by the error
 // test or by a Newton failure and retried smaller), so here:

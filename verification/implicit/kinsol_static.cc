@@ -12,10 +12,10 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/error.h"
-#include "core/fibre_contact.h"
-#include "core/rigid_contact.h"
-#include "core/solid_contact.h"
+#include "core/base/error.h"
+#include "core/contact/fibre.h"
+#include "core/contact/rigid.h"
+#include "core/contact/solid.h"
 #include "verification/implicit/static_problem.h"
 #include "verification/implicit/sundials_util.h"
 

@@ -1,7 +1,7 @@
 #ifndef STITCHSIM_VERIFICATION_IMPLICIT_SCENES_H_
 #define STITCHSIM_VERIFICATION_IMPLICIT_SCENES_H_
 
-#include "core/scene.h"
+#include "core/model/scene.h"
 
 namespace stitchsim::implicit {
 

@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <limits>
 
-#include "core/error.h"
-#include "core/fibre_contact.h"
+#include "core/base/error.h"
+#include "core/contact/fibre.h"
 
 namespace stitchsim {
 

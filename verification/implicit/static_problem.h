@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/model.h"
-#include "core/operator.h"
+#include "core/model/model.h"
+#include "core/solver/operator.h"
 
 namespace stitchsim {
 

@@ -4,7 +4,7 @@
 #include <functional>
 #include <vector>
 
-#include "core/crushable_foam.h"
+#include "core/materials/crushable_foam.h"
 
 namespace stitchsim::oracles {
 
@@ -25,11 +25,12 @@ namespace stitchsim::oracles {
 // c = (tan(phi) + mu) / (1 - mu tan(phi)) (WallShearRatio), mu on the body. The outer radius b0
 // is fixed (u = w = 0), as the needle discs' outer surface.
 //
-// Computed independently of the explicit solver and of core/crushable_foam.cc's return mapping:
+// Computed independently of the explicit solver and of core/materials/crushable_foam.cc's return
+// mapping:
 //  - The foam law is the same model (ABAQUS's crushable foam with volumetric hardening, the
-//    formulas of core/crushable_foam.h: ellipse F = q^2 + alpha^2 (p - pc)(p + pt), pc from the
-//    uniaxial yield stress sigma_c(eps_vol_pl) of the hardening table, flow potential
-//    G = sqrt(q^2 + 4.5 p^2)) with the Jaumann rate, as ABAQUS/Explicit's solids.
+//    formulas of core/materials/crushable_foam.h: ellipse F = q^2 + alpha^2 (p - pc)(p + pt), pc
+//    from the uniaxial yield stress sigma_c(eps_vol_pl) of the hardening table, flow potential G =
+//    sqrt(q^2 + 4.5 p^2)) with the Jaumann rate, as ABAQUS/Explicit's solids.
 //  - Its rate equations (sigma' = C (d - lambda' m) + W sigma - sigma W, lambda' from the
 //    consistency condition F' = 0, eps_vol_pl' = -lambda' tr m) are integrated forward: within
 //    each load increment the elastic part is taken exactly (F is a quadratic in the fraction of

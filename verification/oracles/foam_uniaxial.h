@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/crushable_foam.h"
+#include "core/materials/crushable_foam.h"
 
 namespace stitchsim::oracles {
 

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/explicit_solver.h"
+#include "core/solver/explicit_solver.h"
 #include "scenes/die.h"
 #include "verification/oracles/capstan.h"
 #include "verification/oracles/standing_wave.h"

@@ -50,7 +50,7 @@ std::string NeedleSection(const ReportContext& ctx) {
   s += "Foam mesh " + Label(Sized(ctx, NeedleMesh{})) +
        "; foam density 75 kg/m^3 times the factor ([solver] mass_scaling_factor); force from "
        "the energy balance over 1 mm windows; KE/IE after 0.5 mm of penetration; the "
-       "quasi-static limit is KE/IE <= 5 % (core/quasi_static.h).\n\n";
+       "quasi-static limit is KE/IE <= 5 % (core/solver/quasi_static.h).\n\n";
   s += MdTable({"factor", "density (kg/m^3)", "dt_min (s)", "peak F (N)", "vs unscaled",
                 "F(29.5 mm) (N)", "wall (s)", "norm. wall", "max KE/IE", "status"},
                md);

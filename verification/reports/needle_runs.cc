@@ -10,10 +10,10 @@
 #include <tuple>
 #include <vector>
 
-#include "core/error.h"
-#include "core/explicit_solver.h"
-#include "core/mass_scaling.h"
-#include "core/scene.h"
+#include "core/base/error.h"
+#include "core/model/scene.h"
+#include "core/solver/explicit_solver.h"
+#include "core/solver/mass_scaling.h"
 #include "io/scene_reader.h"
 
 #ifndef STITCHSIM_DATA_DIR

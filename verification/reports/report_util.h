@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/parallel.h"
+#include "core/base/parallel.h"
 #include "io/plot.h"
 
 namespace stitchsim::reports {
@@ -29,7 +29,7 @@ struct ReportContext {
   void Progress(const std::string& line) const;
 };
 
-// Independent runs of a sweep: ParallelFor (core/parallel.h).
+// Independent runs of a sweep: ParallelFor (core/base/parallel.h).
 
 // The settings of a sweep: all of them, or with ctx.quick the first `quick` ones.
 template <class T>

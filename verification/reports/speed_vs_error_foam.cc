@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "core/axisym_mesh.h"
-#include "core/crushable_foam.h"
-#include "core/explicit_solver.h"
-#include "core/mass_scaling.h"
+#include "core/elements/axisymmetric/mesh.h"
+#include "core/materials/crushable_foam.h"
+#include "core/solver/explicit_solver.h"
+#include "core/solver/mass_scaling.h"
 #include "io/material_reader.h"
 #include "verification/oracles/foam_uniaxial.h"
 #include "verification/reports/needle_runs.h"

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "core/explicit_solver.h"
-#include "core/mass_scaling.h"
+#include "core/solver/explicit_solver.h"
+#include "core/solver/mass_scaling.h"
 #include "scenes/die.h"
 #include "scenes/die_bundle.h"
 #include "verification/oracles/capstan.h"

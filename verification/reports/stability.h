@@ -5,8 +5,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/explicit_solver.h"
-#include "core/quasi_static.h"
+#include "core/solver/explicit_solver.h"
+#include "core/solver/quasi_static.h"
 #include "verification/reports/report_util.h"
 
 namespace stitchsim::reports {

@@ -5,12 +5,12 @@
 #include <memory>
 #include <sstream>
 
-#include "core/axisym_mesh.h"
-#include "core/crushable_foam.h"
-#include "core/error.h"
-#include "core/mass_scaling.h"
-#include "core/scene.h"
-#include "core/solid_material.h"
+#include "core/base/error.h"
+#include "core/elements/axisymmetric/mesh.h"
+#include "core/materials/crushable_foam.h"
+#include "core/materials/solid_material.h"
+#include "core/model/scene.h"
+#include "core/solver/mass_scaling.h"
 #include "io/material_reader.h"
 #include "io/scene_reader.h"
 #include "scenes/die.h"

@@ -7,7 +7,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 
-#include "core/error.h"
+#include "core/base/error.h"
 
 namespace stitchsim {
 

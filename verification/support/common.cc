@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "core/error.h"
+#include "core/base/error.h"
 #include "io/json.h"
 #include "io/scene_reader.h"
 #include "verification/suite.h"

@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/explicit_solver.h"
+#include "core/solver/explicit_solver.h"
 #include "verification/oracles/polygon_wrap.h"
 #include "verification/support/common.h"
 

@@ -3,9 +3,9 @@
 
 #include <string>
 
-#include "core/model.h"
-#include "core/operator.h"
-#include "core/scene.h"
+#include "core/model/model.h"
+#include "core/model/scene.h"
+#include "core/solver/operator.h"
 #include "scenes/die.h"
 
 // The scene of the locking case (cases/locking.cc, whose header describes it and its rows): a

@@ -1,0 +1,569 @@
+#include "core/elements/axisymmetric/quad.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/base/error.h"
+#include "core/elements/axisymmetric/geometry.h"
+
+namespace stitchsim {
+
+using axisym_geometry::kTwoPi;
+using axisym_geometry::TwiceArea;
+
+namespace {
+
+// Elements per tile: the scratch of a tile (about 60 doubles an element) stays in L1/L2 and
+// the material is called once per tile.
+constexpr int kTile = 128;
+
+// integral N_a r dA over the quad (r, z) by 2 x 2 Gauss, exact for the bilinear map: the
+// integrand N_a r det J is at most cubic in each of xi and eta.
+void MomentIntegrals(const double* r, const double* z, double* m) {
+  const double g = 1.0 / std::sqrt(3.0);
+  const double xi_a[4] = {-1.0, 1.0, 1.0, -1.0}, eta_a[4] = {-1.0, -1.0, 1.0, 1.0};
+  for (int a = 0; a < 4; ++a) m[a] = 0.0;
+  for (int p = 0; p < 4; ++p) {
+    const double xi = g * xi_a[p], eta = g * eta_a[p];
+    double N[4], dxi[4], deta[4];
+    for (int a = 0; a < 4; ++a) {
+      N[a] = 0.25 * (1.0 + xi_a[a] * xi) * (1.0 + eta_a[a] * eta);
+      dxi[a] = 0.25 * xi_a[a] * (1.0 + eta_a[a] * eta);
+      deta[a] = 0.25 * eta_a[a] * (1.0 + xi_a[a] * xi);
+    }
+    double rr = 0.0, r_xi = 0.0, r_eta = 0.0, z_xi = 0.0, z_eta = 0.0;
+    for (int a = 0; a < 4; ++a) {
+      rr += N[a] * r[a];
+      r_xi += dxi[a] * r[a];
+      r_eta += deta[a] * r[a];
+      z_xi += dxi[a] * z[a];
+      z_eta += deta[a] * z[a];
+    }
+    const double J = r_xi * z_eta - r_eta * z_xi;
+    for (int a = 0; a < 4; ++a) m[a] += N[a] * rr * J;
+  }
+}
+
+}  // namespace
+
+AxisymQuadGroup::AxisymQuadGroup(std::string name, std::shared_ptr<const SolidMaterial> material,
+                                 AxisymQuadSettings settings)
+    : name_(std::move(name)), material_(std::move(material)), settings_(settings) {
+  const std::string where = "axisym quad group '" + name_ + "'";
+  if (!material_) throw Error(where + ": no material");
+  if (!(settings_.hourglass_stiffness >= 0.0) || !(settings_.hourglass_viscosity >= 0.0))
+    throw Error(where + ": hourglass coefficients must be >= 0");
+  if (!(settings_.bulk_linear >= 0.0) || !(settings_.bulk_quadratic >= 0.0))
+    throw Error(where + ": bulk viscosity coefficients must be >= 0");
+  num_state_ = material_->num_state();
+  rho_ = material_->density();
+  shear_ = material_->shear_modulus();
+  lambda_ = material_->bulk_modulus() - 2.0 * shear_ / 3.0;
+  wave_speed_ = material_->WaveSpeed(rho_);
+  if (!(rho_ > 0.0) || !(wave_speed_ > 0.0) || !std::isfinite(wave_speed_))
+    throw Error(where + ": the material '" + material_->name() +
+                "' needs a density > 0 and a finite wave speed");
+}
+
+int AxisymQuadGroup::LocalNode(int global) {
+  if (global >= static_cast<int>(local_of_.size())) local_of_.resize(global + 1, -1);
+  if (local_of_[global] < 0) {
+    local_of_[global] = static_cast<int>(global_.size());
+    global_.push_back(global);
+    uc_r_.push_back(0.0);
+    uc_z_.push_back(0.0);
+  }
+  return local_of_[global];
+}
+
+int AxisymQuadGroup::AddElement(const Nodes& nodes, const std::array<int, 4>& n) {
+  const int e = num_elements();
+  const std::string where = "axisym quad group '" + name_ + "', element " + std::to_string(e);
+  double r[4], z[4];
+  for (int a = 0; a < 4; ++a) {
+    if (n[a] < 0 || n[a] >= static_cast<int>(nodes.size()))
+      throw Error(where + ": node " + std::to_string(n[a]) + " out of range");
+    r[a] = nodes.X[0][n[a]];
+    z[a] = nodes.X[1][n[a]];
+    if (!(r[a] >= 0.0)) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, ": node %d has r = %.6g m < 0 (r is the radius)", n[a], r[a]);
+      throw Error(where + buf);
+    }
+  }
+  const double area = 0.5 * TwiceArea(r, z);
+  if (!(area > 0.0)) {
+    char buf[240];
+    std::snprintf(buf, sizeof buf,
+                  " (nodes %d %d %d %d): area %.6e m^2 is not positive; give the nodes "
+                  "counter-clockwise in (r, z) and check that the quad is convex",
+                  n[0], n[1], n[2], n[3], area);
+    throw Error(where + buf);
+  }
+  double m[4];
+  MomentIntegrals(r, z, m);
+  for (int a = 0; a < 4; ++a) {
+    conn_.push_back(LocalNode(n[a]));
+    moment_.push_back(kTwoPi * m[a]);
+  }
+  stress_.insert(stress_.end(), 6, 0.0);
+  const std::size_t s0 = state_.size();
+  state_.resize(s0 + num_state_, 0.0);
+  if (num_state_) material_->InitState(&state_[s0]);
+  if (full()) {
+    point_stress_.insert(point_stress_.end(), 24, 0.0);
+    const std::size_t p0 = point_state_.size();
+    point_state_.resize(p0 + 4 * num_state_, 0.0);
+    for (int g = 0; g < 4 && num_state_; ++g)
+      material_->InitState(&point_state_[p0 + g * num_state_]);
+  }
+  hourglass_.insert(hourglass_.end(), 2, 0.0);
+  bulk_stress_.push_back(0.0);
+  vol_rate_.push_back(0.0);
+  energy_.push_back(0.0);
+  density_scale_.push_back(1.0);
+  sqrt_scale_.push_back(1.0);
+  char_length_.push_back(std::sqrt(area));
+  deleted_.push_back(0);
+  return e;
+}
+
+std::array<int, 4> AxisymQuadGroup::element_nodes(int e) const {
+  return {global_[conn_[4 * e]], global_[conn_[4 * e + 1]], global_[conn_[4 * e + 2]],
+          global_[conn_[4 * e + 3]]};
+}
+
+void AxisymQuadGroup::Delete(int e) {
+  deleted_[e] = 1;
+  ++num_deleted_;
+  std::fill(&stress_[6 * e], &stress_[6 * e] + 6, 0.0);
+  if (full()) std::fill(&point_stress_[24 * e], &point_stress_[24 * e] + 24, 0.0);
+  hourglass_[2 * e] = hourglass_[2 * e + 1] = 0.0;
+  bulk_stress_[e] = vol_rate_[e] = 0.0;
+  energies_.eroded += energy_[e];
+}
+
+namespace {
+
+// The per-element scratch of a tile, structure of arrays (kTile entries each), so that the
+// arithmetic passes vectorise; "~" marks values not yet divided by 2A.
+enum TileField {
+  // Phase 1 (gather), mid-step configuration.
+  kAct,         // 1 for an element updated now, 0 for a deleted or inverted one
+  kTwoAreaMid,  // 2A
+  kRcMid,       // r_c
+  kLrr,         // ~ d(du_r)/dr
+  kLrz,         // ~ d(du_r)/dz
+  kLzr,         // ~ d(du_z)/dr
+  kLzz,         // ~ d(du_z)/dz
+  kSdr,         // sum_a du_ra
+  kHdr,         // h . du_r
+  kHdz,         // h . du_z
+  kHrMid,       // h . r
+  kHzMid,       // h . z
+  kBDotBMid,    // ~~ b.b (times (2A)^2)
+  kDiag2Mid,    // longest diagonal squared
+  // Phase 1, current configuration.
+  kTwoAreaNow,  // 2A
+  kRcNow,       // r_c
+  kBr0,         // ~ b_r0 (b_r2 = -b_r0)
+  kBr1,         // ~ b_r1 (b_r3 = -b_r1)
+  kBz0,         // ~ b_z0
+  kBz1,         // ~ b_z1
+  kHrNow,       // h . r
+  kHzNow,       // h . z
+  // Phase 2 (update) results.
+  kVmid,    // V at mid-step
+  kWork0,   // sigma_n (rotated) : deps
+  kQbv,     // bulk viscosity stress
+  kRate,    // eps_v
+  kHgHalf,  // half of the hourglass work that belongs to the force at t_n
+  kBvHalf,  // same for the bulk viscosity
+  // Phase 3 (forces) coefficients.
+  kWork1,  // sigma_(n+1) : deps
+  kDe,     // internal energy increment
+  kPr,     // pi r_c (s_rr + q_bv) (V b_a = pi r_c ~b_a)
+  kPz,     // pi r_c (s_zz + q_bv)
+  kPrz,    // pi r_c s_rz
+  kHoop,   // (s_tt + q_bv) pi 2A / 4
+  kGr,     // (h . r) / 2A
+  kGz,     // (h . z) / 2A
+  // Stress [rr, zz, tt, rz], strain increment and hourglass force, transposed for phases 2-3.
+  kS0,
+  kS1,
+  kS2,
+  kS3,
+  kD0,
+  kD1,
+  kD2,
+  kD3,
+  kQ0,
+  kQ1,
+  kNumFields
+};
+
+}  // namespace
+
+SolidEnergies AxisymQuadGroup::AddInternalForces(Nodes& nodes, double t, bool commit) {
+  if (full()) return AddInternalForcesFull(nodes, t, commit);
+  const int ne = num_elements();
+  const int ns = num_state_;
+  if (t_deps_.empty()) {
+    t_deps_.resize(6 * kTile);
+    t_work_.resize(kNumFields * kTile);
+    t_stress_.resize(6 * kTile);
+    t_state_.resize(std::max(1, ns) * kTile);
+    t_hg_.resize(2 * kTile);
+    t_flag_.resize(kTile);
+  }
+  const double dt = has_committed_ && t > t_committed_ ? t - t_committed_ : 0.0;
+  const double inv_dt = dt > 0.0 ? 1.0 / dt : 0.0;
+  const bool stiffness_hg = settings_.hourglass == HourglassForm::kStiffness;
+  const double k_hg = settings_.hourglass_stiffness * shear_;
+  const double c_hg = 0.25 * settings_.hourglass_viscosity * rho_ * wave_speed_;
+  const double b1 = settings_.bulk_linear;
+  const double b2sq = settings_.bulk_quadratic * settings_.bulk_quadratic;
+  const bool check_failure = settings_.element_deletion && ns > 0;
+
+  const double* __restrict X0 = nodes.X[0].data();
+  const double* __restrict X1 = nodes.X[1].data();
+  const double* __restrict U0 = nodes.u[0].data();
+  const double* __restrict U1 = nodes.u[1].data();
+  double* __restrict F0 = nodes.f[0].data();
+  double* __restrict F1 = nodes.f[1].data();
+  const int* __restrict conn = conn_.data();
+  const int* __restrict glob = global_.data();
+  const double* __restrict ucr = uc_r_.data();
+  const double* __restrict ucz = uc_z_.data();
+  double* __restrict W = t_work_.data();
+  auto F = [W](int field) { return W + field * kTile; };
+  double* __restrict act = F(kAct);
+  double* __restrict two_area_mid = F(kTwoAreaMid);
+  double* __restrict rc_mid = F(kRcMid);
+  double* __restrict lrr = F(kLrr);
+  double* __restrict lrz = F(kLrz);
+  double* __restrict lzr = F(kLzr);
+  double* __restrict lzz = F(kLzz);
+  double* __restrict sdr = F(kSdr);
+  double* __restrict hdr = F(kHdr);
+  double* __restrict hdz = F(kHdz);
+  double* __restrict hr_mid = F(kHrMid);
+  double* __restrict hz_mid = F(kHzMid);
+  double* __restrict bb_mid = F(kBDotBMid);
+  double* __restrict diag2_mid = F(kDiag2Mid);
+  double* __restrict two_area_now = F(kTwoAreaNow);
+  double* __restrict rc_now = F(kRcNow);
+  double* __restrict br0 = F(kBr0);
+  double* __restrict br1 = F(kBr1);
+  double* __restrict bz0 = F(kBz0);
+  double* __restrict bz1 = F(kBz1);
+  double* __restrict hr_now = F(kHrNow);
+  double* __restrict hz_now = F(kHzNow);
+  double* __restrict vmid = F(kVmid);
+  double* __restrict work0 = F(kWork0);
+  double* __restrict qbv = F(kQbv);
+  double* __restrict rate = F(kRate);
+  double* __restrict hg_half = F(kHgHalf);
+  double* __restrict bv_half = F(kBvHalf);
+  double* __restrict work1 = F(kWork1);
+  double* __restrict de = F(kDe);
+  double* __restrict pr = F(kPr);
+  double* __restrict pz = F(kPz);
+  double* __restrict prz = F(kPrz);
+  double* __restrict hoop = F(kHoop);
+  double* __restrict gr = F(kGr);
+  double* __restrict gz = F(kGz);
+  double* __restrict s0 = F(kS0);
+  double* __restrict s1 = F(kS1);
+  double* __restrict s2 = F(kS2);
+  double* __restrict s3 = F(kS3);
+  double* __restrict d0 = F(kD0);
+  double* __restrict d1 = F(kD1);
+  double* __restrict d2 = F(kD2);
+  double* __restrict d3 = F(kD3);
+  double* __restrict q0 = F(kQ0);
+  double* __restrict q1 = F(kQ1);
+  unsigned char* __restrict flag = t_flag_.data();  // 0 active, 1 inverted, 2 deleted, 3 failed
+
+  double dE_I = 0.0, dE_A = 0.0, dE_V = 0.0;
+  for (int e0 = 0; e0 < ne; e0 += kTile) {
+    const int n = std::min(kTile, ne - e0);
+    double* __restrict S = commit ? &stress_[6 * e0] : t_stress_.data();
+    double* Z = ns ? (commit ? &state_[ns * e0] : t_state_.data()) : nullptr;
+    double* __restrict H = commit ? &hourglass_[2 * e0] : t_hg_.data();
+    if (!commit) {
+      std::copy(&stress_[6 * e0], &stress_[6 * e0] + 6 * n, S);
+      if (ns) std::copy(&state_[ns * e0], &state_[ns * e0] + ns * n, Z);
+      std::copy(&hourglass_[2 * e0], &hourglass_[2 * e0] + 2 * n, H);
+    }
+    const double* __restrict qprev = &bulk_stress_[e0];
+    const double* __restrict sqs = &sqrt_scale_[e0];
+    double* __restrict D = t_deps_.data();
+
+    // Phase 1: gather the nodes; everything that needs no division.
+    for (int j = 0; j < n; ++j) {
+      const int e = e0 + j;
+      double dur[4], duz[4], mr[4], mz[4], xr[4], xz[4];
+      for (int a = 0; a < 4; ++a) {
+        const int l = conn[4 * e + a];
+        const int g = glob[l];
+        const double ur = U0[g], uz = U1[g];
+        dur[a] = ur - ucr[l];
+        duz[a] = uz - ucz[l];
+        xr[a] = X0[g] + ur;
+        xz[a] = X1[g] + uz;
+        mr[a] = xr[a] - 0.5 * dur[a];
+        mz[a] = xz[a] - 0.5 * duz[a];
+      }
+      const double b0 = mz[1] - mz[3], b1r = mz[2] - mz[0];  // ~b_r0, ~b_r1
+      const double c0 = mr[3] - mr[1], c1 = mr[0] - mr[2];   // ~b_z0, ~b_z1
+      const double two_am = c1 * b0 - c0 * b1r;
+      const double r02 = dur[0] - dur[2], r13 = dur[1] - dur[3];
+      const double z02 = duz[0] - duz[2], z13 = duz[1] - duz[3];
+      two_area_mid[j] = two_am;
+      rc_mid[j] = 0.25 * (mr[0] + mr[1] + mr[2] + mr[3]);
+      lrr[j] = b0 * r02 + b1r * r13;
+      lrz[j] = c0 * r02 + c1 * r13;
+      lzr[j] = b0 * z02 + b1r * z13;
+      lzz[j] = c0 * z02 + c1 * z13;
+      sdr[j] = dur[0] + dur[1] + dur[2] + dur[3];
+      hdr[j] = dur[0] - dur[1] + dur[2] - dur[3];
+      hdz[j] = duz[0] - duz[1] + duz[2] - duz[3];
+      hr_mid[j] = mr[0] - mr[1] + mr[2] - mr[3];
+      hz_mid[j] = mz[0] - mz[1] + mz[2] - mz[3];
+      const double d02 = c1 * c1 + b1r * b1r, d13 = c0 * c0 + b0 * b0;
+      bb_mid[j] = 2.0 * (d02 + d13);
+      diag2_mid[j] = std::max(d02, d13);
+      br0[j] = xz[1] - xz[3];
+      br1[j] = xz[2] - xz[0];
+      bz0[j] = xr[3] - xr[1];
+      bz1[j] = xr[0] - xr[2];
+      two_area_now[j] = bz1[j] * br0[j] - bz0[j] * br1[j];
+      rc_now[j] = 0.25 * (xr[0] + xr[1] + xr[2] + xr[3]);
+      hr_now[j] = xr[0] - xr[1] + xr[2] - xr[3];
+      hz_now[j] = xz[0] - xz[1] + xz[2] - xz[3];
+      flag[j] = deleted_[e] ? 2 : (two_am > 0.0 && two_area_now[j] > 0.0 ? 0 : 1);
+      act[j] = flag[j] == 0 ? 1.0 : 0.0;
+      s0[j] = S[6 * j];
+      s1[j] = S[6 * j + 1];
+      s2[j] = S[6 * j + 2];
+      s3[j] = S[6 * j + 3];
+      q0[j] = H[2 * j];
+      q1[j] = H[2 * j + 1];
+    }
+
+    // Phase 2: strain increment, Hughes-Winget rotation of the stress and the hourglass force,
+    // hourglass and bulk-viscosity updates. Inactive elements run with zero increments.
+#pragma omp simd reduction(+ : dE_A, dE_V)
+    for (int j = 0; j < n; ++j) {
+      const double on = act[j];
+      const double inv = on / (on * two_area_mid[j] + (1.0 - on));  // 1/2A, 0 when inactive
+      const double Lrr = lrr[j] * inv, Lrz = lrz[j] * inv;
+      const double Lzr = lzr[j] * inv, Lzz = lzz[j] * inv;
+      const double rc = on * rc_mid[j] + (1.0 - on);
+      const double dtt = 0.25 * on * sdr[j] / rc;
+      const double drz = 0.5 * (Lrz + Lzr);
+      d0[j] = Lrr;
+      d1[j] = Lzz;
+      d2[j] = dtt;
+      d3[j] = drz;
+      const double v = M_PI * on * rc_mid[j] * two_area_mid[j];
+      vmid[j] = v;
+      const axisym_geometry::InPlaneRotation rot = axisym_geometry::HughesWinget(Lrz, Lzr);
+      const double cs = rot.cs, sn = rot.sn;
+      double nrr = s0[j], nzz = s1[j], nrz = s3[j];
+      axisym_geometry::RotateStress(rot, nrr, nzz, nrz);
+      s0[j] = nrr;
+      s1[j] = nzz;
+      s3[j] = nrz;
+      work0[j] = nrr * Lrr + nzz * Lzz + s2[j] * dtt + 2.0 * nrz * drz;
+
+      // Hourglass: dq_i = gamma_a du_ia = h . du_i - (h . r) L_ir - (h . z) L_iz.
+      const double dqr = on * hdr[j] - hr_mid[j] * Lrr - hz_mid[j] * Lrz;
+      const double dqz = on * hdz[j] - hr_mid[j] * Lzr - hz_mid[j] * Lzz;
+      const double bb = bb_mid[j] * inv * inv;
+      const double qr = cs * q0[j] + sn * q1[j], qz = -sn * q0[j] + cs * q1[j];
+      double nr, nz;
+      if (stiffness_hg) {
+        const double k = k_hg * v * bb;
+        nr = qr + k * dqr;
+        nz = qz + k * dqz;
+      } else {
+        const double c = c_hg * sqs[j] * v * std::sqrt(0.5 * bb) * inv_dt;
+        nr = c * dqr;
+        nz = c * dqz;
+      }
+      dE_A += 0.5 * ((qr + nr) * dqr + (qz + nz) * dqz);
+      hg_half[j] = 0.5 * (nr * dqr + nz * dqz);
+      q0[j] = nr;
+      q1[j] = nz;
+
+      // Bulk viscosity, L_b = A / longest diagonal (rho c_d scales as sqrt(scale) under mass
+      // scaling, rho as scale).
+      const double dvol = Lrr + Lzz + dtt;
+      const double rt = dvol * inv_dt;
+      const double Lb = 0.5 * on * two_area_mid[j] / std::sqrt(on * diag2_mid[j] + (1.0 - on));
+      const double rho_e = rho_ * sqs[j] * sqs[j];
+      const double c_e = wave_speed_ / sqs[j];
+      const double qv = rho_e * Lb * (b1 * c_e * rt + b2sq * Lb * std::abs(rt) * std::min(0.0, rt));
+      dE_V += 0.5 * v * (qprev[j] + qv) * dvol;
+      bv_half[j] = 0.5 * v * qv * dvol;
+      qbv[j] = qv;
+      rate[j] = rt;
+    }
+    if (commit) {
+      std::copy(qbv, qbv + n, &bulk_stress_[e0]);
+      std::copy(rate, rate + n, &vol_rate_[e0]);
+    }
+
+    for (int j = 0; j < n; ++j) {
+      S[6 * j] = s0[j];
+      S[6 * j + 1] = s1[j];
+      S[6 * j + 3] = s3[j];
+      double* d = D + 6 * j;
+      d[0] = d0[j];
+      d[1] = d1[j];
+      d[2] = d2[j];
+      d[3] = d3[j];
+      d[4] = d[5] = 0.0;
+      H[2 * j] = q0[j];
+      H[2 * j + 1] = q1[j];
+    }
+
+    // The material, once for the tile.
+    material_->Update(n, D, &char_length_[e0], S, Z);
+    for (int j = 0; j < n; ++j) {
+      s0[j] = S[6 * j];
+      s1[j] = S[6 * j + 1];
+      s2[j] = S[6 * j + 2];
+      s3[j] = S[6 * j + 3];
+    }
+
+    // Phase 3: energy and the force coefficients at the current configuration.
+#pragma omp simd reduction(+ : dE_I)
+    for (int j = 0; j < n; ++j) {
+      const double on = act[j];
+      const double w1 = s0[j] * d0[j] + s1[j] * d1[j] + s2[j] * d2[j] + 2.0 * s3[j] * d3[j];
+      work1[j] = w1;
+      const double dei = 0.5 * vmid[j] * (work0[j] + w1);
+      de[j] = dei;
+      dE_I += dei;
+      const double inv = on / (on * two_area_now[j] + (1.0 - on));
+      const double p = M_PI * on * rc_now[j];
+      pr[j] = p * (s0[j] + qbv[j]);
+      pz[j] = p * (s1[j] + qbv[j]);
+      prz[j] = p * s3[j];
+      hoop[j] = (s2[j] + qbv[j]) * (0.25 * M_PI * on * two_area_now[j]);
+      gr[j] = hr_now[j] * inv;
+      gz[j] = hz_now[j] * inv;
+    }
+    if (commit)
+      for (int j = 0; j < n; ++j) energy_[e0 + j] += de[j];
+
+    // Rare events: inverted elements, failed material points.
+    for (int j = 0; j < n; ++j) {
+      const int e = e0 + j;
+      if (flag[j] == 1 && commit) {
+        InversionEvent ev;
+        ev.element = e;
+        ev.time = t;
+        ev.r = rc_now[j];
+        double z = 0.0;
+        for (int a = 0; a < 4; ++a) z += 0.25 * nodes.Position(glob[conn[4 * e + a]], 1);
+        ev.z = z;
+        ev.area = 0.5 * two_area_now[j];
+        ev.deleted = settings_.delete_inverted;
+        inversions_.push_back(ev);
+        if (ev.deleted) Delete(e);
+      } else if (flag[j] == 0 && check_failure && material_->Failed(Z + ns * j)) {
+        // Deleted at t_n, its forces f_n are never applied: of each trapezoid only the half of
+        // the forces at t_(n-1) did work (the central difference pairs f_n with the next half
+        // step), so the other half is taken back.
+        const double back = 0.5 * vmid[j] * work1[j];
+        dE_I -= back;
+        dE_A -= hg_half[j];
+        dE_V -= bv_half[j];
+        flag[j] = 3;
+        if (commit) {
+          energy_[e] -= back;
+          Delete(e);
+        }
+      }
+    }
+
+    // Phase 4: scatter f_ra = pi r_c (s_rr ~b_ra + s_rz ~b_za) + hoop + Q_r gamma_a, f_za
+    // likewise, gamma_a = h_a - g_r ~b_ra - g_z ~b_za.
+    for (int j = 0; j < n; ++j) {
+      if (flag[j] != 0) continue;
+      const int e = e0 + j;
+      const double bra[2] = {br0[j], br1[j]}, bza[2] = {bz0[j], bz1[j]};
+      const double qr = q0[j], qz = q1[j];
+      const double p0 = gr[j] * bra[0] + gz[j] * bza[0];
+      const double p1 = gr[j] * bra[1] + gz[j] * bza[1];
+      const double fr0 = pr[j] * bra[0] + prz[j] * bza[0];
+      const double fr1 = pr[j] * bra[1] + prz[j] * bza[1];
+      const double fz0 = prz[j] * bra[0] + pz[j] * bza[0];
+      const double fz1 = prz[j] * bra[1] + pz[j] * bza[1];
+      const double g[4] = {1.0 - p0, -1.0 - p1, 1.0 + p0, -1.0 + p1};
+      const double fr[4] = {fr0, fr1, -fr0, -fr1}, fz[4] = {fz0, fz1, -fz0, -fz1};
+      for (int a = 0; a < 4; ++a) {
+        const int gi = glob[conn[4 * e + a]];
+        F0[gi] -= fr[a] + hoop[j] + qr * g[a];
+        F1[gi] -= fz[a] + qz * g[a];
+      }
+    }
+  }
+
+  if (commit) {
+    for (std::size_t l = 0; l < global_.size(); ++l) {
+      uc_r_[l] = U0[global_[l]];
+      uc_z_[l] = U1[global_[l]];
+    }
+    t_committed_ = t;
+    has_committed_ = true;
+    energies_.internal += dE_I;
+    energies_.artificial += dE_A;
+    energies_.viscous += dE_V;
+    return energies_;
+  }
+  SolidEnergies out = energies_;
+  out.internal += dE_I;
+  out.artificial += dE_A;
+  out.viscous += dE_V;
+  return out;
+}
+
+void AxisymQuadGroup::AddLumpedMass(Nodes& nodes) const {
+  for (int e = 0; e < num_elements(); ++e) {
+    const double f = rho_ * density_scale_[e];
+    for (int a = 0; a < 4; ++a) nodes.mass[global_[conn_[4 * e + a]]] += f * moment_[4 * e + a];
+  }
+}
+
+double AxisymQuadGroup::element_mass(int e) const {
+  const double* m = &moment_[4 * e];
+  return rho_ * density_scale_[e] * (m[0] + m[1] + m[2] + m[3]);
+}
+
+double AxisymQuadGroup::pressure(int e) const {
+  const double* s = stress(e);
+  return -(s[0] + s[1] + s[2]) / 3.0;
+}
+
+double AxisymQuadGroup::mises(int e) const {
+  const double* s = stress(e);
+  const double p = (s[0] + s[1] + s[2]) / 3.0;
+  const double a = s[0] - p, b = s[1] - p, c = s[2] - p;
+  const double ss = a * a + b * b + c * c + 2.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
+  return std::sqrt(1.5 * ss);
+}
+
+std::vector<int> AxisymQuadGroup::DeletedElements() const {
+  std::vector<int> out;
+  for (int e = 0; e < num_elements(); ++e)
+    if (deleted_[e]) out.push_back(e);
+  return out;
+}
+
+}  // namespace stitchsim

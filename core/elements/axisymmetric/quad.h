@@ -1,0 +1,289 @@
+#ifndef STITCHSIM_CORE_ELEMENTS_AXISYMMETRIC_QUAD_H_
+#define STITCHSIM_CORE_ELEMENTS_AXISYMMETRIC_QUAD_H_
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/elements/truss.h"  // StableIncrement
+#include "core/materials/solid_material.h"
+#include "core/model/nodes.h"
+
+namespace stitchsim {
+
+// Hourglass control of the one-point quad (Flanagan and Belytschko 1981).
+enum class HourglassForm {
+  kStiffness,  // dQ_i = k dq_i, elastic: its energy is stored (and booked as artificial)
+  kViscous,    // Q_i = c dq_i/dt, dissipative (its energy is booked as artificial too)
+};
+
+// Integration of the quad (see AxisymQuadGroup).
+enum class AxisymIntegration {
+  kReduced,  // one point with hourglass control (CAX4R-like), the default
+  kFull,     // 2 x 2 Gauss points, no hourglass control (CAX4-like)
+};
+
+// Element-group settings, ABAQUS/Explicit-like defaults.
+struct AxisymQuadSettings {
+  AxisymIntegration integration = AxisymIntegration::kReduced;
+  // Hourglass settings apply to kReduced only (kFull has no hourglass mode).
+  HourglassForm hourglass = HourglassForm::kStiffness;
+  // Stiffness form: k = hourglass_stiffness * G * V * (b_ia b_ia) [N/m]. 0.005 is the factor
+  // ABAQUS scales the shear modulus by for the displacement hourglass stiffness of solids; with
+  // this normalisation a square element's hourglass stiffness is 8 * 0.005 = 4 % of that of the
+  // fully integrated bilinear element (nu = 0, plane), enough to suppress the mode, too small
+  // to stiffen bending noticeably.
+  double hourglass_stiffness = 0.005;
+  // Viscous form: c = hourglass_viscosity / 4 * rho * c_d * V * sqrt(b_ia b_ia / 2) [kg/s]:
+  // for a square of side h the mode then decays at 4 * hourglass_viscosity * c_d / h, i.e.
+  // hourglass_viscosity is its damping fraction at the element frequency 2 c_d / h (0.1 as the
+  // usual Flanagan-Belytschko/LS-DYNA default; it is added to xi of the stable increment).
+  double hourglass_viscosity = 0.1;
+  double bulk_linear = 0.06;    // b1 [-] (ABAQUS default)
+  double bulk_quadratic = 1.2;  // b2 [-] (ABAQUS default), compression only
+  // Delete an element whose material point reports Failed() after its update (only looked at
+  // when the material has state variables).
+  bool element_deletion = true;
+  // An element that inverts (centroid Jacobian <= 0) is deleted with a warning when true (set
+  // it when the material has damage, i.e. can fail), otherwise the run stops with an Error.
+  bool delete_inverted = false;
+};
+
+// Cumulative energies of a group since t = 0 [J] (full 360 degrees).
+struct SolidEnergies {
+  double internal = 0.0;    // E_I: integral of sigma : d dV, elastic + plastic, eroded included
+  double artificial = 0.0;  // E_AE: hourglass work
+  double viscous = 0.0;     // E_VD share: bulk viscosity dissipation
+  double eroded = 0.0;      // part of `internal` held by deleted elements at their deletion
+};
+
+// An element found inverted (centroid Jacobian <= 0; kFull: any Gauss point's) at a committed
+// update.
+struct InversionEvent {
+  int element = -1;
+  double time = 0.0;        // [s]
+  double r = 0.0, z = 0.0;  // node-average position at that time [m]
+  // Signed area (4 x centroid Jacobian) [m^2]; kFull: 4 x the smallest Gauss-point Jacobian at
+  // the current configuration (or the mid-step one if that is smaller).
+  double area = 0.0;
+  bool deleted = false;  // true: deleted (delete_inverted); false: the run must stop
+};
+
+// A group of 4-node axisymmetric quads with one-point integration (CAX4R-like), or with 2 x 2
+// Gauss points (kFull, CAX4-like; see "Full integration" below).
+//
+// Geometry: node dof 0 is the radius r, dof 1 the axial z (dof 2 is unused: the group puts no
+// force on it, so keep gravity[2] = 0). Nodes are given counter-clockwise in (r, z); r >= 0.
+// Every quantity is for the full 360 degrees (as ABAQUS reports axisymmetric reactions).
+//
+// Kinematics at one point, x_c the node average (the isoparametric centre xi = eta = 0):
+//   b_ia = dN_a/dx_i at the centre, the Flanagan-Belytschko uniform-strain vectors (for a
+//   bilinear quad the mean gradient over the element equals the centre gradient):
+//   b_r = [z1 - z3, z2 - z0, z3 - z1, z0 - z2] / (2A), b_z = [r3 - r1, r0 - r2, r1 - r3, r2 - r0]
+//   / (2A), A the area; d_rr = b_r.v_r, d_zz = b_z.v_z, d_rz = (b_z.v_r + b_r.v_z) / 2 and the
+//   hoop rate d_tt = mean(v_r) / r_c with r_c = mean(r_a): both are the fields' values at the
+//   centre, so a linear field u_r = a r gives d_tt = a exactly (patch test). Volume
+//   V = 2 pi r_c A (the one-point rule of 2 pi integral r dA).
+// Internal force, from the power P = V sigma : d exactly:
+//   f_ra = V (s_rr b_ra + s_rz b_za) + s_tt 2 pi A / 4,  f_za = V (s_rz b_ra + s_zz b_za).
+// Finite deformation: each committed update takes du = u - u_committed (the group keeps the
+//   displacement of its last update per node, so nothing depends on how a solver stores v),
+//   deps = sym(grad du) and W = skew(grad du) with grad at the mid-step configuration
+//   x_(n-1/2) = X + (u + u_committed) / 2, rotates the stress (and the hourglass force) by the
+//   Hughes-Winget increment R = (I - W/2)^-1 (I + W/2) (an in-plane rotation) and then calls
+//   the material. This is an incrementally objective integration of the Jaumann rate, the one
+//   ABAQUS/Explicit uses for solid elements with its built-in materials: with the mid-step
+//   gradient a rigid rotation of any size gives deps = 0 and R exactly that rotation, so a
+//   stressed element rotated rigidly keeps p and q to round-off. Stress is stored in the fixed
+//   (r, z, theta) basis; material state is taken as scalar (not rotated).
+// Hourglass: gamma_a = h_a - (h . x_i) b_ia, h = (1, -1, 1, -1), orthogonal to every linear
+//   field; q_i = gamma_a u_ia. Force f_ia = Q_i gamma_a; stiffness form dQ_i = k dq_i (Q rotated
+//   by R too), work booked as artificial energy (ALLAE).
+// Bulk viscosity: a pressure-like stress q_bv I added for the force only (not to the material
+//   stress), eps_v = tr(d) [1/s], L_b = area / longest diagonal at mid-step:
+//   q_bv = rho L_b (b1 c_d eps_v + b2^2 L_b |eps_v| min(0, eps_v)) (tension positive, so it
+//   resists compression; q_bv eps_v >= 0), its work booked in E_VD.
+// Rates: d = deps / (t - t_committed) (zero at the first update, or when t <= t_committed).
+// Energies: E_I += V_mid 0.5 (sigma_n + sigma_(n+1)) : deps (sigma_n after the rotation), and
+//   the same trapezoid for hourglass and bulk viscosity work, which matches the central
+//   difference (each force at t_n does work over (u_(n+1) - u_(n-1)) / 2).
+// Stable increment: dt_e = (L_e / c_d) (sqrt(1 + xi^2) - xi), c_d = material WaveSpeed(rho
+//   scale_e), xi = b1 - b2^2 (L_b / c_d) min(0, eps_v) (times L_b / L_e when that exceeds 1).
+//   L_e = 2 c_d / omega_e, omega_e an upper bound of the element's highest frequency with its
+//   own lumped masses: omega^2 = lambda_max(V D B M^-1 B^T) over the 4 strain rows (rr, zz,
+//   tt, rz) <= V (lambda e^T G e + 2 G rho(G')), G = B M^-1 B^T, rho by Gershgorin, plus the
+//   hourglass stiffness's k gamma^T M^-1 gamma. For a square far from the axis this is the
+//   exact limit 2 / omega_max at every nu (L_e = h at nu = 0, h / sqrt 2 as nu -> 1/2), where
+//   area / longest diagonal is exact only as nu -> 1/2 (0.71 of the limit at nu = 0) and
+//   2 area / longest diagonal is unsafe; near the axis (mass ~ r, the hoop term) area / longest
+//   diagonal exceeds the limit by up to 21 %, this bound never does (tested against the
+//   eigenvalues of M^-1 K). Recomputed by the solver every dt_update_interval steps only.
+//   L_b = area / longest diagonal is the length of the bulk viscosity.
+// Mass: m_a = rho scale_e 2 pi integral N_a r dA (the row sums of the consistent mass, 2 x 2
+//   Gauss, exact), so nodes on the axis get mass.
+// Deletion: an element whose material point is Failed() after its update, or (with
+//   delete_inverted) one that inverts, is deleted: zero stress, no hourglass or bulk-viscosity
+//   force, skipped by the stable increment. Its mass stays on its nodes (simplest, conserves
+//   momentum; ABAQUS keeps it too) and its internal energy stays in E_I, reported as `eroded`.
+//   Deleted at t_n, its forces f_n are never applied, so the second half of each trapezoid of
+//   that step is taken back. What the ledger cannot hold exactly is the sudden removal of a
+//   stressed element's force (E_KE(v_n)'s (f dt)^2 / 8m term jumps): deletion at zero stress,
+//   as with damage evolved to D = 1, closes it to ~0.3 % of the eroded energy (tested). An
+//   inverted element's last increment is not booked (its strain is meaningless).
+// Damage regularisation: the material gets char_length = sqrt(A_0) (reference area).
+//
+// Full integration (settings.integration = kFull, CAX4-like;
+// core/elements/axisymmetric/quad_full.cc): four
+//   Gauss points (xi, eta) = (+-1, +-1) / sqrt 3, point g next to node g, weight 1. Each point
+//   has its own B: dN_a/dr, dN_a/dz from the isoparametric Jacobian J_g at the point and the
+//   hoop row N_a(g) / r_g, r_g = sum_a N_a(g) r_a; volume V_g = 2 pi r_g det J_g (the 2 x 2 rule
+//   of 2 pi integral r dA, exact for the volume). Forces f_ra = sum_g V_g (s_rr dN_a/dr + s_rz
+//   dN_a/dz) + 2 pi det J_g s_tt N_a(g), f_za = sum_g V_g (s_rz dN_a/dr + s_zz dN_a/dz), so the
+//   internal power is sum_g V_g sigma_g : d_g exactly. Every point has its own stress and
+//   material state, updated as the one point above (mid-step gradient at the point, its own
+//   Hughes-Winget rotation, then one batched material call for the 4 x tile points, char_length
+//   sqrt(A_0) at every point). No hourglass force and no artificial energy. Bulk viscosity per
+//   element as above, with eps_v the volume-weighted mean sum_g V_g tr(d_g) / sum_g V_g and
+//   V = sum_g V_g; its stress q_bv is added at every point. E_I: the trapezoid per point, summed.
+//   Volumetric locking: not a concern for the foams this targets (plastic Poisson's ratio 0,
+//   elastic nu ~ 0.3 at most: the element is compressible); a nearly incompressible material
+//   would lock (no selective or B-bar integration here).
+//   Outputs: stress(e) and state(e) are the plain averages of the four points (also damage D
+//   and PEEQ: the mean, not the largest; point values via point_stress and point_state), and
+//   element_energy(e) the sum over the points. Deletion: as soon as ANY point is Failed()
+//   (ABAQUS: D_max reached at any integration location), with the bookkeeping above (half
+//   trapezoid taken back for every point). Inversion: any Gauss point's det J <= 0 at mid-step
+//   or at the current configuration is handled as the one-point element's inverted centroid
+//   (deleted with delete_inverted, else InversionEvent and the run stops). The hoop strain of
+//   a point is du_r(g) / r_g: an r-z rigid rotation moves the Gauss points radially, so unlike
+//   at the centre it strains the hoop (physically: it is not a rigid motion in 3D).
+//   Stable increment: omega_max^2 = lambda_max(M^-1 sum_g K_g) <= sum_g lambda_max(M^-1 K_g)
+//   (Weyl), each term by the same Gershgorin bound as the one point, with that point's B and
+//   V_g (tested against the eigenvalues of M^-1 K of 27 single elements, on and off the axis:
+//   never below, at most 1.65x above, i.e. the increment 0.61-0.87 of the limit); the hourglass
+//   settings are ignored. Mass: the same lumped mass. For a constant stress on a rectangle the
+//   forces differ from the one-point ones by the exact 2 pi hr^2 / 12 (s_rz, s_zz) h_a (the
+//   one-point rule misses integral (r - r_c) dN_a/dz dA): a self-equilibrated pattern (tested).
+//
+// Loops run in tiles of elements: a gather pass, vectorised arithmetic passes over
+// structure-of-arrays scratch, the material once per tile, and a scatter pass (no virtual call
+// per element, except Failed() when the material has state and deletion is on).
+class AxisymQuadGroup {
+ public:
+  AxisymQuadGroup(std::string name, std::shared_ptr<const SolidMaterial> material,
+                  AxisymQuadSettings settings = {});
+
+  // Adds an element over nodes n[0..3] (counter-clockwise in (r, z)); throws Error naming the
+  // group, the element and the area if the area is not positive, or a node has r < 0.
+  // Returns the element index.
+  int AddElement(const Nodes& nodes, const std::array<int, 4>& n);
+
+  // The committed update of the explicit step at time t (commit = true) or a trial evaluation
+  // (commit = false: forces and energies at the state in nodes.u, history unchanged).
+  // Adds -f_int to nodes.f; returns the cumulative energies (with the trial increment).
+  SolidEnergies AddInternalForces(Nodes& nodes, double t, bool commit = true);
+
+  // Smallest element increment (deleted elements skipped) and one element's increment [s].
+  StableIncrement ComputeStableIncrement(const Nodes& nodes) const;
+  double ElementIncrement(const Nodes& nodes, int e) const;
+  // L_e = 2 c_d / omega_e of element e at the current configuration [m] (see above).
+  double CharacteristicLengthOf(const Nodes& nodes, int e) const;
+
+  // Adds this group's lumped mass to nodes.mass.
+  void AddLumpedMass(Nodes& nodes) const;
+  // rho scale_e 2 pi integral r dA of element e [kg].
+  double element_mass(int e) const;
+
+  // Output hooks (stress at the last committed update, Voigt [rr, zz, tt, rz, 0, 0] [Pa]).
+  const double* stress(int e) const { return &stress_[6 * e]; }
+  const double* state(int e) const { return num_state_ ? &state_[num_state_ * e] : nullptr; }
+  int num_state() const { return num_state_; }
+  // kFull: stress and state of Gauss point g (0..3, next to node g) of element e; kReduced:
+  // those of the element's one point whatever g.
+  int num_points() const { return full() ? 4 : 1; }
+  const double* point_stress(int e, int g) const {
+    return full() ? &point_stress_[24 * e + 6 * g] : stress(e);
+  }
+  const double* point_state(int e, int g) const {
+    return !num_state_ ? nullptr : full() ? &point_state_[num_state_ * (4 * e + g)] : state(e);
+  }
+  double pressure(int e) const;                              // p = -tr(sigma) / 3 [Pa]
+  double mises(int e) const;                                 // q = sqrt(3/2 s : s) [Pa]
+  double element_energy(int e) const { return energy_[e]; }  // its share of E_I [J]
+
+  bool deleted(int e) const { return deleted_[e] != 0; }
+  int num_deleted() const { return num_deleted_; }
+  std::vector<int> DeletedElements() const;
+  const std::vector<InversionEvent>& inversions() const { return inversions_; }
+  const SolidEnergies& energies() const { return energies_; }  // committed
+
+  const std::string& name() const { return name_; }
+  const SolidMaterial& material() const { return *material_; }
+  const AxisymQuadSettings& settings() const { return settings_; }
+  int num_elements() const { return static_cast<int>(deleted_.size()); }
+  std::array<int, 4> element_nodes(int e) const;               // global node indices
+  double char_length(int e) const { return char_length_[e]; }  // sqrt(A_0) [m]
+  double density_scale(int e) const { return density_scale_[e]; }
+  void set_density_scale(int e, double s) {
+    density_scale_[e] = s;
+    sqrt_scale_[e] = std::sqrt(s);
+  }
+
+ private:
+  bool full() const { return settings_.integration == AxisymIntegration::kFull; }
+  int LocalNode(int global);
+  void Delete(int e);
+  // The kFull versions (core/elements/axisymmetric/quad_full.cc,
+  // core/elements/axisymmetric/increment.cc).
+  SolidEnergies AddInternalForcesFull(Nodes& nodes, double t, bool commit);
+  double ElementOmega2Full(const Nodes& nodes, int e, double* bulk_length) const;
+  // Upper bound of omega_max^2 of element e alone [1/s^2]; *bulk_length = area / longest
+  // diagonal [m] if not null.
+  double ElementOmega2(const Nodes& nodes, int e, double* bulk_length) const;
+
+  std::string name_;
+  std::shared_ptr<const SolidMaterial> material_;
+  AxisymQuadSettings settings_;
+  int num_state_ = 0;
+  double rho_ = 0.0, shear_ = 0.0, lambda_ = 0.0;  // density, G, Lame's lambda [kg/m^3, Pa]
+  double wave_speed_ = 0.0;                        // c_d at rho [m/s]
+
+  // Nodes: the group's local numbering and the displacement of the last committed update.
+  std::vector<int> global_;          // local -> global node index
+  std::vector<int> local_of_;        // global -> local (-1), grown on demand
+  std::vector<double> uc_r_, uc_z_;  // u at the last commit [m]
+  double t_committed_ = 0.0;
+  bool has_committed_ = false;
+
+  // Per element.
+  std::vector<int> conn_;              // 4 local node indices per element
+  std::vector<double> moment_;         // 2 pi integral N_a r dA, 4 per element [m^3]
+  std::vector<double> stress_;         // 6 per element [Pa]
+  std::vector<double> state_;          // num_state_ per element
+  std::vector<double> hourglass_;      // Q_r, Q_z per element [N]
+  std::vector<double> bulk_stress_;    // q_bv of the last commit [Pa]
+  std::vector<double> vol_rate_;       // eps_v of the last commit [1/s]
+  std::vector<double> energy_;         // internal energy [J]
+  std::vector<double> density_scale_;  // >= 1
+  std::vector<double> sqrt_scale_;     // sqrt(density_scale_)
+  std::vector<double> char_length_;    // sqrt(A_0) [m], for damage regularisation
+  std::vector<unsigned char> deleted_;
+  int num_deleted_ = 0;
+  SolidEnergies energies_;
+  std::vector<InversionEvent> inversions_;
+
+  // kFull only: 4 points per element, point g of element e at 4 e + g.
+  std::vector<double> point_stress_;  // 24 per element [Pa]
+  std::vector<double> point_state_;   // 4 num_state_ per element
+
+  // Scratch of one tile (no allocation in AddInternalForces after the first call).
+  std::vector<double> t_deps_, t_work_, t_stress_, t_state_, t_hg_;
+  std::vector<unsigned char> t_flag_;
+  std::vector<double> t_length_;  // kFull: char_length per point
+};
+
+}  // namespace stitchsim
+
+#endif  // STITCHSIM_CORE_ELEMENTS_AXISYMMETRIC_QUAD_H_

@@ -1,0 +1,446 @@
+#include "core/solver/explicit_solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "core/base/error.h"
+#include "core/base/memory.h"
+#include "core/solver/operator.h"
+
+namespace stitchsim {
+
+const char* ToString(RunStatus s) {
+  switch (s) {
+    case RunStatus::kCompleted:
+      return "completed";
+    case RunStatus::kUnstable:
+      return "unstable";
+    case RunStatus::kNonFinite:
+      return "non-finite";
+    case RunStatus::kStepLimit:
+      return "step-limit";
+    case RunStatus::kEnergyBalance:
+      return "energy-balance";
+    case RunStatus::kInverted:
+      return "inverted";
+    case RunStatus::kInterrupted:
+      return "interrupted";
+  }
+  return "?";
+}
+
+ExplicitSolver::ExplicitSolver(Model& model, ExplicitSettings settings)
+    : model_(model), settings_(std::move(settings)), op_(model) {
+  if (!(settings_.duration > 0.0) || !std::isfinite(settings_.duration))
+    throw Error("duration = " + std::to_string(settings_.duration) + " s: must be > 0");
+  if (!(settings_.safety_factor > 0.0) || !std::isfinite(settings_.safety_factor))
+    throw Error("safety_factor = " + std::to_string(settings_.safety_factor) + ": must be > 0");
+  if (settings_.dt_update_interval < 1) throw Error("dt_update_interval must be >= 1");
+  if (!(settings_.energy_guard > 0.0)) throw Error("energy_guard must be > 0");
+  for (const ConstrainedDof& c : model_.constraints)
+    if (c.dof < 0 || c.dof > 2 || c.node < 0 || c.node >= static_cast<int>(model_.nodes.size()))
+      throw Error("constraint on node " + std::to_string(c.node) + " dof " + std::to_string(c.dof) +
+                  ": out of range");
+}
+
+double ExplicitSolver::StableTimeIncrement(RunResult* r) const {
+  double dt = std::numeric_limits<double>::infinity();
+  auto consider = [&](const auto& group) {
+    const StableIncrement s = group.ComputeStableIncrement(model_.nodes);
+    if (s.dt < dt) {
+      dt = s.dt;
+      if (r) {
+        r->critical_element = group.name() + "[" + std::to_string(s.element) + "]";
+        r->critical_dt = s.dt;
+      }
+    }
+  };
+  for (const TrussGroup& g : model_.trusses) consider(g);
+  for (const AxisymQuadGroup& g : model_.axisym) consider(g);
+  for (const auto& c : model_.contributors) {
+    const double dc = c->StableIncrement(model_);
+    if (dc < dt) {
+      dt = dc;
+      if (r) {
+        r->critical_element = c->name();
+        r->critical_dt = dc;
+      }
+    }
+  }
+  return settings_.safety_factor * dt;
+}
+
+void ExplicitSolver::StartVelocities(double dt_next) {
+  // v_(-1/2) = v_0 - dt_1/2 a_0, so that the first regular update gives v_(1/2) = v_0 + dt_1/2 a_0
+  // and v at t_0 (the average) is v_0.
+  Nodes& n = model_.nodes;
+  std::vector<double> constrained_v0;
+  for (const ConstrainedDof& c : model_.constraints) constrained_v0.push_back(n.v[c.dof][c.node]);
+  const double alpha = model_.damping_alpha;
+  for (int d = 0; d < 3; ++d) {
+    const double g = model_.gravity[d];
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const double a = n.f[d][i] * n.inv_mass[i] + g - alpha * n.v[d][i];
+      n.v[d][i] -= 0.5 * dt_next * a;
+    }
+  }
+  // Constrained DOFs keep v_0: ApplyConstraints imposes their motion.
+  for (std::size_t k = 0; k < model_.constraints.size(); ++k)
+    n.v[model_.constraints[k].dof][model_.constraints[k].node] = constrained_v0[k];
+}
+
+double ExplicitSolver::ApplyConstraints(double t, double dt_avg, double half_prev, double dt_next) {
+  Nodes& n = model_.nodes;
+  const double alpha = model_.damping_alpha;
+  double power = 0.0;
+  reactions_.resize(model_.constraints.size());
+  for (std::size_t k = 0; k < model_.constraints.size(); ++k) {
+    const ConstrainedDof& c = model_.constraints[k];
+    const int i = c.node, d = c.dof;
+    double v_target = 0.0;
+    if (c.prescribed)
+      v_target = c.magnitude * (c.amplitude.Value(t + dt_next) - c.amplitude.Value(t)) / dt_next;
+    const double vm = n.v[d][i];
+    const double a_req = (v_target - vm) / dt_avg;
+    const double m = n.mass[i];
+    const double f_free = n.f[d][i] + m * (model_.gravity[d] - alpha * vm);
+    const double r = m * a_req - f_free;
+    n.f[d][i] += r;
+    reactions_[k] = r;
+    power += r * (vm + half_prev * a_req);
+  }
+  return power;
+}
+
+void ExplicitSolver::EnforceConstrainedPositions(double t_next) {
+  Nodes& n = model_.nodes;
+  for (const ConstrainedDof& c : model_.constraints) {
+    const double a1 = c.prescribed ? c.amplitude.Value(t_next) : 0.0;
+    n.u[c.dof][c.node] = c.u_initial + c.magnitude * a1;
+  }
+}
+
+double ExplicitSolver::LoadPower(double half_prev) const {
+  // v_n at a loaded node, from the same formula the update uses.
+  const Nodes& n = model_.nodes;
+  double p = 0.0;
+  for (std::size_t k = 0; k < model_.loads.size(); ++k) {
+    const int i = model_.loads[k].node;
+    for (int d = 0; d < 3; ++d) {
+      const double vm = n.v[d][i];
+      const double a = n.f[d][i] * n.inv_mass[i] + model_.gravity[d] - model_.damping_alpha * vm;
+      p += op_.load_forces()[k][d] * (vm + half_prev * a);
+    }
+  }
+  return p;
+}
+
+void ExplicitSolver::ReportInversions(long step, double t, std::vector<std::size_t>* seen,
+                                      RunResult* r) const {
+  for (std::size_t gi = 0; gi < model_.axisym.size(); ++gi) {
+    const AxisymQuadGroup& g = model_.axisym[gi];
+    const std::vector<InversionEvent>& events = g.inversions();
+    for (std::size_t k = (*seen)[gi]; k < events.size(); ++k) {
+      const InversionEvent& ev = events[k];
+      char buf[600];
+      std::snprintf(buf, sizeof buf,
+                    "element %s[%d] inverted at step %ld, t = %.6e s: centroid Jacobian %.3e m^2 "
+                    "(area / 4) at (r, z) = (%.6g, %.6g) mm",
+                    g.name().c_str(), ev.element, step, t, 0.25 * ev.area, ev.r * 1e3, ev.z * 1e3);
+      if (ev.deleted) {
+        r->warnings.push_back(std::string(buf) + "; deleted (its material can fail)");
+      } else if (r->status == RunStatus::kCompleted) {
+        r->status = RunStatus::kInverted;
+        r->message = std::string(buf) +
+                     "; its material cannot fail (delete_inverted is off), so the run stops: "
+                     "refine the mesh there, slow the loading down, or model damage";
+      }
+    }
+    (*seen)[gi] = events.size();
+  }
+}
+
+namespace {
+
+// The fused node pass for one component. kOutput: keep u_n (the observer needs it) and store
+// v_n in vo instead of advancing the positions.
+template <bool kOutput>
+void UpdateComponent(std::size_t count, const double* __restrict m, const double* __restrict im,
+                     const double* __restrict f, double* __restrict v, double* __restrict u,
+                     double* __restrict vo, double g, double alpha, double dt_avg, double half_prev,
+                     double dt_next, double* ke2, double* pg, double* pd, double* ma2) {
+  double k = 0.0, wg = 0.0, wd = 0.0, q = 0.0;
+#pragma omp simd reduction(+ : k, wg, wd, q)
+  for (std::size_t i = 0; i < count; ++i) {
+    const double vm = v[i];
+    const double a = f[i] * im[i] + g - alpha * vm;
+    const double vp = vm + dt_avg * a;
+    const double vn = vm + half_prev * a;
+    k += m[i] * vn * vn;
+    wg += m[i] * g * vn;
+    wd += alpha * m[i] * vm * vn;
+    q += m[i] * a * a;
+    v[i] = vp;
+    if constexpr (kOutput)
+      vo[i] = vn;
+    else
+      u[i] += dt_next * vp;
+  }
+  *ke2 += k;
+  *pg += wg;
+  *pd += wd;
+  *ma2 += q;
+}
+
+}  // namespace
+
+void ExplicitSolver::UpdateNodes(double dt_avg, double half_prev, double dt_next,
+                                 bool advance_positions, double* kinetic2, double* gravity_power,
+                                 double* damping_power, double* mass_accel2) {
+  Nodes& n = model_.nodes;
+  *kinetic2 = *gravity_power = *damping_power = *mass_accel2 = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    auto* pass = advance_positions ? &UpdateComponent<false> : &UpdateComponent<true>;
+    pass(n.size(), n.mass.data(), n.inv_mass.data(), n.f[d].data(), n.v[d].data(), n.u[d].data(),
+         v_output_[d].data(), model_.gravity[d], model_.damping_alpha, dt_avg, half_prev, dt_next,
+         kinetic2, gravity_power, damping_power, mass_accel2);
+  }
+}
+
+void ExplicitSolver::AdvancePositions(double dt_next) {
+  Nodes& n = model_.nodes;
+  for (int d = 0; d < 3; ++d) {
+    double* __restrict u = n.u[d].data();
+    const double* __restrict v = n.v[d].data();
+#pragma omp simd
+    for (std::size_t i = 0; i < n.size(); ++i) u[i] += dt_next * v[i];
+  }
+}
+
+RunResult ExplicitSolver::Run() {
+  using Clock = std::chrono::steady_clock;
+  const auto wall_start = Clock::now();
+  RunResult r;
+  double max_abs_balance_error = 0.0;  // [J]
+  Nodes& n = model_.nodes;
+  if (n.size() == 0) throw Error("the model has no nodes");
+  for (std::size_t i = 0; i < n.size(); ++i)
+    if (!(n.mass[i] > 0.0))
+      throw Error("node " + std::to_string(i) + " has no mass: every node needs an element");
+  if (settings_.safety_factor > 1.0) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "safety_factor = %g > 1: the increment exceeds the element stable limit; the "
+                  "energy guard will stop the run if it goes unstable",
+                  settings_.safety_factor);
+    r.warnings.push_back(buf);
+  }
+  for (ConstrainedDof& c : model_.constraints) c.u_initial = n.u[c.dof][c.node];
+  for (int d = 0; d < 3; ++d) {
+    ReserveLarge(v_output_[d], n.size());
+    v_output_[d].assign(n.size(), 0.0);
+  }
+
+  double dt_next = StableTimeIncrement(&r);
+  if (!(dt_next > 0.0) || !std::isfinite(dt_next))
+    throw Error("no finite stable increment: the model has no elements");
+  r.dt_initial = dt_next;
+  r.dt_min = r.dt_max = dt_next;
+
+  EnergyLedger L;
+  double e0 = 0.0;  // E_total at t = 0
+  double p_ext_prev = 0.0, p_vis_prev = 0.0;
+  double solver_work = 0.0;     // of loads, gravity and constrained DOFs [J]
+  double solver_viscous = 0.0;  // of mass-proportional damping [J]
+  double t = 0.0, dt_prev = 0.0;
+  double next_output = 0.0;
+  long step = 0;
+  constexpr int kGuardLag = 5;
+  // |balance error| of the last 2 kGuardLag steps: step m is in slot (m + kGuardLag) mod 10, so
+  // at step n slot n mod 10 holds step n - 5 and slot (n + 5) mod 10 step n - 10.
+  double err_history[2 * kGuardLag];
+  std::fill(err_history, err_history + 2 * kGuardLag, 0.0);
+  // The integrator's energy uncertainty (RunResult::integrator_energy): its largest value so far,
+  // and the same as it was 2 kGuardLag steps ago, in the same slots as err_history. The guard
+  // discounts the lagged value, so that an instability, which grows the uncertainty as fast as
+  // the balance error, cannot discount its own growth: under the growth the guard looks for
+  // (x4 per kGuardLag steps) the lagged value is 16 times below the current one.
+  double integrator_max = 0.0;
+  double integrator_history[2 * kGuardLag];
+  std::fill(integrator_history, integrator_history + 2 * kGuardLag, 0.0);
+  std::vector<std::size_t> inversions_seen(model_.axisym.size(), 0);
+  for (std::size_t g = 0; g < model_.axisym.size(); ++g)
+    inversions_seen[g] = model_.axisym[g].inversions().size();
+  auto last_progress = wall_start;
+  const double t_end = settings_.duration;
+
+  while (true) {
+    const bool interrupted = settings_.stop && settings_.stop->load(std::memory_order_relaxed);
+    const bool last = interrupted || t >= t_end * (1.0 - 1e-14);
+    if (last) dt_next = dt_prev;  // the final "update" only yields v_n for the ledger
+    if (!last && t + dt_next > t_end) dt_next = t_end - t;
+
+    const SemiDiscreteOperator::Energies e = op_.Assemble(t);
+    ReportInversions(step, t, &inversions_seen, &r);
+    if (r.status == RunStatus::kInverted) break;  // outputs so far stay valid
+    const bool first = step == 0;
+    if (first) StartVelocities(dt_next);
+    const double dt_avg = first ? dt_next : 0.5 * (dt_prev + dt_next);
+    // v_n = v_(n-1/2) + dt_n/2 a_n, the velocity at t_n also when the increment changes.
+    const double half_prev = 0.5 * (first ? dt_next : dt_prev);
+    const double p_react = ApplyConstraints(t, dt_avg, half_prev, dt_next);
+    const double p_load = LoadPower(half_prev);
+    const bool output = first || last || (settings_.output_interval > 0.0 && t >= next_output);
+    double ke2, p_grav, p_damp, ma2;
+    UpdateNodes(dt_avg, half_prev, dt_next, !output, &ke2, &p_grav, &p_damp, &ma2);
+    // The integrator's energy uncertainty at t_n: E_KE(v_n) - 1/2 v_(n-1/2).M v_(n+1/2) =
+    // (dt^2 / 8) sum m a^2 at a constant increment (v_(n -+ 1/2) = v_n -+ dt/2 a_n).
+    integrator_max = std::max(integrator_max, 0.5 * half_prev * half_prev * ma2);
+
+    // Ledger at t_n.
+    const double p_ext = p_react + p_load + p_grav;
+    if (!first) {
+      solver_work += 0.5 * dt_prev * (p_ext_prev + p_ext);
+      solver_viscous += 0.5 * dt_prev * (p_vis_prev + p_damp);
+    }
+    p_ext_prev = p_ext;
+    p_vis_prev = p_damp;
+    L.internal = e.internal;
+    L.artificial = e.artificial;
+    L.eroded = e.eroded;
+    L.contact = e.contributor;
+    L.kinetic = 0.5 * ke2;
+    L.frictional = 0.0;
+    double contributor_work = 0.0;
+    double contributor_viscous = 0.0;
+    for (const auto& c : model_.contributors) {
+      L.frictional += c->DissipatedEnergy();
+      contributor_viscous += c->ViscousEnergy();
+      contributor_work += c->ExternalWork();
+    }
+    L.viscous = solver_viscous + contributor_viscous + e.viscous;
+    L.external_work = solver_work + contributor_work;
+    L.total = L.internal + L.kinetic + L.viscous + L.frictional + L.contact + L.artificial -
+              L.external_work;
+    if (first) e0 = L.total;
+    L.balance_error = L.total - e0;
+    L.largest = std::max({L.largest, std::abs(L.internal), L.kinetic, std::abs(L.viscous),
+                          std::abs(L.frictional), std::abs(L.contact), std::abs(L.artificial),
+                          std::abs(L.external_work)});
+    max_abs_balance_error = std::max(max_abs_balance_error, std::abs(L.balance_error));
+    if (t >= 0.5 * t_end && L.internal > 0.0)
+      r.kinetic_over_internal_late = std::max(r.kinetic_over_internal_late, L.kinetic / L.internal);
+
+    if (output) {
+      StepInfo info{step, t, dt_next, &L, &reactions_, &v_output_, last};
+      for (auto& obs : observers_) obs(info);
+      if (settings_.output_interval > 0.0) {
+        next_output += settings_.output_interval;
+        if (next_output <= t) next_output = t + settings_.output_interval;
+      }
+    }
+
+    // Guard: a non-finite state, or a balance error above the guard that grows geometrically:
+    // more than 4 times over each of the last two spans of kGuardLag steps. An instability does
+    // (its energy grows at least x1.7 a step once dt is 1 % above the limit), while the start of
+    // a ramp from rest, or the first touch of a contact, gives a large relative error on tiny
+    // energies once, which is not mistaken for one. (An instability too slow for this, under
+    // x1.3 a step, still ends in a non-finite state, which stops the run.)
+    const double err = std::abs(L.balance_error);
+    const double err_5 = err_history[step % (2 * kGuardLag)];
+    const double err_10 = err_history[(step + kGuardLag) % (2 * kGuardLag)];
+    const double integrator_10 = integrator_history[(step + kGuardLag) % (2 * kGuardLag)];
+    err_history[(step + kGuardLag) % (2 * kGuardLag)] = err;
+    integrator_history[(step + kGuardLag) % (2 * kGuardLag)] = integrator_max;
+    const double rel = L.largest > 0.0 ? std::max(0.0, err - integrator_10) / L.largest : 0.0;
+    if (!std::isfinite(L.kinetic) || !std::isfinite(L.internal) || !std::isfinite(L.total)) {
+      r.status = RunStatus::kNonFinite;
+    } else if (settings_.guard_enabled && rel > settings_.energy_guard && err_10 > 0.0 &&
+               err_5 > 4.0 * err_10 && err > 4.0 * err_5) {
+      r.status = RunStatus::kUnstable;
+    }
+    if (r.status != RunStatus::kCompleted) {
+      char buf[600];
+      std::snprintf(buf, sizeof buf,
+                    "%s at step %ld, t = %.6e s: energy balance error %.3e of the largest energy "
+                    "%.3e J (guard %.3g, beyond the integrator's own %.3e J); dt = %.4e s = %.3g x "
+                    "the smallest element limit %.4e s of element %s",
+                    r.status == RunStatus::kNonFinite ? "non-finite energy (NaN or Inf)"
+                                                      : "energy balance error grew past the guard",
+                    step, t, L.relative_error(), L.largest, settings_.energy_guard, integrator_10,
+                    dt_prev, settings_.safety_factor, r.critical_dt, r.critical_element.c_str());
+      r.message = buf;
+      break;  // the state has advanced past t_n: the last output written stays the last valid one
+    }
+    if (interrupted) {
+      r.status = RunStatus::kInterrupted;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "interrupted at step %ld, t = %.6e s", step, t);
+      r.message = buf;
+      break;
+    }
+    if (last) break;
+    if (settings_.max_steps > 0 && step + 1 >= settings_.max_steps) {
+      r.status = RunStatus::kStepLimit;
+      r.message = "stopped at the step limit " + std::to_string(settings_.max_steps);
+      break;
+    }
+
+    if (output) AdvancePositions(dt_next);
+    EnforceConstrainedPositions(t + dt_next);
+    t += dt_next;
+    dt_prev = dt_next;
+    ++step;
+    if (step % settings_.dt_update_interval == 0) {
+      dt_next = StableTimeIncrement(&r);
+      r.dt_min = std::min(r.dt_min, dt_next);
+      r.dt_max = std::max(r.dt_max, dt_next);
+    }
+
+    if (settings_.progress && (step & 1023) == 0) {
+      const auto now = Clock::now();
+      if (std::chrono::duration<double>(now - last_progress).count() >=
+          settings_.progress_seconds) {
+        last_progress = now;
+        const double wall = std::chrono::duration<double>(now - wall_start).count();
+        char buf[300];
+        std::snprintf(buf, sizeof buf,
+                      "step %ld  t = %.4e s (%.1f %%)  dt = %.3e s  balance %.2e  wall %.1f s, "
+                      "about %.0f s to go",
+                      step, t, 100.0 * t / t_end, dt_prev, L.relative_error(), wall,
+                      wall * (t_end - t) / std::max(t, 1e-300));
+        settings_.progress(buf);
+      }
+    }
+  }
+  if (r.status == RunStatus::kCompleted)
+    for (int d = 0; d < 3; ++d) n.v[d] = v_output_[d];  // leave v at t_end, not the half step
+  r.integrator_energy = integrator_max;
+  if (r.status == RunStatus::kCompleted && settings_.guard_enabled &&
+      std::abs(L.balance_error) - integrator_max > settings_.energy_guard * L.largest) {
+    // The growth test above stops fast instabilities; this catches what it lets through.
+    char buf[500];
+    std::snprintf(buf, sizeof buf,
+                  "reached t = %.6e s, but the final energy balance error is %.3e of the largest "
+                  "energy %.3e J (guard %.3g, beyond the integrator's own %.3e J): energy was "
+                  "created or lost (an instability slower than the growth test, or a force whose "
+                  "work is not booked); do not trust the result",
+                  t, L.relative_error(), L.largest, settings_.energy_guard, integrator_max);
+    r.status = RunStatus::kEnergyBalance;
+    r.message = buf;
+  }
+  r.steps = step;
+  r.end_time = t;
+  r.ledger = L;
+  // Against the largest energy of the whole run, not of the run so far: a step's error over the
+  // energies reached by then reads large in the first steps of a contact or a ramp (measured:
+  // 44 % at the first touch of a needle run, 5e-10 J over 1e-9 J), which says nothing of the run.
+  r.max_relative_error = L.largest > 0.0 ? max_abs_balance_error / L.largest : 0.0;
+  r.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  return r;
+}
+
+}  // namespace stitchsim
