@@ -220,6 +220,31 @@ TEST(Fuzz, MutatedScenesAndFoamsRunOrAreRefused) {
   EXPECT_GE(tally.ran, 400);
 }
 
+// Uniform draws from one generator, in the order they are called.
+struct Draw {
+  std::mt19937& rng;
+  std::uniform_real_distribution<double> u{0.0, 1.0};
+  double u01() { return u(rng); }
+  double uni(double lo, double hi) { return lo + (hi - lo) * u01(); }
+  double log_uni(double lo, double hi) {
+    return std::exp(std::log(lo) + (std::log(hi) - std::log(lo)) * u01());
+  }
+};
+
+// A random chain "yarn" along x from the origin: 10 .. 200 mm long, 5 .. 60 elements, E 1e8 ..
+// 1e11 Pa, rho 500 .. 3000 kg/m^3, A 0.1 .. 2 mm^2, prestrain log-uniform between eps_a and
+// eps_b (of one sign).
+ChainSpec RandomChain(Draw& d, double eps_a, double eps_b) {
+  ChainSpec c;
+  c.name = "yarn";
+  c.end = {d.uni(10e-3, 200e-3), 0.0, 0.0};
+  c.elements = 5 + static_cast<int>(d.u01() * 56);
+  c.material = {d.log_uni(1e8, 1e11), d.uni(500.0, 3000.0), d.uni(0.1e-6, 2e-6)};
+  const double sign = eps_a < 0.0 ? -1.0 : 1.0;
+  c.prestrain = sign * d.log_uni(sign * eps_a, sign * eps_b);
+  return c;
+}
+
 // A random valid scene: one chain held in tension, both ends fixed or the far end pulled by
 // its prestress as a point load, an initial velocity pulse or sine shape small against the
 // tension (its transverse strain a tenth of the prestrain at most), optionally gravity,
@@ -227,23 +252,14 @@ TEST(Fuzz, MutatedScenesAndFoamsRunOrAreRefused) {
 // cylinder in contact (node or segment, with friction). Sizes are small: a few dozen elements.
 // Chains in compression are the next generator's (CompressedScene).
 SceneSpec RandomScene(std::mt19937& rng, std::string* how) {
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
-  const auto uni = [&](double lo, double hi) { return lo + (hi - lo) * u01(rng); };
-  const auto log_uni = [&](double lo, double hi) {
-    return std::exp(std::log(lo) + (std::log(hi) - std::log(lo)) * u01(rng));
-  };
+  Draw d{rng};
   SceneSpec s;
   s.name = "random";
-  ChainSpec c;
-  c.name = "yarn";
-  const double length = uni(10e-3, 200e-3);
-  c.end = {length, 0.0, 0.0};
-  c.elements = 5 + static_cast<int>(u01(rng) * 56);
-  c.material = {log_uni(1e8, 1e11), uni(500.0, 3000.0), uni(0.1e-6, 2e-6)};
-  c.prestrain = log_uni(1e-4, 5e-3);
+  const ChainSpec c = RandomChain(d, 1e-4, 5e-3);
+  const double length = c.end[0];
   s.chains.push_back(c);
-  const int ends = u01(rng) < 0.5 ? 0 : 1;           // 0: both fixed, 1: the far end pulled
-  const bool stretch = ends == 0 && u01(rng) < 0.3;  // the far end's x prescribed instead
+  const int ends = d.u01() < 0.5 ? 0 : 1;           // 0: both fixed, 1: the far end pulled
+  const bool stretch = ends == 0 && d.u01() < 0.3;  // the far end's x prescribed instead
   s.boundaries.push_back({"yarn.start", {true, true, true}});
   if (ends == 0) s.boundaries.push_back({"yarn.end", {!stretch, true, true}});
   const double tension = c.material.youngs_modulus * c.material.area * c.prestrain;
@@ -252,39 +268,39 @@ SceneSpec RandomScene(std::mt19937& rng, std::string* how) {
   const double ct = c0 * std::sqrt(c.prestrain);  // the transverse wave speed
   InitialFieldSpec f;
   f.chain = "yarn";
-  f.direction = {uni(-0.3, 0.3), 1.0, uni(-1.0, 1.0)};
-  if (u01(rng) < 0.5) {
+  f.direction = {d.uni(-0.3, 0.3), 1.0, d.uni(-1.0, 1.0)};
+  if (d.u01() < 0.5) {
     f.quantity = InitialFieldSpec::Quantity::kVelocity;
     f.shape = InitialFieldSpec::Shape::kHalfSinePulse;
-    f.value = log_uni(1e-3, 0.3) * ct;  // transverse strain (v / c_t)^2 <= 0.1 eps0
-    f.width = uni(0.1, 0.5) * length;
+    f.value = d.log_uni(1e-3, 0.3) * ct;  // transverse strain (v / c_t)^2 <= 0.1 eps0
+    f.width = d.uni(0.1, 0.5) * length;
   } else {
     f.quantity = InitialFieldSpec::Quantity::kDisplacement;
     f.shape = InitialFieldSpec::Shape::kSine;
-    f.mode = 1 + static_cast<int>(u01(rng) * 4);
+    f.mode = 1 + static_cast<int>(d.u01() * 4);
     // slope pi m A / L at most 0.3 sqrt(eps0): transverse strain <= 0.05 eps0
-    f.value = log_uni(1e-3, 0.3) * std::sqrt(c.prestrain) * length / (M_PI * f.mode);
+    f.value = d.log_uni(1e-3, 0.3) * std::sqrt(c.prestrain) * length / (M_PI * f.mode);
   }
   s.initial.push_back(f);
-  if (u01(rng) < 0.5) s.gravity = {0.0, -9.81, 0.0};
-  if (u01(rng) < 0.3) s.damping_alpha = log_uni(1.0, 1e3);
+  if (d.u01() < 0.5) s.gravity = {0.0, -9.81, 0.0};
+  if (d.u01() < 0.3) s.damping_alpha = d.log_uni(1.0, 1e3);
   const double transit = length / c0;
-  const double duration = uni(2.0, 20.0) * transit;
+  const double duration = d.uni(2.0, 20.0) * transit;
   if (stretch) {
-    // Stretched further by a smooth step whose peak speed (1.9 d / t_r) launches a strain
+    // Stretched further by a smooth step whose peak speed (1.9 u / t_r) launches a strain
     // wave of at most 0.3 eps0, so the chain stays in tension.
-    const double ramp = uni(0.2, 1.0) * duration;
-    const double d = uni(0.0, 1.0) * std::min(1e-3 * length, 0.15 * c.prestrain * c0 * ramp);
-    s.prescribed.push_back({"yarn.end", 0, d, {AmplitudeShape::kSmoothStep, 0.0, ramp}});
+    const double ramp = d.uni(0.2, 1.0) * duration;
+    const double u = d.uni(0.0, 1.0) * std::min(1e-3 * length, 0.15 * c.prestrain * c0 * ramp);
+    s.prescribed.push_back({"yarn.end", 0, u, {AmplitudeShape::kSmoothStep, 0.0, ramp}});
   }
-  if (u01(rng) < 0.5) {
-    const double rf = uni(0.05e-3, 0.5e-3);
+  if (d.u01() < 0.5) {
+    const double rf = d.uni(0.05e-3, 0.5e-3);
     // Half of them start touching a plane, pressed by gravity and sliding along it (the initial
     // field along the plane): friction does work.
-    const bool sliding = u01(rng) < 0.5;
+    const bool sliding = d.u01() < 0.5;
     if (sliding) {
       s.gravity = {0.0, -9.81, 0.0};
-      s.initial[0].direction = {uni(-1.0, 1.0), 0.0, uni(-1.0, 1.0)};
+      s.initial[0].direction = {d.uni(-1.0, 1.0), 0.0, d.uni(-1.0, 1.0)};
     }
     RigidSpec r;
     r.name = "rigid";
@@ -294,14 +310,14 @@ SceneSpec RandomScene(std::mt19937& rng, std::string* how) {
             ? f.value * std::sqrt(f.direction[0] * f.direction[0] +
                                   f.direction[1] * f.direction[1] + f.direction[2] * f.direction[2])
             : 0.0;
-    const double gap = sliding ? 0.0 : uni(0.0, 1.0) * rf + shape;
-    if (sliding || u01(rng) < 0.5) {
+    const double gap = sliding ? 0.0 : d.uni(0.0, 1.0) * rf + shape;
+    if (sliding || d.u01() < 0.5) {
       r.shape = RigidSpec::Shape::kPlane;
       r.point = {0.0, -rf - gap, 0.0};
       r.normal = {0.0, 1.0, 0.0};
     } else {
       r.shape = RigidSpec::Shape::kCylinder;
-      r.radius = uni(0.5e-3, 5e-3);
+      r.radius = d.uni(0.5e-3, 5e-3);
       const double y = -rf - gap - r.radius;
       r.axis_start = {0.5 * length, y, -0.1};
       r.axis_end = {0.5 * length, y, 0.1};
@@ -310,9 +326,9 @@ SceneSpec RandomScene(std::mt19937& rng, std::string* how) {
     ContactSpec k;
     k.chain = "yarn";
     k.rigid = "rigid";
-    k.variant = u01(rng) < 0.5 ? ContactSpec::Variant::kNode : ContactSpec::Variant::kSegment;
+    k.variant = d.u01() < 0.5 ? ContactSpec::Variant::kNode : ContactSpec::Variant::kSegment;
     k.fibre_radius = rf;
-    k.friction = u01(rng) < 0.3 ? 0.0 : uni(0.05, 0.5);
+    k.friction = d.u01() < 0.3 ? 0.0 : d.uni(0.05, 0.5);
     s.contacts.push_back(k);
   }
   s.solver.duration = duration;
@@ -341,60 +357,51 @@ SceneSpec RandomScene(std::mt19937& rng, std::string* how) {
 // balance error is the integrator's own, of the size of its energy uncertainty
 // (RunResult::integrator_energy, which the guard discounts).
 SceneSpec CompressedScene(std::mt19937& rng, std::string* how) {
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
-  const auto uni = [&](double lo, double hi) { return lo + (hi - lo) * u01(rng); };
-  const auto log_uni = [&](double lo, double hi) {
-    return std::exp(std::log(lo) + (std::log(hi) - std::log(lo)) * u01(rng));
-  };
+  Draw d{rng};
   SceneSpec s;
   s.name = "compressed";
-  ChainSpec c;
-  c.name = "yarn";
-  const double length = uni(10e-3, 200e-3);
-  c.end = {length, 0.0, 0.0};
-  c.elements = 5 + static_cast<int>(u01(rng) * 56);
-  c.material = {log_uni(1e8, 1e11), uni(500.0, 3000.0), uni(0.1e-6, 2e-6)};
-  c.prestrain = -log_uni(1e-3, 2e-2);
+  const ChainSpec c = RandomChain(d, -1e-3, -2e-2);
+  const double length = c.end[0];
   s.chains.push_back(c);
   s.boundaries.push_back({"yarn.start", {true, true, true}});
   s.boundaries.push_back({"yarn.end", {true, true, true}});
   const double c0 = std::sqrt(c.material.youngs_modulus / c.material.density);
   InitialFieldSpec f;
   f.chain = "yarn";
-  f.direction = {0.0, 1.0, uni(-1.0, 1.0)};
-  if (u01(rng) < 0.5) {
+  f.direction = {0.0, 1.0, d.uni(-1.0, 1.0)};
+  if (d.u01() < 0.5) {
     f.quantity = InitialFieldSpec::Quantity::kVelocity;
     f.shape = InitialFieldSpec::Shape::kHalfSinePulse;
-    f.value = log_uni(1e-6, 1e-3) * c0;
-    f.width = uni(0.1, 0.5) * length;
+    f.value = d.log_uni(1e-6, 1e-3) * c0;
+    f.width = d.uni(0.1, 0.5) * length;
   } else {
     f.quantity = InitialFieldSpec::Quantity::kDisplacement;
     f.shape = InitialFieldSpec::Shape::kSine;
-    f.mode = 1 + static_cast<int>(u01(rng) * 4);
-    f.value = log_uni(1e-6, 1e-3) * length;
+    f.mode = 1 + static_cast<int>(d.u01() * 4);
+    f.value = d.log_uni(1e-6, 1e-3) * length;
   }
   s.initial.push_back(f);
-  if (u01(rng) < 0.5) s.gravity = {0.0, -9.81, 0.0};
-  if (u01(rng) < 0.3) s.damping_alpha = log_uni(1.0, 1e3);
-  const double rf = uni(0.05e-3, 0.5e-3);
-  const bool plane = u01(rng) < 0.5;
+  if (d.u01() < 0.5) s.gravity = {0.0, -9.81, 0.0};
+  if (d.u01() < 0.3) s.damping_alpha = d.log_uni(1.0, 1e3);
+  const double rf = d.uni(0.05e-3, 0.5e-3);
+  const bool plane = d.u01() < 0.5;
   if (plane) {
     RigidSpec r;
     r.name = "floor";
-    r.point = {
-        0.0,
-        -rf - (f.shape == InitialFieldSpec::Shape::kSine ? f.value : 0.0) - uni(0.0, 0.05) * length,
-        0.0};
+    r.point = {0.0,
+               -rf - (f.shape == InitialFieldSpec::Shape::kSine ? f.value : 0.0) -
+                   d.uni(0.0, 0.05) * length,
+               0.0};
     s.rigids.push_back(r);
     ContactSpec k;
     k.chain = "yarn";
     k.rigid = "floor";
-    k.variant = u01(rng) < 0.5 ? ContactSpec::Variant::kNode : ContactSpec::Variant::kSegment;
+    k.variant = d.u01() < 0.5 ? ContactSpec::Variant::kNode : ContactSpec::Variant::kSegment;
     k.fibre_radius = rf;
-    k.friction = u01(rng) < 0.3 ? 0.0 : uni(0.05, 0.5);
+    k.friction = d.u01() < 0.3 ? 0.0 : d.uni(0.05, 0.5);
     s.contacts.push_back(k);
   }
-  s.solver.duration = uni(5.0, 50.0) * length / c0;
+  s.solver.duration = d.uni(5.0, 50.0) * length / c0;
   char buf[240];
   std::snprintf(buf, sizeof buf,
                 "%d elements, L %.3g m, E %.3g Pa, eps0 %.3g, %s %.3g, gravity %d, alpha %.3g, "
