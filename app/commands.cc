@@ -220,11 +220,10 @@ int Run(const Args& args) {
   CheckWritableDir(out, "--out");
   const SceneSpec scene = ExpandBundles(ReadScene(scene_path));
   CheckModelFits(scene, scene_path);
-  Model model = BuildModel(scene);
-  const MassScalingReport mass = ApplyMassScaling(model, scene.mass_scaling);
-  ExplicitSettings settings = scene.solver;
-  settings.output_interval = scene.output.history_interval > 0.0 ? scene.output.history_interval
-                                                                 : settings.duration / 1000.0;
+  PreparedRun run = PrepareRun(scene);
+  Model& model = run.model;
+  const MassScalingReport& mass = run.mass;
+  ExplicitSettings& settings = run.settings;
   CheckRunLength(model, settings, scene_path);
   if (!quiet)
     settings.progress = [](const std::string& s) { std::fprintf(stderr, "  %s\n", s.c_str()); };

@@ -78,8 +78,8 @@ NeedleSimResult NeedleSimulation::Run(const NeedleSimParameters& p) const {
     throw Error("needle simulation: friction " + ShowNumber(p.friction) + " must be >= 0");
   for (ContactSpec& c : scene.contacts)
     if (!c.node_set.empty()) c.friction = p.friction;
-  Model model = BuildModel(scene);
-  ApplyMassScaling(model, scene.mass_scaling);
+  PreparedRun run = PrepareRun(scene);
+  Model& model = run.model;
   const NeedleSurface* needle = FindNeedle(model, scene.source);
   double top = -INFINITY;
   for (const AxisymSolidSpec& s : scene.solids)
@@ -87,7 +87,7 @@ NeedleSimResult NeedleSimulation::Run(const NeedleSimParameters& p) const {
   const bool blunt = needle->profile().tip == NeedleProfile::Tip::kBlunt;
   const double gap = (blunt ? needle->y_low() : needle->apex_y()) - top;
 
-  ExplicitSettings settings = scene.solver;
+  ExplicitSettings& settings = run.settings;
   settings.output_interval = 1e-300;  // observe every step: the work is differentiated in d
   settings.progress = nullptr;
   std::vector<double> d, work;

@@ -146,6 +146,15 @@ void AddContacts(const SceneSpec& scene, const std::string& src, Model* model) {
 
 }  // namespace
 
+PreparedRun PrepareRun(const SceneSpec& scene) {
+  PreparedRun run{BuildModel(scene), {}, scene.solver};
+  run.mass = ApplyMassScaling(run.model, scene.mass_scaling);
+  run.settings.output_interval = scene.output.history_interval > 0.0
+                                     ? scene.output.history_interval
+                                     : scene.solver.duration / 1000.0;
+  return run;
+}
+
 Model BuildModel(const SceneSpec& scene) {
   if (!scene.bundles.empty()) return BuildModel(ExpandBundles(scene));
   Model model;

@@ -53,9 +53,9 @@ NeedleRun Simulate(const NeedleMesh& mesh, double factor, const NeedleLoading& l
   Replace(text, "velocity_m_s = [0.0, -5.0, 0.0]", vel);
   // Parsed with the original path as its name: the material file stays relative to it.
   const SceneSpec sc = ParseScene(text, path);
-  Model m = BuildModel(sc);
-  ApplyMassScaling(m, sc.mass_scaling);
-  ExplicitSettings s = sc.solver;
+  PreparedRun run = PrepareRun(sc);
+  Model& m = run.model;
+  ExplicitSettings& s = run.settings;
   s.output_interval = 1e-6;  // 5 um of travel
   std::vector<double> d, w;
   NeedleRun out;

@@ -39,9 +39,11 @@ SpeedPoint RunDie(const DieSetting& s, int fibres) {
   scenes::DieGeometry g;
   SceneSpec sc = fibres == 1 ? scenes::DieScene(d, &g) : scenes::DieBundleScene(d, fibres, 1.05);
   sc.solver.safety_factor = s.safety;
-  Model m = BuildModel(sc);
-  ApplyMassScaling(m, {s.factor, 0.0});
-  ExplicitSolver solver(m, sc.solver);
+  sc.mass_scaling = {s.factor, 0.0};
+  PreparedRun run = PrepareRun(sc);
+  Model& m = run.model;
+  run.settings.output_interval = sc.solver.output_interval;  // no observers
+  ExplicitSolver solver(m, run.settings);
   const RunResult r = solver.Run();
   double in = 0.0, out = 0.0;
   for (const TrussGroup& t : m.trusses) {
