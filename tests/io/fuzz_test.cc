@@ -429,6 +429,32 @@ double BalanceAt(const SceneSpec& scene, double safety_factor) {
 // energy), or, where it does not, show that the excess is the central-difference ledger's own
 // error, which falls at least as dt^1.6 (to a third each time the increment is halved, twice):
 // an energy booked wrongly does not fall with dt. The count of those is printed.
+// The scene run to its end as the fuzz tests run it (at most 20,000 steps, the guard on).
+RunResult RunToEnd(const SceneSpec& scene) {
+  Model model = BuildModel(scene);
+  ExplicitSettings settings = scene.solver;
+  settings.max_steps = 20000;
+  return ExplicitSolver(model, settings).Run();
+}
+
+// Whether the scene's largest balance error falls to a third or less each time the increment
+// is halved, `halvings` times: the central-difference ledger's own error does (at least as
+// dt^1.6), an energy booked wrongly does not. The errors, for the message, in *errors.
+bool FallsWithDt(const SceneSpec& scene, int halvings, std::string* errors) {
+  double safety = scene.solver.safety_factor;
+  double e = BalanceAt(scene, safety);
+  *errors = std::to_string(e);
+  bool falls = true;
+  for (int h = 0; h < halvings; ++h) {
+    safety *= 0.5;
+    const double next = BalanceAt(scene, safety);
+    falls = falls && next <= e / 3.0;
+    *errors += ", " + std::to_string(next);
+    e = next;
+  }
+  return falls;
+}
+
 TEST(Fuzz, RandomValidScenesKeepTheirBalance) {
   std::mt19937 rng(20261223);
   double worst = 0.0;
@@ -438,18 +464,13 @@ TEST(Fuzz, RandomValidScenesKeepTheirBalance) {
     std::string how;
     const SceneSpec scene = RandomScene(rng, &how);
     contact += scene.contacts.empty() ? 0 : 1;
-    Model model = BuildModel(scene);
-    ExplicitSettings settings = scene.solver;
-    settings.max_steps = 20000;
-    const RunResult r = ExplicitSolver(model, settings).Run();
+    const RunResult r = RunToEnd(scene);
     EXPECT_TRUE(Finite(r.ledger)) << "scene " << k << " (" << how << ")";
-    if (r.max_relative_error >= settings.energy_guard) {
+    if (r.max_relative_error >= scene.solver.energy_guard) {
       ++over_guard;
-      const double e1 = BalanceAt(scene, settings.safety_factor);
-      const double e2 = BalanceAt(scene, 0.5 * settings.safety_factor);
-      const double e4 = BalanceAt(scene, 0.25 * settings.safety_factor);
-      EXPECT_TRUE(e2 <= e1 / 3.0 && e4 <= e2 / 3.0)
-          << "scene " << k << " (" << how << "): balance error " << e1 << ", " << e2 << ", " << e4
+      std::string errors;
+      EXPECT_TRUE(FallsWithDt(scene, 2, &errors))
+          << "scene " << k << " (" << how << "): balance error " << errors
           << " at dt, dt/2, dt/4: does not fall with dt";
     } else {
       EXPECT_TRUE(r.status == RunStatus::kCompleted || r.status == RunStatus::kStepLimit)
@@ -479,22 +500,19 @@ TEST(Fuzz, RandomCompressedChainsStayWithinTheIntegratorsUncertainty) {
     std::string how;
     const SceneSpec scene = CompressedScene(rng, &how);
     contact += scene.contacts.empty() ? 0 : 1;
-    Model model = BuildModel(scene);
-    ExplicitSettings settings = scene.solver;
-    settings.max_steps = 20000;
-    const RunResult r = ExplicitSolver(model, settings).Run();
+    const RunResult r = RunToEnd(scene);
     ASSERT_TRUE(Finite(r.ledger)) << "scene " << k << " (" << how << ")";
     EXPECT_TRUE(r.status == RunStatus::kCompleted || r.status == RunStatus::kStepLimit)
         << "scene " << k << " (" << how << "): " << ToString(r.status) << ": " << r.message;
     const double integrator = r.integrator_energy / r.ledger.largest;
-    EXPECT_LE(r.max_relative_error, settings.energy_guard + integrator)
+    EXPECT_LE(r.max_relative_error, scene.solver.energy_guard + integrator)
         << "scene " << k << " (" << how << "): integrator's uncertainty " << integrator;
-    if (r.max_relative_error >= settings.energy_guard) {
+    if (r.max_relative_error >= scene.solver.energy_guard) {
       ++over_guard;
-      const double e1 = BalanceAt(scene, settings.safety_factor);
-      const double e2 = BalanceAt(scene, 0.5 * settings.safety_factor);
-      EXPECT_LE(e2, e1 / 3.0) << "scene " << k << " (" << how << "): balance error " << e1 << ", "
-                              << e2 << " at dt, dt/2: does not fall with dt";
+      std::string errors;
+      EXPECT_TRUE(FallsWithDt(scene, 1, &errors))
+          << "scene " << k << " (" << how << "): balance error " << errors
+          << " at dt, dt/2: does not fall with dt";
     }
     if (r.max_relative_error > worst) {
       worst = r.max_relative_error;
