@@ -44,6 +44,7 @@ target_sources(stitchsim_verification PRIVATE
   cases/implicit.cc
   cases/implicit_bundle.cc
   cases/implicit_ida.cc
+  cases/implicit_ida_disc.cc
   cases/implicit_locking.cc
   cases/implicit_needle.cc
   cases/contact_laws.cc
