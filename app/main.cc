@@ -33,6 +33,22 @@ constexpr const char* kUsageText =
     "            3 bad input file or setting or an unwritable output, 4 internal error,\n"
     "            130 / 143 a run ended by SIGINT / SIGTERM\n";
 
+// A message for the terminal: printable ASCII, newlines and tabs as they are, any other byte
+// (from a command-line argument, say) as \xNN, so raw bytes never reach the terminal.
+std::string Printable(const std::string& s) {
+  std::string out;
+  for (const unsigned char c : s) {
+    if ((c >= 0x20 && c < 0x7f) || c == '\n' || c == '\t') {
+      out += static_cast<char>(c);
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02X", c);
+      out += hex;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -53,17 +69,19 @@ int main(int argc, char** argv) {
     if (cmd == "run") return Run(args);
     if (cmd == "calibrate") return Calibrate(args);
     if (cmd == "report") return Report(args);
-    std::fprintf(stderr, "stitchsim: unknown command '%s'\n\n%s", cmd.c_str(), kUsageText);
+    std::fprintf(stderr, "stitchsim: unknown command '%s'\n\n%s", Printable(cmd).c_str(),
+                 kUsageText);
     return kUsage;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "stitchsim %s: %s (see stitchsim %s --help)\n", cmd.c_str(),
-                 e.message.c_str(), cmd.c_str());
+                 Printable(e.message).c_str(), cmd.c_str());
     return kUsage;
   } catch (const stitchsim::Error& e) {
-    std::fprintf(stderr, "stitchsim %s: error: %s\n", cmd.c_str(), e.what());
+    std::fprintf(stderr, "stitchsim %s: error: %s\n", cmd.c_str(), Printable(e.what()).c_str());
     return kBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "stitchsim %s: internal error: %s\n", cmd.c_str(), e.what());
+    std::fprintf(stderr, "stitchsim %s: internal error: %s\n", cmd.c_str(),
+                 Printable(e.what()).c_str());
     return kInternal;
   }
 }

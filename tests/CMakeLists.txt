@@ -177,6 +177,9 @@ add_test(NAME app.run_write_error
           ${PROJECT_SOURCE_DIR}/data/scenes/free_chain_pulse.toml
           ${CMAKE_CURRENT_BINARY_DIR}/run_write_error)
 set_tests_properties(app.run_write_error PROPERTIES LABELS unit)
+add_test(NAME app.raw_bytes_escaped
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/raw_bytes_test.sh $<TARGET_FILE:stitchsim>)
+set_tests_properties(app.raw_bytes_escaped PROPERTIES LABELS unit)
 
 # Every report at a reduced size (--quick): a report that breaks fails here.
 foreach(report stability convergence mass-scaling speed-vs-error)
