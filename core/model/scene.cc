@@ -149,9 +149,10 @@ void AddContacts(const SceneSpec& scene, const std::string& src, Model* model) {
 PreparedRun PrepareRun(const SceneSpec& scene) {
   PreparedRun run{BuildModel(scene), {}, scene.solver};
   run.mass = ApplyMassScaling(run.model, scene.mass_scaling);
-  run.settings.output_interval = scene.output.history_interval > 0.0
-                                     ? scene.output.history_interval
-                                     : scene.solver.duration / 1000.0;
+  if (!(run.settings.output_interval > 0.0))
+    run.settings.output_interval = scene.output.history_interval > 0.0
+                                       ? scene.output.history_interval
+                                       : scene.solver.duration / 1000.0;
   return run;
 }
 

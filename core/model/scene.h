@@ -187,9 +187,10 @@ Model BuildModel(const SceneSpec& scene);
 
 // A scene made ready to run, the one way from a SceneSpec to an ExplicitSolver: the model built
 // (BuildModel), its mass scaled as scene.mass_scaling says, and the solver's settings from
-// scene.solver with the observers' interval of scene.output (history_interval, or a thousandth
-// of the duration when it is 0). A caller may add to the model or change the settings (its own
-// output interval, progress, stop flag) before it constructs the solver.
+// scene.solver; their observers' interval is scene.solver.output_interval when a caller has set
+// it, else scene.output's history_interval, or a thousandth of the duration when that is 0. A
+// caller may add to the model or change the settings (progress, stop flag) before it constructs
+// the solver.
 struct PreparedRun {
   Model model;
   MassScalingReport mass;

@@ -49,8 +49,9 @@ BundleRun RunOne(int fibres, int refine, double safety) {
   d.element_length /= refine;
   SceneSpec s = scenes::DieBundleScene(d, fibres, 1.05);
   s.solver.safety_factor *= safety;
-  Model m = BuildModel(s);
-  ExplicitSolver solver(m, s.solver);
+  PreparedRun run = PrepareRun(s);
+  Model& m = run.model;
+  ExplicitSolver solver(m, run.settings);
   Stopwatch w;
   const RunResult r = solver.Run();
   BundleRun out;

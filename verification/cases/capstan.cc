@@ -66,9 +66,10 @@ CapstanRun Run(const scenes::DieSetup& d) {
   CapstanRun out;
   const SceneSpec s = scenes::DieScene(d, &out.geometry);
   out.alpha = d.alpha;
-  Model m = BuildModel(s);
+  PreparedRun run = PrepareRun(s);
+  Model& m = run.model;
   Stopwatch w;
-  ExplicitSolver solver(m, s.solver);
+  ExplicitSolver solver(m, run.settings);
   const RunResult r = solver.Run();
   out.wall = w.Seconds();
   out.completed = r.status == RunStatus::kCompleted;

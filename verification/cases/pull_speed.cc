@@ -46,8 +46,9 @@ double EndTension(double pull_time, int refine, double* wall) {
   SceneSpec s = scenes::DieScene(d, &g);
   s.solver.duration = 6e-6;  // only the front matters here
   s.solver.output_interval = 1e-300;
-  Model m = BuildModel(s);
-  ExplicitSolver solver(m, s.solver);
+  PreparedRun run = PrepareRun(s);
+  Model& m = run.model;
+  ExplicitSolver solver(m, run.settings);
   double sum = 0.0;
   int count = 0;
   solver.AddObserver([&](const StepInfo& i) {

@@ -46,11 +46,12 @@ EdgeRun RunExplicitEdge(double a, double edge_radius, ContactSpec::Variant varia
   scenes::DieGeometry g;
   SceneSpec s = scenes::DieScene(d, &g);
   s.solver.output_interval = 1e-300;  // every step
-  Model m = BuildModel(s);
+  PreparedRun run = PrepareRun(s);
+  Model& m = run.model;
   const int feed = m.NodeSet("yarn.start")[0];
   if (dashpot)
     m.contributors.push_back(std::make_unique<FeedDashpot>(feed, FeedDashpotCoefficient(d)));
-  ExplicitSolver solver(m, s.solver);
+  ExplicitSolver solver(m, run.settings);
   std::vector<double> time, t_out, v_feed;
   double t_in = 0.0;
   solver.AddObserver([&](const StepInfo& i) {
