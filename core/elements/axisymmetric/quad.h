@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/elements/axisymmetric/kernel.h"
 #include "core/elements/truss.h"  // StableIncrement
 #include "core/materials/solid_material.h"
 #include "core/model/nodes.h"
@@ -238,6 +239,33 @@ class AxisymQuadGroup {
   // The kFull versions (core/elements/axisymmetric/quad_full.cc,
   // core/elements/axisymmetric/increment.cc).
   SolidEnergies AddInternalForcesFull(Nodes& nodes, double t, bool commit);
+
+  // Stages the two force kernels share (core/elements/axisymmetric/kernel.h has the inline ones).
+  // What the rare events of a tile need per element j: the inverted element's r and area (scaled
+  // arrays), the internal energy taken back if it fails now, the hourglass (may be null) and
+  // bulk-viscosity work taken back likewise, and its number of material points.
+  struct TileEventInputs {
+    const double* r;
+    double r_scale;
+    const double* area;
+    double area_scale;
+    const double* back;
+    const double* hourglass_back;
+    const double* viscous_back;
+    int points;
+  };
+  // Energy increments of a pass [J].
+  struct PassEnergies {
+    double internal = 0.0, artificial = 0.0, viscous = 0.0;
+  };
+  axisym_kernel::NodeView ViewNodes(const Nodes& nodes) const;
+  // Inverted elements (recorded at a commit, deleted with delete_inverted) and failed material
+  // points (the element deleted at a commit, its energy taken back): flag[j] 1 / 3.
+  void HandleTileEvents(const Nodes& nodes, double t, bool commit, int e0, int n,
+                        const TileEventInputs& in, const double* state, unsigned char* flag,
+                        PassEnergies& de);
+  // Commits (the displacement, the time, the energies) or returns the trial energies.
+  SolidEnergies FinishPass(const Nodes& nodes, double t, bool commit, const PassEnergies& de);
   double ElementOmega2Full(const Nodes& nodes, int e, double* bulk_length) const;
   // Upper bound of omega_max^2 of element e alone [1/s^2]; *bulk_length = area / longest
   // diagonal [m] if not null.
