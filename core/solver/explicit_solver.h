@@ -107,6 +107,21 @@ class ExplicitSolver {
   double StableTimeIncrement(RunResult* result) const;
 
  private:
+  struct RunState;
+  struct StepPowers;
+  // The stages of Run (see the .cc).
+  void BeginRun(RunState* s, RunResult* r);
+  bool Step(RunState* s, RunResult* r);
+  void UpdateVelocities(bool first, bool output, RunState* s, StepPowers* p);
+  void BookLedger(const SemiDiscreteOperator::Energies& e, const StepPowers& p, bool first,
+                  RunState* s, RunResult* r) const;
+  void Output(bool last, RunState* s);
+  bool GuardStops(RunState* s, RunResult* r) const;
+  bool RunEnds(bool interrupted, bool last, const RunState& s, RunResult* r) const;
+  void AdvanceTime(bool output, RunState* s, RunResult* r);
+  void ReportProgress(RunState* s) const;
+  void EndRun(const RunState& s, RunResult* r);
+
   // One fused pass over the nodes: velocity update, kinetic energy and the powers of gravity
   // and damping; positions advance by dt_next unless advance_positions is false.
   void UpdateNodes(double dt_avg, double half_prev, double dt_next, bool advance_positions,
