@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <utility>
 
 #include "core/base/error.h"
 #include "core/contact/fibre.h"
@@ -146,14 +147,18 @@ void AddContacts(const SceneSpec& scene, const std::string& src, Model* model) {
 
 }  // namespace
 
-PreparedRun PrepareRun(const SceneSpec& scene) {
-  PreparedRun run{BuildModel(scene), {}, scene.solver};
-  run.mass = ApplyMassScaling(run.model, scene.mass_scaling);
-  if (!(run.settings.output_interval > 0.0))
-    run.settings.output_interval = scene.output.history_interval > 0.0
-                                       ? scene.output.history_interval
-                                       : scene.solver.duration / 1000.0;
+PreparedRun PrepareRun(Model model, const MassScalingSettings& mass, ExplicitSettings settings) {
+  PreparedRun run{std::move(model), {}, std::move(settings)};
+  run.mass = ApplyMassScaling(run.model, mass);
   return run;
+}
+
+PreparedRun PrepareRun(const SceneSpec& scene) {
+  ExplicitSettings settings = scene.solver;
+  if (!(settings.output_interval > 0.0))
+    settings.output_interval = scene.output.history_interval > 0.0 ? scene.output.history_interval
+                                                                   : scene.solver.duration / 1000.0;
+  return PrepareRun(BuildModel(scene), scene.mass_scaling, std::move(settings));
 }
 
 Model BuildModel(const SceneSpec& scene) {

@@ -185,18 +185,30 @@ struct SceneSpec {
 // for references to unknown chains or node sets.
 Model BuildModel(const SceneSpec& scene);
 
-// A scene made ready to run, the one way from a SceneSpec to an ExplicitSolver: the model built
-// (BuildModel), its mass scaled as scene.mass_scaling says, and the solver's settings from
-// scene.solver; their observers' interval is scene.solver.output_interval when a caller has set
-// it, else scene.output's history_interval, or a thousandth of the duration when that is 0. A
-// caller may add to the model or change the settings (progress, stop flag) before it constructs
-// the solver.
+// A model made ready to run, the one way to an ExplicitSolver: the model, its mass scaled (the
+// report of ApplyMassScaling) and the solver's settings. A caller may add to the model or
+// change the settings (progress, stop flag) before it constructs the solver:
+//   PreparedRun run = PrepareRun(scene);
+//   ExplicitSolver solver(run.model, run.settings);
+// A model built only for an implicit solve or for inspection (modes, a kernel) needs no
+// PreparedRun: BuildModel alone is right there.
 struct PreparedRun {
   Model model;
   MassScalingReport mass;
   ExplicitSettings settings;
 };
+
+// From a scene: the model built (BuildModel), its mass scaled as scene.mass_scaling says, and
+// the settings scene.solver, whose observers' interval is scene.solver.output_interval when a
+// caller has set it, else scene.output's history_interval, or a thousandth of the duration when
+// that is 0.
 PreparedRun PrepareRun(const SceneSpec& scene);
+
+// From a model built by other means (an axisymmetric mesh added in code, say): its mass scaled
+// as `mass` says (the default scales nothing: ApplyMassScaling then only reassembles the lumped
+// mass from the elements, which leaves it as it was) and the settings as they are, with no
+// default output interval.
+PreparedRun PrepareRun(Model model, const MassScalingSettings& mass, ExplicitSettings settings);
 
 }  // namespace stitchsim
 

@@ -3,8 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <utility>
+#include <vector>
 
 #include "core/base/error.h"
+#include "core/elements/axisymmetric/mesh.h"
+#include "core/materials/solid_material.h"
 #include "core/model/scene.h"
 #include "tests/core/test_models.h"
 
@@ -42,6 +47,61 @@ TEST(MassScaling, TargetIncrementScalesOnlyTheFastElements) {
 TEST(MassScaling, RejectsAFactorBelowOne) {
   Model m = BuildModel(testing::StringScene(10, 0.0));
   EXPECT_THROW(ApplyMassScaling(m, {0.5, 0.0}), Error);
+}
+
+// A chain and a graded foam disc in one model, its mass assembled, as a hand-built model is.
+Model ChainAndDisc() {
+  Model m = BuildModel(testing::StringScene(10, 1e-3));
+  AxisymMeshSpec disc;
+  disc.r_outer = 10e-3;
+  disc.height = 5e-3;
+  disc.elements_r = 7;
+  disc.elements_z = 5;
+  disc.grading_r = 3.0;
+  AddAxisymMesh(m, disc, std::make_shared<LinearElastic>(75e6, 0.1, 52.0));
+  m.AssembleMass();
+  return m;
+}
+
+TEST(MassScaling, DefaultSettingsLeaveTheMassesBitIdentical) {
+  Model m = ChainAndDisc();
+  const std::vector<double> mass = m.nodes.mass, inv_mass = m.nodes.inv_mass;
+  const MassScalingReport r = ApplyMassScaling(m, {});
+  EXPECT_EQ(r.elements_scaled, 0);
+  EXPECT_EQ(r.mass_after, r.mass_before);
+  ASSERT_EQ(m.nodes.mass.size(), mass.size());
+  for (std::size_t i = 0; i < mass.size(); ++i) {
+    EXPECT_EQ(m.nodes.mass[i], mass[i]) << "node " << i;
+    EXPECT_EQ(m.nodes.inv_mass[i], inv_mass[i]) << "node " << i;
+  }
+}
+
+TEST(PrepareRun, AModelKeepsItsMassesAndSettings) {
+  Model m = ChainAndDisc();
+  const std::vector<double> mass = m.nodes.mass;
+  ExplicitSettings s;
+  s.duration = 2e-3;
+  s.safety_factor = 0.5;
+  const PreparedRun run = PrepareRun(std::move(m), {}, s);
+  EXPECT_EQ(run.model.nodes.mass, mass);
+  EXPECT_EQ(run.mass.elements_scaled, 0);
+  EXPECT_EQ(run.settings.duration, 2e-3);
+  EXPECT_EQ(run.settings.safety_factor, 0.5);
+  EXPECT_EQ(run.settings.output_interval, 0.0);  // no default interval for a model
+}
+
+TEST(PrepareRun, ASceneIsItsModelWithTheSceneMassScalingAndInterval) {
+  SceneSpec sc = testing::StringScene(10, 0.0);
+  sc.mass_scaling = {4.0, 0.0};
+  const PreparedRun run = PrepareRun(sc);
+  EXPECT_NEAR(run.mass.mass_after, 4.0 * run.mass.mass_before, 1e-15);
+  EXPECT_EQ(run.settings.output_interval, sc.solver.duration / 1000.0);
+  const PreparedRun by_model = PrepareRun(BuildModel(sc), sc.mass_scaling, run.settings);
+  EXPECT_EQ(by_model.model.nodes.mass, run.model.nodes.mass);
+  sc.output.history_interval = 1e-5;
+  EXPECT_EQ(PrepareRun(sc).settings.output_interval, 1e-5);
+  sc.solver.output_interval = 2e-5;  // a caller's own interval is kept
+  EXPECT_EQ(PrepareRun(sc).settings.output_interval, 2e-5);
 }
 
 }  // namespace
