@@ -11,6 +11,7 @@
 
 #include "core/elements/axisymmetric/mesh.h"
 #include "core/materials/crushable_foam.h"
+#include "core/model/scene.h"
 #include "core/solver/explicit_solver.h"
 
 namespace stitchsim {
@@ -162,16 +163,16 @@ BENCHMARK(BM_AxisymStableIncrement)->Arg(10000)->Arg(100000)->Unit(benchmark::kM
 // constraints, node update, ledger and guard, stable increment every 100 steps).
 void BM_AxisymExplicitStep(benchmark::State& state) {
   constexpr long kSteps = 200;
-  Model m = Block(static_cast<int>(state.range(0)));
   ExplicitSettings s;
   s.duration = 1.0;
   s.max_steps = kSteps;
+  PreparedRun run = PrepareRun(Block(static_cast<int>(state.range(0))), {}, s);
   for (auto _ : state) {
-    ExplicitSolver solver(m, s);
+    ExplicitSolver solver(run.model, run.settings);
     const RunResult r = solver.Run();
     benchmark::DoNotOptimize(r.ledger.total);
   }
-  PerElementStep(state, static_cast<double>(m.axisym[0].num_elements()) * kSteps);
+  PerElementStep(state, static_cast<double>(run.model.axisym[0].num_elements()) * kSteps);
 }
 BENCHMARK(BM_AxisymExplicitStep)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 

@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "core/model/scene.h"
 #include "core/solver/explicit_solver.h"
 #include "scenes/die_bundle.h"
 
@@ -24,13 +25,15 @@ void BM_DieBundle(benchmark::State& state) {
   d.mu = 0.3;
   d.pull_time = 1e-3 * static_cast<double>(state.range(1));
   RunResult r;
-  Model m;
+  PreparedRun run;
   for (auto _ : state) {
     const SceneSpec s = scenes::DieBundleScene(d, fibres, spacing, stacked);
-    m = BuildModel(s);
-    ExplicitSolver solver(m, s.solver);
+    run = PrepareRun(s);
+    run.settings.output_interval = s.solver.output_interval;  // no observers
+    ExplicitSolver solver(run.model, run.settings);
     r = solver.Run();
   }
+  const Model& m = run.model;
   double in = 0.0, out = 0.0, zmin = 1e9, zmax = -1e9, rmin = 1e9, rmax = -1e9;
   for (const TrussGroup& g : m.trusses) {
     const std::vector<double> N = g.AxialForces(m.nodes);

@@ -56,12 +56,12 @@ BENCHMARK(BM_TrussForces)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(bench
 void BM_ExplicitStep(benchmark::State& state) {
   constexpr long kSteps = 200;
   const int n = static_cast<int>(state.range(0));
-  Model m = Chain(n);
   ExplicitSettings s;
   s.duration = 1.0;
   s.max_steps = kSteps;
+  PreparedRun run = PrepareRun(Chain(n), {}, s);
   for (auto _ : state) {
-    ExplicitSolver solver(m, s);
+    ExplicitSolver solver(run.model, run.settings);
     const RunResult r = solver.Run();
     benchmark::DoNotOptimize(r.ledger.total);
   }

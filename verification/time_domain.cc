@@ -17,12 +17,14 @@ std::vector<double> ModalTransverseFrequencies(const SceneSpec& scene) {
 
 FrequencyEstimate TimeDomainFrequency(SceneSpec scene, const std::string& probe_set, int dof,
                                       double duration, double sample_interval, double* step) {
-  Model model = BuildModel(scene);
-  const std::vector<int>& probe = model.NodeSet(probe_set);
-  if (probe.size() != 1) throw Error("time-domain frequency: probe set must hold one node");
   scene.solver.duration = duration;
   scene.solver.output_interval = sample_interval;
-  ExplicitSolver solver(model, scene.solver);
+  scene.mass_scaling = {};  // the unscaled model, whose modes ModalTransverseFrequencies gives
+  PreparedRun run = PrepareRun(scene);
+  const Model& model = run.model;
+  const std::vector<int>& probe = model.NodeSet(probe_set);
+  if (probe.size() != 1) throw Error("time-domain frequency: probe set must hold one node");
+  ExplicitSolver solver(run.model, run.settings);
   std::vector<double> t, y;
   const int node = probe[0];
   solver.AddObserver([&](const StepInfo& s) {

@@ -13,10 +13,10 @@ namespace stitchsim {
 // initial fields ignored [Hz] (ComputeModes).
 std::vector<double> ModalTransverseFrequencies(const SceneSpec& scene);
 
-// Runs the scene explicitly for `duration` and estimates the dominant frequency of component
-// `dof` of the displacement of the single node in probe_set, sampled about every
-// sample_interval [s] (GSL FFT peak refined by a least-squares sinusoid fit). step, if given,
-// receives the run's largest increment [s].
+// Runs the scene explicitly (without its mass scaling, like the modes above) for `duration` and
+// estimates the dominant frequency of component `dof` of the displacement of the single node in
+// probe_set, sampled about every sample_interval [s] (GSL FFT peak refined by a least-squares
+// sinusoid fit). step, if given, receives the run's largest increment [s].
 FrequencyEstimate TimeDomainFrequency(SceneSpec scene, const std::string& probe_set, int dof,
                                       double duration, double sample_interval,
                                       double* step = nullptr);

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/model/scene.h"
 #include "core/solver/explicit_solver.h"
 #include "verification/cases/cases.h"
 #include "verification/support/common.h"
@@ -27,12 +28,11 @@ struct Peak {
 // the three samples around the largest).
 Peak FarEndPeak(SceneSpec s, int factor) {
   s.chains.at(0).elements *= factor;
-  Model model = BuildModel(s);
-  const int probe = model.NodeSet("bar.end").at(0);
-  ExplicitSettings settings = s.solver;
-  settings.output_interval = 1e-300;  // below any increment: the observer sees every step
+  s.solver.output_interval = 1e-300;  // below any increment: the observer sees every step
+  PreparedRun run = PrepareRun(s);
+  const int probe = run.model.NodeSet("bar.end").at(0);
   std::vector<double> t, v;
-  ExplicitSolver every_step(model, settings);
+  ExplicitSolver every_step(run.model, run.settings);
   every_step.AddObserver([&](const StepInfo& i) {
     t.push_back(i.time);
     v.push_back((*i.velocity)[0][probe]);

@@ -81,11 +81,13 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/contact/needle_surface.h"
 #include "core/elements/axisymmetric/mesh.h"
 #include "core/materials/crushable_foam.h"
+#include "core/model/scene.h"
 #include "core/solver/explicit_solver.h"
 #include "io/material_reader.h"
 #include "scenes/needle.h"
@@ -143,13 +145,15 @@ StripResult RunStrip(const CrushableFoamParameters& foam_in, int n, double push_
   m.AssembleMass();
   ExplicitSettings es;
   es.duration = push_time;
-  ExplicitSolver solver(m, es);
+  // No mass scaling here: the foam's density is scaled above.
+  PreparedRun run = PrepareRun(std::move(m), {}, es);
+  ExplicitSolver solver(run.model, run.settings);
   double reaction = 0.0;
   solver.AddObserver([&](const StepInfo& i) {
     if (!i.final) return;
     reaction = 0.0;
-    for (std::size_t k = 0; k < m.constraints.size(); ++k)
-      if (m.constraints[k].label == wall) reaction += (*i.reactions)[k];
+    for (std::size_t k = 0; k < run.model.constraints.size(); ++k)
+      if (run.model.constraints[k].label == wall) reaction += (*i.reactions)[k];
   });
   Stopwatch w;
   const RunResult r = solver.Run();
@@ -224,7 +228,9 @@ ConeResult RunCone(const CrushableFoamParameters& foam, const ConeSpec& cs) {
   ExplicitSettings es;
   es.duration = scene.duration;
   es.output_interval = 1e-300;
-  ExplicitSolver solver(m, es);
+  // No mass scaling here: Build has scaled the foam's density already.
+  PreparedRun run = PrepareRun(std::move(m), {}, es);
+  ExplicitSolver solver(run.model, run.settings);
   struct Sample {
     double d, ie;
   };

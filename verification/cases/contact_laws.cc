@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <utility>
 
 #include "core/contact/rigid_surface.h"
 #include "core/contact/solid.h"
@@ -37,15 +38,14 @@ namespace {
 constexpr char kName[] = "contact_laws";
 constexpr double kG = 9.81;  // [m/s^2]
 
-// Runs the model to `duration` and returns sum k_i delta_i / (M g) at the end, with the largest
-// change over the last quarter in *settling.
+// Runs the model to its duration and returns sum k_i delta_i / (M g) at the end, with the
+// largest change over the last quarter in *settling.
 template <class Ratio>
-double Settle(Model& m, double duration, Ratio ratio, double* settling, double* wall) {
-  ExplicitSettings es;
-  es.duration = duration;
-  es.output_interval = 1e-300;
+double Settle(PreparedRun& run, Ratio ratio, double* settling, double* wall) {
+  run.settings.output_interval = 1e-300;
+  const double duration = run.settings.duration;
   std::vector<double> late;
-  ExplicitSolver solver(m, es);
+  ExplicitSolver solver(run.model, run.settings);
   solver.AddObserver([&](const StepInfo& i) {
     if (i.time >= 0.75 * duration) late.push_back(ratio());
   });
@@ -88,7 +88,9 @@ void ChainRow(std::vector<CheckRow>& rows) {
   c.penalty_factor = f;
   s.contacts.push_back(c);
   s.gravity = {0.0, -kG, 0.0};
-  Model m = BuildModel(s);
+  s.solver.duration = 15e-3;
+  PreparedRun run = PrepareRun(s);
+  const Model& m = run.model;
   const double kn = f * yarn.youngs_modulus * yarn.area / (L / n);
   double M = 0.0;
   for (std::size_t i = 0; i < m.nodes.size(); ++i) M += m.nodes.mass[i];
@@ -106,7 +108,7 @@ void ChainRow(std::vector<CheckRow>& rows) {
   // 1 it would be 0.9 and the ledger's O((omega dt)^2) error would trip the energy guard); 0.2
   // of critical damping decays it by exp(-30) in 15 ms.
   double settling = NAN, wall = 0.0;
-  const double got = Settle(m, 15e-3, ratio, &settling, &wall);
+  const double got = Settle(run, ratio, &settling, &wall);
   const double round_off = 4.0 * 2.2e-16 * rf / smallest;
   std::fprintf(stderr, "  chain: sum k delta / M g = %.15g, settling %.3g, round-off %.3g\n", got,
                settling, round_off);
@@ -143,14 +145,18 @@ void FoamRow(std::vector<CheckRow>& rows) {
   // The hourglass mode has no damping of its own: mass-proportional damping at 1e5 / s takes
   // every mode down by exp(-30) in 0.6 ms.
   m.damping_alpha = 1e5;
+  ExplicitSettings es;
+  es.duration = 0.6e-3;
+  PreparedRun run = PrepareRun(std::move(m), {}, es);
+  const Nodes& nodes = run.model.nodes;
   auto ratio = [&] {
     double sum = 0.0;
     for (int i : bottom)
-      sum += f * m.nodes.mass[i] * omega * omega * -(m.nodes.X[1][i] + m.nodes.u[1][i]);
+      sum += f * nodes.mass[i] * omega * omega * -(nodes.X[1][i] + nodes.u[1][i]);
     return sum / (M * kG);
   };
   double settling = NAN, wall = 0.0;
-  const double got = Settle(m, 0.6e-3, ratio, &settling, &wall);
+  const double got = Settle(run, ratio, &settling, &wall);
   std::fprintf(stderr, "  foam: sum k delta / M g = %.15g, settling %.3g\n", got, settling);
   rows.push_back(MakeEstimatedRow(kName,
                                   "51WF element on a plane, solid-node contact: sum k_n,i "
@@ -193,12 +199,12 @@ void FibreSlidingRow(std::vector<CheckRow>& rows) {
   c.friction = mu;
   s.fibre_contacts.push_back(c);
   s.damping_alpha = kAlpha;
-  Model m = BuildModel(s);
-  ExplicitSettings es;
-  es.duration = T;
-  es.output_interval = T / 4000.0;
+  s.solver.duration = T;
+  s.solver.output_interval = T / 4000.0;
+  PreparedRun run = PrepareRun(s);
+  const Model& m = run.model;
   std::vector<double> pulls;
-  ExplicitSolver solver(m, es);
+  ExplicitSolver solver(run.model, run.settings);
   solver.AddObserver([&](const StepInfo& i) {
     if (i.time < 0.6 * T) return;  // two ripple periods
     double r = 0.0;

@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/model/scene.h"
 #include "core/solver/explicit_solver.h"
 #include "verification/cases/cases.h"
 #include "verification/support/common.h"
@@ -47,9 +48,9 @@ void FreeFallRow(const std::string& name, std::vector<CheckRow>& rows) {
   s.gravity = {0.0, -9.81, 0.0};
   s.solver.duration = 1e-3;
   s.solver.output_interval = 1e-300;  // every step
-  Model model = BuildModel(s);
-  const int node = model.NodeSet("falling.end").at(0);
-  ExplicitSolver solver(model, s.solver);
+  PreparedRun run = PrepareRun(s);
+  const int node = run.model.NodeSet("falling.end").at(0);
+  ExplicitSolver solver(run.model, run.settings);
   double worst = 0.0, t = 0.0;
   long steps = 0;
   solver.AddObserver([&](const StepInfo& i) {
@@ -83,14 +84,13 @@ StringRun RunString(long steps, double safety) {
   s.chains[0].prestrain = 1e-3;
   s.initial.at(0).mode = 1;
   s.initial.at(0).value = 1e-4;  // [m]
-  Model model = BuildModel(s);
-  ExplicitSettings settings = s.solver;
-  settings.duration = 1.0;  // long: the step limit ends the run
-  settings.max_steps = steps;
-  settings.safety_factor *= safety;
-  settings.output_interval = 1e-5;  // ~ 1/80 of the mode-1 period, for the peak kinetic energy
+  s.solver.duration = 1.0;       // long: the step limit ends the run
+  s.solver.max_steps = steps;
+  s.solver.safety_factor *= safety;
+  s.solver.output_interval = 1e-5;  // ~ 1/80 of the mode-1 period, for the peak kinetic energy
+  PreparedRun run = PrepareRun(s);
   Stopwatch w;
-  ExplicitSolver solver(model, settings);
+  ExplicitSolver solver(run.model, run.settings);
   StringRun out;
   solver.AddObserver([&](const StepInfo& i) {
     out.peak_kinetic = std::max(out.peak_kinetic, i.ledger->kinetic);

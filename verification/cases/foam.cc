@@ -95,11 +95,13 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/elements/axisymmetric/mesh.h"
 #include "core/materials/crushable_foam.h"
 #include "core/materials/foam_curve.h"
+#include "core/model/scene.h"
 #include "core/solver/explicit_solver.h"
 #include "io/material_reader.h"
 #include "verification/cases/cases.h"
@@ -181,30 +183,31 @@ Compression RunCompression(const FoamData& f, const CompressionSetup& c) {
   double strain_error = 0.0, h_prev = spec.height;  // sum |dh / h_mid|^3 / 12
   const std::vector<int> outer = m.NodeSet(spec.name + ".outer");
   const double area = M_PI * spec.r_outer * spec.r_outer;
-  const AxisymQuadGroup& g = m.axisym[mesh.group];
   ExplicitSettings es;
   es.duration = c.t_load;
   es.output_interval = 1e-300;  // every step
+  PreparedRun run = PrepareRun(std::move(m), {}, es);
+  const AxisymQuadGroup& g = run.model.axisym[mesh.group];
   Compression out;
   int next = 1;            // next target e = 0.1 next
   double next_csv = 0.01;  // next curve sample
-  ExplicitSolver solver(m, es);
+  ExplicitSolver solver(run.model, run.settings);
   solver.AddObserver([&](const StepInfo& i) {
-    const double uz = -m.nodes.u[1][top_node];
+    const double uz = -run.model.nodes.u[1][top_node];
     const double e = uz / spec.height;
     const double h_now = spec.height - uz, x = (h_now - h_prev) / (0.5 * (h_now + h_prev));
     strain_error += std::abs(x * x * x) / 12.0;
     h_prev = h_now;
     if (uz > 0.0)
       for (int n : outer)
-        out.worst_radial = std::max(out.worst_radial, std::abs(m.nodes.u[0][n]) / uz);
+        out.worst_radial = std::max(out.worst_radial, std::abs(run.model.nodes.u[0][n]) / uz);
     if (e >= 0.1 && i.ledger->internal > 0.0)
       out.hourglass_share =
           std::max(out.hourglass_share, i.ledger->artificial / i.ledger->internal);
     const bool target = next <= 8 && e >= 0.1 * next * (1.0 - 1e-12);
     const bool sample = c.curve && e >= next_csv - 1e-12;
     if (!target && !sample) return;
-    const double s = -LabelSum(m, *i.reactions, top) / area;
+    const double s = -LabelSum(run.model, *i.reactions, top) / area;
     const double o = oracles::FoamUniaxialStress(f.par, e);
     if (sample) {
       out.curve.push_back({e, s, o});

@@ -34,7 +34,9 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <utility>
 
+#include "core/model/scene.h"
 #include "core/solver/explicit_solver.h"
 #include "verification/cases/foam.h"
 #include "verification/signal/frequency.h"
@@ -71,10 +73,11 @@ ModeRun FreeElement(const FoamData& f, double R, double w, AxisymIntegration int
   es.output_interval = 1e-300;
   es.max_steps = 2000000;
   std::vector<double> t, u;
-  ExplicitSolver solver(m, es);
+  PreparedRun run = PrepareRun(std::move(m), {}, es);
+  ExplicitSolver solver(run.model, run.settings);
   solver.AddObserver([&](const StepInfo& i) {
     t.push_back(i.time);
-    u.push_back(m.nodes.u[0][corner[0]]);
+    u.push_back(run.model.nodes.u[0][corner[0]]);
   });
   Stopwatch sw;
   const RunResult r = solver.Run();
@@ -117,16 +120,17 @@ void BulkViscosityRow(const FoamData& f, std::vector<CheckRow>& rows) {
   m.Fix("foam.outer", 0);  // no lateral strain whatever nu: the volumetric rate is the axial one
   const int top = m.Prescribe("foam.top", 1, -strain * h, {AmplitudeShape::kLinear, 0.0, T});
   m.AssembleMass();
-  const AxisymQuadGroup& g = m.axisym[mesh.group];
-  const double E = f.par.youngs_modulus, nu = f.par.poisson_ratio, rho = f.par.density;
-  const double lambda = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu)), G = E / (2.0 * (1.0 + nu));
-  const double cd = std::sqrt((lambda + 2.0 * G) / rho);
   ExplicitSettings es;
   es.duration = T;
   es.output_interval = 1e-300;
+  PreparedRun run = PrepareRun(std::move(m), {}, es);
+  const AxisymQuadGroup& g = run.model.axisym[mesh.group];
+  const double E = f.par.youngs_modulus, nu = f.par.poisson_ratio, rho = f.par.density;
+  const double lambda = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu)), G = E / (2.0 * (1.0 + nu));
+  const double cd = std::sqrt((lambda + 2.0 * G) / rho);
   double worst = 0.0, t_prev = 0.0, q_min = INFINITY;
   long counted = 0;
-  ExplicitSolver solver(m, es);
+  ExplicitSolver solver(run.model, run.settings);
   solver.AddObserver([&](const StepInfo& i) {
     const double t_mid = 0.5 * (t_prev + i.time);
     t_prev = i.time;
@@ -137,7 +141,7 @@ void BulkViscosityRow(const FoamData& f, std::vector<CheckRow>& rows) {
     const double q =
         rho * Le *
         (qs.bulk_linear * cd * rate - qs.bulk_quadratic * qs.bulk_quadratic * Le * rate * rate);
-    const double s = -LabelSum(m, *i.reactions, top) / (M_PI * h * h);
+    const double s = -LabelSum(run.model, *i.reactions, top) / (M_PI * h * h);
     const double got = s + g.stress(0)[1];  // the reaction's part beyond sigma_zz: -q
     worst = std::max(worst, std::abs(-got / q - 1.0));
     q_min = std::min(q_min, std::abs(q));

@@ -71,10 +71,12 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/elements/axisymmetric/mesh.h"
 #include "core/materials/crushable_foam.h"
+#include "core/model/scene.h"
 #include "core/solver/explicit_solver.h"
 #include "verification/cases/foam.h"
 #include "verification/support/common.h"
@@ -118,13 +120,14 @@ void HydrostaticRows(const FoamData& f, std::vector<CheckRow>& rows) {
     m.Prescribe("foam.top", 1, sign * strain * h, a);
     m.Prescribe("foam.outer", 0, sign * strain * h, a);
     m.AssembleMass();
-    const AxisymQuadGroup& g = m.axisym[0];
     ExplicitSettings es;
     es.duration = T;
     es.output_interval = 1e-300;
+    PreparedRun run = PrepareRun(std::move(m), {}, es);
+    const AxisymQuadGroup& g = run.model.axisym[0];
     double p_prev = 0.0, dp_max = 0.0, p_first = NAN, worst_after = 0.0;
     bool yielded = false;
-    ExplicitSolver solver(m, es);
+    ExplicitSolver solver(run.model, run.settings);
     solver.AddObserver([&](const StepInfo&) {
       const double p = g.pressure(0), ev = g.state(0)[CrushableFoam::kEpsVolPl];
       const bool plastic = tension ? ev < 0.0 : ev > 0.0;
@@ -195,7 +198,8 @@ WavePeak RunWaveColumn(const FoamData& f, int n) {
   es.duration = tp / 2 + 1.3 * depth / c;
   es.output_interval = 1e-300;
   std::vector<double> ts, vs;
-  ExplicitSolver solver(m, es);
+  PreparedRun run = PrepareRun(std::move(m), {}, es);
+  ExplicitSolver solver(run.model, run.settings);
   solver.AddObserver([&](const StepInfo& i) {
     ts.push_back(i.time);
     vs.push_back(((*i.velocity)[1][n0] * m0 + (*i.velocity)[1][n1] * m1) / (m0 + m1));
@@ -253,9 +257,10 @@ void ObjectivityRows(const FoamData& f, std::vector<CheckRow>& rows) {
     m.AssembleMass();
     ExplicitSettings es;
     es.duration = T;
-    ExplicitSolver solver(m, es);
+    PreparedRun run = PrepareRun(std::move(m), {}, es);
+    ExplicitSolver solver(run.model, run.settings);
     const RunResult r = solver.Run();
-    AxisymQuadGroup& g = m.axisym[0];
+    AxisymQuadGroup& g = run.model.axisym[0];
     ok = ok && r.status == RunStatus::kCompleted && g.state(0)[CrushableFoam::kEpsVolPl] > 0.1;
     const double p0 = g.pressure(0), q0 = Mises(g.stress(0));
     const double* s0p = g.stress(0);
@@ -268,7 +273,7 @@ void ObjectivityRows(const FoamData& f, std::vector<CheckRow>& rows) {
     double x[4][2], c[2] = {0.0, 0.0};
     for (int a = 0; a < 4; ++a)
       for (int d = 0; d < 2; ++d) {
-        x[a][d] = m.nodes.Position(nodes[a], d);
+        x[a][d] = run.model.nodes.Position(nodes[a], d);
         c[d] += 0.25 * x[a][d];
       }
     const double total = 0.5 * M_PI;
@@ -278,11 +283,11 @@ void ObjectivityRows(const FoamData& f, std::vector<CheckRow>& rows) {
       for (int a = 0; a < 4; ++a) {
         const double dr = x[a][0] - c[0], dz = x[a][1] - c[1];
         const int n = nodes[a];
-        m.nodes.u[0][n] = c[0] + cs * dr - sn * dz - m.nodes.X[0][n];
-        m.nodes.u[1][n] = c[1] + sn * dr + cs * dz - m.nodes.X[1][n];
+        run.model.nodes.u[0][n] = c[0] + cs * dr - sn * dz - run.model.nodes.X[0][n];
+        run.model.nodes.u[1][n] = c[1] + sn * dr + cs * dz - run.model.nodes.X[1][n];
       }
       t += 1e-7;
-      g.AddInternalForces(m.nodes, t, true);
+      g.AddInternalForces(run.model.nodes, t, true);
       const double dp = std::abs(g.pressure(0) / p0 - 1.0);
       const double dq = std::abs(Mises(g.stress(0)) / q0 - 1.0);
       worst_pq[variant] = std::max({worst_pq[variant], dp, dq});
@@ -338,10 +343,9 @@ DamageRun RunDamageElement(const FoamData& f, double safety_factor) {
   AxisymQuadSettings qs;
   qs.delete_inverted = true;  // the material can fail
   AddAxisymMesh(m, SingleElement(), std::make_shared<CrushableFoam>(f.par), qs);
-  AxisymQuadGroup& g = m.axisym[0];
   DamageRun out;
   const double h = 1e-3;
-  out.le = g.char_length(0);
+  out.le = m.axisym[0].char_length(0);
   out.sy0 = hc.Evaluate(dp.initiation_strain);
   out.uf_l = 2.0 * dp.fracture_energy / out.sy0 / out.le;
   out.peeq_del = dp.initiation_strain + out.uf_l;
@@ -355,8 +359,10 @@ DamageRun RunDamageElement(const FoamData& f, double safety_factor) {
   es.duration = 1.05 * T;
   es.output_interval = 1e-300;
   es.safety_factor = safety_factor;
+  PreparedRun run = PrepareRun(std::move(m), {}, es);
+  const AxisymQuadGroup& g = run.model.axisym[0];
   double peeq_prev = 0.0, energy_prev = 0.0;
-  ExplicitSolver solver(m, es);
+  ExplicitSolver solver(run.model, run.settings);
   solver.AddObserver([&](const StepInfo&) {
     const double peeq = g.state(0)[CrushableFoam::kPeeq];
     const double energy = g.element_energy(0);
@@ -364,7 +370,7 @@ DamageRun RunDamageElement(const FoamData& f, double safety_factor) {
       // The step that crosses eps_D counts with the fraction of its PEEQ increment past it.
       const double from = std::max(peeq_prev, dp.initiation_strain);
       const double share = (peeq - from) / (peeq - peeq_prev);
-      out.dissipated += share * (energy - energy_prev) / ElementVolume(m, g, 0);
+      out.dissipated += share * (energy - energy_prev) / ElementVolume(run.model, g, 0);
       out.dpeeq_max = std::max(out.dpeeq_max, peeq - from);
       if (g.deleted(0)) out.peeq_at_deletion = peeq;
     }

@@ -186,18 +186,19 @@ void ExplicitCord(const implicit::HangingCord& setup, const oracles::ElasticCate
                   double rest, const Model& kinsol, CordResult* out) {
   SceneSpec scene = implicit::HangingCordScene(setup);
   scene.damping_alpha = 20.0;
-  Model model = BuildModel(scene);
-  ExplicitSettings es;
-  es.duration = 5.0;
-  es.output_interval = es.duration / 2000.0;
+  scene.solver.duration = 5.0;
+  scene.solver.output_interval = scene.solver.duration / 2000.0;
+  PreparedRun run = PrepareRun(scene);
+  Model& model = run.model;
+  const double duration = run.settings.duration;
   int label = -1;
   for (std::size_t k = 0; k < model.constraint_labels.size(); ++k)
     if (model.constraint_labels[k] == "cord.start.x") label = static_cast<int>(k);
   std::vector<double> late;
   std::vector<std::array<double, 3>> snapshot;  // the nodes at the last quarter's start
-  ExplicitSolver solver(model, es);
+  ExplicitSolver solver(model, run.settings);
   solver.AddObserver([&](const StepInfo& i) {
-    if (i.time < 0.75 * es.duration) return;
+    if (i.time < 0.75 * duration) return;
     if (snapshot.empty())
       for (std::size_t j = 0; j < model.nodes.size(); ++j)
         snapshot.push_back(
@@ -386,9 +387,11 @@ DieTensions ExplicitDie(double pull_time) {
     scenes::DieGeometry g;
     return scenes::DieScene(FrictionlessDie(pull_time), &g);
   }();
-  Model m = BuildModel(s);
+  PreparedRun run = PrepareRun(s);
+  run.settings.output_interval = s.solver.output_interval;  // no observers
+  const Model& m = run.model;
   Stopwatch w;
-  ExplicitSolver solver(m, s.solver);
+  ExplicitSolver solver(run.model, run.settings);
   const RunResult r = solver.Run();
   DieTensions out;
   out.wall = w.Seconds();

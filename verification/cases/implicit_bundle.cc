@@ -131,14 +131,15 @@ BundleTensions IdaBundle() {
 
 BundleTensions ExplicitBundle(double pull_time, int refine = 1) {
   const SceneSpec s = scenes::DieBundleScene(BundleDie(pull_time, refine), kFibres, 1.05);
-  Model m = BuildModel(s);
-  ExplicitSolver solver(m, s.solver);
+  PreparedRun run = PrepareRun(s);
+  run.settings.output_interval = s.solver.output_interval;  // no observers
+  ExplicitSolver solver(run.model, run.settings);
   Stopwatch w;
   const RunResult r = solver.Run();
   BundleTensions out;
   out.wall = w.Seconds();
   if (r.status != RunStatus::kCompleted) return out;  // empty: NaN sums fail every row
-  Collect(m, &out);
+  Collect(run.model, &out);
   out.stats = " [" + std::to_string(r.steps) + " explicit steps]";
   return out;
 }

@@ -124,9 +124,11 @@ DieTensions IdaDie(double pull_time) {
 DieTensions ExplicitDie(double pull_time, int elements = 120) {
   scenes::DieGeometry g;
   const SceneSpec s = scenes::DieScene(FrictionalDie(pull_time, elements), &g);
-  Model m = BuildModel(s);
+  PreparedRun run = PrepareRun(s);
+  run.settings.output_interval = s.solver.output_interval;  // no observers
+  const Model& m = run.model;
   Stopwatch w;
-  ExplicitSolver solver(m, s.solver);
+  ExplicitSolver solver(run.model, run.settings);
   const RunResult r = solver.Run();
   DieTensions out;
   out.wall = w.Seconds();

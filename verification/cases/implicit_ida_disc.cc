@@ -83,22 +83,23 @@ namespace {
 constexpr int kStrainPoints = 8;  // e = 0.1 .. 0.8
 constexpr double kFinalStrain = 0.8;
 
+// The disc's labels and node sets (its model is BuildDisc's result).
 struct Disc {
-  Model model;
   int top_label = -1;
   int top_node = 0;
   std::vector<int> outer;           // the outer nodes (r = R)
   double height = 0.0, area = 0.0;  // [m], [m^2]
 };
 
-// The foam case's disc; hold_radial: u_r = 0 at every node (the axis has it already).
-void BuildDisc(const CrushableFoamParameters& par, double t_load, bool hold_radial, Disc* d) {
+// The foam case's disc, its labels and node sets in d; hold_radial: u_r = 0 at every node (the
+// axis has it already).
+Model BuildDisc(const CrushableFoamParameters& par, double t_load, bool hold_radial, Disc* d) {
   AxisymMeshSpec s;
   s.r_outer = 10e-3;
   s.height = 10e-3;
   s.elements_r = s.elements_z = 8;
   s.grading_r = s.grading_z = 2.0;
-  Model& m = d->model;
+  Model m;
   AddAxisymMesh(m, s, std::make_shared<CrushableFoam>(par), AxisymQuadSettings{});
   m.Fix(s.name + ".bottom", 1);
   if (hold_radial) {
@@ -115,21 +116,22 @@ void BuildDisc(const CrushableFoamParameters& par, double t_load, bool hold_radi
   d->outer = m.NodeSet(s.name + ".outer");
   d->height = s.height;
   d->area = M_PI * s.r_outer * s.r_outer;
+  return m;
 }
 
-double TopStress(const Disc& d, const std::vector<double>& reactions) {
+double TopStress(const Model& m, const Disc& d, const std::vector<double>& reactions) {
   double sum = 0.0;
-  for (std::size_t k = 0; k < d.model.constraints.size(); ++k)
-    if (d.model.constraints[k].label == d.top_label) sum += reactions[k];
+  for (std::size_t k = 0; k < m.constraints.size(); ++k)
+    if (m.constraints[k].label == d.top_label) sum += reactions[k];
   return -sum / d.area;
 }
 
 // The branch indicator: max |u_r| of the outer nodes over |u_z| of the top (0 on the uniform
 // solution; the explicit free disc's bulge reaches 5 % of R, i.e. ~0.06 at e = 0.8).
-double Bulge(const Disc& d) {
-  const double uz = std::abs(d.model.nodes.u[1][d.top_node]);
+double Bulge(const Model& m, const Disc& d) {
+  const double uz = std::abs(m.nodes.u[1][d.top_node]);
   double worst = 0.0;
-  for (int n : d.outer) worst = std::max(worst, std::abs(d.model.nodes.u[0][n]));
+  for (int n : d.outer) worst = std::max(worst, std::abs(m.nodes.u[0][n]));
   return uz > 0.0 ? worst / uz : 0.0;
 }
 
@@ -154,10 +156,10 @@ struct DiscCurve {
   std::string stats;
 };
 
-void Sample(const Disc& d, const std::vector<double>& reactions, DiscCurve* out) {
-  out->strain.push_back(-d.model.nodes.u[1][d.top_node] / d.height);
-  out->stress.push_back(TopStress(d, reactions));
-  out->bulge.push_back(Bulge(d));
+void Sample(const Model& m, const Disc& d, const std::vector<double>& reactions, DiscCurve* out) {
+  out->strain.push_back(-m.nodes.u[1][d.top_node] / d.height);
+  out->stress.push_back(TopStress(m, d, reactions));
+  out->bulge.push_back(Bulge(m, d));
 }
 
 // Integrates over [0, t_end] of the smooth step over [0, t_load] (t_end <= t_load; the targets
@@ -165,7 +167,7 @@ void Sample(const Disc& d, const std::vector<double>& reactions, DiscCurve* out)
 DiscCurve IdaDisc(const CrushableFoamParameters& par, double t_load, double t_end, bool hold_radial,
                   const std::vector<double>& targets, long max_steps = 100000, double rtol = 1e-6) {
   Disc d;
-  BuildDisc(par, t_load, hold_radial, &d);
+  Model m = BuildDisc(par, t_load, hold_radial, &d);
   IdaSettings s;
   s.time = t_end;
   s.rtol = rtol;
@@ -174,9 +176,9 @@ DiscCurve IdaDisc(const CrushableFoamParameters& par, double t_load, double t_en
     s.stop_times.push_back(std::min(SmoothStepTime(e / kFinalStrain, t_load), t_end));
   DiscCurve out;
   std::size_t next = 0;
-  const IdaResult r = SolveIda(d.model, s, [&](const IdaStep& step) {
+  const IdaResult r = SolveIda(m, s, [&](const IdaStep& step) {
     if (step.at_stop_time && next < s.stop_times.size() && step.t == s.stop_times[next]) {
-      Sample(d, step.reactions, &out);
+      Sample(m, d, step.reactions, &out);
       ++next;
     }
   });
@@ -188,20 +190,21 @@ DiscCurve IdaDisc(const CrushableFoamParameters& par, double t_load, double t_en
 DiscCurve ExplicitDisc(const CrushableFoamParameters& par, double t_load, bool hold_radial,
                        const std::vector<double>& targets) {
   Disc d;
-  BuildDisc(par, t_load, hold_radial, &d);
   ExplicitSettings es;
   es.duration = t_load;
   es.output_interval = 1e-300;  // every step
+  PreparedRun run = PrepareRun(BuildDisc(par, t_load, hold_radial, &d), {}, es);
+  const Model& m = run.model;
   DiscCurve out;
   std::size_t next = 0;
-  ExplicitSolver solver(d.model, es);
+  ExplicitSolver solver(run.model, run.settings);
   solver.AddObserver([&](const StepInfo& i) {
-    const double e = -d.model.nodes.u[1][d.top_node] / d.height;
+    const double e = -m.nodes.u[1][d.top_node] / d.height;
     if (next >= targets.size() || e < targets[next] * (1.0 - 1e-12)) return;
     // The first step at or past the target: its own strain is past it by one increment's
     // (< 1e-4 of e at e >= 0.1, ~1e-3 of e in the elastic range, where the rows compare at
     // each sample's own strain).
-    Sample(d, *i.reactions, &out);
+    Sample(m, d, *i.reactions, &out);
     ++next;
   });
   Stopwatch w;

@@ -95,9 +95,11 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/base/error.h"
+#include "core/model/scene.h"
 #include "core/solver/explicit_solver.h"
 #include "io/material_reader.h"
 #include "scenes/needle.h"
@@ -178,14 +180,16 @@ Curve RunExplicit(const CrushableFoamParameters& foam, const ns::NeedleSetup& se
   ExplicitSettings es;
   es.duration = sc.duration;
   es.output_interval = 1e-300;
+  // No mass scaling here: Build has scaled the foam's density already.
+  PreparedRun run = PrepareRun(std::move(m), {}, es);
   Curve out;
-  ExplicitSolver solver(m, es);
-  solver.AddObserver([&](const StepInfo& i) { Track(&out, Take(m, sc, i.time)); });
+  ExplicitSolver solver(run.model, run.settings);
+  solver.AddObserver([&](const StepInfo& i) { Track(&out, Take(run.model, sc, i.time)); });
   Stopwatch w;
   const RunResult r = solver.Run();
   out.wall = w.Seconds();
   out.completed = r.status == RunStatus::kCompleted;
-  out.deleted = m.axisym[0].num_deleted();
+  out.deleted = run.model.axisym[0].num_deleted();
   out.stats = " [" + std::to_string(r.steps) + " explicit steps]";
   out.message = r.message;
   return out;

@@ -108,12 +108,14 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/contact/needle_surface.h"
 #include "core/contact/solid.h"
 #include "core/elements/axisymmetric/mesh.h"
 #include "core/materials/crushable_foam.h"
+#include "core/model/scene.h"
 #include "core/solver/explicit_solver.h"
 #include "io/material_reader.h"
 #include "scenes/needle.h"
@@ -175,9 +177,11 @@ NeedleRun RunNeedle(const CrushableFoamParameters& foam, const NeedleSetup& c) {
   ExplicitSettings es;
   es.duration = scene.duration;
   es.output_interval = 1e-300;  // every step
+  // No mass scaling here: Build has scaled the foam's density already.
+  PreparedRun run = PrepareRun(std::move(m), {}, es);
   NeedleRun out;
-  out.elements = m.axisym[0].num_elements();
-  ExplicitSolver solver(m, es);
+  out.elements = run.model.axisym[0].num_elements();
+  ExplicitSolver solver(run.model, run.settings);
   solver.AddObserver([&](const StepInfo& i) {
     const EnergyLedger& L = *i.ledger;
     const std::vector<double> h = sc.HistoryValues();
@@ -200,7 +204,7 @@ NeedleRun RunNeedle(const CrushableFoamParameters& foam, const NeedleSetup& c) {
   Stopwatch w;
   out.result = solver.Run();
   out.wall = w.Seconds();
-  out.deleted = m.axisym[0].num_deleted();
+  out.deleted = run.model.axisym[0].num_deleted();
   out.completed = out.result.status == RunStatus::kCompleted && out.s.size() > 2;
   return out;
 }

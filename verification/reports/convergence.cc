@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/model/scene.h"
 #include "core/solver/explicit_solver.h"
 #include "scenes/die.h"
 #include "verification/oracles/capstan.h"
@@ -109,8 +110,10 @@ std::string CapstanSection(const ReportContext& ctx) {
     d.element_length = base.element_length / refine[k];
     scenes::DieGeometry g;
     const SceneSpec sc = scenes::DieScene(d, &g);
-    Model m = BuildModel(sc);
-    ExplicitSolver solver(m, sc.solver);
+    PreparedRun run = PrepareRun(sc);
+    run.settings.output_interval = sc.solver.output_interval;  // no observers
+    const Model& m = run.model;
+    ExplicitSolver solver(run.model, run.settings);
     const RunResult r = solver.Run();
     const std::vector<double> N = m.trusses[0].AxialForces(m.nodes);
     ratio[k] = N.back() / N.front();

@@ -3,10 +3,12 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/elements/axisymmetric/mesh.h"
 #include "core/materials/crushable_foam.h"
+#include "core/model/scene.h"
 #include "core/solver/explicit_solver.h"
 #include "core/solver/mass_scaling.h"
 #include "io/material_reader.h"
@@ -51,22 +53,23 @@ SpeedPoint RunHeldDisc(const DiscSetting& c, const CrushableFoamParameters& par)
   const int top = m.Prescribe("disc.top", 1, -strain * spec.height,
                               {AmplitudeShape::kSmoothStep, 0.0, c.t_load});
   m.AssembleMass();
-  ApplyMassScaling(m, {c.factor, 0.0});
   const int top_node = m.NodeSet("disc.top").front();
   const double area = M_PI * spec.r_outer * spec.r_outer;
   ExplicitSettings es;
   es.duration = c.t_load;
   es.safety_factor = c.safety;
   es.output_interval = 1e-300;  // every step: the targets are taken at the first step past
+  PreparedRun run = PrepareRun(std::move(m), {c.factor, 0.0}, es);
+  const Model& model = run.model;
   double worst = 0.0;
   int next = 1;
-  ExplicitSolver solver(m, es);
+  ExplicitSolver solver(run.model, run.settings);
   solver.AddObserver([&](const StepInfo& i) {
-    const double e = -m.nodes.u[1][top_node] / spec.height;
+    const double e = -model.nodes.u[1][top_node] / spec.height;
     if (next > 8 || e < 0.1 * next * (1.0 - 1e-12)) return;
     double reaction = 0.0;
-    for (std::size_t k = 0; k < m.constraints.size(); ++k)
-      if (m.constraints[k].label == top) reaction += (*i.reactions)[k];
+    for (std::size_t k = 0; k < model.constraints.size(); ++k)
+      if (model.constraints[k].label == top) reaction += (*i.reactions)[k];
     worst = std::max(worst, std::abs(-reaction / area / oracles::FoamUniaxialStress(par, e) - 1.0));
     ++next;
   });

@@ -10,7 +10,6 @@
 #include "core/materials/crushable_foam.h"
 #include "core/materials/solid_material.h"
 #include "core/model/scene.h"
-#include "core/solver/mass_scaling.h"
 #include "io/material_reader.h"
 #include "io/scene_reader.h"
 #include "scenes/die.h"
@@ -70,6 +69,21 @@ std::string ReadText(const std::string& path) {
   return ss.str();
 }
 
+// The scene run to its end with no observers (so none at the default output interval), and
+// checked; *run holds the model as it ends.
+CaseRun RunToEnd(const SceneSpec& sc, PreparedRun* run) {
+  *run = PrepareRun(sc);
+  run->settings.output_interval = sc.solver.output_interval;
+  ExplicitSolver solver(run->model, run->settings);
+  RunResult r = solver.Run();
+  return Finish(run->model, std::move(r));
+}
+
+CaseRun RunToEnd(const SceneSpec& sc) {
+  PreparedRun run;
+  return RunToEnd(sc, &run);
+}
+
 void ReplaceOnce(std::string& text, const std::string& from, const std::string& to,
                  const std::string& file) {
   const auto at = text.find(from);
@@ -82,26 +96,21 @@ void ReplaceOnce(std::string& text, const std::string& from, const std::string& 
 TimeStepCase TimeStepAboveLimit(double factor) {
   SceneSpec sc = Yarn(100, 1e-3);
   sc.initial.push_back(Mode(InitialFieldSpec::Quantity::kDisplacement, 1, 1e-4));
-  ExplicitSettings s;
-  s.duration = 1.0;
-  s.max_steps = 20000;
-  s.safety_factor = factor;
+  sc.solver.duration = 1.0;
+  sc.solver.max_steps = 20000;
+  sc.solver.safety_factor = factor;
   TimeStepCase out;
   {
-    Model m = BuildModel(sc);
-    ExplicitSettings w = s;
-    w.guard_enabled = false;
-    w.output_interval = 1e-300;  // observe every step
-    ExplicitSolver watched(m, w);
+    PreparedRun run = PrepareRun(sc);
+    run.settings.guard_enabled = false;
+    run.settings.output_interval = 1e-300;  // observe every step
+    ExplicitSolver watched(run.model, run.settings);
     watched.AddObserver([&](const StepInfo& i) {
       if (out.blow_up_step < 0 && !(i.ledger->relative_error() < 1.0)) out.blow_up_step = i.step;
     });
     watched.Run();
   }
-  Model m = BuildModel(sc);
-  ExplicitSolver solver(m, s);
-  RunResult r = solver.Run();
-  out.guarded = Finish(m, std::move(r));
+  out.guarded = RunToEnd(sc);
   return out;
 }
 
@@ -115,23 +124,15 @@ CaseRun SlackChain() {
   arc.angle = M_PI;
   sc.chains[0].path.push_back(arc);
   sc.gravity = {0.0, -9.81, 0.0};
-  Model m = BuildModel(sc);
-  ExplicitSettings s;
-  s.duration = 0.05;
-  ExplicitSolver solver(m, s);
-  RunResult r = solver.Run();
-  return Finish(m, std::move(r));
+  sc.solver.duration = 0.05;
+  return RunToEnd(sc);
 }
 
 CaseRun ZeroTensionString() {
   SceneSpec sc = Yarn(100, 0.0);
   sc.initial.push_back(Mode(InitialFieldSpec::Quantity::kVelocity, 1, 0.1));
-  Model m = BuildModel(sc);
-  ExplicitSettings s;
-  s.duration = 2e-3;
-  ExplicitSolver solver(m, s);
-  RunResult r = solver.Run();
-  return Finish(m, std::move(r));
+  sc.solver.duration = 2e-3;
+  return RunToEnd(sc);
 }
 
 SnapBackCase SnapBack() {
@@ -140,11 +141,10 @@ SnapBackCase SnapBack() {
   const TrussMaterial& mat = sc.chains[0].material;
   SnapBackCase out;
   out.transit_time = 0.1 / std::sqrt(mat.youngs_modulus / mat.density);
-  Model m = BuildModel(sc);
-  ExplicitSettings s;
-  s.duration = 1.5 * out.transit_time;
-  s.output_interval = 1e-300;
-  ExplicitSolver solver(m, s);
+  sc.solver.duration = 1.5 * out.transit_time;
+  sc.solver.output_interval = 1e-300;
+  PreparedRun run = PrepareRun(sc);
+  ExplicitSolver solver(run.model, run.settings);
   solver.AddObserver([&](const StepInfo& i) {
     if (i.step == 0) out.strain_energy0 = i.ledger->internal;
     if (i.ledger->kinetic > out.peak_kinetic) {
@@ -153,7 +153,7 @@ SnapBackCase SnapBack() {
     }
   });
   RunResult r = solver.Run();
-  out.r = Finish(m, std::move(r));
+  out.r = Finish(run.model, std::move(r));
   return out;
 }
 
@@ -189,9 +189,10 @@ CaseRun SteelOnFoam() {
   for (int i : plate) m.nodes.v[1][i] = -5.0;  // the plate (and the foam it sits on) at 5 m/s
   ExplicitSettings s;
   s.duration = 2e-4;
-  ExplicitSolver solver(m, s);
+  PreparedRun run = PrepareRun(std::move(m), {}, s);
+  ExplicitSolver solver(run.model, run.settings);
   RunResult r = solver.Run();
-  return Finish(m, std::move(r));
+  return Finish(run.model, std::move(r));
 }
 
 HelixCase HelicalWrap(double turns) {
@@ -203,11 +204,10 @@ HelixCase HelicalWrap(double turns) {
   d.elements = static_cast<int>(std::ceil((wrap + 24e-3) / d.element_length));
   scenes::DieGeometry g;
   const SceneSpec sc = scenes::DieScene(d, &g);
-  Model m = BuildModel(sc);
-  ExplicitSolver solver(m, sc.solver);
-  RunResult r = solver.Run();
+  PreparedRun run;
   HelixCase out;
-  out.r = Finish(m, std::move(r));
+  out.r = RunToEnd(sc, &run);
+  const Model& m = run.model;
   const std::vector<double> N = m.trusses[0].AxialForces(m.nodes);
   out.ratio = N.back() / N.front();
   out.oracle_ratio = oracles::CapstanRatioHelix(d.mu, d.alpha, g.helix_angle);
@@ -237,13 +237,12 @@ MassScaledDie MassScaledDieRun(double factor, double pull_time) {
   scenes::DieSetup d;
   d.pull_time = pull_time;
   scenes::DieGeometry g;
-  const SceneSpec sc = scenes::DieScene(d, &g);
-  Model m = BuildModel(sc);
-  ApplyMassScaling(m, {factor, 0.0});
-  ExplicitSolver solver(m, sc.solver);
-  RunResult r = solver.Run();
+  SceneSpec sc = scenes::DieScene(d, &g);
+  sc.mass_scaling = {factor, 0.0};
+  PreparedRun run;
   MassScaledDie out;
-  out.r = Finish(m, std::move(r));
+  out.r = RunToEnd(sc, &run);
+  const Model& m = run.model;
   const std::vector<double> N = m.trusses[0].AxialForces(m.nodes);
   out.ratio = N.back() / N.front();
   for (const QuasiStaticCheck& q : out.r.checks) out.flagged = out.flagged || !q.pass;
@@ -254,19 +253,18 @@ FreeVibrationCase FreeVibration(long steps) {
   const double eps0 = 1e-3;
   SceneSpec sc = Yarn(100, eps0);
   sc.initial.push_back(Mode(InitialFieldSpec::Quantity::kDisplacement, 1, 1e-4));
-  Model m = BuildModel(sc);
+  sc.solver.duration = 1e6;  // the step limit ends it
+  sc.solver.max_steps = steps;
+  PreparedRun run = PrepareRun(sc);
   const TrussMaterial& mat = sc.chains[0].material;
   const double prestress = 0.5 * mat.youngs_modulus * mat.area * eps0 * eps0 * 0.1 / (1.0 + eps0);
-  ExplicitSettings s;
-  s.duration = 1e6;  // the step limit ends it
-  s.max_steps = steps;
   FreeVibrationCase out;
   {
     RunResult probe;
-    out.dt = ExplicitSolver(m, s).StableTimeIncrement(&probe);
+    out.dt = ExplicitSolver(run.model, run.settings).StableTimeIncrement(&probe);
   }
-  s.output_interval = out.dt * std::max(1L, steps / 100) * 0.999999;
-  ExplicitSolver solver(m, s);
+  run.settings.output_interval = out.dt * std::max(1L, steps / 100) * 0.999999;
+  ExplicitSolver solver(run.model, run.settings);
   solver.AddObserver([&](const StepInfo& i) {
     if (i.step == 0) out.vibration_energy = i.ledger->kinetic + i.ledger->internal - prestress;
     if (out.vibration_energy > 0.0)
@@ -275,7 +273,7 @@ FreeVibrationCase FreeVibration(long steps) {
   RunResult r = solver.Run();
   out.final_error = std::abs(r.ledger.balance_error);
   out.max_relative = r.max_relative_error;
-  out.r = Finish(m, std::move(r));
+  out.r = Finish(run.model, std::move(r));
   return out;
 }
 
@@ -309,13 +307,11 @@ end_s = 5.0e-6
 duration_s = 5.0e-6
 )";
   const SceneSpec sc = ParseScene(text, "inverted_foam (verification/reports)");
-  Model m = BuildModel(sc);
-  ExplicitSolver solver(m, sc.solver);
-  RunResult r = solver.Run();
+  PreparedRun run;
   InvertedCase out;
-  out.inversions = static_cast<int>(m.axisym[0].inversions().size());
-  out.deleted = m.axisym[0].num_deleted();
-  out.r = Finish(m, std::move(r));
+  out.r = RunToEnd(sc, &run);
+  out.inversions = static_cast<int>(run.model.axisym[0].inversions().size());
+  out.deleted = run.model.axisym[0].num_deleted();
   return out;
 }
 
@@ -325,12 +321,7 @@ CaseRun FastNeedle() {
   ReplaceOnce(text, "velocity_m_s = [0.0, -5.0, 0.0]", "velocity_m_s = [0.0, -50.0, 0.0]", path);
   ReplaceOnce(text, "ramp_s = 4.0e-5", "ramp_s = 4.0e-6", path);
   ReplaceOnce(text, "duration_s = 8.1e-3", "duration_s = 3.0e-4", path);
-  const SceneSpec sc = ParseScene(text, path);  // material_file stays relative to the scene
-  Model m = BuildModel(sc);
-  ApplyMassScaling(m, sc.mass_scaling);
-  ExplicitSolver solver(m, sc.solver);
-  RunResult r = solver.Run();
-  return Finish(m, std::move(r));
+  return RunToEnd(ParseScene(text, path));  // material_file stays relative to the scene
 }
 
 }  // namespace stitchsim::reports
