@@ -91,6 +91,12 @@ class StaticProblem {
     int node;
     int dof;
   };
+  // The stages of the constructor (see the .cc).
+  void NumberUnknowns(const std::vector<int>& order, const std::vector<char>& stiff);
+  void FindElementBandwidth();
+  void FindContactBandwidth(double fibre_radius);
+  void SetScales(double length_sum, int elements, double ea_eps0);
+
   Model& model_;
   SemiDiscreteOperator op_;
   std::vector<Dof> free_;
