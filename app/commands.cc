@@ -102,24 +102,14 @@ int Verify(const Args& args) {
       throw UsageError{"unknown case '" + name + "'; cases:" + known};
     }
   }
-  std::vector<CheckRow> rows;
-  for (const VerificationCase& c : DefaultSuite()) {
-    bool run = only.empty();
-    for (const std::string& name : only) run = run || c.name == name;
-    if (!run) continue;
-    std::fprintf(stderr, "stitchsim verify: %s ...\n", c.name.c_str());
-    // A case whose run stops (an instability the solver detects, say) fails as a row of its
-    // own; the other cases still run.
-    std::vector<CheckRow> r;
-    try {
-      r = c.run();
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "stitchsim verify: %s stopped: %s\n", c.name.c_str(), e.what());
-      r.push_back(
-          MakeRow(c.name, std::string("the case stopped: ") + e.what(), 0.0, NAN, 0.0, 0.0));
-    }
-    rows.insert(rows.end(), r.begin(), r.end());
-  }
+  std::vector<CheckRow> rows = RunCases(
+      only,
+      [](const std::string& name) {
+        std::fprintf(stderr, "stitchsim verify: %s ...\n", name.c_str());
+      },
+      [](const std::string& name, const std::string& what) {
+        std::fprintf(stderr, "stitchsim verify: %s stopped: %s\n", name.c_str(), what.c_str());
+      });
   RequireEstimates(rows);
   std::fputs(FormatTable(rows).c_str(), stdout);
   if (!json.empty()) WriteFileAtomic(json, RowsToJson(rows));

@@ -182,7 +182,7 @@ add_test(NAME app.raw_bytes_escaped
 set_tests_properties(app.raw_bytes_escaped PROPERTIES LABELS unit)
 
 # Every report at a reduced size (--quick): a report that breaks fails here.
-foreach(report stability convergence mass-scaling speed-vs-error)
+foreach(report verification speed stability convergence mass-scaling speed-vs-error)
   add_test(NAME report.quick.${report}
     COMMAND ${CMAKE_COMMAND} -DSTITCHSIM=$<TARGET_FILE:stitchsim> -DNAME=${report}
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report_quick_${report}

@@ -22,11 +22,13 @@ add_library(stitchsim_verification
   reports/mass_scaling_study.cc
   reports/needle_runs.cc
   reports/report_util.cc
+  reports/speed_report.cc
   reports/speed_vs_error.cc
   reports/speed_vs_error_foam.cc
   reports/speed_vs_error_yarn.cc
   reports/stability.cc
   reports/stability_cases.cc
+  reports/verification_report.cc
   signal/frequency.cc
   suite.cc
   support/common.cc

@@ -1,6 +1,8 @@
 #include "verification/suite.h"
 
+#include <cmath>
 #include <cstdlib>
+#include <exception>
 
 #include "verification/cases/cases.h"
 
@@ -17,6 +19,29 @@ const std::vector<VerificationCase>& DefaultSuite() {
 #undef STITCHSIM_CASE
   };
   return suite;
+}
+
+std::vector<CheckRow> RunCases(
+    const std::vector<std::string>& only,
+    const std::function<void(const std::string& name)>& progress,
+    const std::function<void(const std::string& name, const std::string& what)>& stopped) {
+  std::vector<CheckRow> rows;
+  for (const VerificationCase& c : DefaultSuite()) {
+    bool run = only.empty();
+    for (const std::string& name : only) run = run || c.name == name;
+    if (!run) continue;
+    progress(c.name);
+    std::vector<CheckRow> r;
+    try {
+      r = c.run();
+    } catch (const std::exception& e) {
+      stopped(c.name, e.what());
+      r.push_back(
+          MakeRow(c.name, std::string("the case stopped: ") + e.what(), 0.0, NAN, 0.0, 0.0));
+    }
+    rows.insert(rows.end(), r.begin(), r.end());
+  }
+  return rows;
 }
 
 std::string DataPath(const std::string& relative) {

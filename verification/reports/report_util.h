@@ -13,11 +13,12 @@ namespace stitchsim::reports {
 // Where a report goes and what it is stamped with (filled by app/report.cc).
 struct ReportContext {
   std::string out_dir = "reports";
-  int jobs = 1;         // independent runs of a sweep executed at once
-  std::string command;  // the command line that made the report
-  std::string commit;   // git describe --always --dirty of the source tree, or "unknown"
-  std::string machine;  // "host, N cores"
-  std::string date;     // UTC
+  int jobs = 1;           // independent runs of a sweep executed at once
+  std::string command;    // the command line that made the report
+  std::string commit;     // git describe --always --dirty of the source tree, or "unknown"
+  std::string machine;    // "host, N cores"
+  std::string date;       // UTC
+  std::string bench_dir;  // the folder of the benchmark programs (the speed report runs them)
   // Uncommitted changes in the source tree (the app refuses them unless --allow-dirty); the
   // header then says that the numbers belong to no commit.
   bool dirty = false;

@@ -9,6 +9,12 @@ namespace stitchsim::reports {
 void WriteConvergenceReport(const ReportContext& ctx);   // convergence.md
 void WriteMassScalingReport(const ReportContext& ctx);   // mass-scaling.md
 void WriteSpeedVsErrorReport(const ReportContext& ctx);  // speed-vs-error.md
+// verification.md and verification.json: the rows of the default suite (with ctx.quick its
+// first cases); returns true when every row passed.
+bool WriteVerificationReport(const ReportContext& ctx);
+// speed.md and speed_<program>.json: every benchmark program of ctx.bench_dir (with ctx.quick
+// the first benchmark of each, briefly).
+void WriteSpeedReport(const ReportContext& ctx);
 
 }  // namespace stitchsim::reports
 
