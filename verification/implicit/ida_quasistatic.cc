@@ -219,6 +219,256 @@ void CheckSettings(const IdaSettings& s) {
   }
 }
 
+// One solve's SUNDIALS objects, counters and result, shared by the stages of SolveIda.
+class IdaSolve {
+ public:
+  IdaSolve(Model& model, const IdaSettings& settings, StaticProblem& problem,
+           ContributorHistory& history, SemiDiscreteOperator& op)
+      : model_(model), settings_(settings), problem_(problem), n_(problem.size()) {
+    data_.model = &model;
+    data_.problem = &problem;
+    data_.op = &op;
+    data_.history = &history;
+  }
+
+  // The user data IDA's residual sees: the trial scheme and every free DOF's (positive) mass.
+  void SetUpData() {
+    data_.isolate = settings_.isolate_trials;
+    data_.mass.resize(n_);
+    data_.x.resize(n_);
+    data_.f.resize(n_);
+    for (int k = 0; k < n_; ++k) {
+      data_.mass[k] = model_.nodes.mass[problem_.node_of(k)];
+      if (!(data_.mass[k] > 0.0))
+        throw Error("IDA quasi-static solve: " + problem_.DofName(k) + " has mass " +
+                    ShowNumber(data_.mass[k]) + " kg; every free DOF needs a positive mass (M v')");
+    }
+  }
+
+  // The system's size, its Jacobian's half-bandwidth and the tolerances as used.
+  void SetUpSizes() {
+    unknowns_ = 2 * n_;
+    band_ = std::min(2 * problem_.bandwidth() + 1, unknowns_ - 1);
+    result_.unknowns = unknowns_;
+    result_.bandwidth = band_;
+    result_.rtol = settings_.rtol;
+    result_.atol_u = settings_.atol_u > 0.0 ? settings_.atol_u : 1e-9 * problem_.length_scale();
+    suppress_v_ = !(settings_.atol_v > 0.0);
+    result_.atol_v = settings_.atol_v;
+  }
+
+  // The SUNDIALS context and the vectors y, y', atol and id.
+  void CreateVectors() {
+    Check(SUNContext_Create(nullptr, &s_.ctx), "SUNContext_Create");
+    for (N_Vector* v : {&s_.y, &s_.yp, &s_.atol, &s_.id}) {
+      *v = N_VNew_Serial(unknowns_, s_.ctx);
+      CheckPtr(*v, "N_VNew_Serial");
+    }
+  }
+
+  // Consistent initial values: u, v from the model, v' = f(0) / m, u' = v; committed at t = 0
+  // (the contributors' clock and the solids' committed state start there). Also the tolerance
+  // and id vectors.
+  void SetInitialState() {
+    double* y = N_VGetArrayPointer(s_.y);
+    double* yp = N_VGetArrayPointer(s_.yp);
+    double* atol = N_VGetArrayPointer(s_.atol);
+    double* id = N_VGetArrayPointer(s_.id);
+    problem_.GetState(data_.x.data());
+    for (int k = 0; k < n_; ++k) {
+      y[2 * k] = data_.x[k];
+      y[2 * k + 1] = model_.nodes.v[problem_.dof_of(k)][problem_.node_of(k)];
+    }
+    problem_.SetState(0.0, data_.x.data());
+    for (int c = 0; c < 3; ++c) data_.u_committed[c] = model_.nodes.u[c];
+    data_.t_committed = 0.0;
+    Commit(data_, 0.0, y, nullptr);
+    for (int k = 0; k < n_; ++k) {
+      yp[2 * k] = y[2 * k + 1];
+      yp[2 * k + 1] = data_.f[k] / data_.mass[k];
+      atol[2 * k] = result_.atol_u;
+      atol[2 * k + 1] = suppress_v_ ? 1.0 : result_.atol_v;  // unused when suppressed
+      id[2 * k] = 1.0;
+      id[2 * k + 1] = suppress_v_ ? 0.0 : 1.0;
+    }
+  }
+
+  // IDA itself: the residual, tolerances, banded linear solver and the settings' options.
+  void ConfigureIda() {
+    s_.ida = IDACreate(s_.ctx);
+    CheckPtr(s_.ida, "IDACreate");
+    Check(IDASetErrHandlerFn(s_.ida, implicit_util::RecordLastMessage<UserData>, &data_),
+          "IDASetErrHandlerFn");
+    Check(IDAInit(s_.ida, ResidualFn, 0.0, s_.y, s_.yp), "IDAInit");
+    Check(IDASVtolerances(s_.ida, settings_.rtol, s_.atol), "IDASVtolerances");
+    Check(IDASetUserData(s_.ida, &data_), "IDASetUserData");
+    s_.jac = SUNBandMatrix(unknowns_, band_, band_, s_.ctx);
+    CheckPtr(s_.jac, "SUNBandMatrix");
+    s_.ls = SUNLinSol_Band(s_.y, s_.jac, s_.ctx);
+    CheckPtr(s_.ls, "SUNLinSol_Band");
+    Check(IDASetLinearSolver(s_.ida, s_.ls, s_.jac), "IDASetLinearSolver");
+    Check(IDASetJacFn(s_.ida, nullptr), "IDASetJacFn");  // IDA's banded difference quotient
+    Check(IDASetMaxOrd(s_.ida, settings_.max_order), "IDASetMaxOrd");
+    if (suppress_v_) {
+      // Marks v as "algebraic" for the error test only (IDA uses the id vector for IDACalcIC,
+      // which we do not call, and for IDASetSuppressAlg).
+      Check(IDASetId(s_.ida, s_.id), "IDASetId");
+      Check(IDASetSuppressAlg(s_.ida, SUNTRUE), "IDASetSuppressAlg");
+    }
+    Check(IDASetMaxNonlinIters(s_.ida, settings_.max_newton_iterations), "IDASetMaxNonlinIters");
+    Check(IDASetNonlinConvCoef(s_.ida, settings_.newton_convergence_coefficient),
+          "IDASetNonlinConvCoef");
+    Check(IDASetMaxConvFails(s_.ida, settings_.max_convergence_failures), "IDASetMaxConvFails");
+    Check(IDASetMaxErrTestFails(s_.ida, settings_.max_error_test_failures),
+          "IDASetMaxErrTestFails");
+    Check(IDASetDeltaCjLSetup(s_.ida, settings_.jacobian_cj_change), "IDASetDeltaCjLSetup");
+    if (settings_.initial_step > 0.0)
+      Check(IDASetInitStep(s_.ida, settings_.initial_step), "IDASetInitStep");
+    if (settings_.max_step > 0.0) Check(IDASetMaxStep(s_.ida, settings_.max_step), "IDASetMaxStep");
+  }
+
+  // IDASolve step by step to the end time: commits each accepted step, restarts IDA after a
+  // commit that deleted elements, stops on the stop times and calls on_step.
+  void Integrate(const std::function<void(const IdaStep&)>& on_step) {
+    double* y = N_VGetArrayPointer(s_.y);
+    double* yp = N_VGetArrayPointer(s_.yp);
+    std::vector<double> stops = settings_.stop_times;
+    if (stops.empty() || stops.back() < settings_.time) stops.push_back(settings_.time);
+    std::size_t next_stop = 0;
+    Check(IDASetStopTime(s_.ida, stops[next_stop]), "IDASetStopTime");
+    double t = 0.0;
+    long deleted = DeletedElements(model_);
+    for (;;) {
+      data_.last_message.clear();
+      sunrealtype tret = t;
+      const int flag = IDASolve(s_.ida, settings_.time, &tret, s_.y, s_.yp, IDA_ONE_STEP);
+      if (flag < 0) ThrowSolveFailure(flag, tret);
+      t = tret;
+      ++accepted_;
+      Check(IDAGetLastStep(s_.ida, &h_last_), "IDAGetLastStep");
+      result_.residual = Commit(data_, t, y, yp);
+      IdaStep step;
+      step.t = t;
+      step.step = accepted_;
+      const long deleted_now = DeletedElements(model_);
+      if (settings_.reinitialise_at_deletion && deleted_now != deleted && !(t >= settings_.time)) {
+        step.reinitialised = true;
+        Reinitialise(t);
+      }
+      deleted = deleted_now;
+      step.at_stop_time = flag == IDA_TSTOP_RETURN;
+      if (step.at_stop_time && ++next_stop < stops.size())
+        Check(IDASetStopTime(s_.ida, stops[next_stop]), "IDASetStopTime");
+      if (on_step) {
+        step.reactions = problem_.Reactions();
+        on_step(step);
+      }
+      if (step.at_stop_time && next_stop >= stops.size()) break;
+      if (accepted_ >= settings_.max_steps)
+        throw Error("IDA: IDASolve took max_steps = " + std::to_string(settings_.max_steps) +
+                    " accepted steps without reaching t = " + ShowNumber(settings_.time) + " s (" +
+                    Where(t) + "); " + ResidualText());
+    }
+  }
+
+  // The counters (summed over the restarts), the last step and the end state's reactions.
+  IdaResult Finish() {
+    result_.steps = accepted_;
+    result_.residual_evaluations = data_.calls;
+    Check(IDAGetNumJacEvals(s_.ida, &result_.jacobian_evaluations), "IDAGetNumJacEvals");
+    Check(IDAGetNumNonlinSolvIters(s_.ida, &result_.newton_iterations), "IDAGetNumNonlinSolvIters");
+    Check(IDAGetNumNonlinSolvConvFails(s_.ida, &result_.newton_failures),
+          "IDAGetNumNonlinSolvConvFails");
+    Check(IDAGetNumErrTestFails(s_.ida, &result_.error_test_failures), "IDAGetNumErrTestFails");
+    result_.jacobian_evaluations += jac_before_;
+    result_.newton_iterations += nni_before_;
+    result_.newton_failures += ncfn_before_;
+    result_.error_test_failures += netf_before_;
+    result_.deleted_elements = DeletedElements(model_);
+    Check(IDAGetLastOrder(s_.ida, &result_.last_order), "IDAGetLastOrder");
+    result_.last_step = h_last_;
+    result_.reactions = problem_.Reactions();
+    return result_;
+  }
+
+ private:
+  // Elements deleted by the commit at t: F jumps there, so IDA's BDF history (the divided
+  // differences of y over the last steps) no longer describes the solution. Restarts at t from
+  // the accepted (u, v) with y' consistent for the new element set, keeping IDA's counters.
+  void Reinitialise(double t) {
+    ++result_.reinitialisations;
+    ConsistentDerivative(data_, t, N_VGetArrayPointer(s_.y), N_VGetArrayPointer(s_.yp));
+    long v = 0;
+    CheckAt(IDAGetNumJacEvals(s_.ida, &v), "IDAGetNumJacEvals", t);
+    jac_before_ += v;
+    CheckAt(IDAGetNumNonlinSolvIters(s_.ida, &v), "IDAGetNumNonlinSolvIters", t);
+    nni_before_ += v;
+    CheckAt(IDAGetNumNonlinSolvConvFails(s_.ida, &v), "IDAGetNumNonlinSolvConvFails", t);
+    ncfn_before_ += v;
+    CheckAt(IDAGetNumErrTestFails(s_.ida, &v), "IDAGetNumErrTestFails", t);
+    netf_before_ += v;
+    CheckAt(IDAReInit(s_.ida, t, s_.y, s_.yp), "IDAReInit", t);
+    const double h0 = settings_.reinit_initial_step > 0.0 ? settings_.reinit_initial_step : h_last_;
+    if (h0 > 0.0) CheckAt(IDASetInitStep(s_.ida, h0), "IDASetInitStep", t);
+  }
+
+  // The error of an IDASolve that failed: where, what IDA was attempting, the last residual.
+  [[noreturn]] void ThrowSolveFailure(int flag, sunrealtype tret) {
+    sunrealtype tcur = tret, hcur = 0.0;
+    IDAGetCurrentTime(s_.ida, &tcur);
+    IDAGetCurrentStep(s_.ida, &hcur);
+    throw Error("IDA: IDASolve returned " + FlagName(flag) + " at " + Where(tret) +
+                ", attempting t = " + ShowNumber(tcur) + " s with h = " + ShowNumber(hcur) +
+                " s; " + ResidualText() +
+                (data_.last_message.empty() ? "" : "; " + data_.last_message));
+  }
+
+  // The time, the accepted steps and the last step size, for messages.
+  std::string Where(double t) const {
+    return "t = " + ShowNumber(t) + " s, after " + std::to_string(accepted_) +
+           " accepted steps (last h = " + ShowNumber(h_last_) + " s)";
+  }
+  // The residual norms at IDA's last evaluation, for messages.
+  std::string ResidualText() const {
+    return "residual at IDA's last evaluation (t = " + ShowNumber(data_.last_t) +
+           " s): max |m v' - f| = " + ShowNumber(data_.last_fv) + " N at " +
+           problem_.DofName(data_.last_worst) + ", max |u' - v| = " + ShowNumber(data_.last_fu) +
+           " m/s";
+  }
+  // Throws for a failed setup call (or one outside the run's steps).
+  void Check(int flag, const char* call) const {
+    if (flag < 0)
+      throw Error("IDA: " + std::string(call) + " returned " + FlagName(flag) + " (setup, " +
+                  Where(0.0) + ")" + (data_.last_message.empty() ? "" : ": " + data_.last_message));
+  }
+  // Throws for a failed call during the run, at t.
+  void CheckAt(int flag, const char* call, double t) const {
+    if (flag < 0)
+      throw Error("IDA: " + std::string(call) + " returned " + FlagName(flag) + " at " + Where(t) +
+                  (data_.last_message.empty() ? "" : ": " + data_.last_message));
+  }
+  // Throws for a constructor that returned NULL.
+  static void CheckPtr(const void* p, const char* call) {
+    if (p == nullptr) throw Error("IDA: " + std::string(call) + " returned NULL (setup)");
+  }
+
+  Model& model_;
+  const IdaSettings& settings_;
+  StaticProblem& problem_;
+  const int n_;             // free DOFs
+  int unknowns_ = 0;        // 2 n_
+  int band_ = 0;            // half-bandwidth of dF/dy
+  bool suppress_v_ = true;  // v left out of the error test
+  UserData data_;
+  IdaResult result_;
+  Sundials s_;  // after data_: freed before it
+  long accepted_ = 0;
+  double h_last_ = 0.0;
+  // IDA's counters restart at every IDAReInit (the linear solver's at the next IDASolve): the
+  // totals of the runs before the last one.
+  long jac_before_ = 0, nni_before_ = 0, ncfn_before_ = 0, netf_before_ = 0;
+};
+
 }  // namespace
 
 IdaResult SolveIda(Model& model, const IdaSettings& settings,
@@ -226,207 +476,17 @@ IdaResult SolveIda(Model& model, const IdaSettings& settings,
   const auto start = std::chrono::steady_clock::now();
   CheckSettings(settings);
   StaticProblem problem(model, StaticProblem::Solids::kAllow);
-  const int n = problem.size();
-  if (n == 0) throw Error("IDA quasi-static solve: the model has no free DOF");
+  if (problem.size() == 0) throw Error("IDA quasi-static solve: the model has no free DOF");
   ContributorHistory history(model);
   SemiDiscreteOperator op(model);
-
-  UserData data;
-  data.model = &model;
-  data.problem = &problem;
-  data.op = &op;
-  data.history = &history;
-  data.isolate = settings.isolate_trials;
-  data.mass.resize(n);
-  data.x.resize(n);
-  data.f.resize(n);
-  for (int k = 0; k < n; ++k) {
-    data.mass[k] = model.nodes.mass[problem.node_of(k)];
-    if (!(data.mass[k] > 0.0))
-      throw Error("IDA quasi-static solve: " + problem.DofName(k) + " has mass " +
-                  ShowNumber(data.mass[k]) + " kg; every free DOF needs a positive mass (M v')");
-  }
-
-  const int N = 2 * n;
-  const int b = std::min(2 * problem.bandwidth() + 1, N - 1);
-  IdaResult result;
-  result.unknowns = N;
-  result.bandwidth = b;
-  result.rtol = settings.rtol;
-  result.atol_u = settings.atol_u > 0.0 ? settings.atol_u : 1e-9 * problem.length_scale();
-  const bool suppress_v = !(settings.atol_v > 0.0);
-  result.atol_v = settings.atol_v;
-
-  Sundials s;
-  long accepted = 0;
-  double h_last = 0.0;
-  auto where = [&](double t) {
-    return "t = " + ShowNumber(t) + " s, after " + std::to_string(accepted) +
-           " accepted steps (last h = " + ShowNumber(h_last) + " s)";
-  };
-  auto residual_text = [&] {
-    return "residual at IDA's last evaluation (t = " + ShowNumber(data.last_t) +
-           " s): max |m v' - f| = " + ShowNumber(data.last_fv) + " N at " +
-           problem.DofName(data.last_worst) + ", max |u' - v| = " + ShowNumber(data.last_fu) +
-           " m/s";
-  };
-  auto check = [&](int flag, const char* call) {
-    if (flag < 0)
-      throw Error("IDA: " + std::string(call) + " returned " + FlagName(flag) + " (setup, " +
-                  where(0.0) + ")" + (data.last_message.empty() ? "" : ": " + data.last_message));
-  };
-  auto check_at = [&](int flag, const char* call, double t) {  // a call during the run
-    if (flag < 0)
-      throw Error("IDA: " + std::string(call) + " returned " + FlagName(flag) + " at " + where(t) +
-                  (data.last_message.empty() ? "" : ": " + data.last_message));
-  };
-  auto check_ptr = [&](const void* p, const char* call) {
-    if (p == nullptr) throw Error("IDA: " + std::string(call) + " returned NULL (setup)");
-  };
-  check(SUNContext_Create(nullptr, &s.ctx), "SUNContext_Create");
-  s.y = N_VNew_Serial(N, s.ctx);
-  check_ptr(s.y, "N_VNew_Serial");
-  s.yp = N_VNew_Serial(N, s.ctx);
-  check_ptr(s.yp, "N_VNew_Serial");
-  s.atol = N_VNew_Serial(N, s.ctx);
-  check_ptr(s.atol, "N_VNew_Serial");
-  s.id = N_VNew_Serial(N, s.ctx);
-  check_ptr(s.id, "N_VNew_Serial");
-
-  // Consistent initial values: u, v from the model, v' = f(0) / m, u' = v; committed at t = 0
-  // (the contributors' clock and the solids' committed state start there).
-  double* y = N_VGetArrayPointer(s.y);
-  double* yp = N_VGetArrayPointer(s.yp);
-  double* atol = N_VGetArrayPointer(s.atol);
-  double* id = N_VGetArrayPointer(s.id);
-  problem.GetState(data.x.data());
-  for (int k = 0; k < n; ++k) {
-    y[2 * k] = data.x[k];
-    y[2 * k + 1] = model.nodes.v[problem.dof_of(k)][problem.node_of(k)];
-  }
-  problem.SetState(0.0, data.x.data());
-  for (int c = 0; c < 3; ++c) data.u_committed[c] = model.nodes.u[c];
-  data.t_committed = 0.0;
-  Commit(data, 0.0, y, nullptr);
-  for (int k = 0; k < n; ++k) {
-    yp[2 * k] = y[2 * k + 1];
-    yp[2 * k + 1] = data.f[k] / data.mass[k];
-    atol[2 * k] = result.atol_u;
-    atol[2 * k + 1] = suppress_v ? 1.0 : result.atol_v;  // unused when suppressed
-    id[2 * k] = 1.0;
-    id[2 * k + 1] = suppress_v ? 0.0 : 1.0;
-  }
-
-  s.ida = IDACreate(s.ctx);
-  check_ptr(s.ida, "IDACreate");
-  check(IDASetErrHandlerFn(s.ida, implicit_util::RecordLastMessage<UserData>, &data),
-        "IDASetErrHandlerFn");
-  check(IDAInit(s.ida, ResidualFn, 0.0, s.y, s.yp), "IDAInit");
-  check(IDASVtolerances(s.ida, settings.rtol, s.atol), "IDASVtolerances");
-  check(IDASetUserData(s.ida, &data), "IDASetUserData");
-  s.jac = SUNBandMatrix(N, b, b, s.ctx);
-  check_ptr(s.jac, "SUNBandMatrix");
-  s.ls = SUNLinSol_Band(s.y, s.jac, s.ctx);
-  check_ptr(s.ls, "SUNLinSol_Band");
-  check(IDASetLinearSolver(s.ida, s.ls, s.jac), "IDASetLinearSolver");
-  check(IDASetJacFn(s.ida, nullptr), "IDASetJacFn");  // IDA's banded difference quotient
-  check(IDASetMaxOrd(s.ida, settings.max_order), "IDASetMaxOrd");
-  if (suppress_v) {
-    // Marks v as "algebraic" for the error test only (IDA uses the id vector for IDACalcIC,
-    // which we do not call, and for IDASetSuppressAlg).
-    check(IDASetId(s.ida, s.id), "IDASetId");
-    check(IDASetSuppressAlg(s.ida, SUNTRUE), "IDASetSuppressAlg");
-  }
-  check(IDASetMaxNonlinIters(s.ida, settings.max_newton_iterations), "IDASetMaxNonlinIters");
-  check(IDASetNonlinConvCoef(s.ida, settings.newton_convergence_coefficient),
-        "IDASetNonlinConvCoef");
-  check(IDASetMaxConvFails(s.ida, settings.max_convergence_failures), "IDASetMaxConvFails");
-  check(IDASetMaxErrTestFails(s.ida, settings.max_error_test_failures), "IDASetMaxErrTestFails");
-  check(IDASetDeltaCjLSetup(s.ida, settings.jacobian_cj_change), "IDASetDeltaCjLSetup");
-  if (settings.initial_step > 0.0)
-    check(IDASetInitStep(s.ida, settings.initial_step), "IDASetInitStep");
-  if (settings.max_step > 0.0) check(IDASetMaxStep(s.ida, settings.max_step), "IDASetMaxStep");
-
-  std::vector<double> stops = settings.stop_times;
-  if (stops.empty() || stops.back() < settings.time) stops.push_back(settings.time);
-  std::size_t next_stop = 0;
-  check(IDASetStopTime(s.ida, stops[next_stop]), "IDASetStopTime");
-  double t = 0.0;
-  long deleted = DeletedElements(model);
-  // IDA's counters restart at every IDAReInit (the linear solver's at the next IDASolve): the
-  // totals of the runs before the last one.
-  long jac_before = 0, nni_before = 0, ncfn_before = 0, netf_before = 0;
-  for (;;) {
-    data.last_message.clear();
-    sunrealtype tret = t;
-    const int flag = IDASolve(s.ida, settings.time, &tret, s.y, s.yp, IDA_ONE_STEP);
-    if (flag < 0) {
-      sunrealtype tcur = tret, hcur = 0.0;
-      IDAGetCurrentTime(s.ida, &tcur);
-      IDAGetCurrentStep(s.ida, &hcur);
-      throw Error("IDA: IDASolve returned " + FlagName(flag) + " at " + where(tret) +
-                  ", attempting t = " + ShowNumber(tcur) + " s with h = " + ShowNumber(hcur) +
-                  " s; " + residual_text() +
-                  (data.last_message.empty() ? "" : "; " + data.last_message));
-    }
-    t = tret;
-    ++accepted;
-    check(IDAGetLastStep(s.ida, &h_last), "IDAGetLastStep");
-    result.residual = Commit(data, t, y, yp);
-    IdaStep step;
-    step.t = t;
-    step.step = accepted;
-    const long deleted_now = DeletedElements(model);
-    if (settings.reinitialise_at_deletion && deleted_now != deleted && !(t >= settings.time)) {
-      // Elements deleted by this commit: F jumps here, so IDA's BDF history (the divided
-      // differences of y over the last steps) no longer describes the solution. Restart at t
-      // from the accepted (u, v) with y' consistent for the new element set.
-      step.reinitialised = true;
-      ++result.reinitialisations;
-      ConsistentDerivative(data, t, y, yp);
-      long v = 0;
-      check_at(IDAGetNumJacEvals(s.ida, &v), "IDAGetNumJacEvals", t);
-      jac_before += v;
-      check_at(IDAGetNumNonlinSolvIters(s.ida, &v), "IDAGetNumNonlinSolvIters", t);
-      nni_before += v;
-      check_at(IDAGetNumNonlinSolvConvFails(s.ida, &v), "IDAGetNumNonlinSolvConvFails", t);
-      ncfn_before += v;
-      check_at(IDAGetNumErrTestFails(s.ida, &v), "IDAGetNumErrTestFails", t);
-      netf_before += v;
-      check_at(IDAReInit(s.ida, t, s.y, s.yp), "IDAReInit", t);
-      const double h0 = settings.reinit_initial_step > 0.0 ? settings.reinit_initial_step : h_last;
-      if (h0 > 0.0) check_at(IDASetInitStep(s.ida, h0), "IDASetInitStep", t);
-    }
-    deleted = deleted_now;
-    step.at_stop_time = flag == IDA_TSTOP_RETURN;
-    if (step.at_stop_time && ++next_stop < stops.size())
-      check(IDASetStopTime(s.ida, stops[next_stop]), "IDASetStopTime");
-    if (on_step) {
-      step.reactions = problem.Reactions();
-      on_step(step);
-    }
-    if (step.at_stop_time && next_stop >= stops.size()) break;
-    if (accepted >= settings.max_steps)
-      throw Error("IDA: IDASolve took max_steps = " + std::to_string(settings.max_steps) +
-                  " accepted steps without reaching t = " + ShowNumber(settings.time) + " s (" +
-                  where(t) + "); " + residual_text());
-  }
-
-  result.steps = accepted;
-  result.residual_evaluations = data.calls;
-  check(IDAGetNumJacEvals(s.ida, &result.jacobian_evaluations), "IDAGetNumJacEvals");
-  check(IDAGetNumNonlinSolvIters(s.ida, &result.newton_iterations), "IDAGetNumNonlinSolvIters");
-  check(IDAGetNumNonlinSolvConvFails(s.ida, &result.newton_failures),
-        "IDAGetNumNonlinSolvConvFails");
-  check(IDAGetNumErrTestFails(s.ida, &result.error_test_failures), "IDAGetNumErrTestFails");
-  result.jacobian_evaluations += jac_before;
-  result.newton_iterations += nni_before;
-  result.newton_failures += ncfn_before;
-  result.error_test_failures += netf_before;
-  result.deleted_elements = DeletedElements(model);
-  check(IDAGetLastOrder(s.ida, &result.last_order), "IDAGetLastOrder");
-  result.last_step = h_last;
-  result.reactions = problem.Reactions();
+  IdaSolve solve(model, settings, problem, history, op);
+  solve.SetUpData();
+  solve.SetUpSizes();
+  solve.CreateVectors();
+  solve.SetInitialState();
+  solve.ConfigureIda();
+  solve.Integrate(on_step);
+  IdaResult result = solve.Finish();
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
