@@ -286,111 +286,130 @@ double RateEnergyAt(const Curve& c, double d) {
   return scenes::needle::AtPenetration(c.s, d, [](const Sample& x) { return x.KE + x.VD; });
 }
 
-}  // namespace
+// The case's four runs (IDA and the explicit speeds) and the names the rows give them.
+struct Runs {
+  Curve ida;
+  Curve exp[3];
+  char name[3][32];
+  std::string who;
+};
 
-std::vector<CheckRow> RunImplicitNeedle() {
-  std::vector<CheckRow> rows;
+// Builds the coarse blunt scene and runs it by IDA and explicitly at the three speeds.
+Runs RunAll() {
+  Runs runs;
   const FoamMaterialFile f = ReadFoamMaterial(DataPath("foam/rohacell_71rist.toml"));
   const CrushableFoamParameters& foam = f.parameters;
   ns::NeedleSetup setup = ns::Blunt();
   setup.mesh = ns::Disc(setup.mesh.height, kElementsZ, setup.mesh.grading_z, kElementsR);
   setup.d_end = kDEnd;
-  const Curve ida = RunIda(foam, setup, kIdaSpeed);
-  Curve exp[3];
-  for (int k = 0; k < 3; ++k) exp[k] = RunExplicit(foam, setup, kExplicitSpeeds[k]);
-  char name[3][32];
+  runs.ida = RunIda(foam, setup, kIdaSpeed);
+  for (int k = 0; k < 3; ++k) runs.exp[k] = RunExplicit(foam, setup, kExplicitSpeeds[k]);
   for (int k = 0; k < 3; ++k)
-    std::snprintf(name[k], sizeof name[k], "explicit %.3g m/s", kExplicitSpeeds[k]);
+    std::snprintf(runs.name[k], sizeof runs.name[k], "explicit %.3g m/s", kExplicitSpeeds[k]);
+  runs.who = "blunt " + std::to_string(kElementsR) + "x" + std::to_string(kElementsZ);
+  return runs;
+}
+
+// One line per run on stderr: completion, wall time, deletions and the solver's counts.
+void ReportRuns(const Runs& runs) {
   auto report = [](const char* who, const Curve& c) {
     std::fprintf(stderr, "  %s: %s, %.2f s, %d deleted, first at d = %.4f mm%s%s%s\n", who,
                  c.completed ? "completed" : "FAILED", c.wall, c.deleted, c.first_deletion_d * 1e3,
                  c.stats.c_str(), c.message.empty() ? "" : ": ", c.message.c_str());
   };
-  report("IDA 0.05 m/s", ida);
-  for (int k = 0; k < 3; ++k) report(name[k], exp[k]);
-  if (!ida.completed) {
-    rows.push_back(MakeRow(kName, "blunt: IDA: " + ida.message, 0.0, NAN, 0.0, ida.wall));
-    return rows;
-  }
-  // The force curves over 0.25 mm windows (stderr).
+  report("IDA 0.05 m/s", runs.ida);
+  for (int k = 0; k < 3; ++k) report(runs.name[k], runs.exp[k]);
+}
+
+// The force curves over 0.25 mm windows (stderr).
+void PrintForceCurves(const Runs& runs) {
   for (double a = 0.0; a + 0.25e-3 <= kDEnd + 1e-12; a += 0.25e-3) {
     const double b = a + 0.25e-3;
     std::fprintf(stderr, "  d %.2f..%.2f mm: F_W IDA %.3f, explicit", a * 1e3, b * 1e3,
-                 Rate(ida.s, a, b, &Sample::W));
-    for (const Curve& c : exp) std::fprintf(stderr, " %.3f", Rate(c.s, a, b, &Sample::W));
-    std::fprintf(stderr, " N; crushing IDA %.3f, explicit", Rate(ida.s, a, b, &Sample::IE));
-    for (const Curve& c : exp) std::fprintf(stderr, " %.3f", Rate(c.s, a, b, &Sample::IE));
+                 Rate(runs.ida.s, a, b, &Sample::W));
+    for (const Curve& c : runs.exp) std::fprintf(stderr, " %.3f", Rate(c.s, a, b, &Sample::W));
+    std::fprintf(stderr, " N; crushing IDA %.3f, explicit", Rate(runs.ida.s, a, b, &Sample::IE));
+    for (const Curve& c : runs.exp) std::fprintf(stderr, " %.3f", Rate(c.s, a, b, &Sample::IE));
     std::fprintf(stderr, " N\n");
   }
-  char q[400];
-  const std::string who = "blunt " + std::to_string(kElementsR) + "x" + std::to_string(kElementsZ);
+}
 
-  // 1. IDA's own books: the reaction's displacement average against dE_W/dd.
+// Row 1, IDA's own books: the reaction's displacement average against dE_W/dd.
+void AddBooksRow(const Runs& runs, std::vector<CheckRow>* rows) {
+  char q[400];
   double reaction = NAN, work_rate = NAN;
-  ReactionVsWork(ida.s, kA, kB, &reaction, &work_rate);
+  ReactionVsWork(runs.ida.s, kA, kB, &reaction, &work_rate);
   std::snprintf(q, sizeof q,
                 "%s: IDA (%.3g m/s) mean reaction vs dE_W/dd, d=%.1f..%.1f mm [N] (wall: IDA %.3g "
                 "s, explicit %.3g s)%s",
-                who.c_str(), kIdaSpeed, kA * 1e3, kB * 1e3, ida.wall, exp[0].wall,
-                ida.stats.c_str());
-  rows.push_back(MakeEstimatedRow(kName, q, work_rate, reaction,
-                                  ns::ReactionRoundOff(ida.s, kA, kB), ida.wall));
+                runs.who.c_str(), kIdaSpeed, kA * 1e3, kB * 1e3, runs.ida.wall, runs.exp[0].wall,
+                runs.ida.stats.c_str());
+  rows->push_back(MakeEstimatedRow(kName, q, work_rate, reaction,
+                                   ns::ReactionRoundOff(runs.ida.s, kA, kB), runs.ida.wall));
+}
 
-  // 2. Before the first deletion: the work up to d1 less the rate-dependent energies.
-  const double w_ida = WorkAt(ida, kD1);
-  const double qs_ida = w_ida - RateEnergyAt(ida, kD1);
+// Rows 2, before the first deletion: the work up to d1 less the rate-dependent energies,
+// explicit against IDA, and how the differences shrink with the speed.
+void AddPreDeletionRows(const Runs& runs, std::vector<CheckRow>* rows) {
+  char q[400];
+  const double w_ida = WorkAt(runs.ida, kD1);
+  const double qs_ida = w_ida - RateEnergyAt(runs.ida, kD1);
   double diff_w[3], diff_qs[3], qs_exp[3];
-  for (int k = 0; k < 3; ++k) qs_exp[k] = WorkAt(exp[k], kD1) - RateEnergyAt(exp[k], kD1);
+  for (int k = 0; k < 3; ++k) qs_exp[k] = WorkAt(runs.exp[k], kD1) - RateEnergyAt(runs.exp[k], kD1);
   for (int k = 0; k < 3; ++k) {
-    const double w = WorkAt(exp[k], kD1);
-    const double qs = w - RateEnergyAt(exp[k], kD1);
+    const double w = WorkAt(runs.exp[k], kD1);
+    const double qs = w - RateEnergyAt(runs.exp[k], kD1);
     diff_w[k] = std::abs(w / w_ida - 1.0);
     diff_qs[k] = std::abs(qs / qs_ida - 1.0);
     std::fprintf(stderr,
                  "  E_W(%.2f mm): IDA %.6e J, %s %.6e J (%+.2e; KE + E_VD %.2e of E_W; "
                  "E_W - KE - E_VD %+.2e)\n",
-                 kD1 * 1e3, w_ida, name[k], w, w / w_ida - 1.0, RateEnergyAt(exp[k], kD1) / w,
-                 qs / qs_ida - 1.0);
+                 kD1 * 1e3, w_ida, runs.name[k], w, w / w_ida - 1.0,
+                 RateEnergyAt(runs.exp[k], kD1) / w, qs / qs_ida - 1.0);
     // At the case's speed the impact's inertia moves the crushing path (see the header):
     // reported, the slower runs asserted.
     std::snprintf(q, sizeof q,
                   "%s: %s vs IDA: E_W - E_KE - E_VD at d=%.1f mm, before the first deletion "
                   "[J]%s%s",
-                  who.c_str(), name[k], kD1 * 1e3, k == 0 ? " (inertia: not asserted)" : "",
-                  exp[k].stats.c_str());
+                  runs.who.c_str(), runs.name[k], kD1 * 1e3,
+                  k == 0 ? " (inertia: not asserted)" : "", runs.exp[k].stats.c_str());
     // The estimate: IDA's own uncertainty here (kIdaEnergyUncertainty, measured: see the
     // header) plus the explicit run's quasi-static error. That falls at least as v, so with
     // D = |x(2.5 m/s) - x(1.25 m/s)| it is at most D at 1.25 m/s and at most 2 D at 2.5 m/s.
     const double change = std::abs(qs_exp[1] - qs_exp[2]) / qs_ida;
-    rows.push_back(k == 0 ? MakeInfoRow(kName, q, qs_ida, qs, exp[k].wall)
-                          : MakeEstimatedRow(kName, q, qs_ida, qs,
-                                             kIdaEnergyUncertainty + (k == 1 ? 2.0 : 1.0) * change,
-                                             exp[k].wall));
+    rows->push_back(k == 0 ? MakeInfoRow(kName, q, qs_ida, qs, runs.exp[k].wall)
+                           : MakeEstimatedRow(kName, q, qs_ida, qs,
+                                              kIdaEnergyUncertainty + (k == 1 ? 2.0 : 1.0) * change,
+                                              runs.exp[k].wall));
   }
   for (int k = 0; k + 1 < 3; ++k) {
     std::snprintf(q, sizeof q,
                   "%s: |(E_W - E_KE - E_VD) explicit/IDA - 1| at d=%.1f mm shrinks, %.3g -> %.3g "
                   "m/s (ratio; %.2g -> %.2g)%s",
-                  who.c_str(), kD1 * 1e3, kExplicitSpeeds[k], kExplicitSpeeds[k + 1], diff_qs[k],
-                  diff_qs[k + 1], k == 0 ? "" : " (below IDA's own 7e-4: not asserted)");
+                  runs.who.c_str(), kD1 * 1e3, kExplicitSpeeds[k], kExplicitSpeeds[k + 1],
+                  diff_qs[k], diff_qs[k + 1],
+                  k == 0 ? "" : " (below IDA's own 7e-4: not asserted)");
     // 2.5 -> 1.25 m/s: both below IDA's own uncertainty here (7e-4, see the header).
-    rows.push_back(k == 0 ? MakeAtLeastRow(kName, q, 1.0, diff_qs[k] / diff_qs[k + 1], 0.0,
-                                           RowKind::kBound,
-                                           "the difference shrinks as the load slows (one-sided)")
-                          : MakeInfoRow(kName, q, 1.0, diff_qs[k] / diff_qs[k + 1], 0.0));
+    rows->push_back(k == 0 ? MakeAtLeastRow(kName, q, 1.0, diff_qs[k] / diff_qs[k + 1], 0.0,
+                                            RowKind::kBound,
+                                            "the difference shrinks as the load slows (one-sided)")
+                           : MakeInfoRow(kName, q, 1.0, diff_qs[k] / diff_qs[k + 1], 0.0));
   }
   for (int k = 0; k + 1 < 3; ++k) {
     std::snprintf(q, sizeof q,
                   "%s: |E_W explicit/IDA - 1| at d=%.1f mm shrinks, %.3g -> %.3g m/s (ratio; %.2g "
                   "-> %.2g)",
-                  who.c_str(), kD1 * 1e3, kExplicitSpeeds[k], kExplicitSpeeds[k + 1], diff_w[k],
-                  diff_w[k + 1]);
-    rows.push_back(MakeAtLeastRow(kName, q, 1.0, diff_w[k] / diff_w[k + 1], 0.0, RowKind::kBound,
-                                  "the difference shrinks as the load slows (one-sided)"));
+                  runs.who.c_str(), kD1 * 1e3, kExplicitSpeeds[k], kExplicitSpeeds[k + 1],
+                  diff_w[k], diff_w[k + 1]);
+    rows->push_back(MakeAtLeastRow(kName, q, 1.0, diff_w[k] / diff_w[k + 1], 0.0, RowKind::kBound,
+                                   "the difference shrinks as the load slows (one-sided)"));
   }
+}
 
-  // 3. The plateau.
-  const Plateau pi = Analyse(ida, kA, kB);
+// Rows 3, the plateau: F_W, F_W less its rate terms and the crushing part, explicit against IDA.
+void AddPlateauRows(const Runs& runs, std::vector<CheckRow>* rows) {
+  char q[400];
+  const Plateau pi = Analyse(runs.ida, kA, kB);
   const double windows = std::sqrt((kB - kA) / kWindow);
   const double s_fw = pi.fw_sd / windows, s_crush = pi.crush_sd / windows;
   std::fprintf(stderr,
@@ -399,55 +418,59 @@ std::vector<CheckRow> RunImplicitNeedle() {
                kA * 1e3, kB * 1e3, pi.fw, pi.crush, pi.rate_terms, pi.fw_sd, pi.crush_sd);
   double diff_f[3], diff_c[3];
   for (int k = 0; k < 3; ++k) {
-    const Plateau p = Analyse(exp[k], kA, kB);
+    const Plateau p = Analyse(runs.exp[k], kA, kB);
     diff_f[k] = std::abs(p.fw / pi.fw - 1.0);
     diff_c[k] = std::abs(p.crush / pi.crush - 1.0);
     std::fprintf(stderr,
                  "  plateau, %s: F_W %.4f N (%+.2e), crushing %.4f N (%+.2e), rate terms %.4f N, "
                  "F_W - rate terms %+.2e; windows sd %.3f, %.3f\n",
-                 name[k], p.fw, p.fw / pi.fw - 1.0, p.crush, p.crush / pi.crush - 1.0, p.rate_terms,
-                 (p.fw - p.rate_terms) / (pi.fw - pi.rate_terms) - 1.0, p.fw_sd, p.crush_sd);
+                 runs.name[k], p.fw, p.fw / pi.fw - 1.0, p.crush, p.crush / pi.crush - 1.0,
+                 p.rate_terms, (p.fw - p.rate_terms) / (pi.fw - pi.rate_terms) - 1.0, p.fw_sd,
+                 p.crush_sd);
     if (k == 0) {
       std::snprintf(q, sizeof q,
                     "%s: %s (the case's speed) vs IDA: F_W = dE_W/dd, d=%.1f..%.1f mm [N] (tol: "
                     "rate terms %.2g + saw-tooth %.2g)",
-                    who.c_str(), name[k], kA * 1e3, kB * 1e3,
+                    runs.who.c_str(), runs.name[k], kA * 1e3, kB * 1e3,
                     std::abs(p.rate_terms - pi.rate_terms) / pi.fw, s_fw);
-      rows.push_back(MakeBoundedErrorRow(
+      rows->push_back(MakeBoundedErrorRow(
           kName, q, pi.fw, p.fw, std::abs(p.rate_terms - pi.rate_terms) / pi.fw + s_fw, 0.0));
     }
     std::snprintf(q, sizeof q,
                   "%s: %s vs IDA: F_W - (dE_VD + dE_KE)/dd, d=%.1f..%.1f mm [N] (tol: saw-tooth)",
-                  who.c_str(), name[k], kA * 1e3, kB * 1e3);
-    rows.push_back(
+                  runs.who.c_str(), runs.name[k], kA * 1e3, kB * 1e3);
+    rows->push_back(
         MakeBoundedErrorRow(kName, q, pi.fw - pi.rate_terms, p.fw - p.rate_terms, s_fw, 0.0));
     std::snprintf(q, sizeof q,
                   "%s: %s vs IDA: crushing part dE_I/dd, d=%.1f..%.1f mm [N] (tol: saw-tooth)",
-                  who.c_str(), name[k], kA * 1e3, kB * 1e3);
-    rows.push_back(MakeBoundedErrorRow(kName, q, pi.crush, p.crush, s_crush, 0.0));
+                  runs.who.c_str(), runs.name[k], kA * 1e3, kB * 1e3);
+    rows->push_back(MakeBoundedErrorRow(kName, q, pi.crush, p.crush, s_crush, 0.0));
   }
   for (int k = 0; k + 1 < 3; ++k) {
     std::snprintf(
         q, sizeof q, "%s: |F_W explicit/IDA - 1| shrinks, %.3g -> %.3g m/s (ratio; %.2g -> %.2g)",
-        who.c_str(), kExplicitSpeeds[k], kExplicitSpeeds[k + 1], diff_f[k], diff_f[k + 1]);
-    rows.push_back(MakeAtLeastRow(kName, q, 1.0, diff_f[k] / diff_f[k + 1], 0.0, RowKind::kBound,
-                                  "the difference shrinks as the load slows (one-sided)"));
+        runs.who.c_str(), kExplicitSpeeds[k], kExplicitSpeeds[k + 1], diff_f[k], diff_f[k + 1]);
+    rows->push_back(MakeAtLeastRow(kName, q, 1.0, diff_f[k] / diff_f[k + 1], 0.0, RowKind::kBound,
+                                   "the difference shrinks as the load slows (one-sided)"));
   }
   std::snprintf(q, sizeof q,
                 "%s: |crushing explicit/IDA - 1|, 5 -> 1.25 m/s: %.2g, %.2g, %.2g (within the "
                 "saw-tooth %.2g: not asserted); ratio 5 / 1.25 m/s",
-                who.c_str(), diff_c[0], diff_c[1], diff_c[2], s_crush);
-  rows.push_back(MakeInfoRow(kName, q, 1.0, diff_c[0] / diff_c[2], 0.0));
+                runs.who.c_str(), diff_c[0], diff_c[1], diff_c[2], s_crush);
+  rows->push_back(MakeInfoRow(kName, q, 1.0, diff_c[0] / diff_c[2], 0.0));
+}
 
-  // 4. The deletion sequence and what IDA does not book.
-  const Curve& slow = exp[2];
+// Rows 4: the deletion sequence and what IDA does not book.
+void AddDeletionRows(const Runs& runs, std::vector<CheckRow>* rows) {
+  char q[400];
+  const Curve& slow = runs.exp[2];
   std::snprintf(q, sizeof q, "%s: elements deleted by d=%.1f mm, IDA (got) vs %s (reference)",
-                who.c_str(), kDEnd * 1e3, name[2]);
-  rows.push_back(MakeInfoRow(kName, q, slow.deleted, ida.deleted, 0.0));
+                runs.who.c_str(), kDEnd * 1e3, runs.name[2]);
+  rows->push_back(MakeInfoRow(kName, q, slow.deleted, runs.ida.deleted, 0.0));
   std::snprintf(q, sizeof q, "%s: d at the first deletion [mm], IDA (got) vs %s (reference)",
-                who.c_str(), name[2]);
-  rows.push_back(
-      MakeInfoRow(kName, q, slow.first_deletion_d * 1e3, ida.first_deletion_d * 1e3, 0.0));
+                runs.who.c_str(), runs.name[2]);
+  rows->push_back(
+      MakeInfoRow(kName, q, slow.first_deletion_d * 1e3, runs.ida.first_deletion_d * 1e3, 0.0));
   auto unbooked = [](const Curve& c) {
     const Sample& x = c.s.back();
     return (x.W - x.IE - x.FD - x.VD - x.KE - x.AE) / x.W;
@@ -456,8 +479,25 @@ std::vector<CheckRow> RunImplicitNeedle() {
                 "%s: (E_W - E_I - E_FD - E_VD - E_KE - E_AE) / E_W at d=%.1f mm, IDA (got: contact "
                 "stored + BDF damping of the deletion transients) vs %s (reference: contact stored "
                 "+ balance error)",
-                who.c_str(), kDEnd * 1e3, name[2]);
-  rows.push_back(MakeInfoRow(kName, q, unbooked(slow), unbooked(ida), 0.0));
+                runs.who.c_str(), kDEnd * 1e3, runs.name[2]);
+  rows->push_back(MakeInfoRow(kName, q, unbooked(slow), unbooked(runs.ida), 0.0));
+}
+
+}  // namespace
+
+std::vector<CheckRow> RunImplicitNeedle() {
+  std::vector<CheckRow> rows;
+  const Runs runs = RunAll();
+  ReportRuns(runs);
+  if (!runs.ida.completed) {
+    rows.push_back(MakeRow(kName, "blunt: IDA: " + runs.ida.message, 0.0, NAN, 0.0, runs.ida.wall));
+    return rows;
+  }
+  PrintForceCurves(runs);
+  AddBooksRow(runs, &rows);
+  AddPreDeletionRows(runs, &rows);
+  AddPlateauRows(runs, &rows);
+  AddDeletionRows(runs, &rows);
   return rows;
 }
 
