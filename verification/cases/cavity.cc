@@ -263,25 +263,33 @@ ConeResult RunCone(const CrushableFoamParameters& foam, const ConeSpec& cs) {
   return out;
 }
 
-}  // namespace
-
-std::vector<CheckRow> RunCavity() {
-  std::vector<CheckRow> rows;
-  const CrushableFoamParameters foam = Foam();
-  const double sc0 = foam.hardening.sigma_c.front();
-
-  // The oracle: plane strain, and with the cone's axial push carried as shear.
-  Stopwatch ow;
+// The plane-strain slice, the oracle of every row, with its spec and wall time.
+struct PlaneSlice {
   oracles::CavityExpansionSpec spec;
-  spec.initial_radius = kA0;
-  spec.final_radius = kR;
-  spec.outer_radius = kB0;
-  spec.elements = 400;
-  spec.increments = 200;
-  const oracles::CavityExpansionResult plane = oracles::ExpandCavity(foam, spec);
-  const double oracle_wall = ow.Seconds();
+  oracles::CavityExpansionResult result;
+  double wall = 0.0;
+  double p0 = NAN, w0 = NAN;  // p(R) [Pa] and W(R) [N]
+};
 
-  // 1. Strip.
+// The oracle: the slice in plane strain from a0 to R.
+PlaneSlice RunPlaneSlice(const CrushableFoamParameters& foam) {
+  PlaneSlice plane;
+  Stopwatch ow;
+  plane.spec.initial_radius = kA0;
+  plane.spec.final_radius = kR;
+  plane.spec.outer_radius = kB0;
+  plane.spec.elements = 400;
+  plane.spec.increments = 200;
+  plane.result = oracles::ExpandCavity(foam, plane.spec);
+  plane.wall = ow.Seconds();
+  plane.p0 = plane.result.pressure.back();
+  plane.w0 = plane.result.work.back();
+  return plane;
+}
+
+// Part 1: the strip at three meshes and pushed twice as slowly, its rows against the slice.
+void AddStripRows(const CrushableFoamParameters& foam, double sc0, const PlaneSlice& plane,
+                  std::vector<CheckRow>* rows) {
   const int meshes[3] = {5, 10, 20};
   StripResult st[3];
   double strip_wall = 0.0;
@@ -291,59 +299,72 @@ std::vector<CheckRow> RunCavity() {
   }
   const StripResult slow = RunStrip(foam, meshes[1], 2.0 * kPushTime);
   strip_wall += slow.wall;
-  const double p0 = plane.pressure.back(), w0 = plane.work.back();
   std::fprintf(stderr,
                "  oracle (400 elements, 200 increments, %.2f s): p(R) %.6f sigma_c0, W(R) %.5f N, "
                "plastic radius %.3f mm, wall eps_vol_pl %.3f, lambda_r %.4f\n",
-               oracle_wall, p0 / sc0, w0, plane.plastic_radius * 1e3, plane.eps_vol_pl[0],
-               plane.stretch_r[0]);
+               plane.wall, plane.p0 / sc0, plane.w0, plane.result.plastic_radius * 1e3,
+               plane.result.eps_vol_pl[0], plane.result.stretch_r[0]);
   for (int k = 0; k < 3; ++k)
     std::fprintf(stderr, "  strip n = %d: p %.6f sigma_c0, W %.5f N (%ld steps, %.2f s)\n",
                  meshes[k], st[k].pressure / sc0, st[k].work, st[k].steps, st[k].wall);
   std::fprintf(stderr, "  strip n = %d pushed over %.0f ms: p %.6f sigma_c0, W %.5f N\n", meshes[1],
                2e3 * kPushTime, slow.pressure / sc0, slow.work);
-  const double qs_p = std::abs(slow.pressure - st[1].pressure) / p0;
-  const double qs_w = std::abs(slow.work - st[1].work) / w0;
-  const double tol_p = std::abs(st[2].pressure - st[1].pressure) / p0 + qs_p + 5e-4;
-  const double tol_w = std::abs(st[2].work - st[1].work) / w0 + qs_w + 1e-4;
-  rows.push_back(MakeBoundedErrorRow(kName, "strip n=20: wall pressure p(R) [sigma_c0] vs oracle",
-                                     p0 / sc0, st[2].pressure / sc0, tol_p,
-                                     strip_wall + oracle_wall));
-  rows.push_back(MakeBoundedErrorRow(kName, "strip n=20: work per length W(R) [N] vs oracle", w0,
-                                     st[2].work, tol_w, 0.0));
+  const double qs_p = std::abs(slow.pressure - st[1].pressure) / plane.p0;
+  const double qs_w = std::abs(slow.work - st[1].work) / plane.w0;
+  const double tol_p = std::abs(st[2].pressure - st[1].pressure) / plane.p0 + qs_p + 5e-4;
+  const double tol_w = std::abs(st[2].work - st[1].work) / plane.w0 + qs_w + 1e-4;
+  rows->push_back(MakeBoundedErrorRow(kName, "strip n=20: wall pressure p(R) [sigma_c0] vs oracle",
+                                      plane.p0 / sc0, st[2].pressure / sc0, tol_p,
+                                      strip_wall + plane.wall));
+  rows->push_back(MakeBoundedErrorRow(kName, "strip n=20: work per length W(R) [N] vs oracle",
+                                      plane.w0, st[2].work, tol_w, 0.0));
   const double strip_order = std::log2((st[0].work - st[1].work) / (st[1].work - st[2].work));
-  rows.push_back(MakeAtLeastRow(kName, "strip: observed order of W, n = 5, 10, 20 (bilinear: 2)",
-                                1.5, strip_order, 0.0, RowKind::kBound,
-                                "one-sided; bilinear elements: 2"));
-  if (CaseOutputWanted()) {
-    std::string text =
-        "reference_radius_mm,radius_mm,sigma_r_mpa,sigma_theta_mpa,sigma_z_mpa,eps_vol_pl,"
-        "stretch_r\n";
-    char line[256];
-    for (std::size_t e = 0; e < plane.centre.size(); ++e) {
-      std::snprintf(line, sizeof line, "%.6f,%.6f,%.6g,%.6g,%.6g,%.6g,%.6g\n",
-                    plane.reference_centre[e] * 1e3, plane.centre[e] * 1e3, plane.sigma_r[e] * 1e-6,
-                    plane.sigma_theta[e] * 1e-6, plane.sigma_z[e] * 1e-6, plane.eps_vol_pl[e],
-                    plane.stretch_r[e]);
-      text += line;
-    }
-    WriteCaseFile("cavity_strip.csv", text);
-  }
+  rows->push_back(MakeAtLeastRow(kName, "strip: observed order of W, n = 5, 10, 20 (bilinear: 2)",
+                                 1.5, strip_order, 0.0, RowKind::kBound,
+                                 "one-sided; bilinear elements: 2"));
+}
 
-  // 2. The thesis's cone.
+// The slice's radial fields at the end, a = R (cavity_strip.csv).
+void WriteStripFields(const oracles::CavityExpansionResult& plane) {
+  std::string text =
+      "reference_radius_mm,radius_mm,sigma_r_mpa,sigma_theta_mpa,sigma_z_mpa,eps_vol_pl,"
+      "stretch_r\n";
+  char line[256];
+  for (std::size_t e = 0; e < plane.centre.size(); ++e) {
+    std::snprintf(line, sizeof line, "%.6f,%.6f,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+                  plane.reference_centre[e] * 1e3, plane.centre[e] * 1e3, plane.sigma_r[e] * 1e-6,
+                  plane.sigma_theta[e] * 1e-6, plane.sigma_z[e] * 1e-6, plane.eps_vol_pl[e],
+                  plane.stretch_r[e]);
+    text += line;
+  }
+  WriteCaseFile("cavity_strip.csv", text);
+}
+
+// The thesis's cone at n = 4 and 6.
+struct ThesisCones {
+  ConeResult c4, c6;
+};
+
+// Part 2: the thesis's cone, its crushing part against the slice's bracket (plane strain, and
+// the tip's axial push carried as shear) and its body pressure reported.
+ThesisCones AddThesisConeRows(const CrushableFoamParameters& foam, double sc0,
+                              const PlaneSlice& plane, std::vector<CheckRow>* rows) {
   ConeSpec thesis;
   thesis.window_lo = 8e-3;
   thesis.window_hi = 11e-3;
   ConeSpec thesis6 = thesis;
   thesis6.n = 6;
-  const ConeResult c4 = RunCone(foam, thesis), c6 = RunCone(foam, thesis6);
+  ThesisCones cones;
+  cones.c4 = RunCone(foam, thesis);
+  cones.c6 = RunCone(foam, thesis6);
+  const ConeResult &c4 = cones.c4, &c6 = cones.c6;
   scenes::needle::NeedleSetup probe;
   probe.profile.tip = NeedleProfile::Tip::kCone;
   probe.profile.radius = kR;
   probe.profile.tip_length = scenes::needle::kTipLength;
   probe.profile.length = 30e-3;
   const NeedleSurface needle("needle", probe.profile, {0.0, 0.0, 0.0}, Amplitude{});
-  oracles::CavityExpansionSpec slanted = spec;
+  oracles::CavityExpansionSpec slanted = plane.spec;
   slanted.elements = 200;  // the bracket's width is what counts: 200 x 100 give it to 1e-3 of W
   slanted.increments = 100;
   slanted.wall_shear_ratio = [&needle](double a) { return TipSlope(needle, a); };
@@ -359,14 +380,20 @@ std::vector<CheckRow> RunCavity() {
   std::fprintf(stderr,
                "  slice with the tip's push as shear (c = tan phi): W1 %.5f N, p %.6f sigma_c0; "
                "plane strain W0 %.5f N, p %.6f sigma_c0\n",
-               w1, p1 / sc0, w0, p0 / sc0);
-  const double tol_cone = (w1 - w0) / w0 + std::abs(c6.crushing - c4.crushing) / w0;
-  rows.push_back(MakeBoundedErrorRow(kName, "cone n=6: crushing part, tip inside [N] vs slice W(R)",
-                                     w0, c6.crushing, tol_cone, c4.wall + c6.wall));
-  rows.push_back(MakeInfoRow(kName, "cone n=6: body pressure [sigma_c0] vs slice p(R)", p0 / sc0,
-                             c6.body_pressure / sc0, 0.0));
+               w1, p1 / sc0, plane.w0, plane.p0 / sc0);
+  const double tol_cone =
+      (w1 - plane.w0) / plane.w0 + std::abs(c6.crushing - c4.crushing) / plane.w0;
+  rows->push_back(MakeBoundedErrorRow(kName,
+                                      "cone n=6: crushing part, tip inside [N] vs slice W(R)",
+                                      plane.w0, c6.crushing, tol_cone, c4.wall + c6.wall));
+  rows->push_back(MakeInfoRow(kName, "cone n=6: body pressure [sigma_c0] vs slice p(R)",
+                              plane.p0 / sc0, c6.body_pressure / sc0, 0.0));
+  return cones;
+}
 
-  // 3. Slender cones: the body pressure against its slender limit.
+// Part 3: the slender cones, the body pressure's slender limit against the slice's p(R).
+void AddSlenderConeRows(const CrushableFoamParameters& foam, double sc0, const PlaneSlice& plane,
+                        std::vector<CheckRow>* rows) {
   const double tips[3] = {12e-3, 24e-3, 48e-3};
   double ps[3];
   double slender_wall = 0.0;
@@ -411,21 +438,38 @@ std::vector<CheckRow> RunCavity() {
                "density x %.0f: %.5f sigma_c0\n",
                two_term / sc0, one_term / sc0, order, f12.body_pressure / sc0,
                scenes::needle::kMassScaling, l12.body_pressure / sc0);
-  rows.push_back(MakeBoundedErrorRow(
+  rows->push_back(MakeBoundedErrorRow(
       kName,
       "slender cones 7.1/3.6/1.8 deg: body pressure at the slender limit [sigma_c0] vs slice p(R)",
-      p0 / sc0, two_term / sc0, (1.25 * std::abs(two_term - one_term) + mesh + inertia) / p0 + 5e-4,
-      slender_wall));
-  if (CaseOutputWanted()) {
-    std::string text = "depth_mm,body_pressure_n4_mpa,body_pressure_n6_mpa\n";
-    char line[128];
-    for (std::size_t k = 0; k < std::min(c4.profile.size(), c6.profile.size()); ++k) {
-      std::snprintf(line, sizeof line, "%.1f,%.6g,%.6g\n", k + 0.5, c4.profile[k] * 1e-6,
-                    c6.profile[k] * 1e-6);
-      text += line;
-    }
-    WriteCaseFile("cavity_cone.csv", text);
+      plane.p0 / sc0, two_term / sc0,
+      (1.25 * std::abs(two_term - one_term) + mesh + inertia) / plane.p0 + 5e-4, slender_wall));
+}
+
+// The thesis cone's body pressure along the depth, n = 4 and 6 (cavity_cone.csv).
+void WriteConeProfiles(const ThesisCones& cones) {
+  const ConeResult &c4 = cones.c4, &c6 = cones.c6;
+  std::string text = "depth_mm,body_pressure_n4_mpa,body_pressure_n6_mpa\n";
+  char line[128];
+  for (std::size_t k = 0; k < std::min(c4.profile.size(), c6.profile.size()); ++k) {
+    std::snprintf(line, sizeof line, "%.1f,%.6g,%.6g\n", k + 0.5, c4.profile[k] * 1e-6,
+                  c6.profile[k] * 1e-6);
+    text += line;
   }
+  WriteCaseFile("cavity_cone.csv", text);
+}
+
+}  // namespace
+
+std::vector<CheckRow> RunCavity() {
+  std::vector<CheckRow> rows;
+  const CrushableFoamParameters foam = Foam();
+  const double sc0 = foam.hardening.sigma_c.front();
+  const PlaneSlice plane = RunPlaneSlice(foam);
+  AddStripRows(foam, sc0, plane, &rows);
+  if (CaseOutputWanted()) WriteStripFields(plane.result);
+  const ThesisCones cones = AddThesisConeRows(foam, sc0, plane, &rows);
+  AddSlenderConeRows(foam, sc0, plane, &rows);
+  if (CaseOutputWanted()) WriteConeProfiles(cones);
   return rows;
 }
 
