@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -78,7 +79,8 @@ std::string Counters(const Json& b) {
 
 // Runs one program (with ctx.quick its first benchmark only, as briefly as the library allows)
 // and returns its section; keeps its JSON output beside the page.
-std::string RunProgram(const ReportContext& ctx, const BenchProgram& p, std::string* host) {
+std::string RunProgram(const ReportContext& ctx, const BenchProgram& p, std::string* host,
+                       Json* results) {
   const std::string bin = ctx.bench_dir + "/" + p.name;
   if (!std::filesystem::exists(bin))
     throw Error("speed report: " + bin +
@@ -101,8 +103,14 @@ std::string RunProgram(const ReportContext& ctx, const BenchProgram& p, std::str
   if (ctx.quick) cmd += " --benchmark_min_time=0.001 --benchmark_filter=" + Quote(filter);
   ctx.Progress("speed: " + std::string(p.name));
   Capture(cmd + " 2>&1");
+  // The library writes a counter's undefined aggregate (the coefficient of variation of a
+  // constant, say) as a bare NaN, which is not JSON: read as null.
   std::ifstream in(out_path);
-  const Json doc = Json::parse(in, nullptr, false);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* bare : {"-Infinity", "Infinity", "NaN"})
+    for (std::size_t at; (at = text.find(std::string(": ") + bare)) != std::string::npos;)
+      text.replace(at + 2, std::string(bare).size(), "null");
+  const Json doc = Json::parse(text, nullptr, false);
   if (doc.is_discarded() || !doc.contains("benchmarks"))
     throw Error("speed report: " + out_path + " is not Google Benchmark JSON");
   if (host->empty() && doc.contains("context")) {
@@ -111,6 +119,7 @@ std::string RunProgram(const ReportContext& ctx, const BenchProgram& p, std::str
             " CPUs at " + std::to_string(c.value("mhz_per_cpu", 0)) +
             " MHz, benchmark library build " + c.value("library_build_type", std::string("?"));
   }
+  *results = doc["benchmarks"];
   std::vector<std::vector<std::string>> rows;
   for (const Json& b : doc["benchmarks"]) {
     if (reps > 1 && b.value("aggregate_name", std::string()) != "median") continue;
@@ -128,13 +137,57 @@ std::string RunProgram(const ReportContext& ctx, const BenchProgram& p, std::str
   return s + "\n";
 }
 
+// The bundles in closed packing pulled in 0.1 s beside the thesis's Table 5.3 (run time
+// normalised by the one-fibre run's) and Table 5.4 (E_VD / E_W); empty when they were not run.
+std::string BundleSection(const Json& bundle) {
+  struct Thesis {
+    int fibres;
+    double normalised_time, vd_over_w;  // Table 5.3; Table 5.4 [-]
+  };
+  constexpr Thesis kThesis[] = {{1, 1.0, 0.005}, {7, 1.5, 0.13}, {19, 3.8, 0.06}, {37, 7.0, 0.11}};
+  std::vector<std::vector<std::string>> rows;
+  double one = 0.0;
+  for (const Thesis& t : kThesis) {
+    const std::string run = "BM_DieBundle/" + std::to_string(t.fibres) + "/100/0/iterations:1";
+    for (const Json& b : bundle) {
+      if (b.value("run_name", std::string()) != run) continue;
+      const double time = b.value("cpu_time", 0.0);
+      if (t.fibres == 1) one = time;
+      rows.push_back({std::to_string(t.fibres), Num(time, 3) + " " + b.value("time_unit", ""),
+                      one > 0.0 ? Num(time / one, 3) : "n/a", Num(t.normalised_time, 2),
+                      Num(100.0 * b.value("VD_over_W", 0.0), 2) + " %",
+                      Num(100.0 * t.vd_over_w, 2) + " %",
+                      Num(b.value("ratio_over_capstan", 0.0), 4),
+                      t.fibres > 1 ? Num(b.value("width_over_height", 0.0), 4) : "-"});
+    }
+  }
+  if (rows.empty()) return "";
+  std::string s =
+      "## Fibre bundles beside the thesis (Tables 5.3 and 5.4)\n\nFrom bench_bundle: the die "
+      "benchmark with the yarn as 1, 7, 19 or 37 fibres in closed hexagonal packing, 30 "
+      "elements each, mu = 0.3 on the die and between fibres, pulled 0.1 % in 0.1 s (the "
+      "thesis's Section 5.3 set-up). The thesis's run times are ABAQUS's, normalised by its "
+      "one-fibre run; its E_VD/E_W came from ABAQUS's contact damping while fibres snagged.\n\n";
+  s += MdTable(
+      {"fibres", "wall time", "normalised", "thesis Table 5.3", "E_VD / E_W", "thesis Table 5.4",
+       "sum T_out / sum T_in over exp(mu alpha)", "width / height at mid-wrap (1.155 unloaded)"},
+      rows);
+  return s + "\n";
+}
+
 }  // namespace
 
 void WriteSpeedReport(const ReportContext& ctx) {
   const Timer timer;
   std::filesystem::create_directories(ctx.out_dir);
   std::string host, body;
-  for (const BenchProgram& p : kPrograms) body += RunProgram(ctx, p, &host);
+  Json bundle;
+  for (const BenchProgram& p : kPrograms) {
+    Json results;
+    body += RunProgram(ctx, p, &host, &results);
+    if (std::string(p.name) == "bench_bundle") bundle = results;
+  }
+  body += BundleSection(bundle);
   std::string md = ReportHeader(
       ctx, "Speed",
       {"the benchmark programs of bench/ (Google Benchmark), one after another, each on one "
