@@ -166,10 +166,11 @@ std::string BundleSection(const Json& bundle) {
       "## Fibre bundles beside the thesis (Tables 5.3 and 5.4)\n\nFrom bench_bundle: the die "
       "benchmark with the yarn as 1, 7, 19 or 37 fibres in closed hexagonal packing, 30 "
       "elements each, mu = 0.3 on the die and between fibres, pulled 0.1 % in 0.1 s (the "
-      "thesis's Section 5.3 set-up). The thesis's run times are ABAQUS's, normalised by its "
+      "thesis's Section 5.3 set-up; ours normalised by the one-fibre CPU time). The thesis's run "
+      "times are ABAQUS's, normalised by its "
       "one-fibre run; its E_VD/E_W came from ABAQUS's contact damping while fibres snagged.\n\n";
   s += MdTable(
-      {"fibres", "wall time", "normalised", "thesis Table 5.3", "E_VD / E_W", "thesis Table 5.4",
+      {"fibres", "CPU time", "normalised", "thesis Table 5.3", "E_VD / E_W", "thesis Table 5.4",
        "sum T_out / sum T_in over exp(mu alpha)", "width / height at mid-wrap (1.155 unloaded)"},
       rows);
   return s + "\n";
