@@ -179,23 +179,113 @@ std::vector<PathSegment> ReadPath(const Source& src, const Table& chain, const t
   return out;
 }
 
-RigidSpec ReadRigid(const Source& src, const toml::table& tt, std::size_t index,
-                    const std::vector<RigidSpec>& previous) {
-  Table t(src, tt, NamedLabel(tt, "rigid", index),
-          {"name",          "shape",         "point_mm",        "point_m",        "normal",
-           "axis_start_mm", "axis_start_m",  "axis_end_mm",     "axis_end_m",     "radius_mm",
-           "radius_m",      "tip",           "tip_length_mm",   "tip_length_m",   "fillet_mm",
-           "fillet_m",      "tip_radius_mm", "tip_radius_m",    "tip_y_mm",       "tip_y_m",
-           "length_mm",     "length_m",      "displacement_mm", "displacement_m", "amplitude",
-           "start_s",       "end_s",         "velocity_m_s",    "ramp_s"});
-  RigidSpec r;
-  r.name = t.RequiredString("name", "rigid surface name of letters, digits and '_'");
-  t.Require(IsChainName(r.name), "name",
+namespace {
+
+// The rigid's name: valid and not that of a previous rigid.
+std::string ReadRigidName(Table& t, const std::vector<RigidSpec>& previous) {
+  std::string name = t.RequiredString("name", "rigid surface name of letters, digits and '_'");
+  t.Require(IsChainName(name), "name",
             "must be a non-empty name of letters, digits and '_' ([A-Za-z0-9_]+)");
   for (std::size_t i = 0; i < previous.size(); ++i)
-    t.Require(previous[i].name != r.name, "name",
+    t.Require(previous[i].name != name, "name",
               "duplicate rigid name (also " + Label("rigid", i) + "); rigid names must be unique");
+  return name;
+}
 
+// A needle (shape = "needle"): its tip, radius, fillet, apex radius, height and length.
+void ReadNeedle(Table& t, RigidSpec& r) {
+  r.shape = RigidSpec::Shape::kNeedle;
+  const std::string reason = "not a key of a needle (shape = \"needle\")";
+  t.Forbid(kPointUnits, reason);
+  t.Forbid(kNormalUnits, reason);
+  t.Forbid(kAxisStartUnits, reason);
+  t.Forbid(kAxisEndUnits, reason);
+  NeedleProfile& n = r.needle;
+  const int tip = t.RequiredEnum("tip", {"blunt", "cone", "ogive"}, "the needle's tip");
+  n.tip = tip == 0 ? NeedleProfile::Tip::kBlunt
+                   : (tip == 1 ? NeedleProfile::Tip::kCone : NeedleProfile::Tip::kOgive);
+  const Given<double> radius = t.RequiredQuantity(kRadiusUnits, "radius of the needle's body");
+  t.Require(radius.value > 0.0 && radius.si <= 10.0, radius.key,
+            "must be > 0 and at most 10 m (radius of the needle's body)");
+  n.radius = radius.si;
+  if (tip != 0) {
+    const Given<double> l = t.RequiredQuantity(kTipLengthUnits, "length of the sharp tip");
+    t.Require(l.value > 0.0 && l.si <= kMaxLength, l.key,
+              "must be > 0 and at most 1e3 m (length of the sharp tip, apex to body)");
+    n.tip_length = l.si;
+  } else {
+    t.Forbid(kTipLengthUnits, "a blunt needle has no tip length");
+    t.Forbid(kTipRadiusUnits, "a blunt needle has no apex (its face's edge has fillet_mm)");
+  }
+  if (const std::optional<Given<double>> f = t.Quantity(kFilletUnits)) {
+    t.Require(f->value > 0.0 && f->si <= 10.0, f->key,
+              "must be > 0 and at most 10 m (radius of the fillet; omit it for the default)");
+    n.fillet = f->si;
+  }
+  if (const std::optional<Given<double>> f = t.Quantity(kTipRadiusUnits)) {
+    t.Require(f->value > 0.0 && f->si <= 10.0, f->key,
+              "must be > 0 and at most 10 m (radius of the rounded apex; omit it for the "
+              "default R / 30)");
+    n.tip_radius = f->si;
+  }
+  const Given<double> tip_y =
+      t.RequiredQuantity(kTipYUnits, "height y of the needle's lowest point at t = 0");
+  t.Require(std::abs(tip_y.si) <= kMaxCoordinate, tip_y.key,
+            "must be in -1e3 .. 1e3 m (height y of the needle's lowest point at t = 0)");
+  n.tip_y = tip_y.si;
+  const Given<double> len = t.RequiredQuantity(kLengthUnits, "length of the needle from its tip");
+  t.Require(len.value > 0.0 && len.si <= kMaxLength, len.key,
+            "must be > 0 and at most 1e3 m (length of the needle from its tip)");
+  n.length = len.si;
+}
+
+// A plane (shape = "plane"): a point of it and its normal.
+void ReadPlane(Table& t, RigidSpec& r) {
+  r.shape = RigidSpec::Shape::kPlane;
+  const std::string reason =
+      "only allowed with shape = \"cylinder\" or \"needle\" (shape = \"plane\": a plane "
+      "has " +
+      Alternatives(kPointUnits) + " and 'normal')";
+  t.Forbid(kAxisStartUnits, reason);
+  t.Forbid(kAxisEndUnits, reason);
+  t.Forbid(kRadiusUnits, reason);
+  const Given<Vec3> point = t.RequiredVectorQuantity(kPointUnits, "a point of the plane");
+  RequirePoint(t, point, "a point of the plane");
+  r.point = point.si;
+  const std::optional<Vec3> normal = t.Vector("normal");
+  if (!normal)
+    t.Fail(
+        "missing key 'normal' (normal of the plane, pointing to the free side, [x, y, z], "
+        "non-zero)");
+  RequireDirection(t, "normal", *normal, "normal of the plane, pointing to the free side");
+  r.normal = *normal;
+}
+
+// A cylinder (shape = "cylinder"): the end points of its axis and its radius.
+void ReadCylinder(Table& t, RigidSpec& r) {
+  r.shape = RigidSpec::Shape::kCylinder;
+  const std::string reason =
+      "only allowed with shape = \"plane\" (shape = \"cylinder\": a cylinder has " +
+      Alternatives(kAxisStartUnits) + ", " + Alternatives(kAxisEndUnits) + " and " +
+      Alternatives(kRadiusUnits) + ")";
+  t.Forbid(kPointUnits, reason);
+  t.Forbid(kNormalUnits, reason);
+  const Given<Vec3> axis_start =
+      t.RequiredVectorQuantity(kAxisStartUnits, "start point of the axis");
+  RequirePoint(t, axis_start, "start point of the axis");
+  r.axis_start = axis_start.si;
+  const Given<Vec3> axis_end = t.RequiredVectorQuantity(
+      kAxisEndUnits, "end point of the axis; equal to its start for a sphere");
+  RequirePoint(t, axis_end, "end point of the axis");
+  r.axis_end = axis_end.si;
+  const Given<double> radius = t.RequiredQuantity(kRadiusUnits, "radius of the cylinder");
+  t.Require(radius.value > 0.0 && radius.si <= 10.0, radius.key,
+            "must be > 0 and at most 10 m (radius of the cylinder)");
+  r.radius = radius.si;
+}
+
+// The shape and its keys (the needle's keys refused on the others).
+void ReadRigidShape(Table& t, RigidSpec& r) {
   const Keys shapes = {"plane", "cylinder", "needle"};
   const int shape = t.RequiredEnum("shape", shapes, "kind of rigid surface");
   if (shape != 2) {
@@ -205,110 +295,33 @@ RigidSpec ReadRigid(const Source& src, const toml::table& tt, std::size_t index,
       t.Forbid(*u, reason);
     if (t.Has("tip")) t.FailKey("tip", reason);
   }
-  if (shape == 2) {
-    r.shape = RigidSpec::Shape::kNeedle;
-    const std::string reason = "not a key of a needle (shape = \"needle\")";
-    t.Forbid(kPointUnits, reason);
-    t.Forbid(kNormalUnits, reason);
-    t.Forbid(kAxisStartUnits, reason);
-    t.Forbid(kAxisEndUnits, reason);
-    NeedleProfile& n = r.needle;
-    const int tip = t.RequiredEnum("tip", {"blunt", "cone", "ogive"}, "the needle's tip");
-    n.tip = tip == 0 ? NeedleProfile::Tip::kBlunt
-                     : (tip == 1 ? NeedleProfile::Tip::kCone : NeedleProfile::Tip::kOgive);
-    const Given<double> radius = t.RequiredQuantity(kRadiusUnits, "radius of the needle's body");
-    t.Require(radius.value > 0.0 && radius.si <= 10.0, radius.key,
-              "must be > 0 and at most 10 m (radius of the needle's body)");
-    n.radius = radius.si;
-    if (tip != 0) {
-      const Given<double> l = t.RequiredQuantity(kTipLengthUnits, "length of the sharp tip");
-      t.Require(l.value > 0.0 && l.si <= kMaxLength, l.key,
-                "must be > 0 and at most 1e3 m (length of the sharp tip, apex to body)");
-      n.tip_length = l.si;
-    } else {
-      t.Forbid(kTipLengthUnits, "a blunt needle has no tip length");
-      t.Forbid(kTipRadiusUnits, "a blunt needle has no apex (its face's edge has fillet_mm)");
-    }
-    if (const std::optional<Given<double>> f = t.Quantity(kFilletUnits)) {
-      t.Require(f->value > 0.0 && f->si <= 10.0, f->key,
-                "must be > 0 and at most 10 m (radius of the fillet; omit it for the default)");
-      n.fillet = f->si;
-    }
-    if (const std::optional<Given<double>> f = t.Quantity(kTipRadiusUnits)) {
-      t.Require(f->value > 0.0 && f->si <= 10.0, f->key,
-                "must be > 0 and at most 10 m (radius of the rounded apex; omit it for the "
-                "default R / 30)");
-      n.tip_radius = f->si;
-    }
-    const Given<double> tip_y =
-        t.RequiredQuantity(kTipYUnits, "height y of the needle's lowest point at t = 0");
-    t.Require(std::abs(tip_y.si) <= kMaxCoordinate, tip_y.key,
-              "must be in -1e3 .. 1e3 m (height y of the needle's lowest point at t = 0)");
-    n.tip_y = tip_y.si;
-    const Given<double> len = t.RequiredQuantity(kLengthUnits, "length of the needle from its tip");
-    t.Require(len.value > 0.0 && len.si <= kMaxLength, len.key,
-              "must be > 0 and at most 1e3 m (length of the needle from its tip)");
-    n.length = len.si;
-  } else if (shape == 0) {
-    r.shape = RigidSpec::Shape::kPlane;
-    const std::string reason =
-        "only allowed with shape = \"cylinder\" or \"needle\" (shape = \"plane\": a plane "
-        "has " +
-        Alternatives(kPointUnits) + " and 'normal')";
-    t.Forbid(kAxisStartUnits, reason);
-    t.Forbid(kAxisEndUnits, reason);
-    t.Forbid(kRadiusUnits, reason);
-    const Given<Vec3> point = t.RequiredVectorQuantity(kPointUnits, "a point of the plane");
-    RequirePoint(t, point, "a point of the plane");
-    r.point = point.si;
-    const std::optional<Vec3> normal = t.Vector("normal");
-    if (!normal)
-      t.Fail(
-          "missing key 'normal' (normal of the plane, pointing to the free side, [x, y, z], "
-          "non-zero)");
-    RequireDirection(t, "normal", *normal, "normal of the plane, pointing to the free side");
-    r.normal = *normal;
-  } else {
-    r.shape = RigidSpec::Shape::kCylinder;
-    const std::string reason =
-        "only allowed with shape = \"plane\" (shape = \"cylinder\": a cylinder has " +
-        Alternatives(kAxisStartUnits) + ", " + Alternatives(kAxisEndUnits) + " and " +
-        Alternatives(kRadiusUnits) + ")";
-    t.Forbid(kPointUnits, reason);
-    t.Forbid(kNormalUnits, reason);
-    const Given<Vec3> axis_start =
-        t.RequiredVectorQuantity(kAxisStartUnits, "start point of the axis");
-    RequirePoint(t, axis_start, "start point of the axis");
-    r.axis_start = axis_start.si;
-    const Given<Vec3> axis_end = t.RequiredVectorQuantity(
-        kAxisEndUnits, "end point of the axis; equal to its start for a sphere");
-    RequirePoint(t, axis_end, "end point of the axis");
-    r.axis_end = axis_end.si;
-    const Given<double> radius = t.RequiredQuantity(kRadiusUnits, "radius of the cylinder");
-    t.Require(radius.value > 0.0 && radius.si <= 10.0, radius.key,
-              "must be > 0 and at most 10 m (radius of the cylinder)");
-    r.radius = radius.si;
-  }
+  if (shape == 2)
+    ReadNeedle(t, r);
+  else if (shape == 0)
+    ReadPlane(t, r);
+  else
+    ReadCylinder(t, r);
+}
 
-  // A constant-speed motion with a smooth start (a needle), or as for [[prescribed]]:
-  // u(t) = displacement * a(t).
-  if (const std::optional<Vec3> v = t.Vector("velocity_m_s")) {
-    const std::string reason =
-        "not with 'velocity_m_s' (a constant-speed motion has velocity_m_s and ramp_s only)";
-    t.Forbid(kDisplacementUnits, reason);
-    for (std::string_view key : {"amplitude", "start_s", "end_s"})
-      if (t.Has(key)) t.FailKey(key, reason);
-    const double ramp = t.RequiredNumber("ramp_s", "duration of the smooth start to the speed [s]");
-    t.Require(ramp > 0.0 && ramp <= kMaxTime, "ramp_s",
-              "must be > 0 and at most 1e6 s (duration of the smooth start [s])");
-    t.Require(Norm(*v) > 0.0, "velocity_m_s", "must be non-zero ([vx, vy, vz] in m/s)");
-    RequireMagnitude(t, "velocity_m_s", *v, kMaxSpeed,
-                     "|v| must be in (0, 1e4] m/s (constant speed of the rigid surface)");
-    for (int d = 0; d < 3; ++d) r.displacement[d] = 0.5 * (*v)[d] * ramp;
-    r.amplitude = {AmplitudeShape::kSpeedRamp, 0.0, ramp};
-    t.Finish();
-    return r;
-  }
+// A constant-speed motion at velocity v with a smooth start over ramp_s (a needle).
+void ReadSpeedRamp(Table& t, const Vec3& v, RigidSpec& r) {
+  const std::string reason =
+      "not with 'velocity_m_s' (a constant-speed motion has velocity_m_s and ramp_s only)";
+  t.Forbid(kDisplacementUnits, reason);
+  for (std::string_view key : {"amplitude", "start_s", "end_s"})
+    if (t.Has(key)) t.FailKey(key, reason);
+  const double ramp = t.RequiredNumber("ramp_s", "duration of the smooth start to the speed [s]");
+  t.Require(ramp > 0.0 && ramp <= kMaxTime, "ramp_s",
+            "must be > 0 and at most 1e6 s (duration of the smooth start [s])");
+  t.Require(Norm(v) > 0.0, "velocity_m_s", "must be non-zero ([vx, vy, vz] in m/s)");
+  RequireMagnitude(t, "velocity_m_s", v, kMaxSpeed,
+                   "|v| must be in (0, 1e4] m/s (constant speed of the rigid surface)");
+  for (int d = 0; d < 3; ++d) r.displacement[d] = 0.5 * v[d] * ramp;
+  r.amplitude = {AmplitudeShape::kSpeedRamp, 0.0, ramp};
+}
+
+// A motion as for [[prescribed]]: u(t) = displacement * a(t), or none.
+void ReadPrescribedMotion(Table& t, RigidSpec& r) {
   if (t.Has("ramp_s")) t.FailKey("ramp_s", "only allowed with 'velocity_m_s'");
   const std::optional<Given<Vec3>> displacement = t.VectorQuantity(kDisplacementUnits);
   if (displacement) {
@@ -335,6 +348,26 @@ RigidSpec ReadRigid(const Source& src, const toml::table& tt, std::size_t index,
                   "only allowed with key 'amplitude' (the time window of the motion given by " +
                       Alternatives(kDisplacementUnits) + ")");
   }
+}
+
+}  // namespace
+
+RigidSpec ReadRigid(const Source& src, const toml::table& tt, std::size_t index,
+                    const std::vector<RigidSpec>& previous) {
+  Table t(src, tt, NamedLabel(tt, "rigid", index),
+          {"name",          "shape",         "point_mm",        "point_m",        "normal",
+           "axis_start_mm", "axis_start_m",  "axis_end_mm",     "axis_end_m",     "radius_mm",
+           "radius_m",      "tip",           "tip_length_mm",   "tip_length_m",   "fillet_mm",
+           "fillet_m",      "tip_radius_mm", "tip_radius_m",    "tip_y_mm",       "tip_y_m",
+           "length_mm",     "length_m",      "displacement_mm", "displacement_m", "amplitude",
+           "start_s",       "end_s",         "velocity_m_s",    "ramp_s"});
+  RigidSpec r;
+  r.name = ReadRigidName(t, previous);
+  ReadRigidShape(t, r);
+  if (const std::optional<Vec3> v = t.Vector("velocity_m_s"))
+    ReadSpeedRamp(t, *v, r);
+  else
+    ReadPrescribedMotion(t, r);
   t.Finish();
   return r;
 }
