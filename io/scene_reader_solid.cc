@@ -20,43 +20,8 @@ const Units kZBottomUnits = {{"z_bottom_mm", 1e-3}, {"z_bottom_m", 1.0}};
 const Units kHeightUnits = {{"height_mm", 1e-3}, {"height_m", 1.0}};
 const Units kRCoreUnits = {{"core_radius_mm", 1e-3}, {"core_radius_m", 1.0}};
 
-}  // namespace
-
-AxisymSolidSpec ReadAxisymSolid(const Source& src, const toml::table& tt, std::size_t index,
-                                const SceneSpec& scene) {
-  const std::string label = NamedLabel(tt, "axisym_solid", index);
-  Table t(src, tt, label,
-          {"name",
-           "r_inner_mm",
-           "r_inner_m",
-           "r_outer_mm",
-           "r_outer_m",
-           "z_bottom_mm",
-           "z_bottom_m",
-           "height_mm",
-           "height_m",
-           "elements_r",
-           "elements_z",
-           "grading_r",
-           "grading_z",
-           "core_radius_mm",
-           "core_radius_m",
-           "elements_core",
-           "material_file",
-           "damage",
-           "youngs_modulus_gpa",
-           "youngs_modulus_mpa",
-           "youngs_modulus_pa",
-           "poisson_ratio",
-           "density_kg_m3",
-           "integration",
-           "hourglass",
-           "hourglass_stiffness",
-           "hourglass_viscosity",
-           "bulk_linear",
-           "bulk_quadratic"});
-  AxisymSolidSpec s;
-  AxisymMeshSpec& m = s.mesh;
+// The solid's name: valid and neither that of a chain nor of a previous solid.
+void ReadSolidName(Table& t, const SceneSpec& scene, AxisymMeshSpec& m) {
   m.name = t.RequiredString("name", "solid name of letters, digits and '_'");
   t.Require(IsChainName(m.name), "name",
             "must be a non-empty name of letters, digits and '_' ([A-Za-z0-9_]+)");
@@ -64,6 +29,10 @@ AxisymSolidSpec ReadAxisymSolid(const Source& src, const toml::table& tt, std::s
     t.Require(c.name != m.name, "name", "also the name of a [[chain]]; names must be unique");
   for (const AxisymSolidSpec& o : scene.solids)
     t.Require(o.mesh.name != m.name, "name", "duplicate [[axisym_solid]] name");
+}
+
+// The radii, the bottom and the height of the mesh.
+void ReadSolidGeometry(Table& t, AxisymMeshSpec& m) {
   if (const std::optional<Given<double>> r0 = t.Quantity(kRInnerUnits)) {
     t.Require(r0->value >= 0.0 && r0->si <= kMaxLength, r0->key,
               "must be in 0 .. 1e3 m (inner radius; 0 = a solid disc)");
@@ -81,6 +50,10 @@ AxisymSolidSpec ReadAxisymSolid(const Source& src, const toml::table& tt, std::s
   const Given<double> h = t.RequiredQuantity(kHeightUnits, "height");
   t.Require(h.value > 0.0 && h.si <= kMaxLength, h.key, "must be > 0 and at most 1e3 m (height)");
   m.height = h.si;
+}
+
+// The elements along r and z, their grading and the optional uniform core.
+void ReadSolidElements(Table& t, const toml::table& tt, AxisymMeshSpec& m) {
   // At most 1e4 x 1e4 = 1e8 elements (45 GB; the memory check refuses what does not fit).
   const std::string elements = " (number of elements along ";
   m.elements_r = t.RequiredInteger("elements_r", "number of elements along r, >= 1");
@@ -107,7 +80,11 @@ AxisymSolidSpec ReadAxisymSolid(const Source& src, const toml::table& tt, std::s
   t.Require(m.grading_z >= 1.0 && m.grading_z <= 1e4, "grading_z",
             "must be in 1 .. 1e4 (largest over smallest axial element size; the smallest at the "
             "top)");
+}
 
+// The material: a foam file (relative to the scene file) or linear elastic; whether its elements
+// can fail (a foam with damage).
+bool ReadSolidMaterial(const Source& src, Table& t, AxisymSolidSpec& s) {
   const std::optional<std::string> file = t.String("material_file");
   const std::optional<Given<double>> modulus = t.Quantity(kModulusUnits);
   const std::string one_material =
@@ -150,7 +127,11 @@ AxisymSolidSpec ReadAxisymSolid(const Source& src, const toml::table& tt, std::s
     }
     s.material_source = "linear elastic";
   }
-  AxisymQuadSettings& q = s.settings;
+  return can_fail;
+}
+
+// The element settings: integration, hourglass control and bulk viscosity.
+void ReadSolidSettings(Table& t, AxisymQuadSettings& q) {
   q.integration = t.Enum("integration", {"reduced", "full"}).value_or(0) == 1
                       ? AxisymIntegration::kFull
                       : AxisymIntegration::kReduced;
@@ -169,7 +150,51 @@ AxisymSolidSpec ReadAxisymSolid(const Source& src, const toml::table& tt, std::s
   q.bulk_quadratic = t.Number("bulk_quadratic").value_or(q.bulk_quadratic);
   t.Require(q.bulk_quadratic >= 0.0 && q.bulk_quadratic <= 10.0, "bulk_quadratic",
             "must be in 0 .. 10 (quadratic bulk viscosity coefficient, default 1.2)");
-  q.delete_inverted = can_fail;  // a foam with damage loses an inverted element, else an error
+}
+
+}  // namespace
+
+AxisymSolidSpec ReadAxisymSolid(const Source& src, const toml::table& tt, std::size_t index,
+                                const SceneSpec& scene) {
+  const std::string label = NamedLabel(tt, "axisym_solid", index);
+  Table t(src, tt, label,
+          {"name",
+           "r_inner_mm",
+           "r_inner_m",
+           "r_outer_mm",
+           "r_outer_m",
+           "z_bottom_mm",
+           "z_bottom_m",
+           "height_mm",
+           "height_m",
+           "elements_r",
+           "elements_z",
+           "grading_r",
+           "grading_z",
+           "core_radius_mm",
+           "core_radius_m",
+           "elements_core",
+           "material_file",
+           "damage",
+           "youngs_modulus_gpa",
+           "youngs_modulus_mpa",
+           "youngs_modulus_pa",
+           "poisson_ratio",
+           "density_kg_m3",
+           "integration",
+           "hourglass",
+           "hourglass_stiffness",
+           "hourglass_viscosity",
+           "bulk_linear",
+           "bulk_quadratic"});
+  AxisymSolidSpec s;
+  ReadSolidName(t, scene, s.mesh);
+  ReadSolidGeometry(t, s.mesh);
+  ReadSolidElements(t, tt, s.mesh);
+  const bool can_fail = ReadSolidMaterial(src, t, s);
+  ReadSolidSettings(t, s.settings);
+  // A foam with damage loses an inverted element, else an error.
+  s.settings.delete_inverted = can_fail;
   t.Finish();
   return s;
 }
