@@ -197,7 +197,8 @@ int Run(const Args& args) {
         "A progress line goes to stderr every 2 s (not with --quiet). Exit code 1 when the run\n"
         "stopped early (unstable, non-finite, an inverted element that cannot be deleted) or\n"
         "ended with its energy balance error above the guard (beyond the integrator's own\n"
-        "energy uncertainty, summary.json integrator_energy_J); the outputs written stay valid.\n"
+        "energy uncertainty and that of contact onsets, summary.json integrator_energy_J and\n"
+        "contact_onset_energy_J); the outputs written stay valid.\n"
         "SIGINT or SIGTERM (Ctrl-C, kill) ends the run at the current step: that step is\n"
         "written to history.csv and the VTK series, summary.json says status \"interrupted\",\n"
         "and the exit code is 130 (SIGINT) or 143 (SIGTERM); a second signal kills at once.");
@@ -242,9 +243,10 @@ int Run(const Args& args) {
                 L.eroded);
   std::printf(
       "balance error: final %.3e, max %.3e of the largest energy %.6e J; the "
-      "integrator's own energy uncertainty %.3e of it\n",
+      "integrator's own energy uncertainty %.3e of it, the contact onsets' %.3e\n",
       L.relative_error(), r.max_relative_error, L.largest,
-      L.largest > 0.0 ? r.integrator_energy / L.largest : 0.0);
+      L.largest > 0.0 ? r.integrator_energy / L.largest : 0.0,
+      L.largest > 0.0 ? r.contact_onset_energy / L.largest : 0.0);
   // The thesis's quasi-static criteria (Section 5.3.2).
   if (r.status == RunStatus::kCompleted) {
     for (const QuasiStaticCheck& q : QuasiStaticChecks(r))

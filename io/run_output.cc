@@ -388,6 +388,8 @@ void RunOutput::Finish(const RunResult& r, const MassScalingReport& mass) {
   j["balance_error_rel_max"] = r.max_relative_error;
   // (dt^2 / 8) sum m a^2 at its largest [J]: the balance error the integrator itself can make.
   j["integrator_energy_J"] = r.integrator_energy;
+  // The contacts' onset and release uncertainty [J]: the guard allows it too.
+  j["contact_onset_energy_J"] = r.contact_onset_energy;
   j["quasi_static"] = Json::array();
   for (const QuasiStaticCheck& q : QuasiStaticChecks(r))
     j["quasi_static"].push_back({{"check", q.name},

@@ -239,6 +239,7 @@ double FibreContact::AddForces(double t, Model& model) {
         nd.f[d][a + 1] -= wb * cf.f[d];
       }
       stored += cf.stored;
+      onset_ += cf.onset;
       const double fn = cf.fn;
       normal_sum_ += fn;
       ++active_;

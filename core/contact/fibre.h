@@ -45,6 +45,7 @@ class FibreContact : public ForceContributor {
 
   double AddForces(double t, Model& model) override;
   double DissipatedEnergy() const override { return dissipated_; }
+  double ContactOnsetEnergy() const override { return onset_; }
   double ViscousEnergy() const override { return viscous_; }
   // 2 sqrt(m / (4 k_e + 2 * 12 max(k_n, k_t))): a node may touch six fibres and carry, through
   // its segments, the reactions of about as many nodes of others. With the default
@@ -102,6 +103,7 @@ class FibreContact : public ForceContributor {
   double t_prev_ = 0.0;
   bool started_ = false;
   double dissipated_ = 0.0, viscous_ = 0.0;
+  double onset_ = 0.0;  // ContactOnsetEnergy [J]: onsets only (a forgotten slot has no du)
   double normal_sum_ = 0.0;
   int active_ = 0;
 };

@@ -39,6 +39,8 @@ ContactForce EvaluateContact(const ContactLaw& law, double gap, const double n[3
     ft2 += st->ft[d] * st->ft[d];
   }
   out.fn = fn;
+  if (st->fe == 0.0 && dt > 0.0) out.onset = 0.5 * f_elastic * std::max(0.0, -dun + gap);
+  st->fe = f_elastic;
   out.stored = 0.5 * law.kn * gap * gap + 0.5 * ft2 / law.kt;
   return out;
 }

@@ -23,12 +23,19 @@ struct ContactPointState {
   double ft[3] = {0.0, 0.0, 0.0};  // tangential force [N]
   double fd = 0.0;                 // damping part of the normal force at the last step [N]
   double nd[3] = {0.0, 0.0, 0.0};  // its direction
+  double fe = 0.0;                 // elastic normal force k_n <-g> at the last step, 0 if none [N]
 };
 
 struct ContactForce {
   double f[3] = {0.0, 0.0, 0.0};  // total force on the receiving side [N]
   double fn = 0.0;                // normal force, >= 0 [N]
   double stored = 0.0;            // [J]
+  // A point that touches at this step and did not at the last: the energy uncertainty of its
+  // onset [J]. The integrator does the work of a force that switches on within a step as if it
+  // had acted over the step's whole approach, 0.5 f_e (-du.n), while the spring stores only
+  // 0.5 f_e <-g>: 0.5 f_e max(0, -du.n - <-g>), at most 0.5 k_n (v_n dt)^2 (second order in dt,
+  // like the integrator's own term), no booking error. The contacts add the same for a release.
+  double onset = 0.0;
 };
 
 // Evaluates one contact point with gap < 0; mass is the point's (reduced) mass [kg]. Adds to

@@ -64,8 +64,21 @@ void RigidContact::Apply(Model& model, int a, int b, double s, double gap, const
     force_[d] += c.f[d];
   }
   *stored += c.stored;
+  onset_ += c.onset;
   normal_sum_ += c.fn;
   ++active_;
+}
+
+void RigidContact::ReleaseTouching(const Model& model, int a, int b, double s, double weight,
+                                   const PointState* state, double dt_prev,
+                                   const RigidSurface::Vec& dr) {
+  const Nodes& nd = model.nodes;
+  double du2 = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    const double du = dt_prev * ((1.0 - s) * nd.v[d][a] + s * nd.v[d][b]) - dr[d];
+    du2 += du * du;
+  }
+  onset_ += 0.5 * state->fe * std::max(0.0, std::sqrt(du2) - state->fe / (weight * kn_));
 }
 
 double RigidContact::AddForces(double t, Model& model) {
@@ -106,7 +119,7 @@ double RigidContact::AddForces(double t, Model& model) {
       for (int j = 0; j < count; ++j) {
         const int i = c.first_node + j;
         if (bound_[j] - rf >= 0.0) {
-          node_state_[i] = {};
+          Release(model, i, i, 0.0, 1.0, &node_state_[i], dt_prev, dr);
           continue;
         }
         Vec n;
@@ -143,7 +156,9 @@ double RigidContact::AddForces(double t, Model& model) {
       const int last_q = j + 1 == c.num_elements ? Q : Q - 1;
       PointState* states = &sample_state_[static_cast<std::size_t>(e) * (Q + 1)];
       if (bound_[j] - half_[j] - rf >= 0.0) {
-        for (int q = 0; q <= last_q; ++q) states[q] = {};
+        for (int q = 0; q <= last_q; ++q)
+          Release(model, c.first_node + j, c.first_node + j + 1, static_cast<double>(q) / Q,
+                  1.0 / Q, &states[q], dt_prev, dr);
         continue;
       }
       for (int q = 0; q <= last_q; ++q) {
@@ -162,7 +177,7 @@ double RigidContact::AddForces(double t, Model& model) {
       const int e = c.first_element + j, a = c.first_node + j;
       PointState* state = &sample_state_[static_cast<std::size_t>(e) * (Q + 1) + q];
       if (sample_gap_[k] - rf >= 0.0) {
-        *state = {};
+        Release(model, a, a + 1, static_cast<double>(q) / Q, 1.0 / Q, state, dt_prev, dr);
         continue;
       }
       Vec n;

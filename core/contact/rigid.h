@@ -58,6 +58,7 @@ class RigidContact : public ForceContributor {
 
   double AddForces(double t, Model& model) override;
   double DissipatedEnergy() const override { return dissipated_; }
+  double ContactOnsetEnergy() const override { return onset_; }
   double ViscousEnergy() const override { return viscous_; }
   double ExternalWork() const override { return work_; }
   // 2 sqrt(m / (4 k_e + 2 max(k_n, k_t))) with m the smallest interior nodal mass: the
@@ -84,6 +85,16 @@ class RigidContact : public ForceContributor {
   void Apply(Model& model, int a, int b, double s, double gap, const RigidSurface::Vec& n,
              double weight, PointState* state, double dt_prev, const RigidSurface::Vec& dr,
              double* stored);
+  // A point out of contact now: its state cleared; if it touched at the last step, the
+  // uncertainty of its release joins onset_: 0.5 f_e max(0, |du| - f_e / k_n), the part of the
+  // step's travel outside the surface over which the integrator still applied f_e.
+  void Release(const Model& model, int a, int b, double s, double weight, PointState* state,
+               double dt_prev, const RigidSurface::Vec& dr) {
+    if (state->fe > 0.0) ReleaseTouching(model, a, b, s, weight, state, dt_prev, dr);
+    *state = {};
+  }
+  void ReleaseTouching(const Model& model, int a, int b, double s, double weight,
+                       const PointState* state, double dt_prev, const RigidSurface::Vec& dr);
 
   int group_;
   std::shared_ptr<const RigidSurface> surface_;
@@ -104,6 +115,7 @@ class RigidContact : public ForceContributor {
   double normal_sum_ = 0.0;
   int active_ = 0;
   double dissipated_ = 0.0, viscous_ = 0.0, work_ = 0.0;
+  double onset_ = 0.0;  // ContactOnsetEnergy [J]
 };
 
 }  // namespace stitchsim

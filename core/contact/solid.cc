@@ -189,6 +189,11 @@ void SolidNodeContact::Leave(const Nodes& nd, int j, double dt_prev, const Vec& 
   double du[3];
   RelativeStep(nd, nodes_[j], dt_prev, dr, du);
   viscous_ -= 0.5 * st.fd * (st.nd[0] * du[0] + st.nd[1] * du[1] + st.nd[2] * du[2]);
+  // The release's uncertainty (RigidContact::Release).
+  if (st.fe > 0.0)
+    onset_ +=
+        0.5 * st.fe *
+        std::max(0.0, std::sqrt(du[0] * du[0] + du[1] * du[1] + du[2] * du[2]) - st.fe / kn_[j]);
   st = {};
   touching_[j] = 0;
 }
@@ -273,6 +278,7 @@ double SolidNodeContact::AddForces(double t, Model& model) {
                  tz = c.f[2] - c.fn * nrm[2];
     touching_[j] = 1;
     stored += c.stored;
+    onset_ += c.onset;
     normal += c.fn;
     friction_y += ty;
     friction += std::sqrt(tx * tx + ty * ty + tz * tz);

@@ -82,6 +82,7 @@ class SolidNodeContact : public ForceContributor {
 
   double AddForces(double t, Model& model) override;
   double DissipatedEnergy() const override { return dissipated_; }
+  double ContactOnsetEnergy() const override { return onset_; }
   double ViscousEnergy() const override { return viscous_; }
   double ExternalWork() const override { return work_; }
   double StableIncrement(const Model& model) const override;
@@ -135,6 +136,7 @@ class SolidNodeContact : public ForceContributor {
   double normal_sum_ = 0.0, friction_y_ = 0.0, friction_sum_ = 0.0;
   int active_ = 0;
   double dissipated_ = 0.0, viscous_ = 0.0, work_ = 0.0;
+  double onset_ = 0.0;  // ContactOnsetEnergy [J]
 };
 
 }  // namespace stitchsim

@@ -250,6 +250,8 @@ struct ExplicitSolver::RunState {
   // the balance error, cannot discount its own growth: under the growth the guard looks for
   // (x4 per kGuardLag steps) the lagged value is 16 times below the current one.
   double integrator_max = 0.0;
+  // The contributors' contact-onset uncertainty (RunResult::contact_onset_energy), summed.
+  double contact_onset = 0.0;
   double integrator_history[2 * kGuardLag] = {};
   std::vector<std::size_t> inversions_seen;
 };
@@ -370,7 +372,9 @@ void ExplicitSolver::BookLedger(const SemiDiscreteOperator::Energies& e, const S
   L.frictional = 0.0;
   double contributor_work = 0.0;
   double contributor_viscous = 0.0;
+  s->contact_onset = 0.0;
   for (const auto& c : model_.contributors) {
+    s->contact_onset += c->ContactOnsetEnergy();
     L.frictional += c->DissipatedEnergy();
     contributor_viscous += c->ViscousEnergy();
     contributor_work += c->ExternalWork();
@@ -415,7 +419,9 @@ bool ExplicitSolver::GuardStops(RunState* s, RunResult* r) const {
   const double integrator_10 = s->integrator_history[(step + kGuardLag) % (2 * kGuardLag)];
   s->err_history[(step + kGuardLag) % (2 * kGuardLag)] = err;
   s->integrator_history[(step + kGuardLag) % (2 * kGuardLag)] = s->integrator_max;
-  const double rel = L.largest > 0.0 ? std::max(0.0, err - integrator_10) / L.largest : 0.0;
+  // The contact onsets' uncertainty is booked in the step whose error it bounds: not lagged.
+  const double allowance = integrator_10 + s->contact_onset;
+  const double rel = L.largest > 0.0 ? std::max(0.0, err - allowance) / L.largest : 0.0;
   if (!std::isfinite(L.kinetic) || !std::isfinite(L.internal) || !std::isfinite(L.total)) {
     r->status = RunStatus::kNonFinite;
   } else if (settings_.guard_enabled && rel > settings_.energy_guard && err_10 > 0.0 &&
@@ -424,14 +430,16 @@ bool ExplicitSolver::GuardStops(RunState* s, RunResult* r) const {
   }
   if (r->status == RunStatus::kCompleted) return false;
   char buf[600];
-  std::snprintf(buf, sizeof buf,
-                "%s at step %ld, t = %.6e s: energy balance error %.3e of the largest energy "
-                "%.3e J (guard %.3g, beyond the integrator's own %.3e J); dt = %.4e s = %.3g x "
-                "the smallest element limit %.4e s of element %s",
-                r->status == RunStatus::kNonFinite ? "non-finite energy (NaN or Inf)"
-                                                   : "energy balance error grew past the guard",
-                step, s->t, L.relative_error(), L.largest, settings_.energy_guard, integrator_10,
-                s->dt_prev, settings_.safety_factor, r->critical_dt, r->critical_element.c_str());
+  std::snprintf(
+      buf, sizeof buf,
+      "%s at step %ld, t = %.6e s: energy balance error %.3e of the largest energy "
+      "%.3e J (guard %.3g, beyond the integrator's own %.3e J, contact onsets included); dt = "
+      "%.4e s = %.3g x "
+      "the smallest element limit %.4e s of element %s",
+      r->status == RunStatus::kNonFinite ? "non-finite energy (NaN or Inf)"
+                                         : "energy balance error grew past the guard",
+      step, s->t, L.relative_error(), L.largest, settings_.energy_guard, integrator_10, s->dt_prev,
+      settings_.safety_factor, r->critical_dt, r->critical_element.c_str());
   r->message = buf;
   return true;
 }
@@ -496,16 +504,19 @@ void ExplicitSolver::EndRun(const RunState& s, RunResult* r) {
   if (r->status == RunStatus::kCompleted)
     for (int d = 0; d < 3; ++d) n.v[d] = v_output_[d];  // leave v at t_end, not the half step
   r->integrator_energy = s.integrator_max;
+  r->contact_onset_energy = s.contact_onset;
+  const double allowance = s.integrator_max + s.contact_onset;
   if (r->status == RunStatus::kCompleted && settings_.guard_enabled &&
-      std::abs(L.balance_error) - s.integrator_max > settings_.energy_guard * L.largest) {
+      std::abs(L.balance_error) - allowance > settings_.energy_guard * L.largest) {
     // The growth test in GuardStops stops fast instabilities; this catches what it lets through.
     char buf[500];
     std::snprintf(buf, sizeof buf,
                   "reached t = %.6e s, but the final energy balance error is %.3e of the largest "
-                  "energy %.3e J (guard %.3g, beyond the integrator's own %.3e J): energy was "
+                  "energy %.3e J (guard %.3g, beyond the integrator's own %.3e J, contact onsets "
+                  "included): energy was "
                   "created or lost (an instability slower than the growth test, or a force whose "
                   "work is not booked); do not trust the result",
-                  s.t, L.relative_error(), L.largest, settings_.energy_guard, s.integrator_max);
+                  s.t, L.relative_error(), L.largest, settings_.energy_guard, allowance);
     r->status = RunStatus::kEnergyBalance;
     r->message = buf;
   }

@@ -87,6 +87,11 @@ struct RunResult {
   // the balance error exactly; in general it is the leading term's size. The guard and the
   // final check count only the balance error beyond it (see ExplicitSolver::Run).
   double integrator_energy = 0.0;
+  // The contacts' onset uncertainty at the end (ForceContributor::ContactOnsetEnergy, summed)
+  // [J]: a penalty force that switches on (or off) within a step does work over the step's
+  // whole approach (ContactForce::onset). The guard and the final check allow it beside the
+  // above.
+  double contact_onset_energy = 0.0;
   // Largest E_KE / E_I over the second half of the run (the quasi-static check).
   double kinetic_over_internal_late = 0.0;
   double wall_seconds = 0.0;

@@ -24,6 +24,10 @@ class ForceContributor {
   virtual double DissipatedEnergy() const { return 0.0; }
   // Energy it has dissipated since t = 0 by viscous damping [J] (ledger: E_VD).
   virtual double ViscousEnergy() const { return 0.0; }
+  // Energy uncertainty of its contact onsets and releases since t = 0 [J]
+  // (ContactForce::onset): work the integrator does that no booking error causes; the
+  // stability guard allows it as it allows the integrator's own.
+  virtual double ContactOnsetEnergy() const { return 0.0; }
   // Work done on the model by what it represents since t = 0 [J] (a moving rigid body).
   virtual double ExternalWork() const { return 0.0; }
   // Its own stable-increment limit [s] (a penalty spring's, say).

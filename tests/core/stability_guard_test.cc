@@ -148,7 +148,9 @@ TEST(StabilityGuard, ABucklingChainsBalanceErrorIsTheIntegratorsOwn) {
     const double integrator = r.integrator_energy / r.ledger.largest;
     EXPECT_LE(r.max_relative_error, integrator) << "safety factor " << safety;
     EXPECT_GE(r.max_relative_error, 0.2 * integrator) << "safety factor " << safety;
-    if (previous > 0.0) EXPECT_LT(integrator, previous / 3.0) << "safety factor " << safety;
+    if (previous > 0.0) {
+      EXPECT_LT(integrator, previous / 3.0) << "safety factor " << safety;
+    }
     previous = integrator;
   }
 }
@@ -161,6 +163,100 @@ TEST(StabilityGuard, TheIntegratorsAllowanceDoesNotHideAHiddenSource) {
   ExplicitSettings s = Settings(0.9, true);
   s.max_steps = 0;
   s.duration = 0.02;
+  ExplicitSolver solver(m, s);
+  const RunResult r = solver.Run();
+  EXPECT_NE(r.status, RunStatus::kCompleted) << r.message;
+}
+
+// A free chain (no supports) with a sine sag, dropped under gravity onto a plane 2 mm below:
+// its nodes touch at different times and bounce.
+Model DroppedChain(ContactSpec::Variant variant) {
+  SceneSpec sc;
+  ChainSpec c;
+  c.name = "yarn";
+  c.end = {0.1, 0.0, 0.0};
+  c.elements = 50;
+  c.material.youngs_modulus = 3e9;
+  c.material.density = 1153.0;
+  c.material.area = 0.785e-6;
+  sc.chains.push_back(c);
+  sc.boundaries.push_back({"yarn.all", {false, false, true}});
+  InitialFieldSpec f;
+  f.shape = InitialFieldSpec::Shape::kSine;
+  f.chain = "yarn";
+  f.value = 1e-3;
+  f.direction = {0.0, -1.0, 0.0};
+  sc.initial.push_back(f);
+  sc.gravity = {0.0, -9.81, 0.0};
+  RigidSpec r;
+  r.name = "floor";
+  r.shape = RigidSpec::Shape::kPlane;
+  r.point = {0.0, -2.2e-3, 0.0};
+  r.normal = {0.0, 1.0, 0.0};
+  sc.rigids.push_back(r);
+  ContactSpec k;
+  k.chain = "yarn";
+  k.rigid = "floor";
+  k.variant = variant;
+  k.fibre_radius = 0.2e-3;
+  sc.contacts.push_back(k);
+  return BuildModel(sc);
+}
+
+// A dropped chain's balance error is the integrator's and the contact onsets': a penalty force
+// that switches on within a step acts, for the integrator, over the step's whole approach, while
+// the spring stores only 0.5 k g^2 of the penetration g (likewise on release). Measured at safety
+// factors 0.9, 0.45, 0.225: node contact 4.9e-2, 1.8e-2, 3.6e-3 of the largest energy against
+// an integrator term of 2.9e-2, 7.2e-3, 1.8e-3 alone (so the guard stopped it) and an onset term
+// of 5.9e-2, 1.7e-2, 3.7e-3 (0.55-0.77 of the two together); segment contact likewise, 0.68-0.77.
+// Asserted: the error within the two, above a fifth of them, and above the integrator's alone for
+// node contact at the largest increment (the onset term is needed).
+TEST(StabilityGuard, ADroppedChainsBalanceErrorIsTheIntegratorsAndTheContactOnsets) {
+  for (auto variant : {ContactSpec::Variant::kNode, ContactSpec::Variant::kSegment})
+    for (double safety : {0.9, 0.45, 0.225}) {
+      Model m = DroppedChain(variant);
+      ExplicitSettings s = Settings(safety, true);
+      s.max_steps = 0;
+      s.duration = 0.04;
+      s.energy_guard = 0.01;
+      ExplicitSolver solver(m, s);
+      const RunResult r = solver.Run();
+      const std::string where =
+          std::string(variant == ContactSpec::Variant::kNode ? "node" : "segment") +
+          " contact, safety factor " + std::to_string(safety);
+      EXPECT_EQ(r.status, RunStatus::kCompleted) << where << ": " << r.message;
+      const double integrator = r.integrator_energy / r.ledger.largest;
+      const double allowance = integrator + r.contact_onset_energy / r.ledger.largest;
+      EXPECT_LE(r.max_relative_error, allowance) << where;
+      EXPECT_GE(r.max_relative_error, 0.2 * allowance) << where;
+      if (variant == ContactSpec::Variant::kNode && safety == 0.9) {
+        EXPECT_GT(r.max_relative_error, integrator) << where;
+      }
+    }
+}
+
+// Nor an instability of the contact springs: above the stable increment (contact sets it here)
+// the dropped chain is stopped.
+TEST(StabilityGuard, TheOnsetAllowanceDoesNotHideAContactInstability) {
+  for (auto variant : {ContactSpec::Variant::kNode, ContactSpec::Variant::kSegment}) {
+    Model m = DroppedChain(variant);
+    ExplicitSettings s = Settings(1.3, true);
+    s.max_steps = 0;
+    s.duration = 0.04;
+    ExplicitSolver solver(m, s);
+    const RunResult r = solver.Run();
+    EXPECT_NE(r.status, RunStatus::kCompleted) << r.message;
+    EXPECT_NE(r.critical_element.find("contact"), std::string::npos) << r.critical_element;
+  }
+}
+
+// The onset allowance does not hide a booking error either.
+TEST(StabilityGuard, TheOnsetAllowanceDoesNotHideAHiddenSource) {
+  Model m = DroppedChain(ContactSpec::Variant::kSegment);
+  m.contributors.push_back(std::make_unique<HiddenSource>());
+  ExplicitSettings s = Settings(0.9, true);
+  s.max_steps = 0;
+  s.duration = 0.04;
   ExplicitSolver solver(m, s);
   const RunResult r = solver.Run();
   EXPECT_NE(r.status, RunStatus::kCompleted) << r.message;

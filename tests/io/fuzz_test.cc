@@ -413,6 +413,56 @@ SceneSpec CompressedScene(std::mt19937& rng, std::string* how) {
   return s;
 }
 
+// A random free chain (no supports) thrown onto a plane: a sine-shaped velocity towards it, so
+// that its nodes touch at different times and bounce, optionally gravity, friction and contact
+// damping, node or segment contact. Its balance error is the integrator's and the contact
+// onsets' and releases' (RunResult::contact_onset_energy), both of which the guard allows.
+SceneSpec DroppedScene(std::mt19937& rng, std::string* how) {
+  Draw d{rng};
+  SceneSpec s;
+  s.name = "dropped";
+  ChainSpec c = RandomChain(d, 1e-4, 5e-3);
+  c.prestrain = 0.0;
+  const double length = c.end[0];
+  s.chains.push_back(c);
+  const double c0 = std::sqrt(c.material.youngs_modulus / c.material.density);
+  // About 15,000 steps (RunToEnd allows 20,000).
+  s.solver.duration = 15000.0 * 0.9 * (length / c.elements) / c0;
+  const double rf = d.uni(0.05e-3, 0.5e-3);
+  const double gap = d.uni(0.0, 1.0) * rf;
+  InitialFieldSpec f;
+  f.chain = "yarn";
+  f.quantity = InitialFieldSpec::Quantity::kVelocity;
+  f.shape = InitialFieldSpec::Shape::kSine;
+  f.mode = 1 + static_cast<int>(d.u01() * 4);
+  f.direction = {0.0, -1.0, 0.0};
+  f.value = d.uni(2.0, 8.0) * (gap + 0.2 * rf) / s.solver.duration;
+  s.initial.push_back(f);
+  if (d.u01() < 0.5) s.gravity = {0.0, -9.81, 0.0};
+  RigidSpec r;
+  r.name = "floor";
+  r.point = {0.0, -rf - gap, 0.0};
+  s.rigids.push_back(r);
+  ContactSpec k;
+  k.chain = "yarn";
+  k.rigid = "floor";
+  k.variant = d.u01() < 0.5 ? ContactSpec::Variant::kNode : ContactSpec::Variant::kSegment;
+  k.fibre_radius = rf;
+  k.friction = d.u01() < 0.3 ? 0.0 : d.uni(0.05, 0.5);
+  k.damping_ratio = d.uni(0.0, 0.3);
+  s.contacts.push_back(k);
+  char buf[240];
+  std::snprintf(buf, sizeof buf,
+                "%d elements, L %.3g m, E %.3g Pa, v0 %.3g m/s mode %d, gap %.3g m, gravity %d, "
+                "%s contact, mu %.2g, damping %.2g",
+                c.elements, length, c.material.youngs_modulus, f.value, f.mode, gap,
+                s.gravity[1] != 0.0 ? 1 : 0,
+                k.variant == ContactSpec::Variant::kNode ? "node" : "segment", k.friction,
+                k.damping_ratio);
+  *how = buf;
+  return s;
+}
+
 // The largest balance error of the scene run with the given safety factor (the guard off).
 double BalanceAt(const SceneSpec& scene, double safety_factor) {
   Model model = BuildModel(scene);
@@ -523,6 +573,38 @@ TEST(Fuzz, RandomCompressedChainsStayWithinTheIntegratorsUncertainty) {
       "fuzz: 100 random chains in compression (%d with a plane): %d over the guard, each within "
       "the integrator's uncertainty and falling with dt; largest %.3g (%s)\n",
       contact, over_guard, worst, worst_how.c_str());
+}
+
+// 100 random chains thrown onto a plane, run to their end with the guard on: each must complete
+// with finite energies and a balance error within the guard plus the integrator's and the
+// contact onsets' uncertainties.
+TEST(Fuzz, RandomDroppedChainsStayWithinTheIntegratorsAndTheOnsetsUncertainty) {
+  std::mt19937 rng(20261225);
+  int over_guard = 0, touched = 0;
+  double worst = 0.0;
+  std::string worst_how;
+  for (int k = 0; k < 100; ++k) {
+    std::string how;
+    const SceneSpec scene = DroppedScene(rng, &how);
+    const RunResult r = RunToEnd(scene);
+    ASSERT_TRUE(Finite(r.ledger)) << "scene " << k << " (" << how << ")";
+    EXPECT_TRUE(r.status == RunStatus::kCompleted || r.status == RunStatus::kStepLimit)
+        << "scene " << k << " (" << how << "): " << ToString(r.status) << ": " << r.message;
+    touched += r.contact_onset_energy > 0.0 ? 1 : 0;
+    const double allowance = (r.integrator_energy + r.contact_onset_energy) / r.ledger.largest;
+    EXPECT_LE(r.max_relative_error, scene.solver.energy_guard + allowance)
+        << "scene " << k << " (" << how << "): allowance " << allowance;
+    over_guard += r.max_relative_error >= scene.solver.energy_guard ? 1 : 0;
+    if (r.max_relative_error > worst) {
+      worst = r.max_relative_error;
+      worst_how = how;
+    }
+  }
+  EXPECT_GE(touched, 90) << "most of the chains must reach the plane";
+  std::printf(
+      "fuzz: 100 random chains thrown onto a plane (%d touched it): %d over the guard, each "
+      "within the integrator's and the contact onsets' uncertainty; largest %.3g (%s)\n",
+      touched, over_guard, worst, worst_how.c_str());
 }
 
 }  // namespace
