@@ -43,11 +43,14 @@ RigidContact::RigidContact(const Model& model, int truss_group,
   node_state_.resize(model.nodes.size());
   sample_state_.resize(static_cast<std::size_t>(g.num_elements()) *
                        (settings.samples_per_segment + 1));
+  node_touching_.resize(node_state_.size());
+  sample_touching_.resize(sample_state_.size());
 }
 
 void RigidContact::Apply(Model& model, int a, int b, double s, double gap, const Vec& n,
-                         double weight, PointState* st, double dt_prev, const Vec& dr,
-                         double* stored) {
+                         double weight, PointState* st, unsigned char* touching, double dt_prev,
+                         const Vec& dr, double* stored) {
+  *touching = 1;
   Nodes& nd = model.nodes;
   const double wa = 1.0 - s, wb = s;
   // Displacement of the contact point relative to the surface over the last step
@@ -119,12 +122,13 @@ double RigidContact::AddForces(double t, Model& model) {
       for (int j = 0; j < count; ++j) {
         const int i = c.first_node + j;
         if (bound_[j] - rf >= 0.0) {
-          Release(model, i, i, 0.0, 1.0, &node_state_[i], dt_prev, dr);
+          Release(model, i, i, 0.0, 1.0, &node_state_[i], &node_touching_[i], dt_prev, dr);
           continue;
         }
         Vec n;
         const double gap = surface_->Distance({px_[j], py_[j], pz_[j]}, &n) - rf;
-        Apply(model, i, i, 0.0, gap, n, 1.0, &node_state_[i], dt_prev, dr, &stored);
+        Apply(model, i, i, 0.0, gap, n, 1.0, &node_state_[i], &node_touching_[i], dt_prev, dr,
+              &stored);
       }
       continue;
     }
@@ -154,11 +158,11 @@ double RigidContact::AddForces(double t, Model& model) {
     for (int j = 0; j < c.num_elements; ++j) {
       const int e = c.first_element + j;
       const int last_q = j + 1 == c.num_elements ? Q : Q - 1;
-      PointState* states = &sample_state_[static_cast<std::size_t>(e) * (Q + 1)];
+      const std::size_t first = static_cast<std::size_t>(e) * (Q + 1);
       if (bound_[j] - half_[j] - rf >= 0.0) {
         for (int q = 0; q <= last_q; ++q)
           Release(model, c.first_node + j, c.first_node + j + 1, static_cast<double>(q) / Q,
-                  1.0 / Q, &states[q], dt_prev, dr);
+                  1.0 / Q, &sample_state_[first + q], &sample_touching_[first + q], dt_prev, dr);
         continue;
       }
       for (int q = 0; q <= last_q; ++q) {
@@ -175,15 +179,17 @@ double RigidContact::AddForces(double t, Model& model) {
     for (int k = 0; k < samples; ++k) {
       const int j = sample_of_[k] / (Q + 1), q = sample_of_[k] % (Q + 1);
       const int e = c.first_element + j, a = c.first_node + j;
-      PointState* state = &sample_state_[static_cast<std::size_t>(e) * (Q + 1) + q];
+      const std::size_t index = static_cast<std::size_t>(e) * (Q + 1) + q;
+      PointState* state = &sample_state_[index];
+      unsigned char* touching = &sample_touching_[index];
       if (sample_gap_[k] - rf >= 0.0) {
-        Release(model, a, a + 1, static_cast<double>(q) / Q, 1.0 / Q, state, dt_prev, dr);
+        Release(model, a, a + 1, static_cast<double>(q) / Q, 1.0 / Q, state, touching, dt_prev, dr);
         continue;
       }
       Vec n;
       const double gap = surface_->Distance({sx_[k], sy_[k], sz_[k]}, &n) - rf;
-      Apply(model, a, a + 1, static_cast<double>(q) / Q, gap, n, 1.0 / Q, state, dt_prev, dr,
-            &stored);
+      Apply(model, a, a + 1, static_cast<double>(q) / Q, gap, n, 1.0 / Q, state, touching, dt_prev,
+            dr, &stored);
     }
   }
   // Work of the moving surface on the yarn: trapezoidal F . dr over the last step.

@@ -83,15 +83,18 @@ class RigidContact : public ForceContributor {
   using PointState = ContactPointState;
   // weight scales the penalty, stick stiffness and damping of this point (1 / Q for a sample).
   void Apply(Model& model, int a, int b, double s, double gap, const RigidSurface::Vec& n,
-             double weight, PointState* state, double dt_prev, const RigidSurface::Vec& dr,
-             double* stored);
-  // A point out of contact now: its state cleared; if it touched at the last step, the
-  // uncertainty of its release joins onset_: 0.5 f_e max(0, |du| - f_e / k_n), the part of the
-  // step's travel outside the surface over which the integrator still applied f_e.
+             double weight, PointState* state, unsigned char* touching, double dt_prev,
+             const RigidSurface::Vec& dr, double* stored);
+  // A point out of contact now: if it touched at the last step (*touching), the uncertainty of
+  // its release joins onset_: 0.5 f_e max(0, |du| - f_e / k_n), the part of the step's travel
+  // outside the surface over which the integrator still applied f_e; and its state is cleared.
+  // The flags are a byte a point, so that the points out of contact touch no state.
   void Release(const Model& model, int a, int b, double s, double weight, PointState* state,
-               double dt_prev, const RigidSurface::Vec& dr) {
-    if (state->fe > 0.0) ReleaseTouching(model, a, b, s, weight, state, dt_prev, dr);
+               unsigned char* touching, double dt_prev, const RigidSurface::Vec& dr) {
+    if (!*touching) return;
+    ReleaseTouching(model, a, b, s, weight, state, dt_prev, dr);
     *state = {};
+    *touching = 0;
   }
   void ReleaseTouching(const Model& model, int a, int b, double s, double weight,
                        const PointState* state, double dt_prev, const RigidSurface::Vec& dr);
@@ -103,7 +106,8 @@ class RigidContact : public ForceContributor {
   double kn_ = 0.0, kt_ = 0.0;
   double ea_over_l0_ = 0.0;
   std::vector<PointState> node_state_;
-  std::vector<PointState> sample_state_;  // (Q + 1) per element, kSegment
+  std::vector<PointState> sample_state_;                        // (Q + 1) per element, kSegment
+  std::vector<unsigned char> node_touching_, sample_touching_;  // 1: in contact at the last step
   // Per-chain scratch of the broad phase (kept to avoid allocation per step).
   std::vector<double> px_, py_, pz_, mx_, my_, mz_, half_, bound_;
   std::vector<double> sx_, sy_, sz_, sample_gap_;  // samples of the segments within reach

@@ -102,6 +102,18 @@ TEST(StabilityGuard, ASlowEnergyGainIsFlaggedAtTheEnd) {
   EXPECT_EQ(ok.Run().status, RunStatus::kCompleted);
 }
 
+// 50 elements of a 0.1 m nylon monofilament of 1 mm diameter along x.
+ChainSpec NylonChain() {
+  ChainSpec c;
+  c.name = "yarn";
+  c.end = {0.1, 0.0, 0.0};
+  c.elements = 50;
+  c.material.youngs_modulus = 3e9;
+  c.material.density = 1153.0;
+  c.material.area = 0.785e-6;
+  return c;
+}
+
 // A chain under compression (prestrain -0.02 between fixed ends, in the x-y plane, under
 // gravity) buckles, shortest waves first, and central differences do not conserve the ledger's
 // energy there: its balance error is second order in dt (7.7e-2, 2.4e-2, 5.0e-3 of the largest
@@ -113,13 +125,7 @@ TEST(StabilityGuard, ASlowEnergyGainIsFlaggedAtTheEnd) {
 // against an uncertainty of 21 %).
 Model BucklingChain() {
   SceneSpec sc;
-  ChainSpec c;
-  c.name = "yarn";
-  c.end = {0.1, 0.0, 0.0};
-  c.elements = 50;
-  c.material.youngs_modulus = 3e9;
-  c.material.density = 1153.0;
-  c.material.area = 0.785e-6;
+  ChainSpec c = NylonChain();
   c.prestrain = -0.02;
   sc.chains.push_back(c);
   sc.boundaries.push_back({"yarn.start", {true, true, true}});
@@ -168,18 +174,11 @@ TEST(StabilityGuard, TheIntegratorsAllowanceDoesNotHideAHiddenSource) {
   EXPECT_NE(r.status, RunStatus::kCompleted) << r.message;
 }
 
-// A free chain (no supports) with a sine sag, dropped under gravity onto a plane 2 mm below:
-// its nodes touch at different times and bounce.
+// A free chain (no supports) with a sine sag of 1 mm, dropped under gravity onto a plane 1 mm
+// below its lowest point: its nodes touch at different times and bounce.
 Model DroppedChain(ContactSpec::Variant variant) {
   SceneSpec sc;
-  ChainSpec c;
-  c.name = "yarn";
-  c.end = {0.1, 0.0, 0.0};
-  c.elements = 50;
-  c.material.youngs_modulus = 3e9;
-  c.material.density = 1153.0;
-  c.material.area = 0.785e-6;
-  sc.chains.push_back(c);
+  sc.chains.push_back(NylonChain());
   sc.boundaries.push_back({"yarn.all", {false, false, true}});
   InitialFieldSpec f;
   f.shape = InitialFieldSpec::Shape::kSine;
