@@ -516,15 +516,17 @@ TEST(Fuzz, RandomValidScenesKeepTheirBalance) {
     contact += scene.contacts.empty() ? 0 : 1;
     const RunResult r = RunToEnd(scene);
     EXPECT_TRUE(Finite(r.ledger)) << "scene " << k << " (" << how << ")";
+    EXPECT_TRUE(r.status == RunStatus::kCompleted || r.status == RunStatus::kStepLimit)
+        << "scene " << k << " (" << how << "): " << ToString(r.status) << ": " << r.message;
+    const double allowance = (r.integrator_energy + r.contact_onset_energy) / r.ledger.largest;
+    EXPECT_LE(r.max_relative_error, scene.solver.energy_guard + allowance)
+        << "scene " << k << " (" << how << "): allowance " << allowance;
     if (r.max_relative_error >= scene.solver.energy_guard) {
       ++over_guard;
       std::string errors;
       EXPECT_TRUE(FallsWithDt(scene, 2, &errors))
           << "scene " << k << " (" << how << "): balance error " << errors
           << " at dt, dt/2, dt/4: does not fall with dt";
-    } else {
-      EXPECT_TRUE(r.status == RunStatus::kCompleted || r.status == RunStatus::kStepLimit)
-          << "scene " << k << " (" << how << "): " << ToString(r.status) << ": " << r.message;
     }
     if (r.max_relative_error > worst) {
       worst = r.max_relative_error;
@@ -532,8 +534,9 @@ TEST(Fuzz, RandomValidScenesKeepTheirBalance) {
     }
   }
   std::printf(
-      "fuzz: 200 random valid scenes (%d with contact): %d over the guard, each with a balance "
-      "error that falls with dt; largest %.3g (%s)\n",
+      "fuzz: 200 random valid scenes (%d with contact): all complete within the guard plus the "
+      "integrator's and the contact onsets' uncertainty, %d over the guard alone, each with a "
+      "balance error that falls with dt; largest %.3g (%s)\n",
       contact, over_guard, worst, worst_how.c_str());
 }
 
