@@ -13,9 +13,9 @@ def col(name):
     return [float(r[k]) if r[k] != '' else float('nan') for r in data]
 fig, ax = plt.subplots(figsize=(7, 4.5), dpi=110)
 x = col('log10_wall_s')
-ax.plot(x, col('knob0'), 'o', label='mass scaling', markersize=3)
+ax.plot(x, col('knob0'), 'o', label='loading time', markersize=3)
 ax.plot(x, col('knob1'), 'o', label='element length', markersize=3)
-ax.plot(x, col('knob2'), 'o', label='loading time', markersize=3)
+ax.plot(x, col('knob2'), 'o', label='mass scaling', markersize=3)
 ax.plot(x, col('knob3'), 'o', label='safety factor', markersize=3)
 ax.plot(x, col('pareto'), 'k-', label='Pareto front', markersize=3)
 ax.set_xlabel('log10 wall time [s]')
