@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -505,109 +506,99 @@ bool FallsWithDt(const SceneSpec& scene, int halvings, std::string* errors) {
   return falls;
 }
 
-TEST(Fuzz, RandomValidScenesKeepTheirBalance) {
-  std::mt19937 rng(20261223);
-  double worst = 0.0;
+// What a family of random scenes run to their end with the guard on must show: each completes
+// (or reaches the step limit) with finite energies and a balance error within the guard plus
+// the integrator's and the contact onsets' uncertainties (RunResult::integrator_energy,
+// contact_onset_energy, which the guard allows). The family's own checks go in `also`.
+struct FamilyRun {
+  int over_guard = 0;  // scenes whose balance error is at or above the guard alone
+  double worst = 0.0;  // the largest balance error, and its scene
   std::string worst_how;
-  int contact = 0, over_guard = 0;
-  for (int k = 0; k < 200; ++k) {
+};
+
+template <class Generate, class Also>
+FamilyRun RunFamily(std::uint32_t seed, int count, Generate generate, Also also) {
+  std::mt19937 rng(seed);
+  FamilyRun out;
+  for (int k = 0; k < count; ++k) {
     std::string how;
-    const SceneSpec scene = RandomScene(rng, &how);
-    contact += scene.contacts.empty() ? 0 : 1;
+    const SceneSpec scene = generate(rng, &how);
     const RunResult r = RunToEnd(scene);
-    EXPECT_TRUE(Finite(r.ledger)) << "scene " << k << " (" << how << ")";
+    const std::string where = "scene " + std::to_string(k) + " (" + how + ")";
+    EXPECT_TRUE(Finite(r.ledger)) << where;
     EXPECT_TRUE(r.status == RunStatus::kCompleted || r.status == RunStatus::kStepLimit)
-        << "scene " << k << " (" << how << "): " << ToString(r.status) << ": " << r.message;
+        << where << ": " << ToString(r.status) << ": " << r.message;
     const double allowance = (r.integrator_energy + r.contact_onset_energy) / r.ledger.largest;
     EXPECT_LE(r.max_relative_error, scene.solver.energy_guard + allowance)
-        << "scene " << k << " (" << how << "): allowance " << allowance;
-    if (r.max_relative_error >= scene.solver.energy_guard) {
-      ++over_guard;
-      std::string errors;
-      EXPECT_TRUE(FallsWithDt(scene, 2, &errors))
-          << "scene " << k << " (" << how << "): balance error " << errors
-          << " at dt, dt/2, dt/4: does not fall with dt";
-    }
-    if (r.max_relative_error > worst) {
-      worst = r.max_relative_error;
-      worst_how = how;
+        << where << ": allowance " << allowance;
+    const bool over = r.max_relative_error >= scene.solver.energy_guard;
+    out.over_guard += over ? 1 : 0;
+    also(scene, r, over, where);
+    if (r.max_relative_error > out.worst) {
+      out.worst = r.max_relative_error;
+      out.worst_how = how;
     }
   }
+  return out;
+}
+
+// 200 random valid scenes (RandomScene); where the balance error is above the guard alone, the
+// excess must fall with dt (the integrator's own).
+TEST(Fuzz, RandomValidScenesKeepTheirBalance) {
+  int contact = 0;
+  const FamilyRun f =
+      RunFamily(20261223, 200, RandomScene,
+                [&](const SceneSpec& scene, const RunResult&, bool over, const std::string& where) {
+                  contact += scene.contacts.empty() ? 0 : 1;
+                  std::string errors;
+                  if (over) {
+                    EXPECT_TRUE(FallsWithDt(scene, 2, &errors))
+                        << where << ": balance error " << errors
+                        << " at dt, dt/2, dt/4: does not fall with dt";
+                  }
+                });
   std::printf(
       "fuzz: 200 random valid scenes (%d with contact): all complete within the guard plus the "
       "integrator's and the contact onsets' uncertainty, %d over the guard alone, each with a "
       "balance error that falls with dt; largest %.3g (%s)\n",
-      contact, over_guard, worst, worst_how.c_str());
+      contact, f.over_guard, f.worst, f.worst_how.c_str());
 }
 
-// 100 random chains in compression, run to their end with the guard on: each must complete
-// (the guard discounts the integrator's energy uncertainty, so buckling is not mistaken for an
-// instability) with finite energies and a balance error within the guard plus that
-// uncertainty; where it exceeds the guard, the excess must fall with dt as in the test above.
+// 100 random chains in compression (CompressedScene): the guard allows the integrator's energy
+// uncertainty, so buckling is not mistaken for an instability; where the error exceeds the
+// guard alone, the excess must fall with dt.
 TEST(Fuzz, RandomCompressedChainsStayWithinTheIntegratorsUncertainty) {
-  std::mt19937 rng(20261224);
-  int over_guard = 0, contact = 0;
-  double worst = 0.0;
-  std::string worst_how;
-  for (int k = 0; k < 100; ++k) {
-    std::string how;
-    const SceneSpec scene = CompressedScene(rng, &how);
-    contact += scene.contacts.empty() ? 0 : 1;
-    const RunResult r = RunToEnd(scene);
-    ASSERT_TRUE(Finite(r.ledger)) << "scene " << k << " (" << how << ")";
-    EXPECT_TRUE(r.status == RunStatus::kCompleted || r.status == RunStatus::kStepLimit)
-        << "scene " << k << " (" << how << "): " << ToString(r.status) << ": " << r.message;
-    const double integrator = r.integrator_energy / r.ledger.largest;
-    EXPECT_LE(r.max_relative_error, scene.solver.energy_guard + integrator)
-        << "scene " << k << " (" << how << "): integrator's uncertainty " << integrator;
-    if (r.max_relative_error >= scene.solver.energy_guard) {
-      ++over_guard;
-      std::string errors;
-      EXPECT_TRUE(FallsWithDt(scene, 1, &errors))
-          << "scene " << k << " (" << how << "): balance error " << errors
-          << " at dt, dt/2: does not fall with dt";
-    }
-    if (r.max_relative_error > worst) {
-      worst = r.max_relative_error;
-      worst_how = how;
-    }
-  }
+  int contact = 0;
+  const FamilyRun f = RunFamily(
+      20261224, 100, CompressedScene,
+      [&](const SceneSpec& scene, const RunResult&, bool over, const std::string& where) {
+        contact += scene.contacts.empty() ? 0 : 1;
+        std::string errors;
+        if (over) {
+          EXPECT_TRUE(FallsWithDt(scene, 1, &errors))
+              << where << ": balance error " << errors << " at dt, dt/2: does not fall with dt";
+        }
+      });
   std::printf(
       "fuzz: 100 random chains in compression (%d with a plane): %d over the guard, each within "
       "the integrator's uncertainty and falling with dt; largest %.3g (%s)\n",
-      contact, over_guard, worst, worst_how.c_str());
+      contact, f.over_guard, f.worst, f.worst_how.c_str());
 }
 
-// 100 random chains thrown onto a plane, run to their end with the guard on: each must complete
-// with finite energies and a balance error within the guard plus the integrator's and the
-// contact onsets' uncertainties.
+// 100 random chains thrown onto a plane (DroppedScene): the guard allows the contact onsets'
+// uncertainty too.
 TEST(Fuzz, RandomDroppedChainsStayWithinTheIntegratorsAndTheOnsetsUncertainty) {
-  std::mt19937 rng(20261225);
-  int over_guard = 0, touched = 0;
-  double worst = 0.0;
-  std::string worst_how;
-  for (int k = 0; k < 100; ++k) {
-    std::string how;
-    const SceneSpec scene = DroppedScene(rng, &how);
-    const RunResult r = RunToEnd(scene);
-    ASSERT_TRUE(Finite(r.ledger)) << "scene " << k << " (" << how << ")";
-    EXPECT_TRUE(r.status == RunStatus::kCompleted || r.status == RunStatus::kStepLimit)
-        << "scene " << k << " (" << how << "): " << ToString(r.status) << ": " << r.message;
-    touched += r.contact_onset_energy > 0.0 ? 1 : 0;
-    const double allowance = (r.integrator_energy + r.contact_onset_energy) / r.ledger.largest;
-    EXPECT_LE(r.max_relative_error, scene.solver.energy_guard + allowance)
-        << "scene " << k << " (" << how << "): allowance " << allowance;
-    over_guard += r.max_relative_error >= scene.solver.energy_guard ? 1 : 0;
-    if (r.max_relative_error > worst) {
-      worst = r.max_relative_error;
-      worst_how = how;
-    }
-  }
+  int touched = 0;
+  const FamilyRun f =
+      RunFamily(20261225, 100, DroppedScene,
+                [&](const SceneSpec&, const RunResult& r, bool, const std::string&) {
+                  touched += r.contact_onset_energy > 0.0 ? 1 : 0;
+                });
   EXPECT_GE(touched, 90) << "most of the chains must reach the plane";
   std::printf(
       "fuzz: 100 random chains thrown onto a plane (%d touched it): %d over the guard, each "
       "within the integrator's and the contact onsets' uncertainty; largest %.3g (%s)\n",
-      touched, over_guard, worst, worst_how.c_str());
+      touched, f.over_guard, f.worst, f.worst_how.c_str());
 }
 
 }  // namespace
