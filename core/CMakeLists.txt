@@ -10,6 +10,7 @@ add_library(stitchsim_core
   elements/axisymmetric/increment.cc
   elements/axisymmetric/mesh.cc
   elements/axisymmetric/quad.cc
+  elements/axisymmetric/quad_reduced.cc
   elements/axisymmetric/quad_full.cc
   elements/truss.cc
   materials/crushable_foam.cc

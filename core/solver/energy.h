@@ -1,6 +1,8 @@
 #ifndef STITCHSIM_CORE_SOLVER_ENERGY_H_
 #define STITCHSIM_CORE_SOLVER_ENERGY_H_
 
+#include <cmath>
+
 namespace stitchsim {
 
 // The energy balance of a run at one time t_n (ABAQUS names in brackets), all in [J]:
@@ -27,6 +29,12 @@ struct EnergyLedger {
   // |balance_error| / largest (0 while nothing has happened).
   double relative_error() const {
     return largest > 0.0 ? (balance_error < 0 ? -balance_error : balance_error) / largest : 0.0;
+  }
+  // Every summed energy finite (no NaN or Inf).
+  bool finite() const {
+    for (double v : {internal, kinetic, viscous, frictional, contact, artificial, external_work})
+      if (!std::isfinite(v)) return false;
+    return true;
   }
 };
 
