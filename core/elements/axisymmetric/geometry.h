@@ -2,7 +2,7 @@
 #define STITCHSIM_CORE_ELEMENTS_AXISYMMETRIC_GEOMETRY_H_
 
 // Geometry of one axisymmetric quad in the r-z plane, shared by its force kernels
-// (core/elements/axisymmetric/quad.cc, core/elements/axisymmetric/quad_full.cc) and its
+// (core/elements/axisymmetric/quad_reduced.cc, core/elements/axisymmetric/quad_full.cc) and its
 // stable-increment estimate (core/elements/axisymmetric/increment.cc). Internal to those files.
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-// What the two force kernels of AxisymQuadGroup share (quad.cc: one point, quad_full.cc: 2 x 2
-// points): the gather of an element's nodes, the bulk viscosity, the scatter of the nodal forces
-// and the tile's slice of the committed history. Internal to core/elements/axisymmetric.
+// What the two force kernels of AxisymQuadGroup share (quad_reduced.cc: one point, quad_full.cc: 2
+// x 2 points): the gather of an element's nodes, the bulk viscosity, the scatter of the nodal
+// forces and the tile's slice of the committed history. Internal to core/elements/axisymmetric.
 // Everything is inline: the kernels' passes call these per element and must stay vectorised.
 #ifndef STITCHSIM_CORE_ELEMENTS_AXISYMMETRIC_KERNEL_H_
 #define STITCHSIM_CORE_ELEMENTS_AXISYMMETRIC_KERNEL_H_
