@@ -6,8 +6,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "core/contact/books.h"
 #include "core/contact/law.h"
+#include "core/solver/operator.h"
 
 namespace stitchsim {
 
@@ -22,16 +22,14 @@ namespace stitchsim {
 // segments' nearest points meet at their node), so the contact energy 0.5 k_n g^2 is
 // conservative. Each pair of touching fibres is seen from both sides (A's nodes against B and
 // B's nodes against A), which the penalty k_n = penalty_factor * max E A / L0 accounts for.
-// Friction, damping and energy books as in RigidContact (the onset uncertainty of onsets only:
-// a slot it forgets keeps no relative displacement to bound a release with); a node keeps up to
-// kSlots contact states, one per polyline (in a closed hexagonal bundle an inner fibre has six
-// neighbours).
+// Friction, damping and energy books as in RigidContact; a node keeps up to kSlots contact
+// states, one per polyline (in a closed hexagonal bundle an inner fibre has six neighbours).
 // Broad phase: a Verlet list. Each node keeps the segments within 2 r_f plus a skin of r_f / 2,
 // found through a uniform grid of segment midpoints (cell size half the longest segment plus
 // the reach, 27 cells searched); the list is rebuilt when any fibre node has moved more than a
 // quarter of the skin since the last build (then no segment can have come within reach unseen:
 // a node and a segment's points each moved less than skin / 4).
-class FibreContact : public ContactBooks {
+class FibreContact : public ForceContributor {
  public:
   struct Settings {
     double fibre_radius = 0.0;    // r_f [m], > 0, the same for all fibres
@@ -46,6 +44,9 @@ class FibreContact : public ContactBooks {
   FibreContact(const Model& model, const std::vector<int>& truss_groups, const Settings& s);
 
   double AddForces(double t, Model& model) override;
+  double DissipatedEnergy() const override { return dissipated_; }
+  double ContactOnsetEnergy() const override { return onset_; }
+  double ViscousEnergy() const override { return viscous_; }
   // 2 sqrt(m / (4 k_e + 2 * 12 max(k_n, k_t))): a node may touch six fibres and carry, through
   // its segments, the reactions of about as many nodes of others. With the default
   // penalty_factor 0.1 the contact terms (2.4 k_e) cost no more increment than a rigid contact
@@ -101,6 +102,8 @@ class FibreContact : public ContactBooks {
   std::vector<std::array<Slot, kSlots>> slots_;  // per model node
   double t_prev_ = 0.0;
   bool started_ = false;
+  double dissipated_ = 0.0, viscous_ = 0.0;
+  double onset_ = 0.0;  // ContactOnsetEnergy [J]: onsets only (a forgotten slot has no du)
   double normal_sum_ = 0.0;
   int active_ = 0;
 };

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "core/contact/books.h"
 #include "core/contact/law.h"
 #include "core/contact/rigid_surface.h"
+#include "core/solver/operator.h"
 
 namespace stitchsim {
 
@@ -40,7 +40,7 @@ namespace stitchsim {
 // damping goes into ALLVD too).
 // A moving surface does work (F . dr, trapezoidal in time) on the yarn: ExternalWork.
 // The weights (1 - s, s) carry a segment contact's force to its nodes.
-class RigidContact : public ContactBooks {
+class RigidContact : public ForceContributor {
  public:
   enum class Variant { kNode, kSegment };
   struct Settings {
@@ -57,6 +57,10 @@ class RigidContact : public ContactBooks {
                const Settings& settings);
 
   double AddForces(double t, Model& model) override;
+  double DissipatedEnergy() const override { return dissipated_; }
+  double ContactOnsetEnergy() const override { return onset_; }
+  double ViscousEnergy() const override { return viscous_; }
+  double ExternalWork() const override { return work_; }
   // 2 sqrt(m / (4 k_e + 2 max(k_n, k_t))) with m the smallest interior nodal mass: the
   // Gershgorin bound of a chain node held by two elements and a contact spring (normal k_n,
   // tangential k_t while sticking); an end node has half the mass and one element, which the
@@ -114,6 +118,8 @@ class RigidContact : public ContactBooks {
   RigidSurface::Vec force_{0.0, 0.0, 0.0}, force_prev_{0.0, 0.0, 0.0};  // on the yarn [N]
   double normal_sum_ = 0.0;
   int active_ = 0;
+  double dissipated_ = 0.0, viscous_ = 0.0, work_ = 0.0;
+  double onset_ = 0.0;  // ContactOnsetEnergy [J]
 };
 
 }  // namespace stitchsim

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "core/contact/books.h"
 #include "core/contact/law.h"
 #include "core/contact/rigid_surface.h"
+#include "core/solver/operator.h"
 
 namespace stitchsim {
 
@@ -65,7 +65,7 @@ class NeedleSurface;
 // A node that starts inside the surface (surface at t = 0) by more than overlap_tolerance times
 // its smallest element's size sqrt(A_0) is refused with an Error naming the node, its position
 // and its depth.
-class SolidNodeContact : public ContactBooks {
+class SolidNodeContact : public ForceContributor {
  public:
   struct Settings {
     double friction = 0.0;            // mu, >= 0 (0.3 in the thesis)
@@ -81,6 +81,10 @@ class SolidNodeContact : public ContactBooks {
                    std::shared_ptr<const RigidSurface> surface, const Settings& settings);
 
   double AddForces(double t, Model& model) override;
+  double DissipatedEnergy() const override { return dissipated_; }
+  double ContactOnsetEnergy() const override { return onset_; }
+  double ViscousEnergy() const override { return viscous_; }
+  double ExternalWork() const override { return work_; }
   double StableIncrement(const Model& model) const override;
   std::string name() const override { return name_; }
   // At the last AddForces: the sum of the normal forces [N]; the force on the rigid surface
@@ -131,6 +135,8 @@ class SolidNodeContact : public ContactBooks {
   RigidSurface::Vec force_{0.0, 0.0, 0.0}, force_prev_{0.0, 0.0, 0.0};  // on the nodes [N]
   double normal_sum_ = 0.0, friction_y_ = 0.0, friction_sum_ = 0.0;
   int active_ = 0;
+  double dissipated_ = 0.0, viscous_ = 0.0, work_ = 0.0;
+  double onset_ = 0.0;  // ContactOnsetEnergy [J]
 };
 
 }  // namespace stitchsim
