@@ -288,6 +288,76 @@ std::string NeedleSection(const ReportContext& ctx) {
   return s;
 }
 
+// The needle force whatever the foam's element: the default scene on three meshes (ratio about
+// 1.5) for each element formulation, against the criterion that the peak force and F(29.5 mm)
+// agree within 5 % over all of them.
+std::string ElementSection(const ReportContext& ctx) {
+  constexpr double kCriterion = 0.05;
+  const std::vector<NeedleMesh> meshes = {Sized(ctx, {20, 5, 40}), Sized(ctx, {30, 8, 60}),
+                                          Sized(ctx, {45, 12, 90})};
+  NeedleElement stiff, viscous, full;
+  stiff.stiffness = 0.05;
+  viscous.viscous = true;
+  full.full = true;
+  const std::vector<NeedleElement> elements = {NeedleElement{}, stiff, viscous, full};
+  const int nm = static_cast<int>(meshes.size()), n = nm * static_cast<int>(elements.size());
+  std::vector<NeedleRun> runs(n);
+  // The finest meshes first, so that the two cores stay busy.
+  ParallelFor(n, ctx.jobs, [&](int i) {
+    const int mesh = nm - 1 - i % nm, element = i / nm, k = element * nm + mesh;
+    runs[k] = RunNeedle(meshes[mesh], 1.0, {}, elements[element]);
+    ctx.Progress("convergence needle element " + Label(elements[element]) + ", " +
+                 Label(meshes[mesh]) + ": peak " + Num(runs[k].peak_force, 4) + " N (" +
+                 Num(runs[k].wall_s, 3) + " s)");
+  });
+  const NeedleRun& ref = runs[1];  // the scene's own element and mesh
+  std::vector<std::vector<std::string>> md;
+  double worst_peak = 0.0, worst_29 = 0.0;
+  for (std::size_t e = 0; e < elements.size(); ++e) {
+    for (int m = 0; m < nm; ++m) {
+      const NeedleRun& r = runs[e * nm + m];
+      const double dp = r.peak_force / ref.peak_force - 1.0;
+      const double d29 = r.force_29_5 / ref.force_29_5 - 1.0;
+      worst_peak = std::max(worst_peak, std::abs(dp));
+      worst_29 = std::max(worst_29, std::abs(d29));
+      md.push_back({Label(elements[e]), Label(meshes[m]),
+                    Num(r.peak_force, 4) + " (" + Num(100.0 * dp, 2) + " %)",
+                    Num(r.peak_d * 1e3, 3),
+                    Num(r.force_29_5, 4) + " (" + Num(100.0 * d29, 2) + " %)", Num(r.dt_min, 3),
+                    r.status, Num(r.wall_s, 3)});
+    }
+    auto f = [&](int m, bool peak) {
+      const NeedleRun& r = runs[e * nm + m];
+      return peak ? r.peak_force : r.force_29_5;
+    };
+    for (bool peak : {true, false}) {
+      const Richardson x = Extrapolate(f(0, peak), f(1, peak), f(2, peak), 1.5);
+      // An order outside [1, 3] is not the asymptotic range of these elements (1 to 2 expected).
+      md.back().push_back(!x.monotone ? "not monotone"
+                          : x.order < 1.0 || x.order > 3.0
+                              ? "order " + Num(x.order, 2) + " outside [1, 3]: none"
+                              : Num(x.extrapolated, 4) + " N (order " + Num(x.order, 2) + ")");
+    }
+  }
+  for (auto& row : md) row.resize(10);
+  const bool holds = worst_peak <= kCriterion && worst_29 <= kCriterion;
+  std::string s = "## Needle force against the foam element\n\n";
+  s += "The scene data/scenes/needle_71rist.toml (mass scaling 1) with each element formulation "
+       "of the foam on three meshes. In brackets the relative difference from the scene's own "
+       "element and mesh (" +
+       Label(elements[0]) + ", " + Label(meshes[1]) +
+       "); Richardson extrapolation (ratio 1.5) where the three meshes are monotone with "
+       "shrinking differences. Criterion (a user's: one answer whatever the element): every "
+       "peak force and F(29.5 mm) within " +
+       Num(100.0 * kCriterion, 2) + " % of the scene's. Largest differences: peak " +
+       Num(100.0 * worst_peak, 3) + " %, F(29.5 mm) " + Num(100.0 * worst_29, 3) +
+       " %: " + (holds ? "holds" : "does NOT hold") + ".\n\n";
+  s += MdTable({"element", "mesh (r x z)", "peak F (N)", "at d (mm)", "F(29.5 mm) (N)",
+                "dt_min (s)", "status", "wall (s)", "Richardson, peak", "Richardson, F(29.5 mm)"},
+               md);
+  return s + "\n";
+}
+
 }  // namespace
 
 void WriteConvergenceReport(const ReportContext& ctx) {
@@ -303,6 +373,7 @@ void WriteConvergenceReport(const ReportContext& ctx) {
   s += StringSection(ctx);
   s += CapstanSection(ctx);
   s += NeedleSection(ctx);
+  s += ElementSection(ctx);
   s += "Report run time: " + Num(timer.Seconds(), 3) + " s.\n";
   WriteReportFile(ctx, "convergence.md", s);
   ctx.Progress("convergence: wrote " + ctx.out_dir + "/convergence.md (" + Num(timer.Seconds(), 3) +

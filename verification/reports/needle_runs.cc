@@ -30,7 +30,8 @@ void Replace(std::string& text, const std::string& from, const std::string& to) 
   text.replace(at, from.size(), to);
 }
 
-NeedleRun Simulate(const NeedleMesh& mesh, double factor, const NeedleLoading& loading) {
+NeedleRun Simulate(const NeedleMesh& mesh, double factor, const NeedleLoading& loading,
+                   const NeedleElement& element) {
   const std::string path = std::string(STITCHSIM_DATA_DIR) + "/scenes/needle_71rist.toml";
   std::ifstream in(path);
   if (!in) throw Error("cannot read " + path);
@@ -40,6 +41,17 @@ NeedleRun Simulate(const NeedleMesh& mesh, double factor, const NeedleLoading& l
   Replace(text, "elements_r = 30", "elements_r = " + std::to_string(mesh.elements_r));
   Replace(text, "elements_core = 8", "elements_core = " + std::to_string(mesh.elements_core));
   Replace(text, "elements_z = 60", "elements_z = " + std::to_string(mesh.elements_z));
+  const NeedleElement scene_default;
+  if (element.full || element.viscous || element.stiffness != scene_default.stiffness ||
+      element.viscosity != scene_default.viscosity) {
+    char el[200];
+    std::snprintf(el, sizeof el,
+                  "elements_z = %d\nintegration = \"%s\"\nhourglass = \"%s\"\n"
+                  "hourglass_stiffness = %.17g\nhourglass_viscosity = %.17g",
+                  mesh.elements_z, element.full ? "full" : "reduced",
+                  element.viscous ? "viscous" : "stiffness", element.stiffness, element.viscosity);
+    Replace(text, "elements_z = " + std::to_string(mesh.elements_z), el);
+  }
   // The same travel at another speed: v (t_end - ramp / 2) = 5 m/s (8.1 ms - ramp / 2).
   const double v = loading.speed, ramp = 4e-5, start = 0.5e-3;  // speed, ramp, tip height
   const double t_end = 5.0 * (8.1e-3 - 0.5 * ramp) / v + 0.5 * ramp;
@@ -107,12 +119,20 @@ std::string Label(const NeedleMesh& m) {
          std::to_string(m.elements_z);
 }
 
-NeedleRun RunNeedle(const NeedleMesh& mesh, double factor, const NeedleLoading& loading) {
-  using Key = std::tuple<int, int, int, double, double, double>;
+std::string Label(const NeedleElement& e) {
+  if (e.full) return "full integration";
+  if (e.viscous) return "one point, hourglass viscosity " + Num(e.viscosity, 3);
+  return "one point, hourglass stiffness " + Num(e.stiffness, 3);
+}
+
+NeedleRun RunNeedle(const NeedleMesh& mesh, double factor, const NeedleLoading& loading,
+                    const NeedleElement& element) {
+  using Key = std::tuple<int, int, int, double, double, double, bool, bool, double, double>;
   static std::mutex m;
   static std::map<Key, std::shared_future<NeedleRun>> runs;
-  const Key key{mesh.elements_r, mesh.elements_core, mesh.elements_z,
-                factor,          loading.speed,      loading.safety_factor};
+  const Key key{mesh.elements_r,   mesh.elements_core,    mesh.elements_z, factor,
+                loading.speed,     loading.safety_factor, element.full,    element.viscous,
+                element.stiffness, element.viscosity};
   std::promise<NeedleRun> mine;
   std::shared_future<NeedleRun> result;
   bool first = false;
@@ -127,7 +147,7 @@ NeedleRun RunNeedle(const NeedleMesh& mesh, double factor, const NeedleLoading& 
   }
   if (!first) return result.get();  // waits (outside the lock) for a run in progress
   try {
-    mine.set_value(Simulate(mesh, factor, loading));
+    mine.set_value(Simulate(mesh, factor, loading, element));
   } catch (...) {
     mine.set_exception(std::current_exception());
   }

@@ -27,6 +27,18 @@ struct NeedleLoading {
   double safety_factor = 0.9;  // the solver's default
 };
 
+// The foam's element formulation of a run ([[axisym_solid]] integration, hourglass,
+// hourglass_stiffness, hourglass_viscosity; docs/scenes.md): the default is the scene's.
+struct NeedleElement {
+  bool full = false;         // "full" integration (2 x 2 Gauss, no hourglass control)
+  bool viscous = false;      // hourglass = "viscous" (reduced integration only)
+  double stiffness = 0.005;  // hourglass_stiffness (the stiffness form)
+  double viscosity = 0.1;    // hourglass_viscosity (the viscous form)
+};
+
+// "one point, hourglass stiffness 0.005", "full integration", ...
+std::string Label(const NeedleElement& e);
+
 struct NeedleRun {
   double peak_force = 0.0;  // largest F = dE_W/dd over 1 mm windows (thesis Eq. 6.7) [N]
   double peak_d = 0.0;      // where [m]
@@ -43,11 +55,11 @@ struct NeedleRun {
 inline constexpr double kCurveFirst = 5e-3, kCurveStep = 0.5e-3;  // [m]
 inline constexpr int kCurvePoints = 61;                           // up to 35 mm
 
-// Runs once per (mesh, factor) in the process: a later call with the same arguments (from
-// another report of `report all`) returns the first run's result, its wall time included.
-// Safe to call from several threads.
+// Runs once per (mesh, factor, loading, element) in the process: a later call with the same
+// arguments (from another report of `report all`) returns the first run's result, its wall time
+// included. Safe to call from several threads.
 NeedleRun RunNeedle(const NeedleMesh& mesh, double mass_scaling_factor,
-                    const NeedleLoading& loading = {});
+                    const NeedleLoading& loading = {}, const NeedleElement& element = {});
 
 }  // namespace stitchsim::reports
 
