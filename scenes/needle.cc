@@ -41,7 +41,7 @@ double SplitContact::AddForces(double t, Model& m) {
       ++split_.body_nodes;
       // Sliding against the needle's motion: the friction on the node points down.
       if (std::abs(fy) >= (1.0 - 1e-13) * mu_ * fn && fy < 0.0) ++split_.body_sliding;
-      body_.push_back({y, fn});
+      body_.push_back({y, fn, -fy});
     } else {
       split_.tip_friction_y -= ty;
     }
@@ -51,8 +51,11 @@ double SplitContact::AddForces(double t, Model& m) {
   return stored;
 }
 
-double BodyPressure(const std::vector<SplitContact::BodyNode>& nodes, double radius, double y_lo,
-                    double y_hi) {
+namespace {
+
+// The mean of one field of the body nodes in [y_lo, y_hi] per unit body area (BodyPressure).
+double BodyMean(const std::vector<SplitContact::BodyNode>& nodes,
+                double SplitContact::BodyNode::*field, double radius, double y_lo, double y_hi) {
   double force = 0.0, length = 0.0;
   const std::size_t n = nodes.size();
   for (std::size_t k = 0; k < n; ++k) {
@@ -60,10 +63,22 @@ double BodyPressure(const std::vector<SplitContact::BodyNode>& nodes, double rad
     if (y < y_lo || y > y_hi) continue;
     const double below = k > 0 ? 0.5 * (y - nodes[k - 1].y) : 0.0;
     const double above = k + 1 < n ? 0.5 * (nodes[k + 1].y - y) : 0.0;
-    force += nodes[k].f_n;
+    force += nodes[k].*field;
     length += below + above;
   }
   return length > 0.0 ? force / (2.0 * M_PI * radius * length) : 0.0;
+}
+
+}  // namespace
+
+double BodyPressure(const std::vector<SplitContact::BodyNode>& nodes, double radius, double y_lo,
+                    double y_hi) {
+  return BodyMean(nodes, &SplitContact::BodyNode::f_n, radius, y_lo, y_hi);
+}
+
+double BodyFrictionTraction(const std::vector<SplitContact::BodyNode>& nodes, double radius,
+                            double y_lo, double y_hi) {
+  return BodyMean(nodes, &SplitContact::BodyNode::f_t, radius, y_lo, y_hi);
 }
 
 AxisymMeshSpec Disc(double height, int nz, double grading_z, int elements_r) {

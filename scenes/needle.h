@@ -87,10 +87,12 @@ class SplitContact final : public ForceContributor {
     double tip_friction_y = 0.0;   // axial friction of every other node (tip, face, fillet) [N]
     int body_nodes = 0, body_sliding = 0;  // sliding: |f_t| = mu f_n, pulling the needle up
   };
-  // One body node in contact at the last AddForces: its axial position and normal force.
+  // One body node in contact at the last AddForces: its axial position, normal force and axial
+  // friction.
   struct BodyNode {
     double y = 0.0;    // current axial position [m]
     double f_n = 0.0;  // normal force [N]
+    double f_t = 0.0;  // axial friction on the needle [N] (positive: pulling it up)
   };
 
   SplitContact(const Model& m, const std::string& set, std::shared_ptr<const NeedleSurface> s,
@@ -124,6 +126,10 @@ class SplitContact final : public ForceContributor {
 // whatever the band's edges. 0 if no node lies in the band.
 double BodyPressure(const std::vector<SplitContact::BodyNode>& nodes, double radius, double y_lo,
                     double y_hi);
+// The same mean of the body nodes' axial friction: the friction traction on the body between
+// y_lo and y_hi [Pa] (mu times BodyPressure where every node there slides).
+double BodyFrictionTraction(const std::vector<SplitContact::BodyNode>& nodes, double radius,
+                            double y_lo, double y_hi);
 
 // f of a run's samples (any type with the penetration `d` [m], increasing strictly after the
 // start, which ends before contact) at penetration d, linear between the samples around it;
