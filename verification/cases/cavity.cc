@@ -89,8 +89,8 @@
 //    Extrapolated in t as in part 3; tolerance: 1.25 x the change from the order-1-only value,
 //    plus the mesh error (12 mm, n = 4 -> 6), the quasi-static one (density x 10 -> x 2) and the
 //    slice's (100 x 50 against 200 x 100), no margin. Measured: 3.1052, 3.0469, 3.0421 N;
-//    limit 3.0535 (order 1 only 3.0373) against 3.0520 (5e-4); n = 6: 3.0899; x 2: 3.1016;
-//    tolerance 0.66 + 0.50 + 0.12 + 0.07 = 1.35 %.
+//    limit 3.0535 (order 1 only 3.0373; observed order 3.6: near the limit from 24 mm on)
+//    against 3.0520 (5e-4); n = 6: 3.0899; x 2: 3.1016; tolerance 1.35 % (0.66, 0.50, 0.12, 0.07).
 //    Row (oracle): COULOMB ON THE BODY, the law's assumption: on the 48 mm cone every node of
 //    the band slides and its friction traction is mu times its pressure (0.2482 / 0.8273
 //    sigma_c0), exact to round-off (bound 100 eps: per node the contact law's few operations,
@@ -100,11 +100,15 @@
 //    (-5.1 %). Not a check: its tolerance by the rules above would be 6.4 % (extrapolation
 //    2.5 %, the 12 mm tip's mesh change 3.7 %), and the breaks below move it by 3.7 % (mu) and
 //    5.3 % (sigma_c; see below), both towards the oracle (0.2885, 0.2930): it cannot fail. With
-//    friction the body pressure approaches the slender limit slowly (observed order 0.34 over
-//    the three cones, 0.76 without) and converges slowly in the mesh: at n = 6 (longer runs,
-//    not in the case) 0.6807, 0.7804, 0.8532 sigma_c0, limit 0.9413 against n = 4's 0.9275 and
-//    the slice's 0.9773 (-3.7 %; an order-1 extrapolation in the element size would give 0.969);
-//    the tip's friction at n = 6 3.0899, 3.0423, 3.0371 N, limit 3.0444 (-0.25 %).
+//    friction n = 4 is too coarse for the body pressure, and the three cones do not fix its
+//    slender limit. Longer runs, not in the case: the 12 mm tip at n = 6 and 8 0.6807, 0.6809
+//    sigma_c0 (n = 4: 0.6446); at n = 6 the three cones 0.6807, 0.7804, 0.8532, limit 0.9413
+//    (order 1 only 0.9260), 3.7 % below the slice's 0.9773 where the estimate above would be
+//    2.2 %; but the observed order in t is 0.45 at n = 6 (0.34 at n = 4, 0.76 without
+//    friction), far from the order 1 the extrapolation assumes, and with that order the limit
+//    reads 1.05: somewhere in 0.94..1.05, the slice's value inside, not measured better. (The
+//    tip's friction at n = 6: 3.0899, 3.0423, 3.0371 N, limit 3.0444, -0.25 %; at n = 8 the
+//    12 mm tip 3.0908 N.)
 // Each oracle row's tolerance is a sum of bounds, each the bound of one error (the mesh's by
 // the change from the coarser mesh, the quasi-static one by the change at half the speed or
 // twice the density, the oracle's own, the bracket's width), stated as the row's estimate with
