@@ -91,8 +91,8 @@
 //    slice's (100 x 50 against 200 x 100), no margin. Measured: 3.1052, 3.0469, 3.0421 N;
 //    limit 3.0535 (order 1 only 3.0373; observed order 3.6: near the limit from 24 mm on)
 //    against 3.0520 (5e-4); n = 6: 3.0899; x 2: 3.1016; tolerance 1.35 % (0.66, 0.50, 0.12, 0.07).
-//    Row (oracle): COULOMB ON THE BODY, the law's assumption: on the 48 mm cone every node of
-//    the band slides and its friction traction is mu times its pressure (0.2482 / 0.8273
+//    Row (oracle): COULOMB ON THE BODY, the law's assumption: on the 48 mm cone every body node
+//    slides (else NaN) and the band's friction traction is mu times its pressure (0.2482 / 0.8273
 //    sigma_c0), exact to round-off (bound 100 eps: per node the contact law's few operations,
 //    the split's subtractions, summed over about 8 nodes); measured exactly 0.3.
 //    REPORTED (INFO): the BODY'S FRICTION TRACTION at the slender limit against mu p(R) of the
