@@ -12,23 +12,61 @@
 //    oracle's slice), the hole's surface pushed out by 1.125 mm (prescribed u_r, smooth step over
 //    2 ms: the wall at most 1.1 m/s; KE/IE at the end 5e-5), n elements uniform over [a0, R]
 //    (the crushed layer) and 2 n graded 8 to b0. The wall pressure is the prescribed nodes'
-//    reaction over 2 pi R h, the work per unit length E_I / h. Meshes n = 5, 10, 20.
+//    reaction over 2 pi R h, the work per unit length E_I / h. Meshes n = 5, 10, 20 (and 40).
 //    Measured (this machine, release): p/sigma_c0 1.12397, 1.12465, 1.12440 (40: 1.12438);
-//    W 11.6949, 11.6804, 11.6782 N (40: 11.6778); the oracle 1.12436, 11.6774.
+//    W 11.6949, 11.6804, 11.6782 N (40: 11.6778); the oracle 1.12436, 11.6772.
 //    Rows (oracle): p(R) and W(R) of n = 20 against the oracle's. Tolerance: the FE's mesh error
 //    at n = 20, bounded by |value(20) - value(10)| (it converges: at order >= 1 the finer mesh's
-//    error is at most the difference), plus the quasi-static error, bounded by the change when
-//    the push takes twice as long (measured n = 10: 8e-5 in p, 4e-5 in W), plus the oracle's own
-//    error: W to 1e-4 (400 elements, 200 increments; its sequence converges at second order to
-//    within 1e-4), p to 5e-4 (its scatter with the increments, tests/verification/
-//    cavity_expansion_test.cc). Row (bound): the observed order of W over n = 5, 10, 20 at
-//    least 1.5 (bilinear elements: 2; measured 2.79). Not two-sided, because the sequence meets
-//    a floor right after n = 20: over 10, 20, 40 the order reads 2.17 and over 20, 40, 80 1.34
-//    (W 11.67777 N at n = 40, 11.67758 at 80). Its cause is the push's quasi-static error, which
-//    changes with the mesh: a push twice as slow moves W by -4.6e-4 N at n = 10 and -3.4e-4 at
-//    n = 20, so between meshes by about 1e-4 N, the size of the mesh change itself beyond n = 20
-//    (20 -> 40: 4.7e-4 N, 40 -> 80: 1.9e-4). Reading the order in its asymptotic range would take
-//    a push about ten times slower (some 40 s of runs for n = 5 .. 40); left as a bound.
+//    error is at most the difference), plus the quasi-static error, taken as the change when
+//    the push takes twice as long (measured n = 10: 8e-5 in p, 4e-5 in W; that error being
+//    first order in 1/T, below, the change is half of it: the rows hold either way, their errors
+//    3.9e-5 and 8.5e-5 against 8.0e-4 and 3.2e-4), plus the oracle's own error: W to 1e-4 (400
+//    elements, 200 increments; its sequence converges at second order to within 1e-4), p to
+//    5e-4 (its scatter with the increments, tests/verification/cavity_expansion_test.cc).
+//    Row (bound): the observed order of W over n = 5, 10, 20 at least 1.5 (bilinear elements:
+//    2; measured 2.79), a guard. At the 2 ms push the sequence meets a floor after n = 20 (10,
+//    20, 40: 2.17; 20, 40, 80: 1.34; W 11.67777 N at n = 40, 11.67758 at 80): the push's
+//    quasi-static error, which changes with the mesh.
+//    THE QUASI-STATIC ERROR is first order in 1/T, not O(1/T^2): halving the push's speed (T =
+//    1, 2, 4, 8, 16 ms) changes W at n = 10 by -9.6e-4, -4.6e-4, -2.2e-4, -1.1e-4 N (ratios
+//    2.10, 2.05, 2.03; n = 5 and 20 alike), p by -1.9e-4, -9.3e-5, -4.0e-5, -2.1e-5 sigma_c0. It
+//    is the linear bulk viscosity's (b1 = 0.06, a stress proportional to the strain rate that
+//    shifts the foam's stress path): with b1 = 0 W changes by -1.2e-4, -1.7e-5, +1.4e-6 N (and p
+//    rings, by 2e-4: the damping is needed). So per mesh W_T = 2 W(4 ms) - W(2 ms); its
+//    remainder is O(1/T^2): the same from 1, 2 ms differs by 4.7e-5 N at n = 10, from 4, 8 ms
+//    by 1.1e-5 and from 8, 16 ms by 2.8e-6 (ratios 4.1, 4.0), so it is estimated as
+//    (W_T - W_T(1, 2 ms)) / 3 (n = 10: 1.6e-5 N, against 1.4e-5 measured from 8, 16 ms).
+//    W_T at n = 5, 10, 20, 40 (80, not in the case): 11.694355, 11.679437, 11.677568, 11.677379
+//    (11.677358) N; differences -1.49e-2, -1.87e-3, -1.89e-4 (-2.1e-5); observed orders 3.00,
+//    3.30 (3.15). p the same way: 1.12369, 1.12446, 1.12428, 1.12432 (1.12429) sigma_c0, no
+//    order (differences +7.8e-4, -1.8e-4, +3.6e-5, -3.4e-5): from n = 20 on it stays within
+//    3.2e-5 of the slice's 1.12429 (400 x 3200); its row stays the n = 20 one above.
+//    THE ORDER IS 3, NOT 2, over n = 5 .. 80, and it belongs to this mesh family: with the same
+//    core and the outer part graded 1 (uniform) the orders read 1.83, 2.39 (n = 5, 10, 20, 40,
+//    W_T from 1, 2 ms); graded 4: 2.74, 2.98; 4 n outer elements: 3.62, then W turns (it rises
+//    from n = 20 to 40); the core alone refined (160 outer elements): 4.2, then turns; with full
+//    integration (2 x 2 points): 2.49, 2.25, towards 2; with sigma_c x 1.05: 3.00. The error is
+//    the core's (the crushed layer) plus the outer part's, of opposite signs on the fine meshes
+//    (at n = 40 refining the outer part to 160 lowers W by 9.5e-5 N, refining the core to 80
+//    raises it by 7e-5): their O(h^2) terms nearly cancel here, and the observed order is the
+//    remainder's. The order 2 of the sum would show only where W changes by less than 2e-5 N
+//    per refinement, the size of the push's remainder and of the slice's error: not asserted;
+//    reported (INFO) over n = 10, 20, 40: 3.30.
+//    Row (oracle): W_T extrapolated to h -> 0 from n = 10, 20, 40 with their observed order
+//    (11.677358 N) against the slice at 400 elements and 3200 increments (11.677382 N).
+//    Tolerance, no margin: the extrapolation's order is not known (2 or the observed 3.3), so
+//    the change to order 2 (11.677316: 4.2e-5 N); the push's remainder, the change when every
+//    mesh takes its 1/T^2 estimate (1.5e-5 N); the slice's error, bounded by its changes from
+//    1600 increments (1.4e-5 N) and from 200 elements (1.6e-5), each converging (3200 -> 6400
+//    increments -3.6e-6, 400 -> 800 elements -3.7e-6, a quarter of those); together 8.7e-5 N,
+//    7.4e-6 of W. Measured 2.1e-6.
+//    Row (criterion, the project's order band): the error constant, n = 20's W_T against that
+//    slice (1.86e-4 N, known to 3e-5) over the order-2 estimate from n = 20, 40, (W_T(20) -
+//    W_T(40)) 4 / 3 = 2.52e-4 N: ratio 0.74, |log2| 0.44 against 1 (with the observed order the
+//    estimate is 2.10e-4, ratio 0.89). At n = 40 the slice does not resolve the error (-3e-6 N
+//    against its 3e-5); the order-2 estimate there, 6.3e-5 N, is at least 1.9 times the error.
+//    Its six extra runs (n = 10, 20 over 1 ms, 20 over 4 ms, 40 over 1, 2, 4 ms) and the finer
+//    slice's three take about 32 s (measured with both cores busy).
 // 2. CONE: the thesis's cone (R = 1.5 mm, tip 6 mm, half-angle 14 degrees, apex sphere and
 //    fillet R as default) widening the same hole frictionless at 5 m/s to d = 11.2 mm through a
 //    disc 1.5 mm deeper, n = 4 and 6 core elements (graded 6 outside, square elements), the
@@ -113,9 +151,10 @@
 // the change from the coarser mesh, the quasi-static one by the change at half the speed or
 // twice the density, the oracle's own, the bracket's width), stated as the row's estimate with
 // no margin (MakeBoundedErrorRow).
-// A factor 1.05 on the solver's sigma_c (the oracle's unchanged) fails the four oracle rows of
-// parts 1-3 (4.9, 4.8, 6.3, 5.4 % against tolerances of 0.07 to 2.1 %) and the tip's friction
-// (4.9 % against 1.4 %; the Coulomb row does not depend on it). A factor 1.05 on the solid
+// A factor 1.05 on the solver's sigma_c (the oracle's unchanged) fails the five oracle rows of
+// parts 1-3 (4.9, 4.8, 6.3, 5.4 % against tolerances of 0.07 to 2.1 %, the strip's extrapolated
+// W 4.8 % against 8.3e-6), the strip's error constant (|log2| 10.6 against 1) and the tip's
+// friction (4.9 % against 1.4 %; the Coulomb row does not depend on it). A factor 1.05 on the solid
 // contact's mu (core/contact/solid.cc; the oracle's and the rows' mu unchanged) fails the tip's
 // friction (3.5 % against 1.2 %) and the Coulomb row (5 %).
 // THE CONTACT PENALTY: the foam at the wall is crushed radially about 30 times (lambda_r = 0.03
@@ -123,9 +162,10 @@
 // 0.1 the nodes sink about 6 um into the needle, more than that, and at n = 12 three rows of
 // nodes touched the body; with 1 they sink 0.6 um (the contact's stable increment falls by
 // sqrt(2 / 1.1) = 1.35).
-// Run time about 160 s on one core: parts 1-3 about 95 s (the 48 mm tip 29 s, the thesis cone
-// at n = 6 19 s, the oracle 4 s), part 4 about 65 s (the 48 mm tip with friction 29 s, the
-// 12 mm tip at n = 6 14 s, at density x 2 9 s, the other two cones 14 s, its slices 2 s).
+// Run time about 190 s on one core: parts 1-3 about 127 s (the 48 mm tip 29 s, the thesis cone
+// at n = 6 19 s, the strip's order study 32 s, the oracle 4 s), part 4 about 65 s (the 48 mm tip
+// with friction 29 s, the 12 mm tip at n = 6 14 s, at density x 2 9 s, the other two cones 14 s,
+// its slices 2 s).
 // CSV: with STITCHSIM_VERIFY_OUT set, cavity_strip.csv (the oracle's radial fields) and
 // cavity_cone.csv (the thesis cone's body pressure along the depth, n = 4 and 6).
 #include <algorithm>
@@ -359,6 +399,94 @@ PlaneSlice RunPlaneSlice(const CrushableFoamParameters& foam) {
   return plane;
 }
 
+// The slice's W(R) finer than the plane slice's, for the strip's extrapolated W: 400 elements
+// and 3200 increments, its error bounded by the changes from 1600 increments and from 200
+// elements (each converges: 3200 -> 6400 and 400 -> 800 change it by a quarter of that).
+struct FineSlice {
+  double work = NAN, error = NAN;  // [N]
+  double wall = 0.0;
+};
+
+FineSlice RunFineSlice(const CrushableFoamParameters& foam) {
+  Stopwatch w;
+  oracles::CavityExpansionSpec spec;
+  spec.initial_radius = kA0;
+  spec.final_radius = kR;
+  spec.outer_radius = kB0;
+  auto work = [&](int elements, int increments) {
+    spec.elements = elements;
+    spec.increments = increments;
+    return oracles::ExpandCavity(foam, spec).work.back();
+  };
+  FineSlice out;
+  out.work = work(400, 3200);
+  const double fewer_increments = work(400, 1600), fewer_elements = work(200, 3200);
+  out.error = std::abs(out.work - fewer_increments) + std::abs(out.work - fewer_elements);
+  out.wall = w.Seconds();
+  std::fprintf(stderr,
+               "  slice 400 x 3200: W(R) %.6f N; 400 x 1600 %.6f, 200 x 3200 %.6f (%.2f s)\n",
+               out.work, fewer_increments, fewer_elements, out.wall);
+  return out;
+}
+
+// Part 1's mesh sequence n = 10, 20, 40 with the quasi-static error removed: W per mesh
+// extrapolated in the push time (order 1: 2 W(4 ms) - W(2 ms)), its remainder O(1/T^2) estimated
+// from 1 ms; then extrapolated in the mesh. st10, st20: the 2 ms runs, slow10: n = 10 over 4 ms.
+void AddStripOrderRows(const CrushableFoamParameters& foam, const StripResult& st10,
+                       const StripResult& st20, const StripResult& slow10,
+                       std::vector<CheckRow>* rows) {
+  const int meshes[3] = {10, 20, 40};
+  double w[3][3];  // [mesh][push 1, 2, 4 ms]
+  double wall = 0.0;
+  for (int k = 0; k < 3; ++k)
+    for (int t = 0; t < 3; ++t) {
+      const StripResult* known = nullptr;
+      if (t == 1 && k < 2) known = k == 0 ? &st10 : &st20;
+      if (t == 2 && k == 0) known = &slow10;
+      const StripResult r =
+          known ? *known : RunStrip(foam, meshes[k], 0.5 * kPushTime * std::ldexp(1.0, t));
+      if (!known) wall += r.wall;
+      w[k][t] = r.work;
+    }
+  double value[3], corrected[3];  // 2 W(4) - W(2), and with its O(1/T^2) remainder
+  for (int k = 0; k < 3; ++k) {
+    value[k] = 2.0 * w[k][2] - w[k][1];
+    corrected[k] = value[k] + (value[k] - (2.0 * w[k][1] - w[k][0])) / 3.0;
+    std::fprintf(stderr,
+                 "  strip n = %d, W over 1, 2, 4 ms: %.6f %.6f %.6f N; extrapolated %.6f, "
+                 "with the 1/T^2 remainder %.6f\n",
+                 meshes[k], w[k][0], w[k][1], w[k][2], value[k], corrected[k]);
+  }
+  auto order = [](const double* v) { return std::log2((v[0] - v[1]) / (v[1] - v[2])); };
+  auto limit = [](const double* v, double p) {
+    return v[2] - (v[1] - v[2]) / (std::exp2(p) - 1.0);
+  };
+  const double p_obs = order(value);
+  const double w_inf = limit(value, p_obs);
+  const FineSlice slice = RunFineSlice(foam);
+  wall += slice.wall;
+  // The asymptotic order is not known to be p_obs (bilinear elements: 2): the extrapolation's
+  // error is bounded by the change to order 2; the push's remainder by the change when every
+  // mesh takes its 1/T^2 correction.
+  const double mesh_error = std::abs(w_inf - limit(value, 2.0));
+  const double push_error = std::abs(limit(corrected, order(corrected)) - w_inf);
+  std::fprintf(stderr,
+               "  strip W extrapolated to h -> 0: %.6f N (observed order %.3f; at order 2 "
+               "%.6f; with the 1/T^2 remainders %.6f)\n",
+               w_inf, p_obs, limit(value, 2.0), limit(corrected, order(corrected)));
+  rows->push_back(MakeBoundedErrorRow(
+      kName, "strip: W(R) extrapolated to h -> 0 from n = 10, 20, 40 [N] vs slice 400 x 3200",
+      slice.work, w_inf, (mesh_error + push_error + slice.error) / slice.work, wall));
+  // The error constant: n = 20's error against the slice over the order-2 estimate from 20, 40.
+  const double estimate = (value[1] - value[2]) * 4.0 / 3.0;
+  rows->push_back(MakeCriterionRow(
+      kName, "strip n=20: |log2(W error vs slice / order-2 estimate from n = 20, 40)|",
+      std::abs(std::log2((value[1] - slice.work) / estimate)), 1.0, kOrderBand, 0.0));
+  rows->push_back(MakeInfoRow(
+      kName, "strip: observed order of W, n = 10, 20, 40, push-extrapolated (bilinear: 2)", 2.0,
+      p_obs, 0.0));
+}
+
 // Part 1: the strip at three meshes and pushed twice as slowly, its rows against the slice.
 void AddStripRows(const CrushableFoamParameters& foam, double sc0, const PlaneSlice& plane,
                   std::vector<CheckRow>* rows) {
@@ -394,6 +522,7 @@ void AddStripRows(const CrushableFoamParameters& foam, double sc0, const PlaneSl
   rows->push_back(MakeAtLeastRow(kName, "strip: observed order of W, n = 5, 10, 20 (bilinear: 2)",
                                  1.5, strip_order, 0.0, RowKind::kBound,
                                  "one-sided; bilinear elements: 2"));
+  AddStripOrderRows(foam, st[1], st[2], slow, rows);
 }
 
 // The slice's radial fields at the end, a = R (cavity_strip.csv).
