@@ -42,16 +42,16 @@
 //    order (differences +7.8e-4, -1.8e-4, +3.6e-5, -3.4e-5): from n = 20 on it stays within
 //    3.2e-5 of the slice's 1.12429 (400 x 3200); its row stays the n = 20 one above.
 //    THE ORDER IS 3, NOT 2, over n = 5 .. 80, and it belongs to this mesh family: with the same
-//    core and the outer part graded 1 (uniform) the orders read 1.83, 2.39 (n = 5, 10, 20, 40,
-//    W_T from 1, 2 ms); graded 4: 2.74, 2.98; 4 n outer elements: 3.62, then W turns (it rises
-//    from n = 20 to 40); the core alone refined (160 outer elements): 4.2, then turns; with full
-//    integration (2 x 2 points): 2.49, 2.25, towards 2; with sigma_c x 1.05: 3.00. The error is
-//    the core's (the crushed layer) plus the outer part's, of opposite signs on the fine meshes
-//    (at n = 40 refining the outer part to 160 lowers W by 9.5e-5 N, refining the core to 80
-//    raises it by 7e-5): their O(h^2) terms nearly cancel here, and the observed order is the
-//    remainder's. The order 2 of the sum would show only where W changes by less than 2e-5 N
-//    per refinement, the size of the push's remainder and of the slice's error: not asserted;
-//    reported (INFO) over n = 10, 20, 40: 3.30.
+//    core and the outer part graded 1 (uniform) the orders read 1.83, 2.39 (n = 5, 10, 20, 40, W_T
+//    from 1, 2 ms); graded 4: 2.74, 2.98; 4 n outer elements: 3.62, then W turns (it rises from n =
+//    20 to 40); the core alone refined (160 outer elements): 4.2, then turns; with full integration
+//    (2 x 2 points): 2.49, 2.25 and 2.15 to n = 80 (W_T 11.677391 N), towards 2 (not affordable
+//    here: 90 s for n = 80); with sigma_c x 1.05: 3.00. The error is the core's (the crushed layer)
+//    plus the outer part's, of opposite signs on the fine meshes (at n = 40 refining the outer part
+//    to 160 lowers W by 9.5e-5 N, refining the core to 80 raises it by 7e-5): their O(h^2) terms
+//    largely cancel here, and the observed order is the remainder's. The order 2 of the sum would
+//    show only where W changes by less than 2e-5 N per refinement, the size of the push's remainder
+//    and of the slice's error: not asserted; reported (INFO) over n = 10, 20, 40: 3.30.
 //    Row (oracle): W_T extrapolated to h -> 0 from n = 10, 20, 40 with their observed order
 //    (11.677358 N) against the slice at 400 elements and 3200 increments (11.677382 N).
 //    Tolerance, no margin: the extrapolation's order is not known (2 or the observed 3.3), so
