@@ -17,10 +17,9 @@
 //    W 11.6949, 11.6804, 11.6782 N (40: 11.6778); the oracle 1.12436, 11.6772.
 //    Rows (oracle): p(R) and W(R) of n = 20 against the oracle's. Tolerance: the FE's mesh error
 //    at n = 20, bounded by |value(20) - value(10)| (it converges: at order >= 1 the finer mesh's
-//    error is at most the difference), plus the quasi-static error, taken as the change when
-//    the push takes twice as long (measured n = 10: 8e-5 in p, 4e-5 in W; that error being
-//    first order in 1/T, below, the change is half of it: the rows hold either way, their errors
-//    3.9e-5 and 8.5e-5 against 8.0e-4 and 3.2e-4), plus the oracle's own error: W to 1e-4 (400
+//    error is at most the difference), plus the quasi-static error, twice the change when the
+//    push takes twice as long (measured n = 10: 8e-5 in p, 4e-5 in W; the error is first order
+//    in 1/T, below, so the change is half of it), plus the oracle's own error: W to 1e-4 (400
 //    elements, 200 increments; its sequence converges at second order to within 1e-4), p to
 //    5e-4 (its scatter with the increments, tests/verification/cavity_expansion_test.cc).
 //    Row (bound): the observed order of W over n = 5, 10, 20 at least 1.5 (bilinear elements:
@@ -509,8 +508,10 @@ void AddStripRows(const CrushableFoamParameters& foam, double sc0, const PlaneSl
                  meshes[k], st[k].pressure / sc0, st[k].work, st[k].steps, st[k].wall);
   std::fprintf(stderr, "  strip n = %d pushed over %.0f ms: p %.6f sigma_c0, W %.5f N\n", meshes[1],
                2e3 * kPushTime, slow.pressure / sc0, slow.work);
-  const double qs_p = std::abs(slow.pressure - st[1].pressure) / plane.p0;
-  const double qs_w = std::abs(slow.work - st[1].work) / plane.w0;
+  // The quasi-static error is first order in 1/T (header): the 2 ms push's is twice its change
+  // to the push over 4 ms.
+  const double qs_p = 2.0 * std::abs(slow.pressure - st[1].pressure) / plane.p0;
+  const double qs_w = 2.0 * std::abs(slow.work - st[1].work) / plane.w0;
   const double tol_p = std::abs(st[2].pressure - st[1].pressure) / plane.p0 + qs_p + 5e-4;
   const double tol_w = std::abs(st[2].work - st[1].work) / plane.w0 + qs_w + 1e-4;
   rows->push_back(MakeBoundedErrorRow(kName, "strip n=20: wall pressure p(R) [sigma_c0] vs oracle",
