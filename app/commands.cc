@@ -184,7 +184,7 @@ int Modes(const Args& args) {
 int Run(const Args& args) {
   if (WantsHelp(args)) {
     std::puts(
-        "usage: stitchsim run SCENE --out DIR [--quiet]\n"
+        "usage: stitchsim run SCENE --out DIR [--threads N] [--quiet]\n"
         "Explicit central-difference run of the scene. Writes into DIR:\n"
         "  history.csv   time [s], energies [J], balance error, reactions [N], probe u [m], v "
         "[m/s],\n"
@@ -194,6 +194,8 @@ int Run(const Args& args) {
         "                the integrator's energy uncertainty, quasi-static ratios\n"
         "  chain.pvd + vtk/chain_*.vtp   chain snapshots for ParaView\n"
         "  solid.pvd + vtk/solid_*.vtu   axisymmetric solid snapshots (r-z quads, p, q, state)\n"
+        "--threads N: threads of the step (default the scene's [solver] threads, else every\n"
+        "hardware thread); the results are the same bit for bit for any N.\n"
         "A progress line goes to stderr every 2 s (not with --quiet). Exit code 1 when the run\n"
         "stopped early (unstable, non-finite, an inverted element that cannot be deleted) or\n"
         "ended with its energy balance error above the guard (beyond the integrator's own\n"
@@ -204,7 +206,7 @@ int Run(const Args& args) {
         "and the exit code is 130 (SIGINT) or 143 (SIGTERM); a second signal kills at once.");
     return kOk;
   }
-  const ParsedArgs p = Parse(args, {"--out"}, {"--quiet"}, true);
+  const ParsedArgs p = Parse(args, {"--out", "--threads"}, {"--quiet"}, true);
   const std::string scene_path = p.positional, out = p.Last("--out");
   const bool quiet = p.flags.count("--quiet") > 0;
   if (out.empty()) throw UsageError{"--out DIR is required"};
@@ -216,6 +218,15 @@ int Run(const Args& args) {
   const MassScalingReport& mass = run.mass;
   ExplicitSettings& settings = run.settings;
   CheckRunLength(model, settings, scene_path);
+  if (const std::string t = p.Last("--threads"); !t.empty()) {
+    char* end = nullptr;
+    const long n = std::strtol(t.c_str(), &end, 10);
+    if (end == t.c_str() || *end != '\0' || n < 0 || n > 1024)
+      throw UsageError{"--threads " + t +
+                       ": must be an integer in 0 .. 1024 (0 = every hardware "
+                       "thread)"};
+    settings.threads = static_cast<int>(n);
+  }
   if (!quiet)
     settings.progress = [](const std::string& s) { std::fprintf(stderr, "  %s\n", s.c_str()); };
   settings.stop = &interrupt_requested;
@@ -256,7 +267,8 @@ int Run(const Args& args) {
     std::printf("quasi-static checks: not assessed (the run did not complete: %s)\n",
                 ToString(r.status));
   }
-  std::printf("wall %.3f s; outputs in %s\n", r.wall_seconds, out.c_str());
+  std::printf("wall %.3f s on %d thread%s; outputs in %s\n", r.wall_seconds, r.threads,
+              r.threads == 1 ? "" : "s", out.c_str());
   if (r.status != RunStatus::kCompleted) {
     std::fprintf(stderr, "stitchsim run: %s\n", r.message.c_str());
     if (r.status == RunStatus::kInterrupted) return 128 + interrupt_signal.load();

@@ -52,13 +52,15 @@ BENCHMARK(BM_TrussForces)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(bench
 
 // One benchmark iteration = a run of kSteps explicit steps (the solver's whole loop: force
 // assembly, constraints, fused velocity/position update with kinetic energy and powers, energy
-// ledger and guard, stable-increment refresh every 100 steps).
-void BM_ExplicitStep(benchmark::State& state) {
+// ledger and guard, stable-increment refresh every 100 steps), for the chain of state.range(0)
+// elements on `threads` threads.
+void ChainSteps(benchmark::State& state, int threads) {
   constexpr long kSteps = 200;
   const int n = static_cast<int>(state.range(0));
   ExplicitSettings s;
   s.duration = 1.0;
   s.max_steps = kSteps;
+  s.threads = threads;
   PreparedRun run = PrepareRun(Chain(n), {}, s);
   for (auto _ : state) {
     ExplicitSolver solver(run.model, run.settings);
@@ -69,10 +71,23 @@ void BM_ExplicitStep(benchmark::State& state) {
       static_cast<double>(n) * kSteps,
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
+
+void BM_ExplicitStep(benchmark::State& state) { ChainSteps(state, 1); }
 BENCHMARK(BM_ExplicitStep)
     ->RangeMultiplier(10)
     ->Range(1000, 1000000)
     ->Unit(benchmark::kMillisecond);
+
+// The same step on N threads (ExplicitSettings::threads, args: elements, threads): the speed-up
+// is the ratio to /1 measured in the same run (the results are identical, tests/core/
+// threads_test.cc).
+void BM_ExplicitStepThreads(benchmark::State& state) {
+  ChainSteps(state, static_cast<int>(state.range(1)));
+}
+BENCHMARK(BM_ExplicitStepThreads)
+    ->ArgsProduct({{100000, 1000000}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The set-up of a chain scene (BuildModel: path, nodes, elements, node sets, constraints, mass)
 // per element: constant per element when the set-up is linear in the model (it was not while

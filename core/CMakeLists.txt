@@ -1,6 +1,7 @@
 # core: the explicit solver library; depends on Eigen only.
 add_library(stitchsim_core
   base/memory.cc
+  base/step_pool.cc
   contact/fibre.cc
   contact/law.cc
   contact/needle_surface.cc
@@ -28,7 +29,8 @@ add_library(stitchsim_core
   solver/quasi_static.cc
 )
 target_include_directories(stitchsim_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(stitchsim_core PUBLIC Eigen3::Eigen)
+find_package(Threads REQUIRED)
+target_link_libraries(stitchsim_core PUBLIC Eigen3::Eigen Threads::Threads)
 # -fno-math-errno: sqrt vectorises without an errno path (errno is never read here).
 target_compile_options(stitchsim_core PRIVATE -fopenmp-simd -fno-math-errno)
 # GCC 12 reports -Wmaybe-uninitialized inside its own AVX-512 intrinsics when Eigen's AVX-512

@@ -399,6 +399,7 @@ void RunOutput::Finish(const RunResult& r, const MassScalingReport& mass) {
   j["history_lines"] = history_lines_;
   j["vtk_frames"] = vtk_frames_written();
   j["wall_s"] = r.wall_seconds;
+  j["threads"] = r.threads;
   const double el_steps = static_cast<double>(element_count) * std::max<long>(r.steps, 1);
   j["ns_per_element_step"] = 1e9 * r.wall_seconds / el_steps;
   WriteFileAtomic((fs::path(dir_) / "summary.json").string(), DumpJson(j) + "\n");

@@ -365,7 +365,7 @@ void ReadBody(const Source& src, const toml::table& tt, SceneSpec* scene) {
 void ReadSolver(const Source& src, const toml::table& tt, SceneSpec* scene) {
   Table t(src, tt, "[solver]",
           {"duration_s", "safety_factor", "dt_update_interval", "energy_guard",
-           "mass_scaling_factor", "mass_scaling_target_dt_s", "max_steps"});
+           "mass_scaling_factor", "mass_scaling_target_dt_s", "max_steps", "threads"});
   ExplicitSettings& s = scene->solver;
   // No upper bound here: a run's length is checked before it starts, in steps (io/run_checks.h;
   // [solver] max_steps allows a longer one).
@@ -385,6 +385,11 @@ void ReadSolver(const Source& src, const toml::table& tt, SceneSpec* scene) {
             "must be in 0 .. 1e9 (stop after this many steps; 0 = no limit of your own, and a run "
             "estimated above 1e8 steps is refused before it starts)");
   s.max_steps = max_steps;
+  // Default: every hardware thread (the results do not depend on the number).
+  const long threads = t.Integer("threads").value_or(0);
+  t.Require(threads >= 0 && threads <= 1024, "threads",
+            "must be in 0 .. 1024 (threads of the step; 0 = every hardware thread)");
+  s.threads = static_cast<int>(threads);
   MassScalingSettings& m = scene->mass_scaling;
   m.factor = t.Number("mass_scaling_factor").value_or(m.factor);
   t.Require(m.factor >= 1.0 && m.factor <= 1e8, "mass_scaling_factor",

@@ -21,6 +21,7 @@ stitchsim_add_test(core_test
     core/ductile_damage_test.cc
     core/foam_curve_test.cc
     core/truss_test.cc
+    core/threads_test.cc
     core/explicit_solver_test.cc
     core/fibre_contact_test.cc
     core/mass_scaling_test.cc

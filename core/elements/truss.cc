@@ -38,6 +38,7 @@ int TrussGroup::AddChain(const Nodes& nodes, int first_node, int num_elements, d
     rest_length_.push_back(lm / (1.0 + prestrain));
     density_scale_.push_back(1.0);
   }
+  AddPieces(c);
   chains_.push_back(c);
   return static_cast<int>(chains_.size()) - 1;
 }
@@ -58,8 +59,31 @@ constexpr int kTile = 512;
 
 }  // namespace
 
-double TrussGroup::AddInternalForces(Nodes& nodes) const {
-  const double ea = material_.youngs_modulus * material_.area;
+void TrussGroup::AddPieces(const Chain& c) {
+  for (int j = 0; j < c.num_elements; j += kPieceElements) {
+    Piece p;
+    p.chain = static_cast<int>(chains_.size());
+    p.begin = j;
+    p.end = std::min(c.num_elements, j + kPieceElements);
+    p.first_tile = num_tiles_;
+    num_tiles_ += (p.end - p.begin + kTile - 1) / kTile;
+    pieces_.push_back(p);
+  }
+  tile_energy_.resize(num_tiles_);
+  piece_force_.resize(6 * pieces_.size());
+}
+
+// The tiles of piece k: every node of its elements but its first gets its whole force here
+// (the piece's own elements on both sides; the chain's last node from its last element). The
+// first node of a piece that does not start its chain also needs the previous piece's last
+// element, so its update waits (FinishPieces); the piece keeps its first and last element's
+// force vector for that.
+double TrussGroup::ForceStiffness() const { return material_.youngs_modulus * material_.area; }
+
+void TrussGroup::PieceForces(int k, Nodes& nodes) const {
+  const Piece& pc = pieces_[k];
+  const Chain& c = chains_[pc.chain];
+  const double ea = ForceStiffness();
   const double* __restrict X = nodes.X[0].data();
   const double* __restrict Y = nodes.X[1].data();
   const double* __restrict Z = nodes.X[2].data();
@@ -74,51 +98,84 @@ double TrussGroup::AddInternalForces(Nodes& nodes) const {
   const double* __restrict L0 = rest_length_.data();
 
   alignas(64) double tx[kTile + 1], ty[kTile + 1], tz[kTile + 1];
-  double energy = 0.0;
-  for (const Chain& c : chains_) {
-    double cx = 0.0, cy = 0.0, cz = 0.0;  // force of the previous element on its node b
-    for (int j0 = 0; j0 < c.num_elements; j0 += kTile) {
-      const int n = std::min(kTile, c.num_elements - j0);
-      const int a0 = c.first_node + j0;
-      const int e0i = c.first_element + j0;
-      double tile_energy = 0.0;
+  double cx = 0.0, cy = 0.0, cz = 0.0;  // force of the previous element on its node b
+  double* const mine = &piece_force_[6 * k];
+  int tile = pc.first_tile;
+  for (int j0 = pc.begin; j0 < pc.end; j0 += kTile, ++tile) {
+    const int n = std::min(kTile, pc.end - j0);
+    const int a0 = c.first_node + j0;
+    const int e0i = c.first_element + j0;
+    double tile_energy = 0.0;
 #pragma omp simd reduction(+ : tile_energy)
-      for (int j = 0; j < n; ++j) {
-        const int a = a0 + j;
-        const int e = e0i + j;
-        const double dX = X[a + 1] - X[a], dY = Y[a + 1] - Y[a], dZ = Z[a + 1] - Z[a];
-        const double du = ux[a + 1] - ux[a], dv = uy[a + 1] - uy[a], dw = uz[a + 1] - uz[a];
-        const double px = dX + du, py = dY + dv, pz = dZ + dw;
-        const double l = std::sqrt(px * px + py * py + pz * pz);
-        const double delta = (2.0 * (dX * du + dY * dv + dZ * dw) + (du * du + dv * dv + dw * dw)) /
-                             (lm[e] * (l + lm[e]));
-        const double eps = e0[e] + (1.0 + e0[e]) * delta;
-        const double s = ea * eps / l;
-        tx[j + 1] = s * px;
-        ty[j + 1] = s * py;
-        tz[j + 1] = s * pz;
-        tile_energy += L0[e] * eps * eps;
-      }
-      energy += tile_energy;
-      tx[0] = cx;
-      ty[0] = cy;
-      tz[0] = cz;
-#pragma omp simd
-      for (int j = 0; j < n; ++j) {
-        fx[a0 + j] += tx[j + 1] - tx[j];
-        fy[a0 + j] += ty[j + 1] - ty[j];
-        fz[a0 + j] += tz[j + 1] - tz[j];
-      }
-      cx = tx[n];
-      cy = ty[n];
-      cz = tz[n];
+    for (int j = 0; j < n; ++j) {
+      const int a = a0 + j;
+      const int e = e0i + j;
+      const double dX = X[a + 1] - X[a], dY = Y[a + 1] - Y[a], dZ = Z[a + 1] - Z[a];
+      const double du = ux[a + 1] - ux[a], dv = uy[a + 1] - uy[a], dw = uz[a + 1] - uz[a];
+      const double px = dX + du, py = dY + dv, pz = dZ + dw;
+      const double l = std::sqrt(px * px + py * py + pz * pz);
+      const double delta = (2.0 * (dX * du + dY * dv + dZ * dw) + (du * du + dv * dv + dw * dw)) /
+                           (lm[e] * (l + lm[e]));
+      const double eps = e0[e] + (1.0 + e0[e]) * delta;
+      const double s = ea * eps / l;
+      tx[j + 1] = s * px;
+      ty[j + 1] = s * py;
+      tz[j + 1] = s * pz;
+      tile_energy += L0[e] * eps * eps;
     }
+    tile_energy_[tile] = tile_energy;
+    tx[0] = cx;
+    ty[0] = cy;
+    tz[0] = cz;
+    // The piece's first node waits when an earlier piece of the chain holds its other element.
+    const int first = j0 == pc.begin && pc.begin > 0 ? 1 : 0;
+    if (first) {
+      mine[0] = tx[1];
+      mine[1] = ty[1];
+      mine[2] = tz[1];
+    }
+#pragma omp simd
+    for (int j = first; j < n; ++j) {
+      fx[a0 + j] += tx[j + 1] - tx[j];
+      fy[a0 + j] += ty[j + 1] - ty[j];
+      fz[a0 + j] += tz[j + 1] - tz[j];
+    }
+    cx = tx[n];
+    cy = ty[n];
+    cz = tz[n];
+  }
+  mine[3] = cx;
+  mine[4] = cy;
+  mine[5] = cz;
+  if (pc.end == c.num_elements) {
     const int last = c.first_node + c.num_elements;
     fx[last] -= cx;
     fy[last] -= cy;
     fz[last] -= cz;
   }
-  return 0.5 * ea * energy;
+}
+
+double TrussGroup::FinishPieces(Nodes& nodes) const {
+  for (std::size_t k = 1; k < pieces_.size(); ++k) {
+    const Piece& pc = pieces_[k];
+    if (pc.begin == 0) continue;
+    const int a = chains_[pc.chain].first_node + pc.begin;
+    const double* first = &piece_force_[6 * k];
+    const double* before = &piece_force_[6 * (k - 1) + 3];
+    for (int d = 0; d < 3; ++d) nodes.f[d][a] += first[d] - before[d];
+  }
+  double energy = 0.0;
+  for (int t = 0; t < num_tiles_; ++t) energy += tile_energy_[t];
+  return 0.5 * ForceStiffness() * energy;
+}
+
+double TrussGroup::AddInternalForces(Nodes& nodes, StepPool* pool) const {
+  const int n = num_pieces();
+  if (pool)
+    pool->Run(n, [&](int k) { PieceForces(k, nodes); });
+  else
+    for (int k = 0; k < n; ++k) PieceForces(k, nodes);
+  return FinishPieces(nodes);
 }
 
 double TrussGroup::ElementStrain(const Nodes& nodes, int a, int e, double p[3], double* l) const {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/step_pool.h"
 #include "core/model/nodes.h"
 
 namespace stitchsim {
@@ -48,8 +49,17 @@ class TrussGroup {
   // with prestrain eps0 (> -1). Returns the chain index.
   int AddChain(const Nodes& nodes, int first_node, int num_elements, double prestrain);
 
-  // Adds the internal forces to nodes.f (f -= f_int) and returns the stored energy [J].
-  double AddInternalForces(Nodes& nodes) const;
+  // Adds the internal forces to nodes.f (f -= f_int) and returns the stored energy [J]. With a
+  // pool the group's pieces (below) run on its threads; the result is the same bit for bit.
+  double AddInternalForces(Nodes& nodes, StepPool* pool = nullptr) const;
+
+  // The elements in pieces for threads: each chain cut every kPieceElements elements (whole
+  // tiles of the kernel), fixed by the mesh alone. A piece adds every force of the nodes it
+  // owns; the one node it shares with the piece before it in its chain is completed after all
+  // pieces have run, with the same operands and operation as in one pass, and the energy is
+  // summed tile by tile in order: the same bits as one pass, on any number of threads.
+  static constexpr int kPieceElements = 8192;
+  int num_pieces() const { return static_cast<int>(pieces_.size()); }
 
   // Axial force N [N] of every element at the current state (for output; not in the hot loop).
   std::vector<double> AxialForces(const Nodes& nodes) const;
@@ -87,6 +97,16 @@ class TrussGroup {
   // Stable increment of element e (first node a).
   double Increment(const Nodes& nodes, int a, int e) const;
 
+  struct Piece {
+    int chain = 0;
+    int begin = 0, end = 0;  // elements [begin, end) of the chain
+    int first_tile = 0;      // index of its first tile in tile_energy_
+  };
+  double ForceStiffness() const;   // E A of the internal forces and their energy [N]
+  void AddPieces(const Chain& c);  // before c is appended to chains_
+  void PieceForces(int k, Nodes& nodes) const;
+  double FinishPieces(Nodes& nodes) const;  // the shared nodes, the energy
+
   std::string name_;
   TrussMaterial material_;
   std::vector<Chain> chains_;
@@ -94,6 +114,11 @@ class TrussGroup {
   std::vector<double> prestrain_;      // eps0 [-]
   std::vector<double> rest_length_;    // L0 [m]
   std::vector<double> density_scale_;  // fixed mass scaling factor, >= 1
+  std::vector<Piece> pieces_;
+  int num_tiles_ = 0;
+  // Scratch of AddInternalForces: each tile's energy sum, each piece's first and last element
+  // force vector (6 per piece). Written by the pieces, each only its own slots.
+  mutable std::vector<double> tile_energy_, piece_force_;
 };
 
 }  // namespace stitchsim

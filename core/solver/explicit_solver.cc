@@ -40,6 +40,13 @@ ExplicitSolver::ExplicitSolver(Model& model, ExplicitSettings settings)
     throw Error("safety_factor = " + std::to_string(settings_.safety_factor) + ": must be > 0");
   if (settings_.dt_update_interval < 1) throw Error("dt_update_interval must be >= 1");
   if (!(settings_.energy_guard > 0.0)) throw Error("energy_guard must be > 0");
+  if (settings_.threads < 0)
+    throw Error("threads = " + std::to_string(settings_.threads) +
+                ": must be >= 1, or 0 for every hardware thread");
+  if (StepPool::Resolve(settings_.threads) > 1) {
+    pool_ = std::make_unique<StepPool>(settings_.threads);
+    op_.set_pool(pool_.get());
+  }
   for (const ConstrainedDof& c : model_.constraints)
     if (c.dof < 0 || c.dof > 2 || c.node < 0 || c.node >= static_cast<int>(model_.nodes.size()))
       throw Error("constraint on node " + std::to_string(c.node) + " dof " + std::to_string(c.dof) +
@@ -195,29 +202,68 @@ void UpdateComponent(std::size_t count, const double* __restrict m, const double
   *ma2 += q;
 }
 
+// The node loops run over pieces of kNodePiece nodes (fixed by the model's size), each piece's
+// sums in its own slots, added in piece order: the same bits on any number of threads, and for
+// a model of one piece the same as a single pass.
+constexpr std::size_t kNodePiece = 8192;
+
+int NodePieces(std::size_t nodes) {
+  return static_cast<int>(std::max<std::size_t>(1, (nodes + kNodePiece - 1) / kNodePiece));
+}
+
 }  // namespace
 
 void ExplicitSolver::UpdateNodes(double dt_avg, double half_prev, double dt_next,
                                  bool advance_positions, double* kinetic2, double* gravity_power,
                                  double* damping_power, double* mass_accel2) {
   Nodes& n = model_.nodes;
+  const int pieces = NodePieces(n.size());
+  node_sums_.assign(12 * static_cast<std::size_t>(pieces), 0.0);
+  auto* pass = advance_positions ? &UpdateComponent<false> : &UpdateComponent<true>;
+  auto piece = [&](int k) {
+    const std::size_t lo = k * kNodePiece, hi = std::min(n.size(), lo + kNodePiece);
+    for (int d = 0; d < 3; ++d) {
+      double* sums = &node_sums_[12 * static_cast<std::size_t>(k) + 4 * d];
+      pass(hi - lo, n.mass.data() + lo, n.inv_mass.data() + lo, n.f[d].data() + lo,
+           n.v[d].data() + lo, n.u[d].data() + lo, v_output_[d].data() + lo, model_.gravity[d],
+           model_.damping_alpha, dt_avg, half_prev, dt_next, &sums[0], &sums[1], &sums[2],
+           &sums[3]);
+    }
+  };
+  if (pool_)
+    pool_->Run(pieces, piece);
+  else
+    for (int k = 0; k < pieces; ++k) piece(k);
+  // Per component the pieces in order, then the components, as one pass over each component.
   *kinetic2 = *gravity_power = *damping_power = *mass_accel2 = 0.0;
   for (int d = 0; d < 3; ++d) {
-    auto* pass = advance_positions ? &UpdateComponent<false> : &UpdateComponent<true>;
-    pass(n.size(), n.mass.data(), n.inv_mass.data(), n.f[d].data(), n.v[d].data(), n.u[d].data(),
-         v_output_[d].data(), model_.gravity[d], model_.damping_alpha, dt_avg, half_prev, dt_next,
-         kinetic2, gravity_power, damping_power, mass_accel2);
+    double sum[4] = {0.0, 0.0, 0.0, 0.0};
+    for (int k = 0; k < pieces; ++k)
+      for (int q = 0; q < 4; ++q)
+        sum[q] += node_sums_[12 * static_cast<std::size_t>(k) + 4 * d + q];
+    *kinetic2 += sum[0];
+    *gravity_power += sum[1];
+    *damping_power += sum[2];
+    *mass_accel2 += sum[3];
   }
 }
 
 void ExplicitSolver::AdvancePositions(double dt_next) {
   Nodes& n = model_.nodes;
-  for (int d = 0; d < 3; ++d) {
-    double* __restrict u = n.u[d].data();
-    const double* __restrict v = n.v[d].data();
+  auto piece = [&](int k) {
+    const std::size_t lo = k * kNodePiece, hi = std::min(n.size(), lo + kNodePiece);
+    for (int d = 0; d < 3; ++d) {
+      double* __restrict u = n.u[d].data();
+      const double* __restrict v = n.v[d].data();
 #pragma omp simd
-    for (std::size_t i = 0; i < n.size(); ++i) u[i] += dt_next * v[i];
-  }
+      for (std::size_t i = lo; i < hi; ++i) u[i] += dt_next * v[i];
+    }
+  };
+  const int pieces = NodePieces(n.size());
+  if (pool_)
+    pool_->Run(pieces, piece);
+  else
+    for (int k = 0; k < pieces; ++k) piece(k);
 }
 
 namespace {
@@ -280,6 +326,7 @@ RunResult ExplicitSolver::Run() {
 // the state of step 0.
 void ExplicitSolver::BeginRun(RunState* s, RunResult* r) {
   Nodes& n = model_.nodes;
+  r->threads = pool_ ? pool_->threads() : 1;
   if (n.size() == 0) throw Error("the model has no nodes");
   for (std::size_t i = 0; i < n.size(); ++i)
     if (!(n.mass[i] > 0.0))

@@ -4,9 +4,11 @@
 #include <array>
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "core/base/step_pool.h"
 #include "core/model/model.h"
 #include "core/solver/energy.h"
 #include "core/solver/operator.h"
@@ -34,6 +36,11 @@ struct ExplicitSettings {
   // Called on a long run about every progress_seconds of wall time.
   std::function<void(const std::string&)> progress;
   double progress_seconds = 2.0;
+  // Threads of the step (core/base/step_pool.h): 1 = the calling thread alone, 0 = every
+  // hardware thread. The loops that run on them (truss forces, the node update) are cut into
+  // pieces fixed by the model, never by this number, so results are the same bit for bit for
+  // any value; a model smaller than one piece runs on the caller whatever it is.
+  int threads = 1;
 };
 
 // kEnergyBalance: the run reached its end, but its final energy balance error is above the guard
@@ -95,6 +102,7 @@ struct RunResult {
   // Largest E_KE / E_I over the second half of the run (the quasi-static check).
   double kinetic_over_internal_late = 0.0;
   double wall_seconds = 0.0;
+  int threads = 1;  // threads the step ran on (ExplicitSettings::threads resolved)
 };
 
 class ExplicitSolver {
@@ -147,6 +155,8 @@ class ExplicitSolver {
   Model& model_;
   ExplicitSettings settings_;
   SemiDiscreteOperator op_;
+  std::unique_ptr<StepPool> pool_;  // null: one thread
+  std::vector<double> node_sums_;   // UpdateNodes: 4 sums per component and node piece
   std::vector<std::function<void(const StepInfo&)>> observers_;
   std::vector<double> reactions_;
   std::array<std::vector<double>, 3> v_output_;  // v_n at output steps

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/step_pool.h"
 #include "core/model/model.h"
 
 namespace stitchsim {
@@ -69,8 +70,12 @@ class SemiDiscreteOperator {
 
   Model& model() { return model_; }
 
+  // Threads for the element loops that can use them (null: the caller alone).
+  void set_pool(StepPool* pool) { pool_ = pool; }
+
  private:
   Model& model_;
+  StepPool* pool_ = nullptr;
   std::vector<std::array<double, 3>> load_forces_;
 };
 
