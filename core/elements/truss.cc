@@ -73,13 +73,13 @@ void TrussGroup::AddPieces(const Chain& c) {
   piece_force_.resize(6 * pieces_.size());
 }
 
+double TrussGroup::ForceStiffness() const { return material_.youngs_modulus * material_.area; }
+
 // The tiles of piece k: every node of its elements but its first gets its whole force here
 // (the piece's own elements on both sides; the chain's last node from its last element). The
 // first node of a piece that does not start its chain also needs the previous piece's last
 // element, so its update waits (FinishPieces); the piece keeps its first and last element's
 // force vector for that.
-double TrussGroup::ForceStiffness() const { return material_.youngs_modulus * material_.area; }
-
 void TrussGroup::PieceForces(int k, Nodes& nodes) const {
   const Piece& pc = pieces_[k];
   const Chain& c = chains_[pc.chain];
