@@ -7,9 +7,11 @@ namespace stitchsim {
 
 namespace {
 
-// Spins before a blocking wait: a step of a large scene takes about a millisecond, so the next
-// call usually comes within microseconds.
-constexpr int kSpins = 20000;
+// Spins (about a quarter of a millisecond) before a blocking wait: within a step the next call
+// comes within microseconds, and a wake-up from the blocking wait costs tens of microseconds:
+// with 20000 spins 2 threads ran a 1e5-element chain 1.08 times as fast as one, with 2^18 1.76
+// times (bench_truss, alternating, same minutes).
+constexpr int kSpins = 1 << 18;
 
 }  // namespace
 
