@@ -4,6 +4,7 @@ add_library(stitchsim_verification
   cases/bar_wave.cc
   cases/bundle.cc
   cases/cavity.cc
+  cases/cavity_friction.cc
   cases/capstan.cc
   cases/energy_balance.cc
   cases/foam.cc

@@ -98,7 +98,7 @@
 //    tip at n = 8: 1.0097 against 1.0130 at n = 4 (3..8 mm, density x 2). (A density x 160 at
 //    48 mm, the same inertia as x 10 at 12 mm by the radial speed v tan(theta), lowered its
 //    pressure by 0.8 %: KE/IE says little about this error, the runs at two densities do.)
-// 4. FRICTION: the three slender cones of part 3 with the contact's friction mu = 0.3 (the
+// 4. FRICTION (cavity_friction.cc): the three slender cones of part 3 with the contact's friction mu = 0.3 (the
 //    needle case's), n = 4, density x 10, and the 12 mm tip at n = 6 and at density x 2. The
 //    oracle is the same slice with the wall shear of the foam sliding along the needle: axial
 //    traction c p at the wall, c = WallShearRatio(tan phi, mu) = (tan phi + mu) / (1 - mu
@@ -167,6 +167,8 @@
 // its slices 2 s).
 // CSV: with STITCHSIM_VERIFY_OUT set, cavity_strip.csv (the oracle's radial fields) and
 // cavity_cone.csv (the thesis cone's body pressure along the depth, n = 4 and 6).
+#include "verification/cases/cavity.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -189,16 +191,10 @@
 
 namespace stitchsim::cases {
 
-namespace {
+// The pieces the case shares with cavity_friction.cc (cavity.h).
+using namespace cavity;
 
-const char* const kName = "cavity";
-constexpr double kR = scenes::needle::kRadius;  // 1.5 mm
-constexpr double kA0 = 0.25 * kR;               // the predrilled hole
-constexpr double kB0 = 7.5e-3;                  // outer radius, fixed
-constexpr double kStripHeight = 0.1e-3;
-constexpr double kPushTime = 2e-3;  // the strip's smooth step [s]
-constexpr double kConePenalty = 1.0;
-constexpr double kSlenderMassScaling = 10.0;
+namespace {
 
 CrushableFoamParameters Foam() {
   CrushableFoamParameters f = ReadFoamMaterial(DataPath("foam/rohacell_71rist.toml")).parameters;
@@ -266,112 +262,6 @@ double TipSlope(const NeedleSurface& n, double a) {
   }
   const double y = 0.5 * (lo + hi), h = 1e-7;
   return (n.ProfileRadius(y + h) - n.ProfileRadius(y - h)) / (2.0 * h);
-}
-
-struct ConeResult {
-  double crushing = NAN;       // dE_I/dd over the window [N]
-  double body_pressure = NAN;  // over the depth band at the end [Pa]
-  double body_friction = NAN;  // the body's friction traction over the band at the end [Pa]
-  // The axial friction on every contact node off the body (the tip and its fillet), averaged
-  // over the last 1 mm of travel [N].
-  double tip_friction = NAN;
-  double sliding = NAN;         // fraction of the body nodes sliding at the end
-  std::vector<double> profile;  // body pressure per 1 mm of depth at the end [Pa]
-  long steps = 0;
-  double wall = 0.0, ke_ie = 0.0;
-};
-
-// A cone of tip length L through the predrilled disc, frictionless, to d_end = L + 5.2 mm (the
-// body then reaches 5 mm below the top, past the band 2..4 mm), the disc 1.5 mm taller.
-struct ConeSpec {
-  int n = 4;                 // core elements over [a0, R]
-  double tip_length = 6e-3;  // L [m]
-  double mass_scaling = scenes::needle::kMassScaling;
-  double window_lo = 0.0, window_hi = 0.0;  // d range of the crushing part [m], or none
-  double friction = 0.0;                    // the contact's mu
-  double body = 5.2e-3;                     // the body's length inside at the end [m]
-};
-constexpr double kBandLo = 2e-3, kBandHi = 4e-3;  // depth below the top [m]
-
-ConeResult RunCone(const CrushableFoamParameters& foam, const ConeSpec& cs) {
-  scenes::needle::NeedleSetup c;
-  c.profile.tip = NeedleProfile::Tip::kCone;
-  c.profile.radius = kR;
-  c.profile.tip_length = cs.tip_length;
-  c.profile.length = cs.tip_length + 20e-3;
-  c.d_end = std::max(cs.tip_length + cs.body, cs.window_hi + 0.2e-3);
-  const double height = c.d_end + 1.5e-3;
-  const double h = (kR - kA0) / cs.n;
-  c.mesh = scenes::needle::Disc(height, static_cast<int>(std::lround(height / h)), 1.0,
-                                cs.n + static_cast<int>(std::lround(2.5 * cs.n)));
-  c.mesh.r_inner = kA0;
-  c.mesh.r_core = kR;
-  c.mesh.elements_core = cs.n;
-  c.mesh.grading_r = 6.0;
-  c.mass_scaling = cs.mass_scaling;
-  Model m;
-  const scenes::needle::SplitContact* split = nullptr;
-  const scenes::needle::Scene scene = scenes::needle::Build(
-      foam, c, scenes::needle::kSpeed, m,
-      [&split, &cs](const Model& model, const std::string& set,
-                    std::shared_ptr<const NeedleSurface> needle,
-                    const SolidNodeContact::Settings& s0) -> std::unique_ptr<ForceContributor> {
-        SolidNodeContact::Settings s = s0;
-        s.friction = cs.friction;
-        s.penalty_factor = kConePenalty;
-        auto contact = std::make_unique<scenes::needle::SplitContact>(model, set, needle, s);
-        split = contact.get();
-        return contact;
-      });
-  ExplicitSettings es;
-  es.duration = scene.duration;
-  es.output_interval = 1e-300;
-  // No mass scaling here: Build has scaled the foam's density already.
-  PreparedRun run = PrepareRun(std::move(m), {}, es);
-  ExplicitSolver solver(run.model, run.settings);
-  struct Sample {
-    double d, ie, tip;
-  };
-  std::vector<Sample> s;
-  ConeResult out;
-  solver.AddObserver([&](const StepInfo& i) {
-    s.push_back({scene.Penetration(i.time), i.ledger->internal, split->split().tip_friction_y});
-    if (!i.final) return;
-    for (double z = 0.0; z + 1e-3 <= height + 1e-12; z += 1e-3)
-      out.profile.push_back(scenes::needle::BodyPressure(split->body_nodes(), kR,
-                                                         scene.top - z - 1e-3, scene.top - z));
-    out.body_pressure = scenes::needle::BodyPressure(split->body_nodes(), kR, scene.top - kBandHi,
-                                                     scene.top - kBandLo);
-    out.body_friction = scenes::needle::BodyFrictionTraction(
-        split->body_nodes(), kR, scene.top - kBandHi, scene.top - kBandLo);
-    out.sliding = static_cast<double>(split->split().body_sliding) / split->split().body_nodes;
-  });
-  Stopwatch w;
-  const RunResult r = solver.Run();
-  out.wall = w.Seconds();
-  out.steps = r.steps;
-  out.ke_ie = r.kinetic_over_internal_late;
-  if (r.status != RunStatus::kCompleted || s.size() < 2) {
-    out.body_pressure = NAN;
-    return out;
-  }
-  {
-    double sum = 0.0;
-    int count = 0;
-    for (const Sample& x : s)
-      if (x.d >= c.d_end - 1e-3) {
-        sum += x.tip;
-        ++count;
-      }
-    out.tip_friction = sum / count;
-  }
-  if (cs.window_hi > cs.window_lo) {
-    auto ie = [&](double d) {
-      return scenes::needle::AtPenetration(s, d, [](const Sample& x) { return x.ie; });
-    };
-    out.crushing = (ie(cs.window_hi) - ie(cs.window_lo)) / (cs.window_hi - cs.window_lo);
-  }
-  return out;
 }
 
 // The plane-strain slice, the oracle of every row, with its spec and wall time.
@@ -647,151 +537,6 @@ void AddSlenderConeRows(const CrushableFoamParameters& foam, double sc0, const P
       (1.25 * std::abs(two_term - one_term) + mesh + inertia) / plane.p0 + 5e-4, slender_wall));
 }
 
-// The slice with the wall shear of friction mu, the slender limit of a needle with friction: the
-// wall's axial traction c p = WallShearRatio(0, mu) p = mu p while the wall moves and after.
-struct FrictionSlice {
-  double pressure = NAN;  // p(R) [Pa]
-  double integral = NAN;  // the integral of 2 pi a p(a) da from a0 to R (trapezoidal) [N]
-  double wall = 0.0;
-};
-
-FrictionSlice RunFrictionSlice(const CrushableFoamParameters& foam, double mu, int elements,
-                               int increments) {
-  Stopwatch w;
-  oracles::CavityExpansionSpec spec;
-  spec.initial_radius = kA0;
-  spec.final_radius = kR;
-  spec.outer_radius = kB0;
-  spec.elements = elements;
-  spec.increments = increments;
-  const double c = oracles::WallShearRatio(0.0, mu);
-  spec.wall_shear_ratio = [c](double) { return c; };
-  spec.body_shear_ratio = mu;
-  const oracles::CavityExpansionResult r = oracles::ExpandCavity(foam, spec);
-  FrictionSlice out;
-  out.pressure = r.pressure.back();
-  out.integral = 0.0;
-  for (std::size_t k = 1; k < r.radius.size(); ++k)
-    out.integral += M_PI * (r.pressure[k] * r.radius[k] + r.pressure[k - 1] * r.radius[k - 1]) *
-                    (r.radius[k] - r.radius[k - 1]);
-  out.wall = w.Seconds();
-  return out;
-}
-
-// One slender cone with friction, reduced to the values its rows use.
-struct FrictionCone {
-  double tip = 0.0;            // L [m]
-  double body_pressure = NAN;  // [Pa]
-  double body_friction = NAN;  // the friction traction on the body [Pa]
-  double tip_integral = NAN;   // t (1 - mu t) F_tip, t = R / L [N]
-  double sliding = NAN, wall = 0.0;
-};
-
-// The three slender cones with friction mu at n = 4, density x 10 (tips[0..2]), the widest at
-// n = 6 (fine) and at density x 2 (light).
-struct FrictionCones {
-  FrictionCone c[3], fine, light;
-};
-
-FrictionCones RunFrictionCones(const CrushableFoamParameters& foam, double sc0, double mu) {
-  const double tips[3] = {12e-3, 24e-3, 48e-3};
-  auto run = [&](double tip, int n, double scaling) {
-    ConeSpec sl;
-    sl.tip_length = tip;
-    sl.mass_scaling = scaling;
-    sl.n = n;
-    sl.friction = mu;
-    const ConeResult r = RunCone(foam, sl);
-    const double t = kR / tip;
-    FrictionCone out;
-    out.tip = tip;
-    out.body_pressure = r.body_pressure;
-    out.body_friction = r.body_friction;
-    out.tip_integral = t * (1.0 - mu * t) * r.tip_friction;
-    out.sliding = r.sliding;
-    out.wall = r.wall;
-    std::fprintf(stderr,
-                 "  cone L = %.0f mm, mu = %.2f, n = %d, density x %.0f: body pressure %.5f, "
-                 "friction traction %.5f sigma_c0 (ratio %.15f, sliding %.3f); tip friction "
-                 "%.4f N, t (1 - mu t) F_tip %.5f N; %ld steps, %.2f s, KE/IE late %.1e\n",
-                 tip * 1e3, mu, n, scaling, r.body_pressure / sc0, r.body_friction / sc0,
-                 r.body_friction / r.body_pressure, r.sliding, r.tip_friction, out.tip_integral,
-                 r.steps, r.wall, r.ke_ie);
-    return out;
-  };
-  FrictionCones cones;
-  for (int k = 0; k < 3; ++k) cones.c[k] = run(tips[k], 4, kSlenderMassScaling);
-  cones.fine = run(tips[0], 6, kSlenderMassScaling);
-  cones.light = run(tips[0], 4, scenes::needle::kMassScaling);
-  return cones;
-}
-
-// The slender limit of v over the three cones (t halved each time; orders 1 and 2 eliminated)
-// and its error estimate, 1.25 times the change from the order-1-only value of the two
-// slimmest (see AddSlenderConeRows).
-struct SlenderLimit {
-  double value = NAN, order1 = NAN, error = NAN;
-};
-SlenderLimit Extrapolate(const double v[3]) {
-  SlenderLimit l;
-  l.order1 = 2.0 * v[2] - v[1];
-  l.value = (8.0 * v[2] - 6.0 * v[1] + v[0]) / 3.0;
-  l.error = 1.25 * std::abs(l.value - l.order1);
-  return l;
-}
-
-// Part 4: the slender cones with friction; the friction on the tip and on the body against the
-// slice with the wall shear.
-void AddFrictionRows(const CrushableFoamParameters& foam, double sc0, std::vector<CheckRow>* rows) {
-  const double mu = scenes::needle::kMu;
-  const FrictionSlice slice = RunFrictionSlice(foam, mu, 200, 100);
-  const FrictionSlice coarse = RunFrictionSlice(foam, mu, 100, 50);
-  std::fprintf(stderr,
-               "  slice with the wall shear of mu = %.2f (200 x 100, %.2f s): p(R) %.6f sigma_c0, "
-               "int 2 pi a p da %.6f N; 100 x 50: %.6f sigma_c0, %.6f N\n",
-               mu, slice.wall, slice.pressure / sc0, slice.integral, coarse.pressure / sc0,
-               coarse.integral);
-  const FrictionCones fc = RunFrictionCones(foam, sc0, mu);
-  double wall = slice.wall + coarse.wall + fc.fine.wall + fc.light.wall;
-  double g[3], tau[3], pn[3];
-  for (int k = 0; k < 3; ++k) {
-    g[k] = fc.c[k].tip_integral;
-    tau[k] = fc.c[k].body_friction;
-    pn[k] = fc.c[k].body_pressure;
-    wall += fc.c[k].wall;
-  }
-  const SlenderLimit lg = Extrapolate(g), lt = Extrapolate(tau), lp = Extrapolate(pn);
-  std::fprintf(stderr,
-               "  slender limit with friction: t (1 - mu t) F_tip %.5f N (order 1 only %.5f), "
-               "body friction traction %.5f (%.5f), body pressure %.5f (%.5f) sigma_c0\n",
-               lg.value, lg.order1, lt.value / sc0, lt.order1 / sc0, lp.value / sc0,
-               lp.order1 / sc0);
-  // Tip: the extrapolation's error, the mesh's (the widest cone, n = 4 -> 6), the quasi-static
-  // one (density x 10 -> x 2) and the slice's own (200 x 100 against 100 x 50).
-  const double expected_tip = mu * slice.integral;
-  const double tol_tip =
-      (lg.error + std::abs(fc.fine.tip_integral - g[0]) + std::abs(fc.light.tip_integral - g[0])) /
-          expected_tip +
-      std::abs(coarse.integral - slice.integral) / slice.integral;
-  rows->push_back(MakeBoundedErrorRow(
-      kName,
-      "slender cones, mu 0.3: tip friction x t (1 - mu t) at the slender limit [N] vs mu "
-      "int 2 pi a p da of the slice with the wall shear",
-      expected_tip, lg.value, tol_tip, wall));
-  // Body: Coulomb's law where every node slides (the law's assumption), exact to round-off:
-  // per node a few operations of the contact law and the split's two subtractions.
-  const FrictionCone& slim = fc.c[2];
-  rows->push_back(MakeBoundedErrorRow(
-      kName, "slender cone 1.8 deg, mu 0.3: body friction traction / body pressure vs mu", mu,
-      slim.sliding == 1.0 ? slim.body_friction / slim.body_pressure : NAN, RoundoffEstimate(100.0),
-      0.0));
-  rows->push_back(MakeInfoRow(
-      kName,
-      "slender cones, mu 0.3: body friction traction at the slender limit [sigma_c0] vs mu p(R) "
-      "of the slice with the wall shear",
-      mu * slice.pressure / sc0, lt.value / sc0, 0.0));
-}
-
 // The thesis cone's body pressure along the depth, n = 4 and 6 (cavity_cone.csv).
 void WriteConeProfiles(const ThesisCones& cones) {
   const ConeResult &c4 = cones.c4, &c6 = cones.c6;
@@ -806,6 +551,91 @@ void WriteConeProfiles(const ThesisCones& cones) {
 }
 
 }  // namespace
+
+namespace cavity {
+
+ConeResult RunCone(const CrushableFoamParameters& foam, const ConeSpec& cs) {
+  scenes::needle::NeedleSetup c;
+  c.profile.tip = NeedleProfile::Tip::kCone;
+  c.profile.radius = kR;
+  c.profile.tip_length = cs.tip_length;
+  c.profile.length = cs.tip_length + 20e-3;
+  c.d_end = std::max(cs.tip_length + cs.body, cs.window_hi + 0.2e-3);
+  const double height = c.d_end + 1.5e-3;
+  const double h = (kR - kA0) / cs.n;
+  c.mesh = scenes::needle::Disc(height, static_cast<int>(std::lround(height / h)), 1.0,
+                                cs.n + static_cast<int>(std::lround(2.5 * cs.n)));
+  c.mesh.r_inner = kA0;
+  c.mesh.r_core = kR;
+  c.mesh.elements_core = cs.n;
+  c.mesh.grading_r = 6.0;
+  c.mass_scaling = cs.mass_scaling;
+  Model m;
+  const scenes::needle::SplitContact* split = nullptr;
+  const scenes::needle::Scene scene = scenes::needle::Build(
+      foam, c, scenes::needle::kSpeed, m,
+      [&split, &cs](const Model& model, const std::string& set,
+                    std::shared_ptr<const NeedleSurface> needle,
+                    const SolidNodeContact::Settings& s0) -> std::unique_ptr<ForceContributor> {
+        SolidNodeContact::Settings s = s0;
+        s.friction = cs.friction;
+        s.penalty_factor = kConePenalty;
+        auto contact = std::make_unique<scenes::needle::SplitContact>(model, set, needle, s);
+        split = contact.get();
+        return contact;
+      });
+  ExplicitSettings es;
+  es.duration = scene.duration;
+  es.output_interval = 1e-300;
+  // No mass scaling here: Build has scaled the foam's density already.
+  PreparedRun run = PrepareRun(std::move(m), {}, es);
+  ExplicitSolver solver(run.model, run.settings);
+  struct Sample {
+    double d, ie, tip;
+  };
+  std::vector<Sample> s;
+  ConeResult out;
+  solver.AddObserver([&](const StepInfo& i) {
+    s.push_back({scene.Penetration(i.time), i.ledger->internal, split->split().tip_friction_y});
+    if (!i.final) return;
+    for (double z = 0.0; z + 1e-3 <= height + 1e-12; z += 1e-3)
+      out.profile.push_back(scenes::needle::BodyPressure(split->body_nodes(), kR,
+                                                         scene.top - z - 1e-3, scene.top - z));
+    out.body_pressure = scenes::needle::BodyPressure(split->body_nodes(), kR, scene.top - kBandHi,
+                                                     scene.top - kBandLo);
+    out.body_friction = scenes::needle::BodyFrictionTraction(
+        split->body_nodes(), kR, scene.top - kBandHi, scene.top - kBandLo);
+    out.sliding = static_cast<double>(split->split().body_sliding) / split->split().body_nodes;
+  });
+  Stopwatch w;
+  const RunResult r = solver.Run();
+  out.wall = w.Seconds();
+  out.steps = r.steps;
+  out.ke_ie = r.kinetic_over_internal_late;
+  if (r.status != RunStatus::kCompleted || s.size() < 2) {
+    out.body_pressure = NAN;
+    return out;
+  }
+  {
+    double sum = 0.0;
+    int count = 0;
+    for (const Sample& x : s)
+      if (x.d >= c.d_end - 1e-3) {
+        sum += x.tip;
+        ++count;
+      }
+    out.tip_friction = sum / count;
+  }
+  if (cs.window_hi > cs.window_lo) {
+    auto ie = [&](double d) {
+      return scenes::needle::AtPenetration(s, d, [](const Sample& x) { return x.ie; });
+    };
+    out.crushing = (ie(cs.window_hi) - ie(cs.window_lo)) / (cs.window_hi - cs.window_lo);
+  }
+  return out;
+}
+
+}  // namespace cavity
 
 std::vector<CheckRow> RunCavity() {
   std::vector<CheckRow> rows;
