@@ -98,8 +98,9 @@
 //    tip at n = 8: 1.0097 against 1.0130 at n = 4 (3..8 mm, density x 2). (A density x 160 at
 //    48 mm, the same inertia as x 10 at 12 mm by the radial speed v tan(theta), lowered its
 //    pressure by 0.8 %: KE/IE says little about this error, the runs at two densities do.)
-// 4. FRICTION (cavity_friction.cc): the three slender cones of part 3 with the contact's friction mu = 0.3 (the
-//    needle case's), n = 4, density x 10, and the 12 mm tip at n = 6 and at density x 2. The
+// 4. FRICTION (cavity_friction.cc): the three slender cones of part 3 with the contact's
+//    friction mu = 0.3 (the needle case's), n = 4, density x 10, and the 12 mm tip at n = 6 and
+//    at density x 2. The
 //    oracle is the same slice with the wall shear of the foam sliding along the needle: axial
 //    traction c p at the wall, c = WallShearRatio(tan phi, mu) = (tan phi + mu) / (1 - mu
 //    tan phi), at the slender limit c = mu while the wall moves and after (200 elements, 100
