@@ -1,0 +1,275 @@
+#include "core/elements/hex/mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "core/base/error.h"
+#include "core/elements/axisymmetric/mesh.h"  // GradedLine
+
+namespace stitchsim {
+
+namespace {
+
+Error BadKey(const std::string& where, const char* key, double value, const char* allowed) {
+  char buf[240];
+  std::snprintf(buf, sizeof buf, ": %s = %.6g, must be %s", key, value, allowed);
+  return Error(where + buf);
+}
+
+std::vector<double> AxisLine(const std::string& where, const char* name, const HexAxis& a) {
+  const std::string key = std::string(name);
+  if (!std::isfinite(a.lo)) throw BadKey(where, (key + ".lo").c_str(), a.lo, "finite");
+  if (!(a.hi > a.lo) || !std::isfinite(a.hi))
+    throw BadKey(where, (key + ".hi").c_str(), a.hi, "finite and > lo");
+  if (a.elements < 1) throw BadKey(where, (key + ".elements").c_str(), a.elements, ">= 1");
+  if (!(a.grading >= 1.0) || !std::isfinite(a.grading))
+    throw BadKey(where, (key + ".grading").c_str(), a.grading, ">= 1");
+  if (a.small_at != SmallAt::kCentre)
+    return GradedLine(a.lo, a.hi, a.elements, a.grading, a.small_at == SmallAt::kMin);
+  if (a.elements % 2 != 0)
+    throw BadKey(where, (key + ".elements").c_str(), a.elements,
+                 "even when the smallest elements are at the centre");
+  const double mid = 0.5 * (a.lo + a.hi);
+  std::vector<double> line = GradedLine(a.lo, mid, a.elements / 2, a.grading, false);
+  const std::vector<double> upper = GradedLine(mid, a.hi, a.elements / 2, a.grading, true);
+  line.insert(line.end(), upper.begin() + 1, upper.end());
+  return line;
+}
+
+// Adds the faces and their nodes to the named sets.
+void AddToSet(HexMesh& m, const std::string& set, int e, int f) {
+  m.face_sets[set].push_back({e, f});
+  std::vector<int>& nodes = m.node_sets[set];
+  for (int a : m.FaceNodes(e, f)) nodes.push_back(a);
+}
+
+// Sorts and makes unique every node set, and adds "all".
+void FinishSets(HexMesh& m) {
+  for (auto& [name, nodes] : m.node_sets) {
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  }
+  std::vector<int>& all = m.node_sets["all"];
+  all.resize(m.x.size());
+  for (int a = 0; a < m.num_nodes(); ++a) all[a] = a;
+}
+
+using Vec3 = std::array<double, 3>;
+
+double Det(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+         a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
+
+// Natural coordinates of the eight nodes.
+constexpr std::array<std::array<int, 3>, 8> kCorner{{
+    {-1, -1, -1},
+    {1, -1, -1},
+    {1, 1, -1},
+    {-1, 1, -1},
+    {-1, -1, 1},
+    {1, -1, 1},
+    {1, 1, 1},
+    {-1, 1, 1},
+}};
+
+// det of dx/d(xi, eta, zeta) at a natural point.
+double JacobianDet(const HexMesh& m, int e, double xi, double eta, double zeta) {
+  Vec3 d[3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  for (int a = 0; a < 8; ++a) {
+    const double s = kCorner[a][0], t = kCorner[a][1], u = kCorner[a][2];
+    const double dn[3] = {0.125 * s * (1 + t * eta) * (1 + u * zeta),
+                          0.125 * t * (1 + s * xi) * (1 + u * zeta),
+                          0.125 * u * (1 + s * xi) * (1 + t * eta)};
+    const Vec3& x = m.x[m.elements[e][a]];
+    for (int i = 0; i < 3; ++i)
+      for (int c = 0; c < 3; ++c) d[i][c] += dn[i] * x[c];
+  }
+  return Det(d[0], d[1], d[2]);
+}
+
+}  // namespace
+
+std::array<int, 4> HexMesh::FaceNodes(int e, int f) const {
+  const std::array<int, 8>& n = elements[e];
+  const std::array<int, 4>& l = kHexFaceNodes[f];
+  return {n[l[0]], n[l[1]], n[l[2]], n[l[3]]};
+}
+
+HexMesh BuildHexBlock(const HexBlockSpec& s) {
+  const std::string where = "hex block '" + s.name + "'";
+  const std::vector<double> x = AxisLine(where, "x", s.x);
+  const std::vector<double> y = AxisLine(where, "y", s.y);
+  const std::vector<double> z = AxisLine(where, "z", s.z);
+  const int nx = s.x.elements, ny = s.y.elements, nz = s.z.elements;
+  HexMesh m;
+  m.x.reserve(static_cast<size_t>(nx + 1) * (ny + 1) * (nz + 1));
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i) m.x.push_back({x[i], y[j], z[k]});
+  auto node = [&](int i, int j, int k) { return (k * (ny + 1) + j) * (nx + 1) + i; };
+  m.elements.reserve(static_cast<size_t>(nx) * ny * nz);
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        m.elements.push_back({node(i, j, k), node(i + 1, j, k), node(i + 1, j + 1, k),
+                              node(i, j + 1, k), node(i, j, k + 1), node(i + 1, j, k + 1),
+                              node(i + 1, j + 1, k + 1), node(i, j + 1, k + 1)});
+  auto element = [&](int i, int j, int k) { return (k * ny + j) * nx + i; };
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j) {
+      AddToSet(m, "xmin", element(0, j, k), 5);
+      AddToSet(m, "xmax", element(nx - 1, j, k), 3);
+    }
+  for (int k = 0; k < nz; ++k)
+    for (int i = 0; i < nx; ++i) {
+      AddToSet(m, "ymin", element(i, 0, k), 2);
+      AddToSet(m, "ymax", element(i, ny - 1, k), 4);
+    }
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      AddToSet(m, "zmin", element(i, j, 0), 0);
+      AddToSet(m, "zmax", element(i, j, nz - 1), 1);
+    }
+  FinishSets(m);
+  return m;
+}
+
+HexMesh BuildHexHoleBlock(const HexHoleBlockSpec& s) {
+  const std::string where = "hex hole block '" + s.name + "'";
+  const double a = s.half_width, r0 = s.hole_radius;
+  if (!(a > 0.0) || !std::isfinite(a)) throw BadKey(where, "half_width", a, "finite and > 0");
+  if (!(r0 > 0.0 && r0 < a)) throw BadKey(where, "hole_radius", r0, "> 0 and < half_width");
+  if (!std::isfinite(s.z_bottom)) throw BadKey(where, "z_bottom", s.z_bottom, "finite");
+  if (!(s.height > 0.0) || !std::isfinite(s.height))
+    throw BadKey(where, "height", s.height, "finite and > 0");
+  const int n = s.elements_around;
+  if (n < 2 || n % 2 != 0) throw BadKey(where, "elements_around", n, "even and >= 2");
+  if (s.elements_radial < 1) throw BadKey(where, "elements_radial", s.elements_radial, ">= 1");
+  if (s.elements_z < 1) throw BadKey(where, "elements_z", s.elements_z, ">= 1");
+  if (!(s.grading_radial >= 1.0) || !std::isfinite(s.grading_radial))
+    throw BadKey(where, "grading_radial", s.grading_radial, ">= 1");
+  if (!(s.grading_z >= 1.0) || !std::isfinite(s.grading_z))
+    throw BadKey(where, "grading_z", s.grading_z, ">= 1");
+
+  const int quarters = s.quarter ? 1 : 4;
+  const int around = quarters * n;                      // elements around
+  const int nodes_around = s.quarter ? n + 1 : around;  // periodic when whole
+  const int nr = s.elements_radial, nz = s.elements_z;
+  const std::vector<double> t = GradedLine(0.0, 1.0, nr, s.grading_radial, true);
+  const std::vector<double> z =
+      GradedLine(s.z_bottom, s.z_bottom + s.height, nz, s.grading_z, false);
+
+  // The inner (hole) and outer (side) point of radial line k, in the quarter q = k / n rotated
+  // by q 90 degrees: inner at angle (k / n) 90 degrees, outer equally spaced along the sides
+  // x = a (k <= n / 2) and y = a, so both reach the diagonal at k = n / 2.
+  auto line_ends = [&](int k, double* inner, double* outer) {
+    const int q = k / n, kk = k % n;
+    const double theta = (static_cast<double>(kk) / n) * (0.5 * std::numbers::pi);
+    double ix = r0 * std::cos(theta), iy = r0 * std::sin(theta), ox, oy;
+    const int half = n / 2;
+    if (kk <= half) {
+      ox = a;
+      oy = a * static_cast<double>(kk) / half;
+    } else {
+      ox = a * static_cast<double>(n - kk) / half;
+      oy = a;
+    }
+    for (int r = 0; r < q; ++r) {  // rotate by 90 degrees q times: (x, y) -> (-y, x)
+      double tmp = ix;
+      ix = -iy;
+      iy = tmp;
+      tmp = ox;
+      ox = -oy;
+      oy = tmp;
+    }
+    inner[0] = ix, inner[1] = iy, outer[0] = ox, outer[1] = oy;
+  };
+
+  HexMesh m;
+  const int per_layer = nodes_around * (nr + 1);
+  m.x.resize(static_cast<size_t>(per_layer) * (nz + 1));
+  auto node = [&](int k, int i, int j) {
+    return j * per_layer + (k % nodes_around) * (nr + 1) + i;
+  };
+  for (int k = 0; k < nodes_around; ++k) {
+    double in[2], out[2];
+    line_ends(k, in, out);
+    for (int i = 0; i <= nr; ++i) {
+      // The line's ends exactly (t = 0 and 1), so the hole and side points are as stated.
+      const double px = i == 0 ? in[0] : i == nr ? out[0] : in[0] + t[i] * (out[0] - in[0]);
+      const double py = i == 0 ? in[1] : i == nr ? out[1] : in[1] + t[i] * (out[1] - in[1]);
+      for (int j = 0; j <= nz; ++j) m.x[node(k, i, j)] = {px, py, z[j]};
+    }
+  }
+  // Element (k, i, j) = (j around + k) nr + i: xi outward, eta around, zeta up.
+  m.elements.reserve(static_cast<size_t>(around) * nr * nz);
+  for (int j = 0; j < nz; ++j)
+    for (int k = 0; k < around; ++k)
+      for (int i = 0; i < nr; ++i)
+        m.elements.push_back({node(k, i, j), node(k, i + 1, j), node(k + 1, i + 1, j),
+                              node(k + 1, i, j), node(k, i, j + 1), node(k, i + 1, j + 1),
+                              node(k + 1, i + 1, j + 1), node(k + 1, i, j + 1)});
+  auto element = [&](int k, int i, int j) { return (j * around + k) * nr + i; };
+  // The side an outer face of line segment k..k+1 lies on: quarter q, first or second half.
+  static const char* const kSide[4][2] = {
+      {"xmax", "ymax"}, {"ymax", "xmin"}, {"xmin", "ymin"}, {"ymin", "xmax"}};
+  for (int j = 0; j < nz; ++j)
+    for (int k = 0; k < around; ++k) {
+      AddToSet(m, "hole", element(k, 0, j), 5);
+      AddToSet(m, kSide[k / n][(k % n) < n / 2 ? 0 : 1], element(k, nr - 1, j), 3);
+    }
+  if (s.quarter)
+    for (int j = 0; j < nz; ++j)
+      for (int i = 0; i < nr; ++i) {
+        AddToSet(m, "ymin", element(0, i, j), 2);           // theta = 0: the plane y = 0
+        AddToSet(m, "xmin", element(around - 1, i, j), 4);  // theta = 90 degrees: x = 0
+      }
+  for (int k = 0; k < around; ++k)
+    for (int i = 0; i < nr; ++i) {
+      AddToSet(m, "zmin", element(k, i, 0), 0);
+      AddToSet(m, "zmax", element(k, i, nz - 1), 1);
+    }
+  FinishSets(m);
+  return m;
+}
+
+std::vector<HexFace> ExteriorFaces(const HexMesh& m, const std::vector<unsigned char>* alive) {
+  // A face is interior when another alive element has the same four nodes; count by the
+  // sorted node quadruple.
+  std::map<std::array<int, 4>, int> count;
+  auto key = [&](int e, int f) {
+    std::array<int, 4> k = m.FaceNodes(e, f);
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  auto is_alive = [&](int e) { return alive == nullptr || (*alive)[e] != 0; };
+  for (int e = 0; e < m.num_elements(); ++e)
+    if (is_alive(e))
+      for (int f = 0; f < 6; ++f) ++count[key(e, f)];
+  std::vector<HexFace> faces;
+  for (int e = 0; e < m.num_elements(); ++e)
+    if (is_alive(e))
+      for (int f = 0; f < 6; ++f)
+        if (count[key(e, f)] == 1) faces.push_back({e, f});
+  return faces;
+}
+
+double HexVolume(const HexMesh& m, int e) {
+  const double g = 1.0 / std::sqrt(3.0);
+  double v = 0.0;
+  for (int c = 0; c < 8; ++c)
+    v += JacobianDet(m, e, kCorner[c][0] * g, kCorner[c][1] * g, kCorner[c][2] * g);
+  return v;
+}
+
+double HexMinCornerJacobian(const HexMesh& m, int e) {
+  double lo = INFINITY;
+  for (int c = 0; c < 8; ++c)
+    lo = std::min(lo, 8.0 * JacobianDet(m, e, kCorner[c][0], kCorner[c][1], kCorner[c][2]));
+  return lo;
+}
+
+}  // namespace stitchsim
