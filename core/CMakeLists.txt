@@ -8,6 +8,7 @@ add_library(stitchsim_core
   contact/rigid.cc
   contact/rigid_surface.cc
   contact/solid.cc
+  contact/surface.cc
   elements/axisymmetric/increment.cc
   elements/axisymmetric/mesh.cc
   elements/axisymmetric/quad.cc

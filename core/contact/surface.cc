@@ -1,0 +1,413 @@
+#include "core/contact/surface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "core/base/error.h"
+#include "core/model/model.h"
+
+namespace stitchsim {
+
+namespace {
+
+constexpr long long kOffset = 1 << 20;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+long long CellKey(long long ix, long long iy, long long iz) {
+  return (ix + kOffset) | ((iy + kOffset) << 21) | ((iz + kOffset) << 42);
+}
+
+double Dot(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// The point of triangle (a, b, c) nearest to p, as barycentric weights (Ericson, Real-Time
+// Collision Detection, 5.1.5: the Voronoi regions of the vertices, edges and face in turn).
+void NearestOnTriangle(const double* p, const double* a, const double* b, const double* c,
+                       double* wa, double* wb, double* wc) {
+  double ab[3], ac[3], ap[3], bp[3], cp[3];
+  for (int d = 0; d < 3; ++d) {
+    ab[d] = b[d] - a[d];
+    ac[d] = c[d] - a[d];
+    ap[d] = p[d] - a[d];
+    bp[d] = p[d] - b[d];
+    cp[d] = p[d] - c[d];
+  }
+  const double d1 = Dot(ab, ap), d2 = Dot(ac, ap);
+  if (d1 <= 0.0 && d2 <= 0.0) {
+    *wa = 1.0, *wb = 0.0, *wc = 0.0;
+    return;
+  }
+  const double d3 = Dot(ab, bp), d4 = Dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3) {
+    *wa = 0.0, *wb = 1.0, *wc = 0.0;
+    return;
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
+    const double v = d1 / (d1 - d3);
+    *wa = 1.0 - v, *wb = v, *wc = 0.0;
+    return;
+  }
+  const double d5 = Dot(ab, cp), d6 = Dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6) {
+    *wa = 0.0, *wb = 0.0, *wc = 1.0;
+    return;
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
+    const double w = d2 / (d2 - d6);
+    *wa = 1.0 - w, *wb = 0.0, *wc = w;
+    return;
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    *wa = 0.0, *wb = 1.0 - w, *wc = w;
+    return;
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  *wb = vb * denom;
+  *wc = vc * denom;
+  *wa = 1.0 - *wb - *wc;
+}
+
+}  // namespace
+
+SurfaceContact::SurfaceContact(const Model& model, const std::vector<int>& groups,
+                               std::shared_ptr<ContactFaces> faces, const Settings& s)
+    : faces_(std::move(faces)), settings_(s) {
+  if (!faces_) throw Error("surface contact: no faces");
+  name_ = "surface contact " + faces_->name();
+  auto bad = [&](const char* key, double value, const char* allowed) {
+    char b[200];
+    std::snprintf(b, sizeof b, ": %s = %.6g, must be %s", key, value, allowed);
+    return Error(name_ + b);
+  };
+  if (!(s.yarn_radius >= 0.0) || !std::isfinite(s.yarn_radius))
+    throw bad("yarn_radius", s.yarn_radius, ">= 0 [m]");
+  if (!(s.friction >= 0.0) || !std::isfinite(s.friction)) throw bad("friction", s.friction, ">= 0");
+  if (!(s.penalty_factor > 0.0) || !std::isfinite(s.penalty_factor))
+    throw bad("penalty_factor", s.penalty_factor, "> 0");
+  if (!(s.stick_factor > 0.0) || !std::isfinite(s.stick_factor))
+    throw bad("stick_factor", s.stick_factor, "> 0");
+  if (!(s.damping_ratio >= 0.0 && s.damping_ratio < 1.0))
+    throw bad("damping_ratio", s.damping_ratio, "in [0, 1)");
+  for (int gi : groups) {
+    if (gi < 0 || gi >= static_cast<int>(model.trusses.size()))
+      throw bad("truss group", gi, "an existing truss group");
+    const TrussGroup& g = model.trusses[gi];
+    const double ea = g.material().youngs_modulus * g.material().area;
+    for (const TrussGroup::Chain& c : g.chains())
+      for (int i = 0; i <= c.num_elements; ++i) {
+        double k = 0.0;
+        std::array<int, 3> nb{gi, -1, -1};
+        if (i > 0) {
+          k = std::max(k, ea / g.rest_length(c.first_element + i - 1));
+          nb[1] = c.first_element + i - 1;
+        }
+        if (i < c.num_elements) {
+          k = std::max(k, ea / g.rest_length(c.first_element + i));
+          nb[2] = c.first_element + i;
+        }
+        yarn_.push_back(c.first_node + i);
+        yarn_k_.push_back(k);
+        yarn_elements_.push_back(nb);
+      }
+  }
+  if (yarn_.empty()) throw Error(name_ + ": no yarn nodes (the truss groups have no chains)");
+  state_.resize(yarn_.size());
+  touching_.assign(yarn_.size(), 0);
+}
+
+void SurfaceContact::BuildGrid(const Model& model) {
+  const Nodes& n = model.nodes;
+  const std::vector<std::array<int, 4>>& faces = faces_->faces();
+  double longest = 0.0;
+  for (const std::array<int, 4>& f : faces)
+    for (int k = 0; k < 4; ++k) {
+      double l2 = 0.0;
+      for (int d = 0; d < 3; ++d) {
+        const double dx = n.Position(f[(k + 1) % 4], d) - n.Position(f[k], d);
+        l2 += dx * dx;
+      }
+      longest = std::max(longest, std::sqrt(l2));
+    }
+  skin_ = std::max(0.5 * settings_.yarn_radius, 0.25 * longest);
+  reach_ = settings_.yarn_radius + skin_;
+  // A face's points are within `longest` of its centre; the cell holds the centre.
+  cell_ = std::max(longest + reach_, 1e-12);
+  for (auto& [key, list] : grid_) list.clear();
+  for (int fi = 0; fi < static_cast<int>(faces.size()); ++fi) {
+    long long c[3];
+    for (int d = 0; d < 3; ++d) {
+      double s = 0.0;
+      for (int a : faces[fi]) s += n.Position(a, d);
+      c[d] = static_cast<long long>(std::floor(0.25 * s / cell_));
+    }
+    grid_[CellKey(c[0], c[1], c[2])].push_back(fi);
+  }
+}
+
+void SurfaceContact::UpdateLists(const Model& model) {
+  const Nodes& n = model.nodes;
+  const std::vector<std::array<int, 4>>& faces = faces_->faces();
+  bool rebuild = list_start_.empty() || revision_ != faces_->revision();
+  const double limit2 = (0.25 * skin_) * (0.25 * skin_);
+  auto moved = [&](int a, const double* at) {
+    double d2 = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const double dx = n.Position(a, d) - at[d];
+      d2 += dx * dx;
+    }
+    return d2 > limit2;
+  };
+  for (std::size_t j = 0; j < yarn_.size() && !rebuild; ++j)
+    rebuild = moved(yarn_[j], &built_yarn_[3 * j]);
+  for (std::size_t q = 0; q < face_nodes_.size() && !rebuild; ++q)
+    rebuild = moved(face_nodes_[q], &built_face_[3 * q]);
+  if (!rebuild) return;
+  revision_ = faces_->revision();
+  BuildGrid(model);
+  built_yarn_.resize(3 * yarn_.size());
+  for (std::size_t j = 0; j < yarn_.size(); ++j)
+    for (int d = 0; d < 3; ++d) built_yarn_[3 * j + d] = n.Position(yarn_[j], d);
+  face_nodes_.clear();
+  for (const std::array<int, 4>& f : faces)
+    face_nodes_.insert(face_nodes_.end(), f.begin(), f.end());
+  std::sort(face_nodes_.begin(), face_nodes_.end());
+  face_nodes_.erase(std::unique(face_nodes_.begin(), face_nodes_.end()), face_nodes_.end());
+  built_face_.resize(3 * face_nodes_.size());
+  for (std::size_t q = 0; q < face_nodes_.size(); ++q)
+    for (int d = 0; d < 3; ++d) built_face_[3 * q + d] = n.Position(face_nodes_[q], d);
+  // k_s per face: the smallest m omega^2 of its nodes with mass.
+  face_k_.assign(faces.size(), kInf);
+  for (std::size_t fi = 0; fi < faces.size(); ++fi)
+    for (int a : faces[fi]) {
+      const double w = faces_->NodeOmega(model, a);
+      if (n.mass[a] > 0.0 && w > 0.0) face_k_[fi] = std::min(face_k_[fi], n.mass[a] * w * w);
+    }
+  // Each yarn node's faces: those with a point within `longest` of the centre (the cell size
+  // minus the reach) and the centre within reach of the node plus that.
+  list_start_.assign(yarn_.size() + 1, 0);
+  list_.clear();
+  for (std::size_t j = 0; j < yarn_.size(); ++j) {
+    list_start_[j] = static_cast<int>(list_.size());
+    const double* x = &built_yarn_[3 * j];
+    long long c[3];
+    for (int d = 0; d < 3; ++d) c[d] = static_cast<long long>(std::floor(x[d] / cell_));
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz) {
+          auto it = grid_.find(CellKey(c[0] + dx, c[1] + dy, c[2] + dz));
+          if (it == grid_.end()) continue;
+          for (int fi : it->second) {
+            // The face's bounding sphere about its centre against the reach.
+            double centre[3] = {0, 0, 0}, radius2 = 0.0;
+            for (int a : faces[fi])
+              for (int d = 0; d < 3; ++d) centre[d] += 0.25 * n.Position(a, d);
+            for (int a : faces[fi]) {
+              double r2 = 0.0;
+              for (int d = 0; d < 3; ++d) r2 += std::pow(n.Position(a, d) - centre[d], 2);
+              radius2 = std::max(radius2, r2);
+            }
+            double d2 = 0.0;
+            for (int d = 0; d < 3; ++d) d2 += std::pow(x[d] - centre[d], 2);
+            const double lim = std::sqrt(radius2) + reach_;
+            if (d2 <= lim * lim) list_.push_back(fi);
+          }
+        }
+  }
+  list_start_[yarn_.size()] = static_cast<int>(list_.size());
+}
+
+SurfaceContact::Nearest SurfaceContact::Find(const Model& model, int j) const {
+  const Nodes& n = model.nodes;
+  const std::vector<std::array<int, 4>>& faces = faces_->faces();
+  const int i = yarn_[j];
+  const double x[3] = {n.Position(i, 0), n.Position(i, 1), n.Position(i, 2)};
+  Nearest best;
+  double best2 = kInf;
+  for (int l = list_start_[j]; l < list_start_[j + 1]; ++l) {
+    const int fi = list_[l];
+    const std::array<int, 4>& f = faces[fi];
+    double p[4][3], c[3] = {0, 0, 0};
+    for (int k = 0; k < 4; ++k)
+      for (int d = 0; d < 3; ++d) {
+        p[k][d] = n.Position(f[k], d);
+        c[d] += 0.25 * p[k][d];
+      }
+    for (int k = 0; k < 4; ++k) {
+      const double* a = p[k];
+      const double* b = p[(k + 1) % 4];
+      double wa, wb, wc;
+      NearestOnTriangle(x, a, b, c, &wa, &wb, &wc);
+      double q[3], d2 = 0.0;
+      for (int d = 0; d < 3; ++d) {
+        q[d] = wa * a[d] + wb * b[d] + wc * c[d];
+        d2 += (x[d] - q[d]) * (x[d] - q[d]);
+      }
+      if (!(d2 < best2)) continue;
+      best2 = d2;
+      best.face = fi;
+      for (int m = 0; m < 4; ++m) best.w[m] = 0.25 * wc;
+      best.w[k] += wa;
+      best.w[(k + 1) % 4] += wb;
+      for (int d = 0; d < 3; ++d) best.p[d] = q[d];
+      // The triangle's outward normal (b - a) x (c - a).
+      const double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+      const double e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      double nn[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                      e1[0] * e2[1] - e1[1] * e2[0]};
+      const double len = std::sqrt(Dot(nn, nn));
+      for (int d = 0; d < 3; ++d) best.normal[d] = len > 0.0 ? nn[d] / len : 0.0;
+    }
+  }
+  best.dist = std::sqrt(best2);
+  return best;
+}
+
+double SurfaceContact::AddForces(double t, Model& model) {
+  faces_->Update(model);
+  Nodes& nd = model.nodes;
+  const double dt_prev = started_ ? t - t_prev_ : 0.0;
+  UpdateLists(model);
+  const std::vector<std::array<int, 4>>& faces = faces_->faces();
+  const double r = settings_.yarn_radius;
+  normal_sum_ = friction_sum_ = 0.0;
+  active_ = 0;
+  double stored = 0.0;
+  for (int j = 0; j < static_cast<int>(yarn_.size()); ++j) {
+    const int i = yarn_[j];
+    const Nearest b = Find(model, j);
+    double n[3], gap = kInf;
+    if (b.face >= 0) {
+      double dv[3];
+      for (int d = 0; d < 3; ++d) dv[d] = nd.Position(i, d) - b.p[d];
+      const bool outside = Dot(dv, b.normal) >= 0.0;
+      if (outside && b.dist > 0.0) {
+        gap = b.dist - r;
+        for (int d = 0; d < 3; ++d) n[d] = dv[d] / b.dist;
+      } else {
+        gap = (outside ? 0.0 : -b.dist) - r;
+        for (int d = 0; d < 3; ++d) n[d] = b.normal[d];
+      }
+    }
+    if (!(gap < 0.0)) {
+      if (touching_[j]) {
+        state_[j] = ContactPointState{};
+        touching_[j] = 0;
+      }
+      continue;
+    }
+    const std::array<int, 4>& f = faces[b.face];
+    double du[3];
+    double inv_mc = nd.inv_mass[i];
+    for (int a = 0; a < 4; ++a) inv_mc += b.w[a] * b.w[a] * nd.inv_mass[f[a]];
+    for (int d = 0; d < 3; ++d) {
+      double vf = 0.0;
+      for (int a = 0; a < 4; ++a) vf += b.w[a] * nd.v[d][f[a]];
+      du[d] = dt_prev * (nd.v[d][i] - vf);
+    }
+    const double k = settings_.penalty_factor * std::min(yarn_k_[j], face_k_[b.face]);
+    const ContactLaw law{k, settings_.stick_factor * k, settings_.friction,
+                         settings_.damping_ratio};
+    const ContactForce cf = EvaluateContact(law, gap, n, du, inv_mc > 0.0 ? 1.0 / inv_mc : 0.0,
+                                            dt_prev, &state_[j], &dissipated_, &viscous_);
+    for (int d = 0; d < 3; ++d) {
+      nd.f[d][i] += cf.f[d];
+      for (int a = 0; a < 4; ++a) nd.f[d][f[a]] -= b.w[a] * cf.f[d];
+    }
+    touching_[j] = 1;
+    stored += cf.stored;
+    onset_ += cf.onset;
+    normal_sum_ += cf.fn;
+    friction_sum_ += std::sqrt(Dot(state_[j].ft, state_[j].ft));
+    ++active_;
+  }
+  t_prev_ = t;
+  started_ = true;
+  return stored;
+}
+
+double SurfaceContact::StableIncrement(const Model& model) const {
+  // Computed from the model alone (it is asked before the first evaluation too), with the
+  // Verlet lists when they are current.
+  const Nodes& nd = model.nodes;
+  const std::vector<std::array<int, 4>>& faces = faces_->faces();
+  const bool lists = !list_start_.empty() && revision_ == faces_->revision();
+  const double kfac = settings_.penalty_factor * std::max(1.0, settings_.stick_factor);
+  // g_max: the largest 1 / sqrt(m) of the face nodes; k_s_max the largest face k_s; omega_A^2
+  // over every node that can touch.
+  double g_max = 0.0, omega2 = 0.0, k_s_max = 0.0;
+  std::vector<unsigned char> is_face(nd.size(), 0);
+  for (const std::array<int, 4>& f : faces) {
+    double k_s = kInf;
+    for (int a : f) {
+      const double w = faces_->NodeOmega(model, a);
+      if (nd.mass[a] > 0.0 && w > 0.0) k_s = std::min(k_s, nd.mass[a] * w * w);
+      if (is_face[a]) continue;
+      is_face[a] = 1;
+      g_max = std::max(g_max, std::sqrt(nd.inv_mass[a]));
+      omega2 = std::max(omega2, w * w);
+    }
+    if (std::isfinite(k_s)) k_s_max = std::max(k_s_max, k_s);
+  }
+  // Yarn rows (one contact each, on any face) and the face nodes' rows (each listed yarn node
+  // once, at a weight of at most 1; at least one contact at every face node).
+  double lambda = 0.0, row_kmax = 0.0;
+  std::vector<double> face_row(lists ? nd.size() : 0, 0.0);
+  std::vector<int> seen(lists ? nd.size() : 0, -1);
+  for (std::size_t j = 0; j < yarn_.size(); ++j) {
+    const int i = yarn_[j];
+    const std::array<int, 3>& el = yarn_elements_[j];
+    for (int q = 1; q < 3; ++q)
+      if (el[q] >= 0)
+        omega2 =
+            std::max(omega2, std::pow(2.0 / model.trusses[el[0]].ElementIncrement(nd, el[q]), 2));
+    const double k = kfac * (k_s_max > 0.0 ? std::min(yarn_k_[j], k_s_max) : yarn_k_[j]);
+    const double gy = std::sqrt(nd.inv_mass[i]);
+    lambda = std::max(lambda, k * gy * (gy + g_max));
+    row_kmax = std::max(row_kmax, k * (gy + g_max));
+    if (!lists) continue;
+    for (int l = list_start_[j]; l < list_start_[j + 1]; ++l)
+      for (int a : faces[list_[l]])
+        if (seen[a] != static_cast<int>(j)) {
+          seen[a] = static_cast<int>(j);
+          face_row[a] += k * (gy + g_max);
+        }
+  }
+  for (std::size_t a = 0; a < nd.size(); ++a)
+    if (is_face[a])
+      lambda = std::max(lambda,
+                        std::sqrt(nd.inv_mass[a]) * std::max(lists ? face_row[a] : 0.0, row_kmax));
+  const double z = settings_.damping_ratio;
+  return (std::sqrt(1.0 + z * z) - z) * 2.0 / std::sqrt(omega2 + lambda);
+}
+
+double SurfaceContact::SmallestGap(const Model& model) {
+  faces_->Update(model);
+  list_start_.clear();
+  UpdateLists(model);
+  double smallest = kInf;
+  for (int j = 0; j < static_cast<int>(yarn_.size()); ++j) {
+    const Nearest b = Find(model, j);
+    if (b.face < 0) continue;
+    double dv[3];
+    for (int d = 0; d < 3; ++d) dv[d] = model.nodes.Position(yarn_[j], d) - b.p[d];
+    const double s = Dot(dv, b.normal) >= 0.0 ? b.dist : -b.dist;
+    smallest = std::min(smallest, s - settings_.yarn_radius);
+  }
+  return smallest;
+}
+
+std::vector<std::string> SurfaceContact::HistoryNames() const {
+  const std::string p = "surface_contact_" + faces_->name() + "_";
+  return {p + "normal_force_N", p + "friction_force_N", p + "points"};
+}
+
+std::vector<double> SurfaceContact::HistoryValues() const {
+  return {normal_sum_, friction_sum_, static_cast<double>(active_)};
+}
+
+}  // namespace stitchsim

@@ -1,0 +1,168 @@
+#ifndef STITCHSIM_CORE_CONTACT_SURFACE_H_
+#define STITCHSIM_CORE_CONTACT_SURFACE_H_
+
+#include <array>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/contact/law.h"
+#include "core/solver/operator.h"
+
+namespace stitchsim {
+
+// The boundary of a deformable solid as a contact surface: quadrilateral faces over model nodes,
+// each with its nodes ordered counter-clockwise seen from outside (the right-hand normal points
+// out of the solid). A solid element group provides one, refreshed when element deletion
+// exposes new faces.
+class ContactFaces {
+ public:
+  virtual ~ContactFaces() = default;
+  // Brings the faces up to date with the model (called at the start of every contact
+  // evaluation); revision() changes whenever faces() does.
+  virtual void Update(const Model& model) = 0;
+  virtual const std::vector<std::array<int, 4>>& faces() const = 0;
+  virtual long revision() const = 0;
+  // An upper bound of the highest frequency of the solid's elements around `node` [1/s] (0 for
+  // a node without elements).
+  virtual double NodeOmega(const Model& model, int node) const = 0;
+  virtual std::string name() const = 0;
+};
+
+// A fixed list of faces (a surface of constrained or massless nodes, or a solid without
+// deletion), every node with the same element frequency bound.
+class FixedFaces final : public ContactFaces {
+ public:
+  FixedFaces(std::string name, std::vector<std::array<int, 4>> faces, double node_omega = 0.0)
+      : name_(std::move(name)), faces_(std::move(faces)), omega_(node_omega) {}
+  void Update(const Model&) override {}
+  const std::vector<std::array<int, 4>>& faces() const override { return faces_; }
+  long revision() const override { return 0; }
+  double NodeOmega(const Model&, int) const override { return omega_; }
+  std::string name() const override { return name_; }
+
+ private:
+  std::string name_;
+  std::vector<std::array<int, 4>> faces_;
+  double omega_;
+};
+
+// Contact of yarn nodes (the nodes of truss chains, spheres of the yarn's radius r) with the
+// boundary faces of a deformable solid, by penalty with Coulomb friction through the shared
+// contact law (core/contact/law.h), SI units.
+//
+// Geometry: each face is four flat triangles (node k, node k + 1, the face's centre c = the
+// mean of its nodes), so a warped face is covered without gaps. Every yarn node touches the
+// surface at most once, at its nearest point p over all triangles within reach (the distance to
+// the surface is continuous in the node positions, so the penalty energy is conservative, as in
+// the fibre contact): with d = x - p and n_t the outward normal of that triangle, the node is
+// outside when d . n_t >= 0, gap g = |d| - r along n = d / |d|, and inside otherwise (it went
+// through the face), g = -|d| - r along n = n_t. The force F = f_n n + f_t acts on the yarn
+// node and -F on p, carried to the face's nodes by the weights of p (barycentric in its
+// triangle, the centre's share split equally over the four nodes).
+// What it does not see: a yarn segment that cuts a convex edge of the solid between two of its
+// nodes (node-to-surface only; the yarn's elements should not be much longer than the faces
+// are wide where it bends over an edge), and a node touching two separate parts of the surface
+// at once (it takes the nearer one).
+//
+// Law: f_n = max(0, k_n <-g> - c v_n), c = 2 damping_ratio sqrt(k_n m_c), m_c the point's
+// reduced mass 1 / (1 / m_y + sum_a w_a^2 / m_a) (a massless face node is immovable and adds
+// nothing); friction: elastic slip, k_t = stick_factor k_n, |f_t| <= mu f_n; stored
+// 0.5 k_n g^2 + 0.5 |f_t|^2 / k_t; slip to E_FD, damping to E_VD (EvaluateContact); the relative
+// motion is the yarn node's against the face point's (sum_a w_a v_a).
+// Penalty: k_n = penalty_factor min(k_y, k_s) per contact, k_y = the largest E A / L0 of the
+// node's truss elements, k_s = the smallest m_a omega_a^2 over the face's nodes with mass
+// (omega_a from ContactFaces::NodeOmega; without any, k_y): of the order of the softer side's
+// own stiffness, so a yarn on a foam sinks about as far as a rigid body on it would under the
+// same pressure at that factor (the solid node contact's estimate).
+// Stable increment: with M^(-1/2) K M^(-1/2) = A + B, A the elements' part, B the contacts',
+// Weyl gives omega_max^2 <= lambda_max(A) + lambda_max(B). lambda_max(A) is bounded by the
+// largest element frequency at a node that can touch, on the mass not given to B: splitting
+// those nodes' masses in the same proportion, beta to the springs and 1 - beta to their
+// elements (Irons' theorem), omega^2 <= max(omega_A^2 / (1 - beta), lambda_B / beta), smallest
+// at beta = lambda_B / (omega_A^2 + lambda_B), i.e. omega^2 <= omega_A^2 + lambda_B. lambda_B
+// is bounded by Gershgorin on the scaled contact stiffness: a contact's spring k = max(k_n, k_t)
+// couples u = (1 / sqrt(m_y), -w_a / sqrt(m_a)), so row i gets k |u_i| sum_j |u_j| <= k |u_i|
+// (1 / sqrt(m_y) + g), g the largest 1 / sqrt(m_a) of the face nodes; a yarn node has one
+// contact, a face node one for each yarn node in the Verlet lists of its faces (at weight at
+// most 1), and at least one. So
+//   dt = s(damping_ratio) 2 / sqrt(omega_A^2 + lambda_B),
+// omega_A^2 the largest over the yarn and face nodes of their elements' frequency bound (truss:
+// 2 / dt_e of each adjacent element, exact for it with its own lumped mass; solid: NodeOmega),
+// s(x) =
+// sqrt(1 + x^2) - x for the contact damping. It holds for the listed contacts at any positions;
+// the solver recomputes it every dt_update_interval steps.
+// Broad phase: a Verlet list of faces per yarn node within r + skin (skin = max(r / 2, the
+// longest face edge / 4)), found through a uniform grid of face centres; rebuilt when a yarn or
+// face node has moved more than skin / 4 since the last build, or the faces changed.
+class SurfaceContact : public ForceContributor {
+ public:
+  struct Settings {
+    double yarn_radius = 0.0;     // r [m], >= 0
+    double friction = 0.0;        // mu, >= 0
+    double penalty_factor = 0.1;  // > 0
+    double stick_factor = 1.0;    // k_t / k_n, > 0
+    double damping_ratio = 0.2;   // [0, 1)
+  };
+
+  // The yarn: every chain of the given truss groups. Throws Error for a group out of range or
+  // bad settings (naming the value and what is allowed).
+  SurfaceContact(const Model& model, const std::vector<int>& truss_groups,
+                 std::shared_ptr<ContactFaces> faces, const Settings& settings);
+
+  double AddForces(double t, Model& model) override;
+  double DissipatedEnergy() const override { return dissipated_; }
+  double ContactOnsetEnergy() const override { return onset_; }
+  double ViscousEnergy() const override { return viscous_; }
+  double StableIncrement(const Model& model) const override;
+  std::string name() const override { return name_; }
+  // At the last AddForces: the sum of the normal forces [N], of the friction force magnitudes
+  // [N], and the number of yarn nodes in contact.
+  std::vector<std::string> HistoryNames() const override;
+  std::vector<double> HistoryValues() const override;
+
+  // The smallest gap of the yarn nodes against the surface at the current state [m] (+inf when
+  // none is within reach); rebuilds the lists.
+  double SmallestGap(const Model& model);
+  double friction() const { return settings_.friction; }
+  int active() const { return active_; }
+
+ private:
+  struct Nearest {
+    int face = -1;
+    double dist = 0.0;           // |x - p| [m]
+    double w[4] = {0, 0, 0, 0};  // weights of p on the face's nodes
+    double p[3] = {0, 0, 0};
+    double normal[3] = {0, 0, 0};  // the triangle's outward unit normal
+  };
+  void UpdateLists(const Model& model);
+  void BuildGrid(const Model& model);
+  // The nearest point of the listed faces of yarn node j (face -1: none within reach).
+  Nearest Find(const Model& model, int j) const;
+
+  std::shared_ptr<ContactFaces> faces_;
+  Settings settings_;
+  std::string name_;
+  std::vector<int> yarn_;       // model node of yarn node j
+  std::vector<double> yarn_k_;  // per yarn node: largest E A / L0 [N/m]
+  // Per yarn node: its truss group and its elements before and after it (-1: none).
+  std::vector<std::array<int, 3>> yarn_elements_;
+  double skin_ = 0.0, reach_ = 0.0, cell_ = 0.0;
+  long revision_ = -1;
+  std::unordered_map<long long, std::vector<int>> grid_;
+  std::vector<int> list_start_, list_;
+  std::vector<double> built_yarn_, built_face_;  // positions at the last build
+  std::vector<int> face_nodes_;                  // the nodes of the faces at the last build
+  std::vector<double> face_k_;                   // k_s per face
+  std::vector<ContactPointState> state_;
+  std::vector<unsigned char> touching_;
+  double t_prev_ = 0.0;
+  bool started_ = false;
+  double dissipated_ = 0.0, viscous_ = 0.0, onset_ = 0.0;
+  double normal_sum_ = 0.0, friction_sum_ = 0.0;
+  int active_ = 0;
+};
+
+}  // namespace stitchsim
+
+#endif  // STITCHSIM_CORE_CONTACT_SURFACE_H_

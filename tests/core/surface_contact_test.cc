@@ -1,0 +1,265 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "core/base/error.h"
+#include "core/contact/surface.h"
+#include "core/model/scene.h"
+#include "core/solver/explicit_solver.h"
+#include "scenes/die.h"
+
+namespace stitchsim {
+namespace {
+
+constexpr double kR = 0.1e-3;  // yarn radius [m]
+
+ChainSpec Yarn(Vec3 start, Vec3 end, int elements) {
+  ChainSpec c;
+  c.name = "yarn";
+  c.start = start;
+  c.end = end;
+  c.elements = elements;
+  c.material = {3e9, 1153.0, M_PI * kR * kR};
+  return c;
+}
+
+// Nodes first.. of the model held fixed (all three DOFs), with a mass of 1 kg (the solver wants
+// every node to have one).
+void HoldFixed(Model& m, int first) {
+  for (int a = first; a < static_cast<int>(m.nodes.size()); ++a) {
+    m.nodes.mass[a] = 1.0;
+    m.nodes.inv_mass[a] = 1.0;
+    for (int d = 0; d < 3; ++d) {
+      ConstrainedDof c;
+      c.node = a;
+      c.dof = d;
+      m.constraints.push_back(c);
+    }
+  }
+}
+
+// A grid of nx x ny fixed square faces of side h in the plane z = 0, normals +z.
+std::vector<std::array<int, 4>> FlatFaces(Model& m, int nx, int ny, double h, double x0,
+                                          double y0) {
+  const int first = static_cast<int>(m.nodes.size());
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) m.nodes.Add(x0 + i * h, y0 + j * h, 0.0);
+  auto node = [&](int i, int j) { return first + j * (nx + 1) + i; };
+  std::vector<std::array<int, 4>> faces;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      faces.push_back({node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)});
+  HoldFixed(m, first);
+  return faces;
+}
+
+TEST(SurfaceContact, YarnPressedOnFacesSinksByTheLoadOverThePenalty) {
+  // A yarn along x at height r over a plane of faces, every node pushed down by 1 mN; the faces
+  // are fixed and without element frequency, so k_n = penalty_factor E A / L0 and each node sinks F
+  // / k_n, wherever it sits on a face (on an edge, a node or inside a triangle).
+  SceneSpec s;
+  s.chains.push_back(Yarn({0.13e-3, 0.37e-3, kR}, {2.13e-3, 0.37e-3, kR}, 10));
+  s.boundaries.push_back({"yarn.all", {true, true, false}});
+  s.loads.push_back({"yarn.all", {0, 0, -1e-3}, {}});
+  s.solver.duration = 2e-3;
+  Model m = BuildModel(s);
+  const auto faces = FlatFaces(m, 6, 3, 0.4e-3, 0.0, 0.0);
+  SurfaceContact::Settings cs;
+  cs.yarn_radius = kR;
+  m.contributors.push_back(std::make_unique<SurfaceContact>(
+      m, std::vector<int>{0}, std::make_shared<FixedFaces>("plane", faces), cs));
+  ExplicitSolver solver(m, s.solver);
+  const RunResult r = solver.Run();
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  const double kn = 0.1 * 3e9 * M_PI * kR * kR / 0.2e-3;
+  for (int i = 1; i < 10; ++i)  // interior nodes (the ends carry half the truss stiffness)
+    EXPECT_NEAR(m.nodes.u[2][i], -1e-3 / kn, 1e-2 * 1e-3 / kn) << "node " << i;
+  EXPECT_LT(r.ledger.relative_error(), 1e-2);
+}
+
+TEST(SurfaceContact, TheStableIncrementBoundsAYarnOnStiffSprings) {
+  // Every node of a yarn on the plane with a spring ten times its elements' axial stiffness k
+  // (penalty factor 10, no damping), free in z only. The bound omega_A^2 + lambda_B is at the
+  // end nodes (half the mass m of the others): 4 k / m (their element's own limit) + 10 k /
+  // (m / 2); the chain has no transverse stiffness without tension, so its highest mode is an
+  // end node on its spring alone, 20 k / m: the true limit is sqrt(24 / 20) = 1.095 times the
+  // bound. Measured: stable at 1.05 and 1.08, growing (the guard stops it) at 1.10 and 1.12.
+  for (const double safety : {1.05, 1.12}) {
+    SceneSpec s;
+    // Held on the plane by 1 mN a node, at its equilibrium sink F / k_n (the faces are fixed:
+    // k_n = 10 E A / L0), so a small alternating motion keeps every node in contact.
+    const double sink = 1e-3 / (10.0 * 3e9 * M_PI * kR * kR / 0.2e-3);
+    s.chains.push_back(Yarn({0.13e-3, 0.37e-3, kR - sink}, {2.13e-3, 0.37e-3, kR - sink}, 10));
+    s.boundaries.push_back({"yarn.all", {true, true, false}});
+    s.loads.push_back({"yarn.all", {0, 0, -1e-3}, {}});
+    s.solver.duration = 2e-4;
+    s.solver.safety_factor = safety;
+    s.solver.dt_update_interval = 1;
+    Model m = BuildModel(s);
+    const auto faces = FlatFaces(m, 6, 3, 0.4e-3, 0.0, 0.0);
+    SurfaceContact::Settings cs;
+    cs.yarn_radius = kR;
+    cs.penalty_factor = 10.0;
+    cs.damping_ratio = 0.0;
+    m.contributors.push_back(std::make_unique<SurfaceContact>(
+        m, std::vector<int>{0}, std::make_shared<FixedFaces>("plane", faces), cs));
+    // The alternating mode, small.
+    for (int i = 0; i <= 10; ++i) m.nodes.v[2][i] = (i % 2 ? 1e-5 : -1e-5);
+    ExplicitSolver solver(m, s.solver);
+    const RunResult r = solver.Run();
+    if (safety < 1.1)
+      EXPECT_EQ(r.status, RunStatus::kCompleted) << r.message;
+    else
+      EXPECT_NE(r.status, RunStatus::kCompleted) << "safety " << safety;
+  }
+}
+
+// Faces that disappear at t_off (as if the elements under them were deleted).
+class VanishingFaces final : public ContactFaces {
+ public:
+  VanishingFaces(std::vector<std::array<int, 4>> faces, double t_off)
+      : all_(std::move(faces)), now_(all_), t_off_(t_off) {}
+  void Update(const Model& model) override {
+    (void)model;
+    if (!gone_ && time_ >= t_off_) {
+      now_.clear();
+      gone_ = true;
+      ++revision_;
+    }
+  }
+  const std::vector<std::array<int, 4>>& faces() const override { return now_; }
+  long revision() const override { return revision_; }
+  double NodeOmega(const Model&, int) const override { return 0.0; }
+  std::string name() const override { return "vanishing"; }
+  double time_ = 0.0;
+
+ private:
+  std::vector<std::array<int, 4>> all_, now_;
+  double t_off_;
+  bool gone_ = false;
+  long revision_ = 0;
+};
+
+// Sets the faces' clock before each contact evaluation.
+class Clock final : public ForceContributor {
+ public:
+  explicit Clock(VanishingFaces* f) : f_(f) {}
+  double AddForces(double t, Model&) override {
+    f_->time_ = t;
+    return 0.0;
+  }
+  std::string name() const override { return "clock"; }
+
+ private:
+  VanishingFaces* f_;
+};
+
+TEST(SurfaceContact, AYarnFallsThroughWhenItsFacesAreGone) {
+  SceneSpec s;
+  s.chains.push_back(Yarn({0.1e-3, 0.2e-3, kR}, {1.1e-3, 0.2e-3, kR}, 5));
+  s.gravity = {0.0, 0.0, -9.81};
+  s.solver.duration = 3e-3;
+  Model m = BuildModel(s);
+  auto faces = std::make_shared<VanishingFaces>(FlatFaces(m, 4, 2, 0.4e-3, 0.0, 0.0), 1e-3);
+  SurfaceContact::Settings cs;
+  cs.yarn_radius = kR;
+  m.contributors.push_back(std::make_unique<Clock>(faces.get()));
+  m.contributors.push_back(std::make_unique<SurfaceContact>(m, std::vector<int>{0}, faces, cs));
+  ExplicitSolver solver(m, s.solver);
+  const RunResult r = solver.Run();
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  // Rested (within a sink of m g / k_n, far below a micrometre) until 1 ms, then fell freely
+  // for 2 ms: v = -g 2 ms, below the plane by g (2 ms)^2 / 2 = 19.6 um.
+  for (int i = 0; i <= 5; ++i) {
+    EXPECT_NEAR(m.nodes.v[2][i], -9.81 * 2e-3, 2e-2 * 9.81 * 2e-3) << "node " << i;
+    EXPECT_NEAR(m.nodes.u[2][i], -0.5 * 9.81 * 4e-6, 5e-2 * 0.5 * 9.81 * 4e-6) << "node " << i;
+  }
+}
+
+// The die of the capstan case as a faceted cylinder (its nodes fixed) instead of the
+// analytical one, with the yarn's node contact in both.
+std::vector<std::array<int, 4>> FacetedCylinder(Model& m, double radius, int around, double z0,
+                                                double z1) {
+  // Vertices at radius / cos(pi / around), so the flats touch the circle of `radius`; the
+  // faces' outward normals point away from the axis (z). Four layers of faces in z.
+  const double rv = radius / std::cos(M_PI / around);
+  const int first = static_cast<int>(m.nodes.size());
+  for (int j = 0; j <= 4; ++j)
+    for (int k = 0; k < around; ++k) {
+      const double phi = 2.0 * M_PI * k / around;
+      m.nodes.Add(rv * std::cos(phi), rv * std::sin(phi), z0 + j * 0.25 * (z1 - z0));
+    }
+  std::vector<std::array<int, 4>> faces;
+  for (int j = 0; j < 4; ++j)
+    for (int k = 0; k < around; ++k) {
+      const int a = first + j * around + k, b = first + j * around + (k + 1) % around;
+      // Counter-clockwise seen from outside: a, b along +phi, then up.
+      faces.push_back({a, b, b + around, a + around});
+    }
+  HoldFixed(m, first);
+  return faces;
+}
+
+TEST(SurfaceContact, YarnOverAFinelyFacetedDieGivesTheCapstanRatioOfTheAnalyticalDie) {
+  scenes::DieSetup d;
+  d.mu = 0.3;
+  d.variant = ContactSpec::Variant::kNode;
+  scenes::DieGeometry g;
+  auto ratio = [&](bool faceted) {
+    SceneSpec s = scenes::DieScene(d, &g);
+    if (faceted) {
+      s.contacts.clear();
+      s.rigids.clear();
+    }
+    Model m = BuildModel(s);
+    if (faceted) {
+      SurfaceContact::Settings cs;
+      cs.yarn_radius = d.fibre_radius;
+      cs.friction = d.mu;
+      cs.penalty_factor = 1.0;  // the rigid node contact's k_n = E A / L0
+      m.contributors.push_back(std::make_unique<SurfaceContact>(
+          m, std::vector<int>{0},
+          std::make_shared<FixedFaces>("die", FacetedCylinder(m, d.die_radius, 1440, -1e-3, 1e-3)),
+          cs));
+    }
+    ExplicitSolver solver(m, s.solver);
+    const RunResult r = solver.Run();
+    EXPECT_EQ(r.status, RunStatus::kCompleted) << r.message;
+    const std::vector<double> n = m.trusses[0].AxialForces(m.nodes);
+    return n.back() / n.front();
+  };
+  const double rigid = ratio(false), faceted = ratio(true);
+  const double exact = std::exp(d.mu * d.alpha);
+  std::fprintf(stderr, "capstan ratio: rigid %.6f, faceted %.6f, exp(mu alpha) %.6f\n", rigid,
+               faceted, exact);
+  // A bound, not an oracle: the facets' corners stand out of the circle by R (1 / cos(pi / N)
+  // - 1), 0.19 um at N = 360 facets, the size of the penalty's sink (0.08 um) and, over the
+  // wrap, about 1 % of the 20 um pull. Faceted against analytical, relative: -1.05e-2, -1.14e-2,
+  // -4.7e-3, -8.2e-4 at N = 180, 360, 720, 1440 (the yarn's 0.67 mm elements span 19 facets at
+  // 1440): it converges, at no clean order. The bound is twice the last.
+  EXPECT_NEAR(faceted, rigid, 2e-3 * exact);
+}
+
+TEST(SurfaceContact, RefusesBadSettingsNamingTheValue) {
+  SceneSpec s;
+  s.chains.push_back(Yarn({0, 0, 0}, {1e-3, 0, 0}, 2));
+  Model m = BuildModel(s);
+  SurfaceContact::Settings cs;
+  cs.yarn_radius = -1.0;
+  auto faces = std::make_shared<FixedFaces>("f", std::vector<std::array<int, 4>>{});
+  try {
+    SurfaceContact c(m, {0}, faces, cs);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("yarn_radius = -1"), std::string::npos) << e.what();
+  }
+  cs.yarn_radius = kR;
+  cs.damping_ratio = 1.0;
+  EXPECT_THROW(SurfaceContact(m, {0}, faces, cs), Error);
+  cs.damping_ratio = 0.2;
+  EXPECT_THROW(SurfaceContact(m, {3}, faces, cs), Error);
+}
+
+}  // namespace
+}  // namespace stitchsim
