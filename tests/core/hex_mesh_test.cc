@@ -123,6 +123,30 @@ TEST(HexMesh, HoleBlockIsTheSquareLessTheInscribedPolygon) {
   }
 }
 
+TEST(HexMesh, TubeIsTheAnnulusOfInscribedPolygons) {
+  HexTubeSpec s;
+  s.r_inner = 2e-3;
+  s.r_outer = 5e-3;
+  s.z_bottom = -1e-3;
+  s.height = 2e-3;
+  s.around = 36;
+  s.elements_radial = 4;
+  s.elements_z = 3;
+  s.grading_radial = 3.0;
+  const HexMesh m = BuildHexTube(s);
+  EXPECT_EQ(m.num_elements(), 36 * 4 * 3);
+  EXPECT_EQ(m.num_nodes(), 36 * 5 * 4);
+  const double polygon = 0.5 * 36 * std::sin(2 * std::numbers::pi / 36);  // per unit r^2
+  EXPECT_NEAR(Volume(m), s.height * polygon * (25e-6 - 4e-6),
+              m.num_elements() * 1e-16 * s.height * 25e-6 * polygon);
+  ExpectValidWithCompleteFaceSets(m);
+  ExpectOutwardFaces(m);
+  for (int p : m.node_sets.at("outer")) EXPECT_NEAR(std::hypot(m.x[p][0], m.x[p][1]), 5e-3, 1e-15);
+  for (int p : m.node_sets.at("inner")) EXPECT_NEAR(std::hypot(m.x[p][0], m.x[p][1]), 2e-3, 1e-15);
+  // Smallest radial elements outside: node (0, i, 0) = i.
+  EXPECT_NEAR((m.x[1][0] - m.x[0][0]) / (m.x[4][0] - m.x[3][0]), 3.0, 1e-9);
+}
+
 TEST(HexMesh, DeletedElementsExposeTheirNeighboursFaces) {
   HexBlockSpec s;
   s.x = {0.0, 1.0, 3, 1.0, SmallAt::kMin};

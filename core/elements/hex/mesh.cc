@@ -236,6 +236,54 @@ HexMesh BuildHexHoleBlock(const HexHoleBlockSpec& s) {
   return m;
 }
 
+HexMesh BuildHexTube(const HexTubeSpec& s) {
+  const std::string where = "hex tube '" + s.name + "'";
+  if (!(s.r_inner > 0.0) || !std::isfinite(s.r_inner))
+    throw BadKey(where, "r_inner", s.r_inner, "finite and > 0");
+  if (!(s.r_outer > s.r_inner) || !std::isfinite(s.r_outer))
+    throw BadKey(where, "r_outer", s.r_outer, "finite and > r_inner");
+  if (!std::isfinite(s.z_bottom)) throw BadKey(where, "z_bottom", s.z_bottom, "finite");
+  if (!(s.height > 0.0) || !std::isfinite(s.height))
+    throw BadKey(where, "height", s.height, "finite and > 0");
+  if (s.around < 3) throw BadKey(where, "around", s.around, ">= 3");
+  if (s.elements_radial < 1) throw BadKey(where, "elements_radial", s.elements_radial, ">= 1");
+  if (s.elements_z < 1) throw BadKey(where, "elements_z", s.elements_z, ">= 1");
+  if (!(s.grading_radial >= 1.0) || !std::isfinite(s.grading_radial))
+    throw BadKey(where, "grading_radial", s.grading_radial, ">= 1");
+  const int na = s.around, nr = s.elements_radial, nz = s.elements_z;
+  const std::vector<double> r =
+      GradedLine(s.r_inner, s.r_outer, nr, s.grading_radial, !s.small_outside);
+  const std::vector<double> z = GradedLine(s.z_bottom, s.z_bottom + s.height, nz, 1.0, true);
+  HexMesh m;
+  m.x.resize(static_cast<size_t>(na) * (nr + 1) * (nz + 1));
+  auto node = [&](int k, int i, int j) { return (j * na + k % na) * (nr + 1) + i; };
+  for (int j = 0; j <= nz; ++j)
+    for (int k = 0; k < na; ++k) {
+      const double phi = 2.0 * std::numbers::pi * k / na;
+      for (int i = 0; i <= nr; ++i)
+        m.x[node(k, i, j)] = {r[i] * std::cos(phi), r[i] * std::sin(phi), z[j]};
+    }
+  for (int j = 0; j < nz; ++j)
+    for (int k = 0; k < na; ++k)
+      for (int i = 0; i < nr; ++i)
+        m.elements.push_back({node(k, i, j), node(k, i + 1, j), node(k + 1, i + 1, j),
+                              node(k + 1, i, j), node(k, i, j + 1), node(k, i + 1, j + 1),
+                              node(k + 1, i + 1, j + 1), node(k + 1, i, j + 1)});
+  auto element = [&](int k, int i, int j) { return (j * na + k) * nr + i; };
+  for (int j = 0; j < nz; ++j)
+    for (int k = 0; k < na; ++k) {
+      AddToSet(m, "inner", element(k, 0, j), 5);
+      AddToSet(m, "outer", element(k, nr - 1, j), 3);
+    }
+  for (int k = 0; k < na; ++k)
+    for (int i = 0; i < nr; ++i) {
+      AddToSet(m, "zmin", element(k, i, 0), 0);
+      AddToSet(m, "zmax", element(k, i, nz - 1), 1);
+    }
+  FinishSets(m);
+  return m;
+}
+
 std::vector<HexFace> ExteriorFaces(const HexMesh& m, const std::vector<unsigned char>* alive) {
   // A face is interior when another alive element has the same four nodes; count by the
   // sorted node quadruple.

@@ -102,6 +102,25 @@ struct HexHoleBlockSpec {
 };
 HexMesh BuildHexHoleBlock(const HexHoleBlockSpec& spec);
 
+// A tube (hollow cylinder) about the z axis: radii r_inner < r_outer, z from z_bottom up by
+// height; `around` elements around the whole circumference (>= 3), elements_radial graded by
+// grading_radial with the smallest at the outer surface when small_outside (where a yarn wraps
+// it), else at the inner one; elements_z uniform. The surfaces are flat facets between the
+// nodes, which sit on the circles: the meshed outer surface is the inscribed polygon.
+// Node (k, i, j) = (j (around) + k) (nr + 1) + i: k around from +x counter-clockwise, i outward.
+// Face and node sets "inner", "outer", "zmin", "zmax"; "all" nodes.
+struct HexTubeSpec {
+  std::string name = "tube";
+  double r_inner = 0.0, r_outer = 0.0;  // [m], 0 < r_inner < r_outer
+  double z_bottom = 0.0, height = 0.0;  // [m], height > 0
+  int around = 8;                       // >= 3
+  int elements_radial = 1;              // >= 1
+  int elements_z = 1;                   // >= 1
+  double grading_radial = 1.0;          // >= 1
+  bool small_outside = true;
+};
+HexMesh BuildHexTube(const HexTubeSpec& spec);
+
 // The faces that belong to one element only (the mesh's boundary), in element then face
 // order; with `alive` (one flag per element, nonzero = present) only the alive elements count,
 // so the faces that deleted neighbours expose are included.
