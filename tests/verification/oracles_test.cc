@@ -5,6 +5,7 @@
 
 #include "verification/oracles/bar_wave.h"
 #include "verification/oracles/capstan.h"
+#include "verification/oracles/denting.h"
 #include "verification/oracles/foam_uniaxial.h"
 #include "verification/oracles/needle.h"
 #include "verification/oracles/polygon_wrap.h"
@@ -12,6 +13,29 @@
 
 namespace stitchsim::oracles {
 namespace {
+
+TEST(Denting, WidthIsTheChordAndTheForceThePlateauTimesIt) {
+  EXPECT_DOUBLE_EQ(DentingWidth(1e-3, 1e-3), 2e-3);  // half the cylinder in: the diameter
+  EXPECT_NEAR(DentingWidth(0.4e-3, 0.02e-3), 2 * std::sqrt(0.016e-6 - 0.0004e-6), 1e-18);
+  EXPECT_DOUBLE_EQ(DentingForcePerLength(1.6e6, 1e-3, 1e-3), 1.6e6 * 2e-3);
+}
+
+TEST(Denting, ElasticEdgeIsTheWinklerColumnsSummedAndVanishesWithStiffColumns) {
+  const double sc = 1.6e6, m = 150e6, h = 5e-3, r = 0.4e-3, delta = 0.1e-3;
+  // The column model summed directly (midpoint rule over 2e5 columns).
+  const double xc = 0.5 * DentingWidth(r, delta);
+  const int n = 200000;
+  double f = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double x = -xc + (i + 0.5) * 2 * xc / n;
+    const double u = delta - r + std::sqrt(r * r - x * x);
+    f += std::min(sc, m * u / h) * 2 * xc / n;
+  }
+  const double edge = DentingElasticEdge(sc, m, h, r, delta);
+  EXPECT_LT(edge, 0.0);
+  EXPECT_NEAR(DentingForcePerLength(sc, r, delta) + edge, f, 1e-6 * f);
+  EXPECT_LT(std::abs(DentingElasticEdge(sc, 1e3 * m, h, r, delta)), 1e-2 * std::abs(edge));
+}
 
 TEST(StandingWave, StringFormulaGivesTheThesisTheoreticalValueAtStrain1e7) {
   // Table 5.6, strain 1e-7: T = E A eps, printed 50.32 Hz (the stretch is negligible here).
