@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 #include <thread>
 
@@ -15,6 +16,7 @@
 #include "calibration/damage_report.h"
 #include "calibration/force_curve.h"
 #include "calibration/law_fit.h"
+#include "calibration/mpi_farm.h"
 #include "calibration/report.h"
 #include "calibration/synthesize.h"
 #include "core/base/error.h"
@@ -56,7 +58,9 @@ constexpr const char* kHelp =
     "  over --window-mm (1) at each data point: a coarse scan (--scan K values of each parameter,\n"
     "  or N=K,... for some; default eps_D 8, log10_G_f_J_m2 3, mu 4), Ceres with central\n"
     "  differences, cost slices; --threads (default: cores) runs independent simulations in\n"
-    "  parallel; a progress line per simulation (--quiet).\n"
+    "  parallel; a progress line per simulation (--quiet). Under mpirun (mpirun -n P stitchsim\n"
+    "  calibrate ...) rank 0 fits and the P - 1 others run the simulations, one each at a time\n"
+    "  (--threads is then P - 1); the results are the in-process run's.\n"
     "  --bootstrap B (default 0: none; 10 for the round trips of docs/calibration.md): B refits to "
     "curves the\n"
     "  fitted model makes plus Gaussian noise of the fit's residual deviation (--bootstrap-seed\n"
@@ -291,6 +295,20 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
     if (!(window > 0.0)) throw UsageError{"--window-mm: must be > 0, got " + v};
   }
   const NeedleSimulation sim(scene, data.displacement, window);
+  const ForceModel local = [&sim](const NeedleSimParameters& p) { return sim.Run(p).force; };
+  // Under mpirun: rank 0 fits, the other ranks run its simulations (calibration/mpi_farm.h).
+  std::unique_ptr<MpiFarm> farm;
+  if (LaunchedByMpi()) {
+    farm = std::make_unique<MpiFarm>();
+    if (farm->rank() > 0) {
+      farm->Serve(local);
+      return kOk;
+    }
+    if (farm->workers() < 1)
+      throw UsageError{
+          "under mpirun the fit needs at least 2 ranks (rank 0 fits, the others "
+          "simulate); got 1"};
+  }
   DamageFitOptions o;
   o.parameters = DefaultDamageParameters(sim.scene_parameters());
   ApplyParameterOptions(a, o.parameters);
@@ -299,6 +317,7 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
     o.threads = static_cast<int>(ParseNumber(v, "--threads"));
     if (o.threads < 1) throw UsageError{"--threads: must be >= 1, got " + v};
   }
+  if (farm) o.threads = farm->workers();  // one simulation in flight per worker rank
   // --scan K (every parameter) or --scan N=K,... (those named; the others keep the default).
   for (const std::string& list : a.All("--scan"))
     for (const auto& [n, v] : SplitAssignments(list, "--scan", true)) {
@@ -339,12 +358,18 @@ int CalibrateDamage(const ParsedArgs& a, const Args& args) {
   o.progress = [quiet](const std::string& s) {
     if (!quiet) std::fprintf(stderr, "%s\n", s.c_str());
   };
-  std::fprintf(stderr,
-               "stitchsim calibrate: damage fit, %zu points from %s, scene %s, %d threads\n",
-               data.displacement.size(), data.source.c_str(), scene.c_str(), o.threads);
+  if (farm)
+    std::fprintf(stderr,
+                 "stitchsim calibrate: damage fit, %zu points from %s, scene %s, simulations on "
+                 "%d MPI ranks\n",
+                 data.displacement.size(), data.source.c_str(), scene.c_str(), farm->workers());
+  else
+    std::fprintf(stderr,
+                 "stitchsim calibrate: damage fit, %zu points from %s, scene %s, %d threads\n",
+                 data.displacement.size(), data.source.c_str(), scene.c_str(), o.threads);
   DamageFitResult r;
   try {
-    r = FitDamage(sim, data, o);
+    r = FitDamage(farm ? farm->Remote() : local, data, o);
   } catch (const Error& e) {
     std::fprintf(stderr, "stitchsim calibrate: fit failed: %s\n", e.what());
     return kFailed;

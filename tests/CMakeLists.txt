@@ -150,8 +150,15 @@ add_test(NAME app.calibrate_scan_not_whole
           --fit damage --scan eps_D=2.5 --out ${CMAKE_CURRENT_BINARY_DIR}/calibrate_out_scan)
 set_tests_properties(app.calibrate_scan_not_whole PROPERTIES
   PASS_REGULAR_EXPRESSION "--scan eps_D: values per parameter, a whole number 1 \\.\\. 20, got 2\\.5")
+# The fit's simulations on MPI ranks (mpirun -n 3) against the same fit in process.
+find_program(STITCHSIM_MPIRUN NAMES mpirun mpiexec REQUIRED)
+add_test(NAME app.calibrate_damage_mpi
+  COMMAND ${CMAKE_COMMAND} -DSTITCHSIM=$<TARGET_FILE:stitchsim> -DMPIRUN=${STITCHSIM_MPIRUN}
+          -DSCENE=${PROJECT_SOURCE_DIR}/data/scenes/tiny_needle.toml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/calibrate_mpi_out
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/app/calibrate_mpi_test.cmake)
 set_tests_properties(app.calibrate_law app.calibrate_rank_deficient_fails app.calibrate_damage
-  app.calibrate_scan_unknown_parameter app.calibrate_scan_not_whole
+  app.calibrate_scan_unknown_parameter app.calibrate_scan_not_whole app.calibrate_damage_mpi
   PROPERTIES LABELS unit)
 
 # Every command that writes checks its destination before computing (exit 3 at once).

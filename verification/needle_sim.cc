@@ -90,6 +90,9 @@ NeedleSimResult NeedleSimulation::Run(const NeedleSimParameters& p) const {
   ExplicitSettings& settings = run.settings;
   settings.output_interval = 1e-300;  // observe every step: the work is differentiated in d
   settings.progress = nullptr;
+  // One thread: the callers run several simulations at once (a fit's parallel loops, MPI
+  // ranks); the result is the same bit for bit on any thread count.
+  settings.threads = 1;
   std::vector<double> d, work;
   d.reserve(1 << 17);
   work.reserve(1 << 17);

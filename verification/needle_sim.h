@@ -32,6 +32,8 @@ struct NeedleSimResult {
 // each d (the work recorded at every step, linearly interpolated in d). Throws Error when the
 // scene is not such a scene, when the run stops early (the run's message), when the run does
 // not reach max(d) + w / 2, or when a parameter is out of range (the material's own checks).
+// Each run is on one thread whatever the scene's [solver] threads: the callers run several at
+// once.
 class NeedleSimulation {
  public:
   NeedleSimulation(const std::string& scene_path, std::vector<double> sample_d, double window);
