@@ -13,6 +13,9 @@ add_library(stitchsim_core
   elements/axisymmetric/quad.cc
   elements/axisymmetric/quad_reduced.cc
   elements/axisymmetric/quad_full.cc
+  elements/hex/hex.cc
+  elements/hex/hex_full.cc
+  elements/hex/hex_reduced.cc
   elements/truss.cc
   materials/crushable_foam.cc
   materials/ductile_damage.cc

@@ -20,6 +20,7 @@ stitchsim_add_test(core_test
     core/crushable_foam_test.cc
     core/ductile_damage_test.cc
     core/foam_curve_test.cc
+    core/hex_test.cc
     core/truss_test.cc
     core/threads_test.cc
     core/explicit_solver_test.cc
@@ -36,7 +37,8 @@ stitchsim_add_test(core_test
   LABELS unit)
 # The GCC 12 false positive inside Eigen's AVX-512 kernels (see core/CMakeLists.txt), for the
 # test that solves element eigenproblems with Eigen.
-set_source_files_properties(core/axisym_quad_test.cc core/axisym_quad_full_test.cc PROPERTIES
+set_source_files_properties(core/axisym_quad_test.cc core/axisym_quad_full_test.cc core/hex_test.cc
+  PROPERTIES
   COMPILE_OPTIONS -Wno-maybe-uninitialized)
 stitchsim_add_test(io_test
   SOURCES
