@@ -249,6 +249,7 @@ int Run(const Args& args) {
       L.internal, L.kinetic, L.viscous, L.frictional, L.contact, L.artificial, L.external_work);
   long deleted = 0;
   for (const AxisymQuadGroup& g : model.axisym) deleted += g.num_deleted();
+  for (const HexGroup& g : model.hex) deleted += g.num_deleted();
   if (deleted > 0)
     std::printf("deleted elements %ld, eroded energy %.6e J (inside internal)\n", deleted,
                 L.eroded);

@@ -62,7 +62,7 @@ RunOutput::RunOutput(const std::string& dir, const Model& model, const SceneSpec
   if (moving_.size() == 1)
     std::fprintf(history_, ",%s_travel_m,F_work_N,F_frictional_N,F_internal_N",
                  moving_[0]->name().c_str());
-  if (!model.axisym.empty()) std::fprintf(history_, ",deleted_elements");
+  if (!model.axisym.empty() || !model.hex.empty()) std::fprintf(history_, ",deleted_elements");
   std::fprintf(history_, "\n");
   CommitHistory(-1, 0.0);
   if (scene.output.vtk_frames > 0) vtk_interval_ = scene.solver.duration / scene.output.vtk_frames;
@@ -79,8 +79,9 @@ void RunOutput::RemoveEarlierRun() const {
     auto starts = [&](const char* prefix) { return name.rfind(prefix, 0) == 0; };
     if (in_vtk)
       return (starts("chain_") && (ends(".vtp") || ends(".vtp.tmp"))) ||
-             (starts("solid_") && (ends(".vtu") || ends(".vtu.tmp")));
-    for (const char* f : {"history.csv", "summary.json", "chain.pvd", "solid.pvd"})
+             (starts("solid_") && (ends(".vtu") || ends(".vtu.tmp"))) ||
+             (starts("hex_") && (ends(".vtu") || ends(".vtu.tmp")));
+    for (const char* f : {"history.csv", "summary.json", "chain.pvd", "solid.pvd", "hex.pvd"})
       if (name == f || name == std::string(f) + ".tmp") return true;
     return false;
   };
@@ -165,9 +166,10 @@ void RunOutput::Observe(const StepInfo& s) {
     last_frictional_ = L.frictional;
     last_internal_ = L.internal;
   }
-  if (!model_.axisym.empty()) {
+  if (!model_.axisym.empty() || !model_.hex.empty()) {
     long deleted = 0;
     for (const AxisymQuadGroup& g : model_.axisym) deleted += g.num_deleted();
+    for (const HexGroup& g : model_.hex) deleted += g.num_deleted();
     std::fprintf(history_, ",%ld", deleted);
   }
   std::fprintf(history_, "\n");
@@ -191,6 +193,7 @@ void RunOutput::WriteVtkFrame(const StepInfo& s) {
   frame_times_.push_back(s.time);
   if (!model_.trusses.empty()) WriteChainFrame(s, frame);
   if (!model_.axisym.empty()) WriteSolidFrame(s, frame);
+  if (!model_.hex.empty()) WriteHexFrame(s, frame);
 }
 
 void RunOutput::WriteCollection(const char* stem, const char* extension) const {
@@ -339,6 +342,80 @@ void RunOutput::WriteSolidFrame(const StepInfo& s, int frame) {
   WriteCollection("solid", "vtu");
 }
 
+void RunOutput::WriteHexFrame(const StepInfo& s, int frame) {
+  // The hexahedra of every hex group as one unstructured grid of VTK_HEXAHEDRON (12) cells (the
+  // node order of ABAQUS C3D8 is VTK's), every element written with a `deleted` flag (0 / 1;
+  // ParaView's Threshold on it hides the eroded ones) and, per cell, pressure, Mises stress, the
+  // six stress components and the material's named state.
+  const Nodes& n = model_.nodes;
+  std::vector<int> point_of(n.size(), -1), points;
+  std::vector<std::array<int, 8>> cells;
+  std::vector<const HexGroup*> cell_group;
+  std::vector<int> cell_element;
+  for (const HexGroup& g : model_.hex)
+    for (int e = 0; e < g.num_elements(); ++e) {
+      std::array<int, 8> c = g.element_nodes(e);
+      for (int& node : c) {
+        if (point_of[node] < 0) {
+          point_of[node] = static_cast<int>(points.size());
+          points.push_back(node);
+        }
+        node = point_of[node];
+      }
+      cells.push_back(c);
+      cell_group.push_back(&g);
+      cell_element.push_back(e);
+    }
+  std::ostringstream o;
+  o.precision(12);
+  o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
+       "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\""
+    << points.size() << "\" NumberOfCells=\"" << cells.size() << "\">\n";
+  auto vec_array = [&](const char* name, auto get) {
+    o << "<DataArray type=\"Float64\" Name=\"" << name
+      << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+    for (int i : points) o << get(0, i) << ' ' << get(1, i) << ' ' << get(2, i) << '\n';
+    o << "</DataArray>\n";
+  };
+  o << "<PointData Vectors=\"displacement_m\">\n";
+  vec_array("displacement_m", [&](int d, int i) { return n.u[d][i]; });
+  vec_array("velocity_m_s", [&](int d, int i) { return (*s.velocity)[d][i]; });
+  o << "</PointData>\n<CellData Scalars=\"pressure_Pa\">\n";
+  auto cell_array = [&](const std::string& name, auto get) {
+    o << "<DataArray type=\"Float64\" Name=\"" << name << "\" format=\"ascii\">\n";
+    for (std::size_t k = 0; k < cells.size(); ++k)
+      o << get(*cell_group[k], cell_element[k]) << '\n';
+    o << "</DataArray>\n";
+  };
+  cell_array("pressure_Pa", [](const HexGroup& g, int e) { return g.pressure(e); });
+  cell_array("mises_Pa", [](const HexGroup& g, int e) { return g.mises(e); });
+  static const char* kStress[6] = {"stress_xx_Pa", "stress_yy_Pa", "stress_zz_Pa",
+                                   "stress_xy_Pa", "stress_yz_Pa", "stress_zx_Pa"};
+  for (int c = 0; c < 6; ++c)
+    cell_array(kStress[c], [c](const HexGroup& g, int e) { return g.stress(e)[c]; });
+  cell_array("deleted", [](const HexGroup& g, int e) { return g.deleted(e) ? 1 : 0; });
+  const std::vector<std::string> names = model_.hex.front().material().StateNames();
+  bool same = true;
+  for (const HexGroup& g : model_.hex) same = same && g.material().StateNames() == names;
+  if (same)
+    for (std::size_t k = 0; k < names.size(); ++k)
+      cell_array(names[k], [k](const HexGroup& g, int e) { return g.state(e)[k]; });
+  o << "</CellData>\n<Points>\n";
+  vec_array("position_m", [&](int d, int i) { return n.X[d][i] + n.u[d][i]; });
+  o << "</Points>\n<Cells>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (const auto& c : cells)
+    for (int a = 0; a < 8; ++a) o << c[a] << (a == 7 ? '\n' : ' ');
+  o << "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n";
+  for (std::size_t k = 1; k <= cells.size(); ++k) o << 8 * k << '\n';
+  o << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  for (std::size_t k = 0; k < cells.size(); ++k) o << "12\n";
+  o << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  char name[64];
+  std::snprintf(name, sizeof name, "hex_%06d.vtu", frame);
+  WriteFileAtomic((fs::path(dir_) / "vtk" / name).string(), o.str());
+  WriteCollection("hex", "vtu");
+}
+
 void RunOutput::Finish(const RunResult& r, const MassScalingReport& mass) {
   if (history_) {
     std::fclose(history_);
@@ -348,6 +425,10 @@ void RunOutput::Finish(const RunResult& r, const MassScalingReport& mass) {
   for (const TrussGroup& g : model_.trusses) element_count += g.num_elements();
   long solid_elements = 0, deleted = 0;
   for (const AxisymQuadGroup& g : model_.axisym) {
+    solid_elements += g.num_elements();
+    deleted += g.num_deleted();
+  }
+  for (const HexGroup& g : model_.hex) {
     solid_elements += g.num_elements();
     deleted += g.num_deleted();
   }

@@ -28,6 +28,8 @@ namespace stitchsim {
 //                 in the x-y plane (deleted elements left out), with pressure, Mises stress,
 //                 the stress components and the material's named state (PEEQ, damage, ...)
 //                 per element;
+//   vtk/hex_NNNNNN.vtu + hex.pvd   the same for 3D hexahedron groups (VTK_HEXAHEDRON cells,
+//                 every element with a `deleted` flag 0 / 1, the six stress components);
 //   summary.json  the run's status, message, increments, added mass, final ledger, quasi-static
 //                 ratios and timings, written atomically at the end (also after an early stop).
 // A write error (a full disk, say) stops the run at once with Error (exit 3): history.csv is cut
@@ -58,6 +60,7 @@ class RunOutput {
   void WriteVtkFrame(const StepInfo& s);
   void WriteChainFrame(const StepInfo& s, int frame);
   void WriteSolidFrame(const StepInfo& s, int frame);
+  void WriteHexFrame(const StepInfo& s, int frame);
   // <stem>.pvd listing the frames written so far, atomically.
   void WriteCollection(const char* stem, const char* extension) const;
 

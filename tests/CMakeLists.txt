@@ -20,6 +20,7 @@ stitchsim_add_test(core_test
     core/crushable_foam_test.cc
     core/ductile_damage_test.cc
     core/foam_curve_test.cc
+    core/hex_run_test.cc
     core/hex_test.cc
     core/truss_test.cc
     core/threads_test.cc

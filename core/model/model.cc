@@ -16,6 +16,7 @@ void Model::AssembleMass() {
   std::fill(nodes.mass.begin(), nodes.mass.end(), 0.0);
   for (const TrussGroup& g : trusses) g.AddLumpedMass(nodes);
   for (const AxisymQuadGroup& g : axisym) g.AddLumpedMass(nodes);
+  for (const HexGroup& g : hex) g.AddLumpedMass(nodes);
   for (std::size_t i = 0; i < nodes.size(); ++i)
     nodes.inv_mass[i] = nodes.mass[i] > 0.0 ? 1.0 / nodes.mass[i] : 0.0;
 }

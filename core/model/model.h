@@ -9,6 +9,7 @@
 
 #include "core/contact/rigid_surface.h"
 #include "core/elements/axisymmetric/quad.h"
+#include "core/elements/hex/hex.h"
 #include "core/elements/truss.h"
 #include "core/model/amplitude.h"
 #include "core/model/nodes.h"
@@ -42,6 +43,7 @@ struct Model {
   Nodes nodes;
   std::vector<TrussGroup> trusses;
   std::vector<AxisymQuadGroup> axisym;  // r-z quads: node dof 0 = r, dof 1 = z
+  std::vector<HexGroup> hex;            // 3D hexahedra: node dofs x, y, z
   std::vector<ConstrainedDof> constraints;
   std::vector<PointLoad> loads;
   std::array<double, 3> gravity{0.0, 0.0, 0.0};  // body acceleration [m/s^2]

@@ -67,6 +67,7 @@ double ExplicitSolver::StableTimeIncrement(RunResult* r) const {
   };
   for (const TrussGroup& g : model_.trusses) consider(g);
   for (const AxisymQuadGroup& g : model_.axisym) consider(g);
+  for (const HexGroup& g : model_.hex) consider(g);
   for (const auto& c : model_.contributors) {
     const double dc = c->StableIncrement(model_);
     if (dc < dt) {
@@ -167,6 +168,34 @@ void ExplicitSolver::ReportInversions(long step, double t, std::vector<std::size
       }
     }
     (*seen)[gi] = events.size();
+  }
+  ReportHexInversions(step, t, seen, r);
+}
+
+// The hex groups' inversions, their counts after the axisymmetric groups' in *seen.
+void ExplicitSolver::ReportHexInversions(long step, double t, std::vector<std::size_t>* seen,
+                                         RunResult* r) const {
+  for (std::size_t gi = 0; gi < model_.hex.size(); ++gi) {
+    const HexGroup& g = model_.hex[gi];
+    std::size_t& count = (*seen)[model_.axisym.size() + gi];
+    for (std::size_t k = count; k < g.inversions().size(); ++k) {
+      const HexInversionEvent& ev = g.inversions()[k];
+      char buf[600];
+      std::snprintf(buf, sizeof buf,
+                    "element %s[%d] inverted at step %ld, t = %.6e s: volume %.3e m^3 at (x, y, "
+                    "z) = (%.6g, %.6g, %.6g) mm",
+                    g.name().c_str(), ev.element, step, t, ev.volume, ev.x[0] * 1e3, ev.x[1] * 1e3,
+                    ev.x[2] * 1e3);
+      if (ev.deleted) {
+        r->warnings.push_back(std::string(buf) + "; deleted (its material can fail)");
+      } else if (r->status == RunStatus::kCompleted) {
+        r->status = RunStatus::kInverted;
+        r->message = std::string(buf) +
+                     "; its material cannot fail (delete_inverted is off), so the run stops: "
+                     "refine the mesh there, slow the loading down, or model damage";
+      }
+    }
+    count = g.inversions().size();
   }
 }
 
@@ -352,9 +381,11 @@ void ExplicitSolver::BeginRun(RunState* s, RunResult* r) {
   r->dt_min = r->dt_max = dt_next;
   s->dt_next = dt_next;
 
-  s->inversions_seen.assign(model_.axisym.size(), 0);
+  s->inversions_seen.assign(model_.axisym.size() + model_.hex.size(), 0);
   for (std::size_t g = 0; g < model_.axisym.size(); ++g)
     s->inversions_seen[g] = model_.axisym[g].inversions().size();
+  for (std::size_t g = 0; g < model_.hex.size(); ++g)
+    s->inversions_seen[model_.axisym.size() + g] = model_.hex[g].inversions().size();
   s->last_progress = s->wall_start;
   s->t_end = settings_.duration;
 }

@@ -16,6 +16,7 @@ double SmallestIncrement(const Model& model) {
     dt = std::min(dt, g.ComputeStableIncrement(model.nodes).dt);
   for (const AxisymQuadGroup& g : model.axisym)
     dt = std::min(dt, g.ComputeStableIncrement(model.nodes).dt);
+  for (const HexGroup& g : model.hex) dt = std::min(dt, g.ComputeStableIncrement(model.nodes).dt);
   return dt;
 }
 
@@ -52,6 +53,7 @@ MassScalingReport ApplyMassScaling(Model& model, const MassScalingSettings& s) {
   r.dt_min_before = SmallestIncrement(model);
   for (TrussGroup& g : model.trusses) ScaleGroup(g, model.nodes, s, &r.elements_scaled);
   for (AxisymQuadGroup& g : model.axisym) ScaleGroup(g, model.nodes, s, &r.elements_scaled);
+  for (HexGroup& g : model.hex) ScaleGroup(g, model.nodes, s, &r.elements_scaled);
   model.AssembleMass();
   r.mass_after = model.TotalMass();
   r.added_mass = r.mass_after - r.mass_before;

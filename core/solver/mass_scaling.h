@@ -11,8 +11,9 @@ namespace stitchsim {
 //   target_dt: then every element whose stable increment dt_e (before the safety factor) is
 //              below target_dt gets its density multiplied by (target_dt / dt_e)^2, so its
 //              dt_e becomes target_dt (TYPE = BELOW MIN).
-// Both act on truss and axisymmetric solid groups (density_scale per element); a solid's dt_e
-// is proportional to 1/sqrt(density) at rest (bulk viscosity's xi is then b1), as before a run.
+// Both act on truss, axisymmetric and hexahedron solid groups (density_scale per element); a
+// solid's dt_e is proportional to 1/sqrt(density) at rest (bulk viscosity's xi is then b1), as
+// before a run.
 struct MassScalingSettings {
   double factor = 1.0;     // [-]
   double target_dt = 0.0;  // [s]; 0 = off

@@ -25,6 +25,13 @@ SemiDiscreteOperator::Energies SemiDiscreteOperator::Assemble(double t, bool com
     e.viscous += s.viscous;
     e.eroded += s.eroded;
   }
+  for (HexGroup& g : model_.hex) {
+    const SolidEnergies s = g.AddInternalForces(n, t, commit);
+    e.internal += s.internal;
+    e.artificial += s.artificial;
+    e.viscous += s.viscous;
+    e.eroded += s.eroded;
+  }
   for (const auto& c : model_.contributors) e.contributor += c->AddForces(t, model_);
   return e;
 }
