@@ -16,9 +16,18 @@ namespace {
 using Vec = RigidSurface::Vec;
 
 // omega_e = 2 c_e / L_e of element e of group g at the current configuration [1/s].
-double ElementOmega(const AxisymQuadGroup& g, const Nodes& nodes, int e) {
+template <class Group>
+double ElementOmega(const Group& g, const Nodes& nodes, int e) {
   const double c = g.material().WaveSpeed(g.material().density()) / std::sqrt(g.density_scale(e));
   return 2.0 * c / g.CharacteristicLengthOf(nodes, e);
+}
+
+// The model's solid groups as one index: the axisymmetric groups, then the hexahedral ones.
+int NumSolidGroups(const Model& m) { return static_cast<int>(m.axisym.size() + m.hex.size()); }
+template <class F>
+auto WithSolidGroup(const Model& m, int gi, F&& f) {
+  const int a = static_cast<int>(m.axisym.size());
+  return gi < a ? f(m.axisym[gi]) : f(m.hex[gi - a]);
 }
 
 }  // namespace
@@ -50,7 +59,7 @@ SolidNodeContact::SolidNodeContact(const Model& model, const std::string& node_s
   contiguous_ = true;
   for (int j = 0; j < n; ++j) contiguous_ = contiguous_ && nodes_[j] == nodes_[0] + j;
 
-  // Adjacent elements over every axisymmetric group, CSR.
+  // Adjacent elements over every solid group, CSR.
   std::vector<int> slot(model.nodes.size(), -1);
   for (int j = 0; j < n; ++j) {
     if (slot[nodes_[j]] >= 0)
@@ -58,32 +67,34 @@ SolidNodeContact::SolidNodeContact(const Model& model, const std::string& node_s
     slot[nodes_[j]] = j;
   }
   std::vector<int> count(n, 0);
-  for (const AxisymQuadGroup& g : model.axisym)
-    for (int e = 0; e < g.num_elements(); ++e)
-      for (int i : g.element_nodes(e))
-        if (slot[i] >= 0) ++count[slot[i]];
+  for (int gi = 0; gi < NumSolidGroups(model); ++gi)
+    WithSolidGroup(model, gi, [&](const auto& g) {
+      for (int e = 0; e < g.num_elements(); ++e)
+        for (int i : g.element_nodes(e))
+          if (slot[i] >= 0) ++count[slot[i]];
+    });
   adj_start_.assign(n + 1, 0);
   for (int j = 0; j < n; ++j) {
     if (count[j] == 0)
       throw Error(name_ + ": node " + std::to_string(nodes_[j]) +
-                  " belongs to no axisymmetric solid element (a solid contact takes the nodes of "
-                  "an [[axisym_solid]])");
+                  " belongs to no solid element (a solid contact takes the nodes of an "
+                  "[[axisym_solid]] or a hexahedral solid)");
     adj_start_[j + 1] = adj_start_[j] + count[j];
   }
   adj_.resize(adj_start_[n]);
   std::fill(count.begin(), count.end(), 0);
-  for (int gi = 0; gi < static_cast<int>(model.axisym.size()); ++gi) {
-    const AxisymQuadGroup& g = model.axisym[gi];
-    for (int e = 0; e < g.num_elements(); ++e) {
-      bool any = false;
-      for (int i : g.element_nodes(e)) {
-        if (slot[i] < 0) continue;
-        adj_[adj_start_[slot[i]] + count[slot[i]]++] = {gi, e};
-        any = true;
+  for (int gi = 0; gi < NumSolidGroups(model); ++gi)
+    WithSolidGroup(model, gi, [&](const auto& g) {
+      for (int e = 0; e < g.num_elements(); ++e) {
+        bool any = false;
+        for (int i : g.element_nodes(e)) {
+          if (slot[i] < 0) continue;
+          adj_[adj_start_[slot[i]] + count[slot[i]]++] = {gi, e};
+          any = true;
+        }
+        if (any) unique_.push_back({gi, e});
       }
-      if (any) unique_.push_back({gi, e});
-    }
-  }
+    });
 
   state_.resize(n);
   touching_.assign(n, 0);
@@ -105,7 +116,9 @@ SolidNodeContact::SolidNodeContact(const Model& model, const std::string& node_s
     if (!(d_[j] < 0.0)) continue;
     double size = std::numeric_limits<double>::infinity();
     for (int k = adj_start_[j]; k < adj_start_[j + 1]; ++k)
-      size = std::min(size, model.axisym[adj_[k].first].char_length(adj_[k].second));
+      size = std::min(size, WithSolidGroup(model, adj_[k].first, [&](const auto& g) {
+                        return g.char_length(adj_[k].second);
+                      }));
     if (-d_[j] <= settings.overlap_tolerance * size) continue;
     char buf[400];
     std::snprintf(buf, sizeof buf,
@@ -130,7 +143,9 @@ void SolidNodeContact::Prepare(const Model& model) {
                   " has no mass: assemble the mass before the run");
     double w = 0.0;
     for (int k = adj_start_[j]; k < adj_start_[j + 1]; ++k)
-      w = std::max(w, ElementOmega(model.axisym[adj_[k].first], model.nodes, adj_[k].second));
+      w = std::max(w, WithSolidGroup(model, adj_[k].first, [&](const auto& g) {
+                     return ElementOmega(g, model.nodes, adj_[k].second);
+                   }));
     omega2_[j] = w * w;
     kn_[j] = settings_.penalty_factor * m * w * w;
   }
@@ -302,10 +317,10 @@ double SolidNodeContact::AddForces(double t, Model& model) {
 
 double SolidNodeContact::StableIncrement(const Model& model) const {
   double dt = std::numeric_limits<double>::infinity();
-  for (const auto& [gi, e] : unique_) {
-    const AxisymQuadGroup& g = model.axisym[gi];
-    if (!g.deleted(e)) dt = std::min(dt, g.ElementIncrement(model.nodes, e));
-  }
+  for (const auto& [gi, e] : unique_)
+    WithSolidGroup(model, gi, [&](const auto& g) {
+      if (!g.deleted(e)) dt = std::min(dt, g.ElementIncrement(model.nodes, e));
+    });
   if (prepared_)
     for (double w2 : omega2_) dt = std::min(dt, 2.0 / std::sqrt(w2));
   const double f = settings_.penalty_factor * std::max(1.0, settings_.stick_factor);

@@ -13,9 +13,9 @@ namespace stitchsim {
 
 class NeedleSurface;
 
-// Contact of the nodes of a node set of axisymmetric solids (a foam's surface, or all its
-// nodes) with one analytical rigid surface (the needle): node-to-surface penalty with Coulomb
-// friction through the shared contact law (core/contact/law.h), SI units.
+// Contact of the nodes of a node set of solids, axisymmetric or hexahedral (a foam's surface, or
+// all its nodes) with one analytical rigid surface (the needle): node-to-surface penalty with
+// Coulomb friction through the shared contact law (core/contact/law.h), SI units.
 //
 // Which nodes: every node of the set is checked against the surface at every step. Against a
 // NeedleSurface: the nodes in its bounding cylinder (a test without square root), then one
@@ -24,7 +24,7 @@ class NeedleSurface;
 // surfaces that element deletion exposes are in contact without any surface tracking. Nodes whose
 // elements are all deleted ("free" nodes) stay in contact, as point masses the needle pushes aside
 // (ABAQUS/Explicit keeps them too: NODAL EROSION = NO by default): their mass stays on them
-// (AxisymQuadGroup keeps it, so momentum is kept) and skipping them would let the needle pass
+// (the solid groups keep it, so momentum is kept) and skipping them would let the needle pass
 // through matter that is still there. Their spring is stable on its own (below).
 // Axisymmetric groups: node x = r, y = z, z = 0, so the normal has no z component and every
 // force is a full-ring (360 degree) force, consistent with the element forces (also 360
@@ -39,7 +39,7 @@ class NeedleSurface;
 //
 // Penalty, per node: k_n,i = penalty_factor m_i omega_i^2, with m_i the node's lumped mass
 // (mass scaling included) and omega_i = max over its elements of omega_e = 2 c_d / L_e, the
-// element's own highest-frequency bound (AxisymQuadGroup: L_e = 2 c_d / omega_e, so this is
+// element's own highest-frequency bound (the solid groups: L_e = 2 c_d / omega_e, so this is
 // 4 penalty_factor m_i (c_d / L_e)^2), both taken at the first AddForces (after the mass is
 // assembled and scaled). So the spring's own frequency is sqrt(penalty_factor) omega_i (0.32
 // omega_i at the default 0.1), k_n,i is of the order penalty_factor times the element's
@@ -75,7 +75,7 @@ class SolidNodeContact : public ForceContributor {
     double overlap_tolerance = 0.01;  // initial overlap allowed / element size, >= 0
   };
 
-  // Throws Error for an unknown node set, a node that belongs to no axisymmetric group, bad
+  // Throws Error for an unknown node set, a node that belongs to no solid group, bad
   // settings (naming the value and what is allowed) or a node starting inside the surface.
   SolidNodeContact(const Model& model, const std::string& node_set,
                    std::shared_ptr<const RigidSurface> surface, const Settings& settings);

@@ -47,6 +47,30 @@ class FixedFaces final : public ContactFaces {
   double omega_;
 };
 
+// The boundary of a hexahedral group (model.hex[group]): the faces of its elements that no
+// other of its elements not deleted shares, recomputed when the group has deleted elements
+// since the last Update (a new revision), so the faces that deletion exposes join the contact.
+// NodeOmega: the largest 2 / dt_e of the node's elements not deleted (dt_e the group's own
+// element increment, with its bulk-viscosity factor).
+class HexGroupFaces final : public ContactFaces {
+ public:
+  HexGroupFaces(const Model& model, int group);
+  void Update(const Model& model) override;
+  const std::vector<std::array<int, 4>>& faces() const override { return faces_; }
+  long revision() const override { return revision_; }
+  double NodeOmega(const Model& model, int node) const override;
+  std::string name() const override { return name_; }
+
+ private:
+  int group_;
+  std::string name_;
+  int deleted_seen_ = -1;
+  long revision_ = 0;
+  std::vector<std::array<int, 4>> faces_;
+  int first_node_ = 0;                // smallest node of the group
+  std::vector<int> adj_start_, adj_;  // node - first_node_ -> its elements (CSR)
+};
+
 // Contact of yarn nodes (the nodes of truss chains, spheres of the yarn's radius r) with the
 // boundary faces of a deformable solid, by penalty with Coulomb friction through the shared
 // contact law (core/contact/law.h), SI units.

@@ -5,6 +5,7 @@
 
 #include "core/base/error.h"
 #include "core/contact/surface.h"
+#include "core/elements/hex/mesh.h"
 #include "core/model/scene.h"
 #include "core/solver/explicit_solver.h"
 #include "scenes/die.h"
@@ -239,6 +240,43 @@ TEST(SurfaceContact, YarnOverAFinelyFacetedDieGivesTheCapstanRatioOfTheAnalytica
   // -4.7e-3, -8.2e-4 at N = 180, 360, 720, 1440 (the yarn's 0.67 mm elements span 19 facets at
   // 1440): it converges, at no clean order. The bound is twice the last.
   EXPECT_NEAR(faceted, rigid, 2e-3 * exact);
+}
+
+TEST(SurfaceContact, AYarnPressedOnAnElasticHexBlockIsCarriedByItsFaces) {
+  // A yarn on the top of an elastic block of hexahedra (fixed at its bottom), every yarn node
+  // pushed down by 1 mN, settled by mass-proportional damping: the contact carries the load
+  // (the normal forces sum to it) and the block's top dents under the yarn.
+  SceneSpec s;
+  s.chains.push_back(Yarn({0.05e-3, 0.5e-3, 1e-3 + kR}, {1.95e-3, 0.5e-3, 1e-3 + kR}, 10));
+  s.boundaries.push_back({"yarn.all", {true, true, false}});
+  s.loads.push_back({"yarn.all", {0, 0, -1e-3}, {}});
+  s.solver.duration = 1.5e-3;
+  Model m = BuildModel(s);
+  HexBlockSpec b;
+  b.x = {0.0, 2e-3, 8, 1.0, SmallAt::kMin};
+  b.y = {0.0, 1e-3, 4, 1.0, SmallAt::kMin};
+  b.z = {0.0, 1e-3, 4, 1.0, SmallAt::kMin};
+  const int g = AddHexMesh(m, "block", BuildHexBlock(b),
+                           std::make_shared<LinearElastic>(100e6, 0.3, 1000.0), HexSettings{});
+  m.AssembleMass();
+  m.Fix("block.zmin", 0);
+  m.Fix("block.zmin", 1);
+  m.Fix("block.zmin", 2);
+  m.damping_alpha = 5e3;
+  SurfaceContact::Settings cs;
+  cs.yarn_radius = kR;
+  m.contributors.push_back(std::make_unique<SurfaceContact>(
+      m, std::vector<int>{0}, std::make_shared<HexGroupFaces>(m, g), cs));
+  ExplicitSolver solver(m, s.solver);
+  const RunResult r = solver.Run();
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  const auto& c = static_cast<const SurfaceContact&>(*m.contributors.back());
+  EXPECT_EQ(c.active(), 11);
+  EXPECT_NEAR(c.HistoryValues()[0], 11e-3, 1e-2 * 11e-3);  // the sum of the normal forces [N]
+  double dent = 0.0;
+  for (int a : m.NodeSet("block.zmax")) dent = std::min(dent, m.nodes.u[2][a]);
+  EXPECT_LT(dent, 0.0);
+  EXPECT_LT(r.ledger.relative_error(), 1e-2);
 }
 
 TEST(SurfaceContact, RefusesBadSettingsNamingTheValue) {

@@ -7,6 +7,7 @@
 
 #include "core/base/error.h"
 #include "core/elements/axisymmetric/mesh.h"  // GradedLine
+#include "core/model/model.h"
 
 namespace stitchsim {
 
@@ -303,6 +304,30 @@ std::vector<HexFace> ExteriorFaces(const HexMesh& m, const std::vector<unsigned 
       for (int f = 0; f < 6; ++f)
         if (count[key(e, f)] == 1) faces.push_back({e, f});
   return faces;
+}
+
+int AddHexMesh(Model& model, const std::string& name, const HexMesh& mesh,
+               std::shared_ptr<const SolidMaterial> material, const HexSettings& settings,
+               int* first_node) {
+  for (const HexGroup& g : model.hex)
+    if (g.name() == name) throw Error("hex solid '" + name + "': a group of that name exists");
+  const int first = static_cast<int>(model.nodes.size());
+  for (const std::array<double, 3>& x : mesh.x) model.nodes.Add(x[0], x[1], x[2]);
+  HexGroup group(name, std::move(material), settings);
+  for (const std::array<int, 8>& e : mesh.elements) {
+    std::array<int, 8> n;
+    for (int a = 0; a < 8; ++a) n[a] = first + e[a];
+    group.AddElement(model.nodes, n);
+  }
+  const int index = static_cast<int>(model.hex.size());
+  model.hex.push_back(std::move(group));
+  for (const auto& [set, nodes] : mesh.node_sets) {
+    std::vector<int>& global = model.node_sets[name + "." + set];
+    global.clear();
+    for (int a : nodes) global.push_back(first + a);
+  }
+  if (first_node) *first_node = first;
+  return index;
 }
 
 double HexVolume(const HexMesh& m, int e) {

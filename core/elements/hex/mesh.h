@@ -3,8 +3,11 @@
 
 #include <array>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "core/elements/hex/hex.h"
 
 namespace stitchsim {
 
@@ -132,6 +135,17 @@ std::vector<HexFace> ExteriorFaces(const HexMesh& mesh,
 // times 8, the volume of a parallelepiped spanned there (positive for a valid element).
 double HexVolume(const HexMesh& mesh, int e);
 double HexMinCornerJacobian(const HexMesh& mesh, int e);
+
+struct Model;
+
+// Appends the mesh's nodes to model.nodes and one HexGroup named `name` over its elements to
+// model.hex, and defines the node sets "<name>.<set>" for each of the mesh's node sets
+// ("<name>.all" among them). Does not assemble the mass (Model::AssembleMass). Returns the
+// group's index; the mesh's node a is model node first_node + a (*first_node if not null).
+// Throws Error if a group of that name exists, or for an element the group refuses.
+int AddHexMesh(Model& model, const std::string& name, const HexMesh& mesh,
+               std::shared_ptr<const SolidMaterial> material, const HexSettings& settings,
+               int* first_node = nullptr);
 
 }  // namespace stitchsim
 
