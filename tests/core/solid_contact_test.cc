@@ -467,7 +467,7 @@ TEST(SolidContact, BadSettingsAreRefusedNamingTheValueAndWhatIsAllowed) {
   ExpectError(tube.m, "tube.all", S{0.3, 0.1, 1.0, 0.2, -1.0}, n,
               "overlap_tolerance = -1, must be >= 0");
   ExpectError(tube.m, "tube.nope", S{}, n, "tube.nope");
-  ExpectError(tube.m, "lone", S{}, n, "belongs to no axisymmetric solid element");
+  ExpectError(tube.m, "lone", S{}, n, "belongs to no solid element");
   ExpectError(tube.m, "tube.all", S{}, nullptr, "no rigid surface");
   EXPECT_NO_THROW(SolidNodeContact(tube.m, "tube.all", n, S{}));
 }
