@@ -110,8 +110,10 @@ using scene_reader_internal::ReadAxisymSolid;
 using scene_reader_internal::ReadBundle;
 using scene_reader_internal::ReadContact;
 using scene_reader_internal::ReadFibreContact;
+using scene_reader_internal::ReadHexSolid;
 using scene_reader_internal::ReadPath;
 using scene_reader_internal::ReadRigid;
+using scene_reader_internal::ReadSurfaceContact;
 using scene_reader_internal::ReadTimeWindow;
 using scene_reader_internal::RequireDefined;
 using scene_reader_internal::RequireDirection;
@@ -415,13 +417,14 @@ void ReadOutput(const Source& src, const toml::table& tt, SceneSpec* scene) {
 
 // The top level: which tables there are.
 const Keys kSingleTables = {"scene", "body", "solver", "output"};
-const Keys kArrayTables = {"chain", "bundle",  "axisym_solid", "boundary", "prescribed",
-                           "load",  "initial", "rigid",        "contact",  "fibre_contact"};
+const Keys kArrayTables = {"chain",    "bundle",     "axisym_solid",  "solid",
+                           "boundary", "prescribed", "load",          "initial",
+                           "rigid",    "contact",    "fibre_contact", "surface_contact"};
 
 std::string AllowedTables() {
-  return "allowed tables: [scene], [[chain]], [[bundle]], [[axisym_solid]], [[boundary]], "
-         "[[prescribed]], [[load]], "
-         "[[initial]], [[rigid]], [[contact]], [[fibre_contact]], [body], [solver], [output]";
+  return "allowed tables: [scene], [[chain]], [[bundle]], [[axisym_solid]], [[solid]], "
+         "[[boundary]], [[prescribed]], [[load]], [[initial]], [[rigid]], [[contact]], "
+         "[[fibre_contact]], [[surface_contact]], [body], [solver], [output]";
 }
 
 void CheckTopLevel(const Source& src, const toml::table& root) {
@@ -478,10 +481,15 @@ SceneSpec ParseScene(std::string_view toml_text, const std::string& source_name)
 
   const std::vector<const toml::table*> chains = TableArray(root, "chain");
   const std::vector<const toml::table*> solids = TableArray(root, "axisym_solid");
-  if (chains.empty() && solids.empty())
+  const std::vector<const toml::table*> hex_solids = TableArray(root, "solid");
+  if (chains.empty() && solids.empty() && hex_solids.empty())
     throw Error(source_name +
-                ": missing table [[chain]] or [[axisym_solid]]: a scene models at least one "
-                "yarn chain or one axisymmetric solid");
+                ": missing table [[chain]], [[axisym_solid]] or [[solid]]: a scene models at "
+                "least one yarn chain or one solid");
+  if (!hex_solids.empty() && !solids.empty())
+    throw Error(source_name +
+                ": [[solid]] and [[axisym_solid]] together: a 3D solid and an r-z one cannot "
+                "share the nodes' coordinates, so one scene has one kind");
   if (!chains.empty() && !solids.empty())
     throw Error(source_name +
                 ": [[chain]] and [[axisym_solid]] together: an axisymmetric solid lives in the "
@@ -491,6 +499,8 @@ SceneSpec ParseScene(std::string_view toml_text, const std::string& source_name)
     scene.chains.push_back(ReadChain(src, *chains[i], i, scene.chains));
   for (std::size_t i = 0; i < solids.size(); ++i)
     scene.solids.push_back(ReadAxisymSolid(src, *solids[i], i, scene));
+  for (std::size_t i = 0; i < hex_solids.size(); ++i)
+    scene.hex_solids.push_back(ReadHexSolid(src, *hex_solids[i], i, scene));
   const std::vector<const toml::table*> bundles = TableArray(root, "bundle");
   for (std::size_t i = 0; i < bundles.size(); ++i)
     scene.bundles.push_back(ReadBundle(src, *bundles[i], i, scene));
@@ -515,6 +525,9 @@ SceneSpec ParseScene(std::string_view toml_text, const std::string& source_name)
   const std::vector<const toml::table*> fibre = TableArray(root, "fibre_contact");
   for (std::size_t i = 0; i < fibre.size(); ++i)
     scene.fibre_contacts.push_back(ReadFibreContact(src, *fibre[i], i, scene));
+  const std::vector<const toml::table*> surface = TableArray(root, "surface_contact");
+  for (std::size_t i = 0; i < surface.size(); ++i)
+    scene.surface_contacts.push_back(ReadSurfaceContact(src, *surface[i], i, scene));
 
   if (const toml::table* body = root.get_as<toml::table>("body")) ReadBody(src, *body, &scene);
   const toml::table* solver = root.get_as<toml::table>("solver");

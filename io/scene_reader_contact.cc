@@ -466,6 +466,33 @@ FibreContactSpec ReadFibreContact(const Source& src, const toml::table& tt, std:
   return c;
 }
 
+SurfaceContactSpec ReadSurfaceContact(const Source& src, const toml::table& tt, std::size_t index,
+                                      const SceneSpec& scene) {
+  Table t(src, tt, Label("surface_contact", index),
+          {"chains", "solid", "yarn_radius_mm", "yarn_radius_m", "friction", "penalty_factor",
+           "stick_factor", "damping_ratio"});
+  SurfaceContactSpec c;
+  const std::optional<std::vector<std::string>> chains = t.StringArray("chains");
+  if (!chains) t.Fail("missing key 'chains' (names of the [[chain]]s that touch the solid)");
+  t.Require(!chains->empty(), "chains", "must name at least one [[chain]]");
+  Keys defined;
+  for (const ChainSpec& s : scene.chains) defined.push_back(s.name);
+  for (const std::string& name : *chains) RequireDefined(t, "chains", name, defined, "chain");
+  c.chains = *chains;
+  c.solid = t.RequiredString("solid", "name of the [[solid]] whose boundary the yarn touches");
+  Keys solids;
+  for (const HexSolidSpec& s : scene.hex_solids) solids.push_back(s.name);
+  RequireDefined(t, "solid", c.solid, solids, "solid");
+  const Units radius_units = {{"yarn_radius_mm", 1e-3}, {"yarn_radius_m", 1.0}};
+  const Given<double> radius = t.RequiredQuantity(radius_units, "radius of the yarn");
+  t.Require(radius.value >= 0.0 && radius.si <= 0.1, radius.key,
+            "must be >= 0 and at most 0.1 m (radius of the yarn)");
+  c.yarn_radius = radius.si;
+  ReadContactLaw(t, &c.friction, &c.penalty_factor, &c.stick_factor, &c.damping_ratio);
+  t.Finish();
+  return c;
+}
+
 BundleSpec ReadBundle(const Source& src, const toml::table& tt, std::size_t index,
                       const SceneSpec& scene) {
   Table t(

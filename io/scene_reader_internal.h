@@ -91,6 +91,12 @@ BundleSpec ReadBundle(const Source& src, const toml::table& tt, std::size_t inde
 
 // [[axisym_solid]] entry index; scene holds the chains and solids read before it. The material
 // file is read (relative to the scene file's folder) and checked here.
+// [[solid]]: a 3D solid of hexahedra (io/scene_reader_solid.cc).
+HexSolidSpec ReadHexSolid(const Source& src, const toml::table& tt, std::size_t index,
+                          const SceneSpec& scene);
+// [[surface_contact]]: chains on a [[solid]]'s boundary (io/scene_reader_contact.cc).
+SurfaceContactSpec ReadSurfaceContact(const Source& src, const toml::table& tt, std::size_t index,
+                                      const SceneSpec& scene);
 AxisymSolidSpec ReadAxisymSolid(const Source& src, const toml::table& tt, std::size_t index,
                                 const SceneSpec& scene);
 

@@ -31,6 +31,111 @@ void ReadSolidName(Table& t, const SceneSpec& scene, AxisymMeshSpec& m) {
     t.Require(o.mesh.name != m.name, "name", "duplicate [[axisym_solid]] name");
 }
 
+// A [[solid]]'s name: valid and neither that of a chain nor of another solid.
+std::string ReadHexSolidName(Table& t, const SceneSpec& scene) {
+  const std::string name = t.RequiredString("name", "solid name of letters, digits and '_'");
+  t.Require(IsChainName(name), "name",
+            "must be a non-empty name of letters, digits and '_' ([A-Za-z0-9_]+)");
+  for (const ChainSpec& c : scene.chains)
+    t.Require(c.name != name, "name", "also the name of a [[chain]]; names must be unique");
+  for (const HexSolidSpec& o : scene.hex_solids)
+    t.Require(o.name != name, "name", "duplicate [[solid]] name");
+  return name;
+}
+
+const Units kOriginUnits = {{"origin_mm", 1e-3}, {"origin_m", 1.0}};
+const Units kSizeUnits = {{"size_mm", 1e-3}, {"size_m", 1.0}};
+const Units kHalfWidthUnits = {{"half_width_mm", 1e-3}, {"half_width_m", 1.0}};
+const Units kHoleRadiusUnits = {{"hole_radius_mm", 1e-3}, {"hole_radius_m", 1.0}};
+
+// At most 1e3 elements along a line of a 3D mesh (1e9 elements; the memory check refuses what
+// does not fit).
+int ReadCount(Table& t, const char* key, int lo, const std::string& what) {
+  const int n = t.RequiredInteger(key, what);
+  t.Require(n >= lo && n <= 1000, key,
+            "must be in " + std::to_string(lo) + " .. 1000 (" + what + ")");
+  return n;
+}
+
+double ReadGrading(Table& t, const char* key, const std::string& where_small) {
+  const double g = t.Number(key).value_or(1.0);
+  t.Require(
+      g >= 1.0 && g <= 1e4, key,
+      "must be in 1 .. 1e4 (largest over smallest element size; the smallest " + where_small + ")");
+  return g;
+}
+
+void ReadHexBlock(Table& t, HexBlockSpec& b) {
+  const Given<Vec3> o = t.RequiredVectorQuantity(kOriginUnits, "corner with the smallest x, y, z");
+  for (double v : o.si)
+    t.Require(std::abs(v) <= kMaxCoordinate, o.key, "must be in -1e3 .. 1e3 m (each coordinate)");
+  const Given<Vec3> size = t.RequiredVectorQuantity(kSizeUnits, "edge lengths along x, y, z");
+  for (double v : size.si)
+    t.Require(v > 0.0 && v <= kMaxLength, size.key, "must be > 0 and at most 1e3 m (each edge)");
+  HexAxis* axes[3] = {&b.x, &b.y, &b.z};
+  const char* const count[3] = {"elements_x", "elements_y", "elements_z"};
+  const char* const grading[3] = {"grading_x", "grading_y", "grading_z"};
+  const char* const small[3] = {"small_x", "small_y", "small_z"};
+  for (int d = 0; d < 3; ++d) {
+    HexAxis& a = *axes[d];
+    a.lo = o.si[d];
+    a.hi = o.si[d] + size.si[d];
+    a.elements = ReadCount(t, count[d], 1, "number of elements along that axis");
+    a.grading = ReadGrading(t, grading[d], "at the end small_* names");
+    const int at = t.Enum(small[d], {"min", "max", "centre"}).value_or(0);
+    a.small_at = at == 0 ? SmallAt::kMin : at == 1 ? SmallAt::kMax : SmallAt::kCentre;
+    t.Require(a.small_at != SmallAt::kCentre || a.elements % 2 == 0, count[d],
+              "must be even when the smallest elements are at the centre");
+  }
+}
+
+void ReadHexHoleBlock(Table& t, HexHoleBlockSpec& h) {
+  const Given<double> a = t.RequiredQuantity(kHalfWidthUnits, "half the block's width");
+  t.Require(a.value > 0.0 && a.si <= kMaxLength, a.key, "must be > 0 and at most 1e3 m");
+  h.half_width = a.si;
+  const Given<double> r0 = t.RequiredQuantity(kHoleRadiusUnits, "radius of the hole");
+  t.Require(r0.value > 0.0 && r0.si < h.half_width, r0.key,
+            "must be > 0 and below the half width (radius of the hole)");
+  h.hole_radius = r0.si;
+  if (const std::optional<Given<double>> zb = t.Quantity(kZBottomUnits)) {
+    t.Require(std::abs(zb->si) <= kMaxCoordinate, zb->key, "must be in -1e3 .. 1e3 m");
+    h.z_bottom = zb->si;
+  }
+  const Given<double> ht = t.RequiredQuantity(kHeightUnits, "height");
+  t.Require(ht.value > 0.0 && ht.si <= kMaxLength, ht.key, "must be > 0 and at most 1e3 m");
+  h.height = ht.si;
+  h.elements_around = ReadCount(t, "elements_around", 2, "elements around a quarter of the hole");
+  t.Require(h.elements_around % 2 == 0, "elements_around",
+            "must be even (the two sides of a quarter meet at its diagonal)");
+  h.elements_radial = ReadCount(t, "elements_radial", 1, "elements from the hole to the side");
+  h.elements_z = ReadCount(t, "elements_z", 1, "elements along z");
+  h.grading_radial = ReadGrading(t, "grading_radial", "at the hole");
+  h.grading_z = ReadGrading(t, "grading_z", "at the top");
+  h.quarter = t.Enum("symmetry", {"none", "quarter"}).value_or(0) == 1;
+}
+
+void ReadHexTube(Table& t, HexTubeSpec& s) {
+  const Given<double> r0 = t.RequiredQuantity(kRInnerUnits, "inner radius");
+  t.Require(r0.value > 0.0 && r0.si <= kMaxLength, r0.key, "must be > 0 and at most 1e3 m");
+  s.r_inner = r0.si;
+  const Given<double> r1 = t.RequiredQuantity(kROuterUnits, "outer radius");
+  t.Require(r1.si > s.r_inner && r1.si <= kMaxLength, r1.key,
+            "must be > the inner radius and at most 1e3 m");
+  s.r_outer = r1.si;
+  if (const std::optional<Given<double>> zb = t.Quantity(kZBottomUnits)) {
+    t.Require(std::abs(zb->si) <= kMaxCoordinate, zb->key, "must be in -1e3 .. 1e3 m");
+    s.z_bottom = zb->si;
+  }
+  const Given<double> ht = t.RequiredQuantity(kHeightUnits, "height");
+  t.Require(ht.value > 0.0 && ht.si <= kMaxLength, ht.key, "must be > 0 and at most 1e3 m");
+  s.height = ht.si;
+  s.around = ReadCount(t, "elements_around", 3, "elements around the whole circumference");
+  s.elements_radial = ReadCount(t, "elements_radial", 1, "elements through the wall");
+  s.elements_z = ReadCount(t, "elements_z", 1, "elements along z");
+  s.grading_radial = ReadGrading(t, "grading_radial", "at the surface small_at names");
+  s.small_outside = t.Enum("small_at", {"outside", "inside"}).value_or(0) == 0;
+}
+
 // The radii, the bottom and the height of the mesh.
 void ReadSolidGeometry(Table& t, AxisymMeshSpec& m) {
   if (const std::optional<Given<double>> r0 = t.Quantity(kRInnerUnits)) {
@@ -84,7 +189,8 @@ void ReadSolidElements(Table& t, const toml::table& tt, AxisymMeshSpec& m) {
 
 // The material: a foam file (relative to the scene file) or linear elastic; whether its elements
 // can fail (a foam with damage).
-bool ReadSolidMaterial(const Source& src, Table& t, AxisymSolidSpec& s) {
+bool ReadSolidMaterial(const Source& src, Table& t, std::shared_ptr<const SolidMaterial>* material,
+                       std::string* source) {
   const std::optional<std::string> file = t.String("material_file");
   const std::optional<Given<double>> modulus = t.Quantity(kModulusUnits);
   const std::string one_material =
@@ -98,17 +204,17 @@ bool ReadSolidMaterial(const Source& src, Table& t, AxisymSolidSpec& s) {
   if (file) {
     std::filesystem::path p(*file);
     if (p.is_relative()) p = std::filesystem::path(src.name()).parent_path() / p;
-    s.material_source = p.lexically_normal().string();
+    *source = p.lexically_normal().string();
     FoamMaterialFile foam;
     try {
-      foam = ReadFoamMaterial(s.material_source);
+      foam = ReadFoamMaterial(*source);
     } catch (const Error& e) {
       t.FailKey("material_file", e.what());
     }
     const int damage = t.Enum("damage", {"on", "off"}).value_or(0);
     if (damage == 1) foam.parameters.damage.reset();
     can_fail = foam.parameters.damage.has_value();
-    s.material = std::make_shared<CrushableFoam>(foam.parameters);
+    *material = std::make_shared<CrushableFoam>(foam.parameters);
   } else {
     t.Forbid({{"damage", 1.0}}, "damage applies to a foam material_file only");
     // As for a [[chain]]; the material's own check (LinearElastic) stays as a safety net.
@@ -121,20 +227,22 @@ bool ReadSolidMaterial(const Source& src, Table& t, AxisymSolidSpec& s) {
     const double rho = t.RequiredNumber("density_kg_m3", "density [kg/m^3]");
     t.Require(rho >= 1.0 && rho <= 1e5, "density_kg_m3", "must be in 1 .. 1e5 kg/m^3 (density)");
     try {
-      s.material = std::make_shared<LinearElastic>(modulus->si, nu, rho);
+      *material = std::make_shared<LinearElastic>(modulus->si, nu, rho);
     } catch (const Error& e) {
       t.FailKey(modulus->key, e.what());
     }
-    s.material_source = "linear elastic";
+    *source = "linear elastic";
   }
   return can_fail;
 }
 
-// The element settings: integration, hourglass control and bulk viscosity.
-void ReadSolidSettings(Table& t, AxisymQuadSettings& q) {
+// The element settings: integration, hourglass control and bulk viscosity (AxisymQuadSettings
+// or HexSettings, whose keys are the same).
+template <class Settings, class Integration>
+void ReadSolidSettings(Table& t, Settings& q) {
   q.integration = t.Enum("integration", {"reduced", "full"}).value_or(0) == 1
-                      ? AxisymIntegration::kFull
-                      : AxisymIntegration::kReduced;
+                      ? Integration::kFull
+                      : Integration::kReduced;
   q.hourglass = t.Enum("hourglass", {"stiffness", "viscous"}).value_or(0) == 1
                     ? HourglassForm::kViscous
                     : HourglassForm::kStiffness;
@@ -191,11 +299,85 @@ AxisymSolidSpec ReadAxisymSolid(const Source& src, const toml::table& tt, std::s
   ReadSolidName(t, scene, s.mesh);
   ReadSolidGeometry(t, s.mesh);
   ReadSolidElements(t, tt, s.mesh);
-  const bool can_fail = ReadSolidMaterial(src, t, s);
-  ReadSolidSettings(t, s.settings);
+  const bool can_fail = ReadSolidMaterial(src, t, &s.material, &s.material_source);
+  ReadSolidSettings<AxisymQuadSettings, AxisymIntegration>(t, s.settings);
   // A foam with damage loses an inverted element, else an error.
   s.settings.delete_inverted = can_fail;
   t.Finish();
+  return s;
+}
+
+HexSolidSpec ReadHexSolid(const Source& src, const toml::table& tt, std::size_t index,
+                          const SceneSpec& scene) {
+  const std::string label = NamedLabel(tt, "solid", index);
+  Table t(src, tt, label,
+          {"name",
+           "shape",
+           "origin_mm",
+           "origin_m",
+           "size_mm",
+           "size_m",
+           "elements_x",
+           "elements_y",
+           "elements_z",
+           "grading_x",
+           "grading_y",
+           "grading_z",
+           "small_x",
+           "small_y",
+           "small_z",
+           "half_width_mm",
+           "half_width_m",
+           "hole_radius_mm",
+           "hole_radius_m",
+           "z_bottom_mm",
+           "z_bottom_m",
+           "height_mm",
+           "height_m",
+           "elements_around",
+           "elements_radial",
+           "grading_radial",
+           "symmetry",
+           "r_inner_mm",
+           "r_inner_m",
+           "r_outer_mm",
+           "r_outer_m",
+           "small_at",
+           "material_file",
+           "damage",
+           "youngs_modulus_gpa",
+           "youngs_modulus_mpa",
+           "youngs_modulus_pa",
+           "poisson_ratio",
+           "density_kg_m3",
+           "integration",
+           "hourglass",
+           "hourglass_stiffness",
+           "hourglass_viscosity",
+           "bulk_linear",
+           "bulk_quadratic"});
+  HexSolidSpec s;
+  s.name = ReadHexSolidName(t, scene);
+  const int shape = t.RequiredEnum("shape", {"block", "hole_block", "tube"},
+                                   "the mesh: a graded box, a square block with a cylindrical "
+                                   "hole along z, or a tube about z");
+  if (shape == 0) {
+    s.shape = HexSolidSpec::Shape::kBlock;
+    s.block.name = s.name;
+    ReadHexBlock(t, s.block);
+  } else if (shape == 1) {
+    s.shape = HexSolidSpec::Shape::kHoleBlock;
+    s.hole_block.name = s.name;
+    ReadHexHoleBlock(t, s.hole_block);
+  } else {
+    s.shape = HexSolidSpec::Shape::kTube;
+    s.tube.name = s.name;
+    ReadHexTube(t, s.tube);
+  }
+  const bool can_fail = ReadSolidMaterial(src, t, &s.material, &s.material_source);
+  ReadSolidSettings<HexSettings, HexIntegration>(t, s.settings);
+  s.settings.delete_inverted = can_fail;
+  t.Finish();  // a key of another shape is reported here
   return s;
 }
 

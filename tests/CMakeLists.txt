@@ -49,6 +49,7 @@ stitchsim_add_test(io_test
     io/scene_reader_contact_test.cc
     io/scene_reader_path_test.cc
     io/scene_reader_solid_test.cc
+    io/scene_reader_hex_test.cc
     io/run_output_test.cc
     io/material_reader_test.cc
     io/fuzz_test.cc

@@ -10,6 +10,7 @@
 #include "core/contact/fibre.h"
 #include "core/contact/rigid.h"
 #include "core/contact/solid.h"
+#include "core/contact/surface.h"
 #include "core/model/chain_path.h"
 
 namespace stitchsim {
@@ -122,6 +123,37 @@ void AddContacts(const SceneSpec& scene, const std::string& src, Model* model) {
                   contact->SmallestGap(*model), c.fibre_radius);
     model->contributors.push_back(std::move(contact));
   }
+  for (const SurfaceContactSpec& c : scene.surface_contacts) {
+    const std::string where = src + ": [[surface_contact]] '" + c.solid + "'";
+    std::vector<int> groups;
+    for (const std::string& name : c.chains) {
+      int group = -1;
+      for (std::size_t g = 0; g < model->trusses.size(); ++g)
+        if (model->trusses[g].name() == name) group = static_cast<int>(g);
+      if (group < 0) throw Error(where + ": no chain named '" + name + "'");
+      groups.push_back(group);
+    }
+    int solid = -1;
+    for (std::size_t g = 0; g < model->hex.size(); ++g)
+      if (model->hex[g].name() == c.solid) solid = static_cast<int>(g);
+    if (solid < 0) throw Error(where + ": no [[solid]] named '" + c.solid + "'");
+    SurfaceContact::Settings s;
+    s.yarn_radius = c.yarn_radius;
+    s.friction = c.friction;
+    s.penalty_factor = c.penalty_factor;
+    s.stick_factor = c.stick_factor;
+    s.damping_ratio = c.damping_ratio;
+    std::unique_ptr<SurfaceContact> contact;
+    try {
+      contact = std::make_unique<SurfaceContact>(*model, groups,
+                                                 std::make_shared<HexGroupFaces>(*model, solid), s);
+    } catch (const Error& e) {
+      throw Error(where + ": " + e.what());
+    }
+    RefuseOverlap(where, "a yarn node starts %.4g mm inside the solid", "move them apart",
+                  contact->SmallestGap(*model), std::max(c.yarn_radius, 1e-9));
+    model->contributors.push_back(std::move(contact));
+  }
   for (const FibreContactSpec& c : scene.fibre_contacts) {
     const std::string where = src + ": [[fibre_contact]]";
     std::vector<int> groups;
@@ -193,6 +225,14 @@ Model BuildModel(const SceneSpec& scene) {
     if (!solid.material)
       throw Error(src + ": axisymmetric solid '" + solid.mesh.name + "' has no material");
     AddAxisymMesh(model, solid.mesh, solid.material, solid.settings);
+  }
+  for (const HexSolidSpec& solid : scene.hex_solids) {
+    if (!solid.material) throw Error(src + ": solid '" + solid.name + "' has no material");
+    const HexMesh mesh = solid.shape == HexSolidSpec::Shape::kBlock ? BuildHexBlock(solid.block)
+                         : solid.shape == HexSolidSpec::Shape::kHoleBlock
+                             ? BuildHexHoleBlock(solid.hole_block)
+                             : BuildHexTube(solid.tube);
+    AddHexMesh(model, solid.name, mesh, solid.material, solid.settings);
   }
   auto node_set = [&](const std::string& name, const std::string& where) {
     try {

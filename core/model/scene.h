@@ -7,6 +7,7 @@
 
 #include "core/contact/needle_surface.h"
 #include "core/elements/axisymmetric/mesh.h"
+#include "core/elements/hex/mesh.h"
 #include "core/model/amplitude.h"
 #include "core/model/bundle.h"
 #include "core/model/model.h"
@@ -153,6 +154,34 @@ struct AxisymSolidSpec {
   std::string material_source;  // file the material came from (for messages and output)
 };
 
+// A 3D solid of 8-node hexahedra ([[solid]]): one of the structured meshes of
+// core/elements/hex/mesh.h, one material, HexGroup settings. Its node sets are "<name>.<set>"
+// for the mesh's sets (a block: xmin, xmax, ymin, ymax, zmin, zmax; a block with a hole: also
+// hole; a tube: inner, outer, zmin, zmax; always all).
+struct HexSolidSpec {
+  enum class Shape { kBlock, kHoleBlock, kTube };
+  std::string name;
+  Shape shape = Shape::kBlock;
+  HexBlockSpec block;
+  HexHoleBlockSpec hole_block;
+  HexTubeSpec tube;
+  HexSettings settings;
+  std::shared_ptr<const SolidMaterial> material;
+  std::string material_source;  // file the material came from (for messages and output)
+};
+
+// Yarn on a deformable solid ([[surface_contact]]): the nodes of the chains against the
+// boundary faces of a [[solid]] (core/contact/surface.h).
+struct SurfaceContactSpec {
+  std::vector<std::string> chains;
+  std::string solid;
+  double yarn_radius = 0.0;     // [m], >= 0
+  double friction = 0.0;        // >= 0
+  double penalty_factor = 0.1;  // > 0
+  double stick_factor = 1.0;    // > 0
+  double damping_ratio = 0.2;   // [0, 1)
+};
+
 struct OutputSpec {
   double history_interval = 0.0;    // [s]; 0 = every 1/1000 of the duration
   int vtk_frames = 20;              // VTK snapshots over the run (plus t = 0); 0 = none
@@ -173,6 +202,8 @@ struct SceneSpec {
   std::vector<FibreContactSpec> fibre_contacts;
   std::vector<BundleSpec> bundles;  // expanded into fibres by BuildModel (core/model/bundle.h)
   std::vector<AxisymSolidSpec> solids;
+  std::vector<HexSolidSpec> hex_solids;
+  std::vector<SurfaceContactSpec> surface_contacts;
   Vec3 gravity{0.0, 0.0, 0.0};  // [m/s^2]
   double damping_alpha = 0.0;   // mass-proportional damping [1/s]
   ExplicitSettings solver;      // duration, safety factor, guard

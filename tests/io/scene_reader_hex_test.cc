@@ -1,0 +1,155 @@
+// Scene reader: the [[solid]] (3D hexahedra) and [[surface_contact]] tables
+// (io/scene_reader_solid.cc, io/scene_reader_contact.cc).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/base/error.h"
+#include "core/contact/surface.h"
+#include "core/model/model.h"
+#include "core/model/scene.h"
+#include "io/scene_reader.h"
+#include "tests/io/scene_test_util.h"
+
+namespace stitchsim::scene_test {
+namespace {
+
+// A yarn over an elastic block, a block with a hole and a tube.
+constexpr char kHex[] = R"([scene]
+name = "hex"
+
+[[chain]]
+name = "yarn"
+start_mm = [0.0, 0.5, 1.2]
+end_mm = [2.0, 0.5, 1.2]
+elements = 4
+area_mm2 = 0.1257
+youngs_modulus_gpa = 3.0
+density_kg_m3 = 1153.0
+
+[[solid]]
+name = "block"
+shape = "block"
+origin_mm = [0.0, 0.0, 0.0]
+size_mm = [2.0, 1.0, 1.0]
+elements_x = 4
+elements_y = 2
+elements_z = 2
+grading_z = 2.0
+small_z = "max"
+youngs_modulus_mpa = 100.0
+poisson_ratio = 0.3
+density_kg_m3 = 100.0
+
+[[solid]]
+name = "holed"
+shape = "hole_block"
+half_width_mm = 5.0
+hole_radius_mm = 1.5
+z_bottom_mm = -30.0
+height_mm = 30.0
+elements_around = 4
+elements_radial = 3
+elements_z = 5
+symmetry = "quarter"
+integration = "full"
+youngs_modulus_mpa = 100.0
+poisson_ratio = 0.3
+density_kg_m3 = 100.0
+
+[[solid]]
+name = "tube"
+shape = "tube"
+r_inner_mm = 20.0
+r_outer_mm = 25.0
+z_bottom_mm = 10.0
+height_mm = 2.0
+elements_around = 36
+elements_radial = 2
+elements_z = 1
+youngs_modulus_mpa = 100.0
+poisson_ratio = 0.3
+density_kg_m3 = 100.0
+
+[[boundary]]
+node_set = "block.zmin"
+fix = ["x", "y", "z"]
+
+[[surface_contact]]
+chains = ["yarn"]
+solid = "block"
+yarn_radius_mm = 0.2
+friction = 0.3
+
+[solver]
+duration_s = 1.0e-4
+)";
+
+TEST(SceneReaderHex, ReadsTheThreeShapesAndAYarnOnABlockAndBuildsThem) {
+  const SceneSpec s = ParseScene(kHex, kSource);
+  ASSERT_EQ(s.hex_solids.size(), 3u);
+  EXPECT_EQ(s.hex_solids[0].shape, HexSolidSpec::Shape::kBlock);
+  EXPECT_DOUBLE_EQ(s.hex_solids[0].block.x.hi, 2e-3);
+  EXPECT_EQ(s.hex_solids[0].block.z.small_at, SmallAt::kMax);
+  EXPECT_TRUE(s.hex_solids[1].hole_block.quarter);
+  EXPECT_EQ(s.hex_solids[1].settings.integration, HexIntegration::kFull);
+  EXPECT_EQ(s.hex_solids[2].tube.around, 36);
+  ASSERT_EQ(s.surface_contacts.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.surface_contacts[0].yarn_radius, 0.2e-3);
+  const Model m = BuildModel(s);
+  ASSERT_EQ(m.hex.size(), 3u);
+  EXPECT_EQ(m.hex[0].num_elements(), 16);
+  EXPECT_EQ(m.hex[1].num_elements(), 4 * 3 * 5);
+  EXPECT_EQ(m.hex[2].num_elements(), 36 * 2);
+  EXPECT_EQ(m.NodeSet("block.zmin").size(), 15u);
+  EXPECT_EQ(m.NodeSet("holed.hole").size(), 5u * 6u);
+  EXPECT_EQ(m.NodeSet("tube.outer").size(), 36u * 2u);
+  ASSERT_EQ(m.contributors.size(), 1u);
+  EXPECT_NE(dynamic_cast<const SurfaceContact*>(m.contributors[0].get()), nullptr);
+}
+
+TEST(SceneReaderHex, BadInputNamesTheKeyValueAndWhatIsAllowed) {
+  const std::string base = kHex;
+  auto error = [&](const std::string& from, const std::string& to) {
+    std::string text = base;
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    try {
+      ParseScene(text, kSource);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(error("shape = \"block\"", "shape = \"sphere\""), HasSubstr("shape"));
+  EXPECT_THAT(error("elements_around = 4", "elements_around = 3"),
+              HasSubstr("must be even (the two sides of a quarter meet at its diagonal)"));
+  EXPECT_THAT(error("hole_radius_mm = 1.5", "hole_radius_mm = 6.0"),
+              HasSubstr("below the half width"));
+  EXPECT_THAT(error("elements_z = 2\ngrading_z = 2.0\nsmall_z = \"max\"",
+                    "elements_z = 3\ngrading_z = 2.0\nsmall_z = \"centre\""),
+              HasSubstr("must be even when the smallest elements are at the centre"));
+  // A key of another shape.
+  EXPECT_THAT(error("grading_z = 2.0", "grading_z = 2.0\nhole_radius_mm = 1.0"),
+              HasSubstr("hole_radius_mm"));
+  EXPECT_THAT(error("solid = \"block\"", "solid = \"nope\""), HasSubstr("nope"));
+  EXPECT_THAT(error("yarn_radius_mm = 0.2", "yarn_radius_mm = -0.2"), HasSubstr("yarn_radius_mm"));
+  // The yarn starting inside the block.
+  EXPECT_THAT(error("start_mm = [0.0, 0.5, 1.2]\nend_mm = [2.0, 0.5, 1.2]",
+                    "start_mm = [0.0, 0.5, 1.1]\nend_mm = [2.0, 0.5, 1.1]"),
+              HasSubstr("no error"));  // the reader does not build; BuildModel refuses it
+  std::string inside = base;
+  inside.replace(inside.find("[0.0, 0.5, 1.2]"), 15, "[0.0, 0.5, 1.1]");
+  inside.replace(inside.find("[2.0, 0.5, 1.2]"), 15, "[2.0, 0.5, 1.1]");
+  try {
+    BuildModel(ParseScene(inside, kSource));
+    ADD_FAILURE() << "a yarn inside the block was accepted";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("a yarn node starts 0.1 mm inside the solid"));
+  }
+}
+
+}  // namespace
+}  // namespace stitchsim::scene_test
