@@ -228,13 +228,6 @@ void SurfaceContact::UpdateLists(const Model& model) {
   built_face_.resize(3 * face_nodes_.size());
   for (std::size_t q = 0; q < face_nodes_.size(); ++q)
     for (int d = 0; d < 3; ++d) built_face_[3 * q + d] = n.Position(face_nodes_[q], d);
-  // k_s per face: the smallest m omega^2 of its nodes with mass.
-  face_k_.assign(faces.size(), kInf);
-  for (std::size_t fi = 0; fi < faces.size(); ++fi)
-    for (int a : faces[fi]) {
-      const double w = faces_->NodeOmega(model, a);
-      if (n.mass[a] > 0.0 && w > 0.0) face_k_[fi] = std::min(face_k_[fi], n.mass[a] * w * w);
-    }
   // Each yarn node's faces: those with a point within `longest` of the centre (the cell size
   // minus the reach) and the centre within reach of the node plus that.
   list_start_.assign(yarn_.size() + 1, 0);
@@ -275,7 +268,7 @@ SurfaceContact::Nearest SurfaceContact::Find(const Model& model, int j) const {
   const int i = yarn_[j];
   const double x[3] = {n.Position(i, 0), n.Position(i, 1), n.Position(i, 2)};
   Nearest best;
-  double best2 = kInf;
+  double best2 = kInf, best_align = -kInf;
   for (int l = list_start_[j]; l < list_start_[j + 1]; ++l) {
     const int fi = list_[l];
     const std::array<int, 4>& f = faces[fi];
@@ -295,28 +288,65 @@ SurfaceContact::Nearest SurfaceContact::Find(const Model& model, int j) const {
         q[d] = wa * a[d] + wb * b[d] + wc * c[d];
         d2 += (x[d] - q[d]) * (x[d] - q[d]);
       }
-      if (!(d2 < best2)) continue;
-      best2 = d2;
-      best.face = fi;
-      for (int m = 0; m < 4; ++m) best.w[m] = 0.25 * wc;
-      best.w[k] += wa;
-      best.w[(k + 1) % 4] += wb;
-      for (int d = 0; d < 3; ++d) best.p[d] = q[d];
-      // The triangle's outward normal (b - a) x (c - a).
+      // The triangle's outward unit normal (b - a) x (c - a).
       const double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
       const double e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
       double nn[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
                       e1[0] * e2[1] - e1[1] * e2[0]};
       const double len = std::sqrt(Dot(nn, nn));
-      for (int d = 0; d < 3; ++d) best.normal[d] = len > 0.0 ? nn[d] / len : 0.0;
+      for (int d = 0; d < 3; ++d) nn[d] = len > 0.0 ? nn[d] / len : 0.0;
+      // Where triangles meet (an edge or a corner of the surface) several are nearest alike;
+      // of those, the one whose normal is closest to x - q decides inside or outside (above
+      // a convex edge the face it stands over, not the side face, whose normal is at right
+      // angles to x - q and whose sign would be round-off).
+      double dq[3] = {x[0] - q[0], x[1] - q[1], x[2] - q[2]};
+      const double align = Dot(dq, nn) / std::max(std::sqrt(d2), 1e-300);
+      const double tie = 1e-9 * std::max(best2, d2);
+      if (d2 < best2 - tie) {
+        // nearer
+      } else if (d2 <= best2 + tie && align > best_align) {
+        // as near, better aligned
+      } else {
+        continue;
+      }
+      best2 = d2;
+      best_align = align;
+      best.face = fi;
+      for (int m = 0; m < 4; ++m) best.w[m] = 0.25 * wc;
+      best.w[k] += wa;
+      best.w[(k + 1) % 4] += wb;
+      for (int d = 0; d < 3; ++d) best.p[d] = q[d];
+      for (int d = 0; d < 3; ++d) best.normal[d] = nn[d];
     }
   }
   best.dist = std::sqrt(best2);
   return best;
 }
 
+void SurfaceContact::Prepare(const Model& model) {
+  // k_s: the mean m omega^2 of the surface's nodes with mass, at the first evaluation (the
+  // assembled, scaled mass and the elements as meshed); fixed from then on, so that every
+  // contact's 0.5 k_n g^2 is the energy its force stores.
+  std::vector<unsigned char> seen(model.nodes.size(), 0);
+  double sum = 0.0;
+  int count = 0;
+  for (const std::array<int, 4>& f : faces_->faces())
+    for (int a : f) {
+      if (seen[a]) continue;
+      seen[a] = 1;
+      const double w = faces_->NodeOmega(model, a);
+      if (model.nodes.mass[a] > 0.0 && w > 0.0) sum += model.nodes.mass[a] * w * w, ++count;
+    }
+  k_s_ = count > 0 ? sum / count : kInf;
+  k_.resize(yarn_.size());
+  for (std::size_t j = 0; j < yarn_.size(); ++j)
+    k_[j] = settings_.penalty_factor * std::min(yarn_k_[j], k_s_);
+  prepared_ = true;
+}
+
 double SurfaceContact::AddForces(double t, Model& model) {
   faces_->Update(model);
+  if (!prepared_) Prepare(model);
   Nodes& nd = model.nodes;
   const double dt_prev = started_ ? t - t_prev_ : 0.0;
   UpdateLists(model);
@@ -357,7 +387,7 @@ double SurfaceContact::AddForces(double t, Model& model) {
       for (int a = 0; a < 4; ++a) vf += b.w[a] * nd.v[d][f[a]];
       du[d] = dt_prev * (nd.v[d][i] - vf);
     }
-    const double k = settings_.penalty_factor * std::min(yarn_k_[j], face_k_[b.face]);
+    const double k = k_[j];
     const ContactLaw law{k, settings_.stick_factor * k, settings_.friction,
                          settings_.damping_ratio};
     const ContactForce cf = EvaluateContact(law, gap, n, du, inv_mc > 0.0 ? 1.0 / inv_mc : 0.0,
@@ -385,22 +415,21 @@ double SurfaceContact::StableIncrement(const Model& model) const {
   const std::vector<std::array<int, 4>>& faces = faces_->faces();
   const bool lists = !list_start_.empty() && revision_ == faces_->revision();
   const double kfac = settings_.penalty_factor * std::max(1.0, settings_.stick_factor);
-  // g_max: the largest 1 / sqrt(m) of the face nodes; k_s_max the largest face k_s; omega_A^2
-  // over every node that can touch.
-  double g_max = 0.0, omega2 = 0.0, k_s_max = 0.0;
+  // g_max: the largest 1 / sqrt(m) of the face nodes; omega_A^2 over every node that can touch;
+  // k_s as Prepare takes it (before the first evaluation, from the current state).
+  double g_max = 0.0, omega2 = 0.0, k_sum = 0.0;
+  int k_count = 0;
   std::vector<unsigned char> is_face(nd.size(), 0);
-  for (const std::array<int, 4>& f : faces) {
-    double k_s = kInf;
+  for (const std::array<int, 4>& f : faces)
     for (int a : f) {
-      const double w = faces_->NodeOmega(model, a);
-      if (nd.mass[a] > 0.0 && w > 0.0) k_s = std::min(k_s, nd.mass[a] * w * w);
       if (is_face[a]) continue;
       is_face[a] = 1;
+      const double w = faces_->NodeOmega(model, a);
+      if (nd.mass[a] > 0.0 && w > 0.0) k_sum += nd.mass[a] * w * w, ++k_count;
       g_max = std::max(g_max, std::sqrt(nd.inv_mass[a]));
       omega2 = std::max(omega2, w * w);
     }
-    if (std::isfinite(k_s)) k_s_max = std::max(k_s_max, k_s);
-  }
+  const double k_s = prepared_ ? k_s_ : k_count > 0 ? k_sum / k_count : kInf;
   // Yarn rows (one contact each, on any face) and the face nodes' rows (each listed yarn node
   // once, at a weight of at most 1; at least one contact at every face node).
   double lambda = 0.0, row_kmax = 0.0;
@@ -413,7 +442,8 @@ double SurfaceContact::StableIncrement(const Model& model) const {
       if (el[q] >= 0)
         omega2 =
             std::max(omega2, std::pow(2.0 / model.trusses[el[0]].ElementIncrement(nd, el[q]), 2));
-    const double k = kfac * (k_s_max > 0.0 ? std::min(yarn_k_[j], k_s_max) : yarn_k_[j]);
+    const double k = kfac / settings_.penalty_factor *
+                     (prepared_ ? k_[j] : settings_.penalty_factor * std::min(yarn_k_[j], k_s));
     const double gy = std::sqrt(nd.inv_mass[i]);
     lambda = std::max(lambda, k * gy * (gy + g_max));
     row_kmax = std::max(row_kmax, k * (gy + g_max));

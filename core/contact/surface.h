@@ -94,11 +94,16 @@ class HexGroupFaces final : public ContactFaces {
 // nothing); friction: elastic slip, k_t = stick_factor k_n, |f_t| <= mu f_n; stored
 // 0.5 k_n g^2 + 0.5 |f_t|^2 / k_t; slip to E_FD, damping to E_VD (EvaluateContact); the relative
 // motion is the yarn node's against the face point's (sum_a w_a v_a).
-// Penalty: k_n = penalty_factor min(k_y, k_s) per contact, k_y = the largest E A / L0 of the
-// node's truss elements, k_s = the smallest m_a omega_a^2 over the face's nodes with mass
-// (omega_a from ContactFaces::NodeOmega; without any, k_y): of the order of the softer side's
-// own stiffness, so a yarn on a foam sinks about as far as a rigid body on it would under the
-// same pressure at that factor (the solid node contact's estimate).
+// Penalty: k_n = penalty_factor min(k_y, k_s) per yarn node, k_y = the largest E A / L0 of the
+// node's truss elements, k_s = the mean m_a omega_a^2 over the surface's nodes with mass
+// (omega_a from ContactFaces::NodeOmega), both taken at the first evaluation and fixed from
+// then on (a k_n that changed with the face touched, or with the deformation, would make
+// 0.5 k_n g^2 jump without work: energy from nothing): of the order of the softer side's own
+// stiffness, so a yarn on a foam sinks about as far as a rigid body on it would under the same
+// pressure at that factor (the solid node contact's estimate). Not the lightest node's (a
+// block's corner has an eighth of an element's mass): that penalty let a yarn sink through a
+// whole element, where the nearest face of the boundary can switch (a side instead of the
+// top) and the distance with it.
 // Stable increment: with M^(-1/2) K M^(-1/2) = A + B, A the elements' part, B the contacts',
 // Weyl gives omega_max^2 <= lambda_max(A) + lambda_max(B). lambda_max(A) is bounded by the
 // largest element frequency at a node that can touch, on the mass not given to B: splitting
@@ -177,7 +182,10 @@ class SurfaceContact : public ForceContributor {
   std::vector<int> list_start_, list_;
   std::vector<double> built_yarn_, built_face_;  // positions at the last build
   std::vector<int> face_nodes_;                  // the nodes of the faces at the last build
-  std::vector<double> face_k_;                   // k_s per face
+  void Prepare(const Model& model);
+  bool prepared_ = false;
+  double k_s_ = 0.0;       // the face side's stiffness scale [N/m] (Prepare)
+  std::vector<double> k_;  // k_n per yarn node [N/m] (Prepare)
   std::vector<ContactPointState> state_;
   std::vector<unsigned char> touching_;
   double t_prev_ = 0.0;

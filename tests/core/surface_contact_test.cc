@@ -79,6 +79,35 @@ TEST(SurfaceContact, YarnPressedOnFacesSinksByTheLoadOverThePenalty) {
   EXPECT_LT(r.ledger.relative_error(), 1e-2);
 }
 
+TEST(SurfaceContact, ANodeOverAConvexEdgeIsOutside) {
+  // The top (normal +z) and a side (normal -x) of a box meet at the edge x = z = 0; a yarn node
+  // straight above the edge (x within round-off of 0) is outside: its gap is its height less r,
+  // whichever face's triangle is taken (the side's normal is at right angles to x - q, so its
+  // sign alone would be round-off, and a wrong "inside" would give -|d| - r).
+  for (const double x : {0.0, -5e-20, 5e-20}) {
+    SceneSpec s;
+    s.chains.push_back(Yarn({x, 0.1e-3, 0.9 * kR}, {x + 1e-3, 0.1e-3, 0.9 * kR}, 2));
+    Model m = BuildModel(s);
+    const int first = static_cast<int>(m.nodes.size());
+    // Top: x in [0, 1] mm, side: z in [-1, 0] mm at x = 0; y in [0, 0.2] mm.
+    for (const Vec3& p : std::vector<Vec3>{{0, 0, 0},
+                                           {1e-3, 0, 0},
+                                           {1e-3, 0.2e-3, 0},
+                                           {0, 0.2e-3, 0},
+                                           {0, 0, -1e-3},
+                                           {0, 0.2e-3, -1e-3}})
+      m.nodes.Add(p[0], p[1], p[2]);
+    HoldFixed(m, first);
+    const std::vector<std::array<int, 4>> faces = {
+        {first + 4, first, first + 3, first + 5},   // side x = 0, normal -x (found first)
+        {first, first + 1, first + 2, first + 3}};  // top, normal +z
+    SurfaceContact::Settings cs;
+    cs.yarn_radius = kR;
+    SurfaceContact c(m, {0}, std::make_shared<FixedFaces>("box", faces), cs);
+    EXPECT_NEAR(c.SmallestGap(m), -0.1 * kR, 1e-12 * kR) << "x = " << x;
+  }
+}
+
 TEST(SurfaceContact, TheStableIncrementBoundsAYarnOnStiffSprings) {
   // Every node of a yarn on the plane with a spring ten times its elements' axial stiffness k
   // (penalty factor 10, no damping), free in z only. The bound omega_A^2 + lambda_B is at the
