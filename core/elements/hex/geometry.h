@@ -78,21 +78,48 @@ inline double CofactorGradient(const double* x, const double* y, const double* z
   return det;
 }
 
-// V b_ia = integral dN_a/dx_i dV (exact, 2 x 2 x 2 Gauss) into vb[8 i + a]; returns V and the
-// smallest Gauss-point det J in *det_min (if not null).
-inline double VolumeGradient(const double* x, const double* y, const double* z, double* vb,
-                             double* det_min = nullptr) {
+// V b_ia = integral dN_a/dx_i dV into vb[8 i + a], exactly, from the divergence theorem: it is
+// the integral of N_a n_i dA over the element's faces. A face with nodes p_k at (s_k, t_k) =
+// (-1, -1), (1, -1), (1, 1), (-1, 1) has x_s = A + t B, x_t = C + s B (A = sum s_k p_k / 4, C =
+// sum t_k p_k / 4, B = sum s_k t_k p_k / 4), so n dA = (A x C + s A x B + t B x C) ds dt and the
+// integral of N_k n dA is A x C + (s_k / 3) A x B + (t_k / 3) B x C. Returns V = (1/3) sum_a
+// x_a . (V b_a) (V is homogeneous of degree 3 in the positions).
+inline double VolumeGradient(const double* x, const double* y, const double* z, double* vb) {
   for (int k = 0; k < 24; ++k) vb[k] = 0.0;
-  double vol = 0.0, dmin = 1e300;
+  constexpr double kS[4] = {-1, 1, 1, -1}, kT[4] = {-1, -1, 1, 1};
+  for (const auto& f : kFaces) {
+    double A[3] = {0, 0, 0}, B[3] = {0, 0, 0}, C[3] = {0, 0, 0};
+    for (int k = 0; k < 4; ++k) {
+      const double p[3] = {x[f[k]], y[f[k]], z[f[k]]};
+      for (int i = 0; i < 3; ++i) {
+        A[i] += 0.25 * kS[k] * p[i];
+        C[i] += 0.25 * kT[k] * p[i];
+        B[i] += 0.25 * kS[k] * kT[k] * p[i];
+      }
+    }
+    const double ac[3] = {A[1] * C[2] - A[2] * C[1], A[2] * C[0] - A[0] * C[2],
+                          A[0] * C[1] - A[1] * C[0]};
+    const double ab[3] = {A[1] * B[2] - A[2] * B[1], A[2] * B[0] - A[0] * B[2],
+                          A[0] * B[1] - A[1] * B[0]};
+    const double bc[3] = {B[1] * C[2] - B[2] * C[1], B[2] * C[0] - B[0] * C[2],
+                          B[0] * C[1] - B[1] * C[0]};
+    for (int k = 0; k < 4; ++k)
+      for (int i = 0; i < 3; ++i)
+        vb[8 * i + f[k]] += ac[i] + (kS[k] / 3.0) * ab[i] + (kT[k] / 3.0) * bc[i];
+  }
+  double vol = 0.0;
+  for (int a = 0; a < 8; ++a) vol += x[a] * vb[a] + y[a] * vb[8 + a] + z[a] * vb[16 + a];
+  return vol / 3.0;
+}
+
+// The smallest det J over the 2 x 2 x 2 Gauss points [m^3].
+inline double SmallestGaussDet(const double* x, const double* y, const double* z) {
+  double dmin = 1e300;
   for (int g = 0; g < 8; ++g) {
     double cg[24];
-    const double det = CofactorGradient(x, y, z, g, cg);
-    for (int k = 0; k < 24; ++k) vb[k] += cg[k];
-    vol += det;
-    dmin = std::min(dmin, det);
+    dmin = std::min(dmin, CofactorGradient(x, y, z, g, cg));
   }
-  if (det_min) *det_min = dmin;
-  return vol;
+  return dmin;
 }
 
 // integral N_a dV by 2 x 2 x 2 Gauss (exact) into m[a]; returns the volume.

@@ -54,8 +54,9 @@ int HexGroup::AddElement(const Nodes& nodes, const std::array<int, 8>& n) {
     y[a] = nodes.X[1][n[a]];
     z[a] = nodes.X[2][n[a]];
   }
-  double vb[24], det_min = 0.0;
-  const double vol = hex_geometry::VolumeGradient(x, y, z, vb, &det_min);
+  double vb[24];
+  const double vol = hex_geometry::VolumeGradient(x, y, z, vb);
+  const double det_min = hex_geometry::SmallestGaussDet(x, y, z);
   if (!(vol > 0.0) || !(det_min > 0.0)) {
     char buf[400];
     std::snprintf(buf, sizeof buf,

@@ -65,13 +65,13 @@ struct HexInversionEvent {
 //
 // Kinematics at one point (Flanagan and Belytschko 1981):
 //   b_ia = (1/V) integral dN_a/dx_i dV = (1/V) dV/dx_ia, the uniform-strain vectors, computed
-//   exactly: the integrand det J dN_a/dx_i = cof(J)_ik dN_a/dxi_k is of degree <= 2 in each of
-//   xi, eta, zeta, so the 2 x 2 x 2 Gauss rule integrates it exactly (likewise V = integral
-//   det J). They reproduce linear fields exactly, sum_a b_ia x_ja = delta_ij, and sum_a b_ia
-//   = 0, so a linear velocity field gives its exact constant d (patch test); and V b_ia
-//   summed over the elements round an interior node is the integral of N_a n_i over their outer
-//   faces, zero for a node of the interior: a constant stress is in equilibrium there exactly,
-//   on any mesh of (even warped) hexahedra.
+//   exactly as the integral of N_a n_i dA over the six (bilinear, possibly warped) faces, in
+//   closed form (core/elements/hex/geometry.h), and V = (1/3) sum_a x_a . (V b_a). They
+//   reproduce linear fields exactly, sum_a b_ia x_ja = delta_ij, and sum_a b_ia = 0, so a
+//   linear velocity field gives its exact constant d (patch test); and V b_ia summed over the
+//   elements round an interior node is the integral of N_a n_i over their outer faces, zero for
+//   a node of the interior: a constant stress is in equilibrium there exactly, on any mesh of
+//   (even warped) hexahedra.
 // Internal force, from the power P = V sigma : d exactly: f_ia = V sigma_ij b_ja + hourglass.
 // Finite deformation: as the quad. Each committed update takes du = u - u_committed, the
 //   gradient L = du_i b_ja with b at the mid-step configuration x_(n-1/2) = X + (u + uc) / 2,
@@ -133,9 +133,7 @@ struct HexInversionEvent {
 //
 // Loops run in tiles of elements: a gather pass into structure-of-arrays scratch, the geometry
 // and kinematics passes over the tile, the material once per tile, the rare events, a scatter
-// (the per-element arithmetic is not yet vectorised across the tile; the exact gradients take
-// 8 Gauss-point cofactors per configuration where Flanagan and Belytschko's closed form would
-// take a fraction of that).
+// (the per-element arithmetic is not yet vectorised across the tile).
 class HexGroup {
  public:
   HexGroup(std::string name, std::shared_ptr<const SolidMaterial> material,
