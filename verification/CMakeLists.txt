@@ -8,6 +8,7 @@ add_library(stitchsim_verification
   cases/capstan.cc
   cases/energy_balance.cc
   cases/foam.cc
+  cases/foam_hex.cc
   cases/foam_modes.cc
   cases/foam_points.cc
   cases/fig_5_16.cc
