@@ -20,9 +20,10 @@ Not part of CI: a peer comparison that needs ccx, installed here when absent (it
    (its runs last milliseconds, below the process start-up noise). The median ratio, and the
    increment each code chose against L_e/c.
 
-Usage: bench/calculix/peer.py [--out DIR] [--quick]
-Writes DIR/peer.md (the tables docs/calculix.md quotes) and DIR/frequencies.csv, DIR/cost.csv;
-DIR defaults to bench/calculix/results (committed, so the README figures have their source).
+Usage: bench/peers/calculix.py [--out DIR] [--quick]
+Writes DIR/calculix.md (the tables docs/calculix.md quotes) and DIR/calculix_frequencies.csv,
+DIR/calculix_cost.csv; DIR defaults to bench/peers/results (committed, so the README figures
+have their source).
 """
 import argparse
 import csv
@@ -287,11 +288,11 @@ def cost_study(exe, work, quick):
 
 def write_report(out, freq, cost):
     os.makedirs(out, exist_ok=True)
-    with open(os.path.join(out, "frequencies.csv"), "w", newline="") as f:
+    with open(os.path.join(out, "calculix_frequencies.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(freq[0].keys()))
         w.writeheader()
         w.writerows(freq)
-    with open(os.path.join(out, "cost.csv"), "w", newline="") as f:
+    with open(os.path.join(out, "calculix_cost.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["N", "pair", "ccx_ns_per_element_step", "stitchsim_ns_per_element_step"])
         for r in cost:
@@ -304,7 +305,7 @@ def write_report(out, freq, cost):
     except (OSError, AttributeError):
         pass
     lines = [f"Machine: {cpu}, {os.cpu_count()} cores, {platform.platform()}; one core used.",
-             f"Rerun: `bench/calculix/peer.py` ({time.strftime('%Y-%m-%d')}).", "",
+             f"Rerun: `bench/peers/calculix.py` ({time.strftime('%Y-%m-%d')}).", "",
              "### Frequencies [Hz] (transverse mode n; CalculiX modes identified by shape)", "",
              "| N | strain | n | CalculiX | stitchsim modal | stitchsim explicit | string | lumped "
              "chain | consistent + rotary | CalculiX / (consistent + rotary) - 1 | modal / lumped "
@@ -324,14 +325,14 @@ def write_report(out, freq, cost):
         lines.append(f"| {r['N']} | {r['ccx_ns']:.1f} | {r['ours_ns']:.2f} | {r['ratio']:.0f} | "
                      f"{r['ccx_dt_over_transit']:.3f} | {r['ours_dt_over_transit']:.3f} |")
     text = "\n".join(lines) + "\n"
-    with open(os.path.join(out, "peer.md"), "w") as f:
+    with open(os.path.join(out, "calculix.md"), "w") as f:
         f.write(text)
     print(text)
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--out", default=os.path.join(ROOT, "bench", "calculix", "results"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "bench", "peers", "results"))
     ap.add_argument("--quick", action="store_true", help="fewer meshes, strains and sizes")
     args = ap.parse_args()
     ensure_ccx()
