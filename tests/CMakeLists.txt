@@ -105,6 +105,17 @@ add_test(NAME app.vtk_readers
           ${CMAKE_CURRENT_BINARY_DIR}/vtk_read_out ${PROJECT_SOURCE_DIR})
 set_tests_properties(app.vtk_readers PROPERTIES LABELS unit)
 
+# The peer-code scripts of bench/peers (not run in CI: they need CalculiX or LAMMPS): their
+# options parse, and the LAMMPS script's self-check and inputs hold (K = E A / (2 L0), the
+# masses, the velocities, the increment stitchsim takes, the step count), without LAMMPS.
+add_test(NAME peers.calculix_help
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/peers/calculix.py --help)
+add_test(NAME peers.lammps_dry_run
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/peers/lammps.py --dry-run --sizes 1000,2000
+          --element-steps 1e5 --stitchsim $<TARGET_FILE:stitchsim>
+          --work ${CMAKE_CURRENT_BINARY_DIR}/peers_lammps_dry_run)
+set_tests_properties(peers.calculix_help peers.lammps_dry_run PROPERTIES LABELS unit)
+
 # The implicit (SUNDIALS) cross-check and the elastic-catenary oracle.
 stitchsim_add_test(implicit_test
   SOURCES
