@@ -670,15 +670,26 @@ def write_report(out, meta, freq, rows):
         "",
         "| elements | steps | cores | stitchsim (ns/element-step) | LAMMPS (ns/element-step) "
         "| LAMMPS / stitchsim (median; range) | same final state (largest difference / "
-        "tolerance) |",
-        "|---|---|---|---|---|---|---|",
+        "tolerance) | load (1 min) |",
+        "|---|---|---|---|---|---|---|---|",
     ]
+    busiest = max(float(x) for x in meta["load_before"][:1] + meta["load_after"][:1]
+                  + [l for r in rows for l in r["load_1min"]])
+    if busiest > meta["cores"]:
+        # Above the table: what the two-core rows can and cannot mean on such a day.
+        lines.insert(len(lines) - 3, (
+            f"- **the load ({busiest:g}) exceeded the {meta['cores']} cores**: a run on two "
+            "cores then waits, every step, for whichever of its threads or ranks the scheduler "
+            "has set aside, so the two-core rows measure the machine's load more than either "
+            "code; the one-core rows, alternated, are the day's comparison, noisy as they "
+            "are"))
     for r in rows:
         lines.append(
             f"| {r['elements']:,} | {r['steps']} | {r['threads']} | {r['stitchsim_ns']:.2f} | "
             f"{r['lammps_ns']:.2f} | {r['ratio']:.1f} ({min(r['ratios']):.1f} .. "
             f"{max(r['ratios']):.1f}) | {'yes' if r['state_check_pass'] else 'NO'} "
-            f"({r['state_worst'] / r['state_tolerance']:.1e}) |")
+            f"({r['state_worst'] / r['state_tolerance']:.1e}) | "
+            f"{min(map(float, r['load_1min'])):g} .. {max(map(float, r['load_1min'])):g} |")
     lines += [
         "",
         "Where LAMMPS's loop time goes (% of it, the last round; Pair is empty: no pair style):",
