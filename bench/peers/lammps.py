@@ -627,7 +627,7 @@ def versions(exe, lmp):
     g = subprocess.run(["git", "-C", ROOT, "describe", "--always", "--dirty"],
                        capture_output=True, text=True)
     v["stitchsim"] = g.stdout.strip() or "?"
-    v["stitchsim_binary"] = exe
+    v["stitchsim_binary"] = os.path.relpath(exe, ROOT) if exe.startswith(ROOT) else exe
     return v
 
 
