@@ -300,8 +300,12 @@ def ensure_lammps():
     print("lammps.py: LAMMPS (lmp) not found; installing Debian's lammps (not part of CI)",
           flush=True)
     sudo = [] if os.geteuid() == 0 else ["sudo"]
-    subprocess.run(sudo + ["apt-get", "install", "-y", "-q", "lammps"], check=True,
-                   env=dict(os.environ, DEBIAN_FRONTEND="noninteractive"))
+    cmd = sudo + ["apt-get", "install", "-y", "-q", "lammps"]
+    try:
+        subprocess.run(cmd, check=True, env=dict(os.environ, DEBIAN_FRONTEND="noninteractive"))
+    except (OSError, subprocess.CalledProcessError) as e:
+        raise SystemExit(f"lammps.py: `{' '.join(cmd)}` failed ({e}); install LAMMPS yourself "
+                         "(Debian: apt-get update, then apt-get install lammps) and rerun")
     if not shutil.which("lmp"):
         raise SystemExit("lammps.py: the lammps package is installed but `lmp` is not on PATH "
                          "(dpkg -L lammps lists its binaries)")
@@ -789,6 +793,9 @@ def main():
 
 def measure(args, sizes, threads, work):
     lmp = ensure_lammps()
+    if any(t > 1 for t in threads) and not shutil.which("mpirun"):
+        raise SystemExit("lammps.py: mpirun not found: LAMMPS's runs on more than one core need "
+                         "it (Debian: openmpi-bin); or pass --threads 1")
     exe = stitchsim_binary(args.stitchsim)
     for line in self_check():
         print("lammps.py self-check:", line, flush=True)
