@@ -18,7 +18,8 @@ n = N / 20 (a half-wave of 20 elements; the node 10 is an antinode), strain ampl
   (pair_style none: no pair neighbour list is built; a communication cutoff of 3 L0 gives the
   ghost atoms a bond across two ranks needs), the two end atoms outside the fix nve group
   (velocity Verlet, the same positions as central differences), the same increment and number
-  of steps, thermo output only at the first and the last step. Two cores: `mpirun -np 2 lmp`
+  of steps, thermo output only at the first and the last step, no list rebuilt during the
+  loop (checked: "Neighbor list builds = 0"). Two cores: `mpirun -np 2 lmp`
   (Open MPI, the box split along the chain); the Debian build has no OPENMP package.
 
 What is timed: stitchsim's own timer of its step loop (summary.json `wall_s`: forces, the
@@ -392,6 +393,11 @@ def run_lammps(lmp, input_path, ranks):
         b = re.search(rf"^{name}\s*\|.*\|\s*(\S+)\s*$", text, re.M)
         if b:
             breakdown[name] = float(b.group(1))
+    builds = re.search(r"^Neighbor list builds = (\d+)", text, re.M)
+    # Topology lists are built once at set-up; a rebuild during the loop would be work stitchsim
+    # does not do (its chains have no neighbour lists).
+    if builds and int(builds.group(1)) != 0:
+        raise CheckFailed(f"LAMMPS rebuilt its lists {builds.group(1)} times during the loop")
     return dict(loop_s=loop, procs=procs, steps=steps, atoms=atoms, rows=rows,
                 breakdown_percent=breakdown)
 
