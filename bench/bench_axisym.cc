@@ -176,6 +176,38 @@ void BM_AxisymExplicitStep(benchmark::State& state) {
 }
 BENCHMARK(BM_AxisymExplicitStep)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
+// The foam disc's explicit step on N threads (ExplicitSettings::threads; args: elements,
+// threads): the crushable foam of BM_AxisymFoamForces, the block released from a 3 % axial
+// compression (past yield), kSteps steps of the whole solver loop as above. The speed-up is the
+// ratio to /1 measured in the same run (the results are identical: tests/core/
+// axisym_threads_test.cc).
+void BM_AxisymStepThreads(benchmark::State& state) {
+  constexpr long kSteps = 200;
+  CrushableFoamParameters p;
+  p.youngs_modulus = 75e6;
+  p.density = 52.0;
+  p.hardening.eps_vol_pl = {0.0, 1.0};
+  p.hardening.sigma_c = {0.8e6, 2.0e6};
+  Model m = Block(static_cast<int>(state.range(0)), std::make_shared<CrushableFoam>(p));
+  for (std::size_t i = 0; i < m.nodes.size(); ++i)
+    m.nodes.u[1][i] = -0.03 * (m.nodes.X[1][i] + 10e-3);
+  ExplicitSettings s;
+  s.duration = 1.0;
+  s.max_steps = kSteps;
+  s.threads = static_cast<int>(state.range(1));
+  PreparedRun run = PrepareRun(std::move(m), {}, s);
+  for (auto _ : state) {
+    ExplicitSolver solver(run.model, run.settings);
+    const RunResult r = solver.Run();
+    benchmark::DoNotOptimize(r.ledger.total);
+  }
+  PerElementStep(state, static_cast<double>(run.model.axisym[0].num_elements()) * kSteps);
+}
+BENCHMARK(BM_AxisymStepThreads)
+    ->ArgsProduct({{100000}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 }  // namespace
 }  // namespace stitchsim
 

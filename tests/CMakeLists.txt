@@ -22,6 +22,7 @@ stitchsim_add_test(core_test
     core/foam_curve_test.cc
     core/truss_test.cc
     core/threads_test.cc
+    core/axisym_threads_test.cc
     core/explicit_solver_test.cc
     core/fibre_contact_test.cc
     core/mass_scaling_test.cc

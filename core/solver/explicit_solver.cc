@@ -55,8 +55,7 @@ ExplicitSolver::ExplicitSolver(Model& model, ExplicitSettings settings)
 
 double ExplicitSolver::StableTimeIncrement(RunResult* r) const {
   double dt = std::numeric_limits<double>::infinity();
-  auto consider = [&](const auto& group) {
-    const StableIncrement s = group.ComputeStableIncrement(model_.nodes);
+  auto consider = [&](const auto& group, const StableIncrement& s) {
     if (s.dt < dt) {
       dt = s.dt;
       if (r) {
@@ -65,8 +64,9 @@ double ExplicitSolver::StableTimeIncrement(RunResult* r) const {
       }
     }
   };
-  for (const TrussGroup& g : model_.trusses) consider(g);
-  for (const AxisymQuadGroup& g : model_.axisym) consider(g);
+  for (const TrussGroup& g : model_.trusses) consider(g, g.ComputeStableIncrement(model_.nodes));
+  for (const AxisymQuadGroup& g : model_.axisym)
+    consider(g, g.ComputeStableIncrement(model_.nodes, pool_.get()));
   for (const auto& c : model_.contributors) {
     const double dc = c->StableIncrement(model_);
     if (dc < dt) {

@@ -19,7 +19,7 @@ SemiDiscreteOperator::Energies SemiDiscreteOperator::Assemble(double t, bool com
   Energies e;
   for (const TrussGroup& g : model_.trusses) e.internal += g.AddInternalForces(n, pool_);
   for (AxisymQuadGroup& g : model_.axisym) {
-    const SolidEnergies s = g.AddInternalForces(n, t, commit);
+    const SolidEnergies s = g.AddInternalForces(n, t, commit, pool_);
     e.internal += s.internal;
     e.artificial += s.artificial;
     e.viscous += s.viscous;

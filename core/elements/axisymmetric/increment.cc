@@ -2,7 +2,9 @@
 // bound of each element's own mass-weighted stiffness, with the bulk-viscosity damping.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <vector>
 
 #include "core/elements/axisymmetric/geometry.h"
 #include "core/elements/axisymmetric/quad.h"
@@ -117,14 +119,30 @@ double AxisymQuadGroup::CharacteristicLengthOf(const Nodes& nodes, int e) const 
   return 2.0 * wave_speed_ / std::sqrt(density_scale_[e]) / omega;
 }
 
-StableIncrement AxisymQuadGroup::ComputeStableIncrement(const Nodes& nodes) const {
-  StableIncrement best{std::numeric_limits<double>::infinity(), -1};
-  for (int e = 0; e < num_elements(); ++e) {
-    if (deleted_[e]) continue;
-    const double dt = ElementIncrement(nodes, e);
-    if (dt < best.dt) best = {dt, e};
-  }
-  return best;
+StableIncrement AxisymQuadGroup::ComputeStableIncrement(const Nodes& nodes, StepPool* pool) const {
+  // Pieces of settings.piece_elements: each keeps its first smallest element, and the pieces
+  // are compared in order, so the element is the lowest index among equals as in one pass.
+  const int ne = num_elements();
+  const int size = settings_.piece_elements;
+  const int np = std::max(1, (ne + size - 1) / size);
+  std::vector<StableIncrement> best(np, {std::numeric_limits<double>::infinity(), -1});
+  const std::function<void(int)> piece = [&](int k) {
+    StableIncrement b = best[k];
+    for (int e = k * size; e < std::min(ne, (k + 1) * size); ++e) {
+      if (deleted_[e]) continue;
+      const double dt = ElementIncrement(nodes, e);
+      if (dt < b.dt) b = {dt, e};
+    }
+    best[k] = b;
+  };
+  if (pool && np > 1)
+    pool->Run(np, piece);
+  else
+    for (int k = 0; k < np; ++k) piece(k);
+  StableIncrement out = best[0];
+  for (int k = 1; k < np; ++k)
+    if (best[k].dt < out.dt) out = best[k];
+  return out;
 }
 
 }  // namespace stitchsim

@@ -66,12 +66,24 @@ inline double BulkViscosityStress(const BulkViscosity& b, double on, double two_
   return rho_e * Lb * (b.b1 * c_e * rt + b.b2sq * Lb * std::abs(rt) * std::min(0.0, rt));
 }
 
-// Subtracts the nodal forces of the tile's elements e0 + j (j < n) from nodes.f, skipping those
-// with flag[j] != 0 (inverted, deleted, failed now); forces(j, fr, fz) gives element j's
-// f_r0..3, f_z0..3 [N].
+// Where a tile's node forces go (core/elements/axisymmetric/quad.h, "Threads"): defer[j] bit a
+// set for a node of element e0 + j that belongs to an earlier piece, whose force is appended to
+// the deferred list (node, f_r, f_z) instead.
+struct DeferredForces {
+  int* __restrict node;
+  double* __restrict fr;
+  double* __restrict fz;
+  int count;
+};
+
+// Subtracts the nodal forces of the tile's elements e0 + j (j < n) from nodes.f, or defers them
+// (above), skipping the elements with flag[j] != 0 (inverted, deleted, failed now);
+// forces(j, fr, fz) gives element j's f_r0..3, f_z0..3 [N].
 template <class ElementForces>
 inline void ScatterForces(Nodes& nodes, const NodeView v, int e0, int n,
-                          const unsigned char* __restrict flag, ElementForces&& forces) {
+                          const unsigned char* __restrict flag,
+                          const unsigned char* __restrict defer, DeferredForces& out,
+                          ElementForces&& forces) {
   double* __restrict F0 = nodes.f[0].data();
   double* __restrict F1 = nodes.f[1].data();
   for (int j = 0; j < n; ++j) {
@@ -79,12 +91,48 @@ inline void ScatterForces(Nodes& nodes, const NodeView v, int e0, int n,
     const int e = e0 + j;
     double fr[4], fz[4];
     forces(j, fr, fz);
+    const unsigned later = defer[j];
     for (int a = 0; a < 4; ++a) {
       const int gi = v.glob[v.conn[4 * e + a]];
-      F0[gi] -= fr[a];
-      F1[gi] -= fz[a];
+      if (later >> a & 1u) {
+        out.node[out.count] = gi;
+        out.fr[out.count] = fr[a];
+        out.fz[out.count] = fz[a];
+        ++out.count;
+      } else {
+        F0[gi] -= fr[a];
+        F1[gi] -= fz[a];
+      }
     }
   }
+}
+
+// The vector lanes of the kernels' energy sums (`#pragma omp simd reduction(+ : s)` over a
+// tile) as GCC builds them with 512-bit vectors (kLanes doubles): lane l sums the elements
+// j = l mod kLanes of the whole vectors in order from 0, lane 0 then the remaining elements in
+// order, and the tile adds s = s + lane 0 + ... + lane kLanes-1 in that order. A piece keeps
+// its tiles' lanes and the sums are formed after the pieces in tile order: the bits of one
+// pass over the tiles (checked against the kernel's own sum by the verification suite).
+#if defined(__AVX512F__)
+constexpr int kLanes = 8;
+#elif defined(__AVX__)
+constexpr int kLanes = 4;
+#else
+constexpr int kLanes = 2;
+#endif
+
+inline void EnergyLanes(const double* __restrict de, int n, double* __restrict lanes) {
+  double l[kLanes] = {};
+  const int whole = n - n % kLanes;
+  for (int j = 0; j < whole; j += kLanes)
+    for (int k = 0; k < kLanes; ++k) l[k] += de[j + k];
+  for (int j = whole; j < n; ++j) l[0] += de[j];
+  for (int k = 0; k < kLanes; ++k) lanes[k] = l[k];
+}
+
+inline double AddLanes(double s, const double* lanes) {
+  for (int k = 0; k < kLanes; ++k) s += lanes[k];
+  return s;
 }
 
 // The tile's slice [first, first + count) of a committed per-element (or per-point) array: the

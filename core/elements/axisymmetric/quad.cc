@@ -52,6 +52,9 @@ AxisymQuadGroup::AxisymQuadGroup(std::string name, std::shared_ptr<const SolidMa
     throw Error(where + ": hourglass coefficients must be >= 0");
   if (!(settings_.bulk_linear >= 0.0) || !(settings_.bulk_quadratic >= 0.0))
     throw Error(where + ": bulk viscosity coefficients must be >= 0");
+  if (settings_.piece_elements < 128 || settings_.piece_elements % 128 != 0)
+    throw Error(where + ": piece_elements = " + std::to_string(settings_.piece_elements) +
+                " must be a positive multiple of 128 (whole tiles)");
   num_state_ = material_->num_state();
   rho_ = material_->density();
   shear_ = material_->shear_modulus();
@@ -145,15 +148,18 @@ axisym_kernel::NodeView AxisymQuadGroup::ViewNodes(const Nodes& nodes) const {
           conn_.data(),      global_.data(),    uc_r_.data(),      uc_z_.data()};
 }
 
-void AxisymQuadGroup::HandleTileEvents(const Nodes& nodes, double t, bool commit, int e0, int n,
+void AxisymQuadGroup::DetectTileEvents(const Nodes& nodes, double t, bool commit, int e0, int n,
                                        const TileEventInputs& in, const double* state,
-                                       unsigned char* flag, PassEnergies& de) {
+                                       unsigned char* flag, std::vector<TileEvent>& events) const {
   const int ns = num_state_;
   const bool check_failure = settings_.element_deletion && ns > 0;
   for (int j = 0; j < n; ++j) {
     const int e = e0 + j;
     if (flag[j] == 1 && commit) {
-      InversionEvent ev;
+      TileEvent te;
+      te.element = e;
+      te.inverted = true;
+      InversionEvent& ev = te.inversion;
       ev.element = e;
       ev.time = t;
       ev.r = in.r_scale * in.r[j];
@@ -162,35 +168,130 @@ void AxisymQuadGroup::HandleTileEvents(const Nodes& nodes, double t, bool commit
       ev.z = z;
       ev.area = in.area_scale * in.area[j];
       ev.deleted = settings_.delete_inverted;
-      inversions_.push_back(ev);
-      if (ev.deleted) Delete(e);
+      events.push_back(te);
     } else if (flag[j] == 0 && check_failure) {
       bool failed = false;
       for (int g = 0; g < in.points; ++g)
         failed = failed || material_->Failed(state + ns * (in.points * j + g));
       if (!failed) continue;
-      // Deleted at t_n, its forces f_n are never applied: of each trapezoid only the half of
-      // the forces at t_(n-1) did work (the central difference pairs f_n with the next half
-      // step), so the other half is taken back.
-      de.internal -= in.back[j];
-      if (in.hourglass_back) de.artificial -= in.hourglass_back[j];
-      de.viscous -= in.viscous_back[j];
       flag[j] = 3;
-      if (commit) {
-        energy_[e] -= in.back[j];
-        Delete(e);
+      TileEvent te;
+      te.element = e;
+      te.back = in.back[j];
+      if (in.hourglass_back) te.hourglass_back = in.hourglass_back[j];
+      te.viscous_back = in.viscous_back[j];
+      events.push_back(te);
+    }
+  }
+}
+
+void AxisymQuadGroup::PreparePieces(int tile, std::size_t work_size, int points_per_tile) {
+  const int ne = num_elements();
+  if (pieces_for_ == ne) return;
+  const int size = settings_.piece_elements;
+  const int np = std::max(1, (ne + size - 1) / size);
+  const int pts = points_per_tile;
+  pieces_.assign(np, Piece{});
+  std::vector<int> count(np, 0);
+  // A node belongs to the first piece that touches it; a later piece defers its forces on it.
+  std::vector<int> owner(global_.size(), -1);
+  defer_.assign(ne, 0);
+  for (int e = 0; e < ne; ++e) {
+    const int k = e / size;
+    for (int a = 0; a < 4; ++a) {
+      int& o = owner[conn_[4 * e + a]];
+      if (o < 0) o = k;
+      if (o != k) {
+        defer_[e] |= static_cast<unsigned char>(1u << a);
+        ++count[k];
+      }
+    }
+  }
+  num_deferred_ = 0;
+  for (int k = 0; k < np; ++k) {
+    Piece& p = pieces_[k];
+    p.begin = k * size;
+    p.end = std::min(ne, (k + 1) * size);
+    p.deps.resize(6 * pts);
+    p.work.resize(work_size);
+    p.stress.resize(6 * pts);
+    p.state.resize(std::max(1, num_state_) * pts);
+    p.hg.resize(2 * tile);
+    p.length.resize(pts);
+    p.flag.resize(tile);
+    p.deferred_node.resize(count[k]);
+    p.deferred_r.resize(count[k]);
+    p.deferred_z.resize(count[k]);
+    num_deferred_ += count[k];
+  }
+  tile_sums_.assign(static_cast<std::size_t>(kTileSums) * ((ne + tile - 1) / tile), 0.0);
+  pieces_for_ = ne;
+}
+
+void AxisymQuadGroup::RunPieces(StepPool* pool, const std::function<void(int)>& piece) const {
+  const int n = num_pieces();
+  if (pool && n > 1)
+    pool->Run(n, piece);
+  else
+    for (int k = 0; k < n; ++k) piece(k);
+}
+
+void AxisymQuadGroup::FinishPieces(Nodes& nodes, bool commit, int tile, PassEnergies& de) {
+  double* F0 = nodes.f[0].data();
+  double* F1 = nodes.f[1].data();
+  for (const Piece& p : pieces_)
+    for (int i = 0; i < p.num_deferred; ++i) {
+      F0[p.deferred_node[i]] -= p.deferred_r[i];
+      F1[p.deferred_node[i]] -= p.deferred_z[i];
+    }
+  for (const Piece& p : pieces_) {
+    std::size_t ev = 0;
+    for (int e0 = p.begin; e0 < p.end; e0 += tile) {
+      const double* sums = &tile_sums_[static_cast<std::size_t>(kTileSums) * (e0 / tile)];
+      if (!full()) de.artificial += sums[0];
+      de.viscous += sums[1];
+      de.internal = axisym_kernel::AddLanes(de.internal, sums + 2);
+      // The tile's events in element order. A failed element: deleted at t_n, its forces f_n
+      // are never applied: of each trapezoid only the half of the forces at t_(n-1) did work
+      // (the central difference pairs f_n with the next half step), so the other half is taken
+      // back.
+      const int e1 = std::min(p.end, e0 + tile);
+      for (; ev < p.events.size() && p.events[ev].element < e1; ++ev) {
+        const TileEvent& te = p.events[ev];
+        if (te.inverted) {
+          inversions_.push_back(te.inversion);
+          if (te.inversion.deleted) Delete(te.element);
+          continue;
+        }
+        de.internal -= te.back;
+        if (!full()) de.artificial -= te.hourglass_back;
+        de.viscous -= te.viscous_back;
+        if (commit) {
+          energy_[te.element] -= te.back;
+          Delete(te.element);
+        }
       }
     }
   }
 }
 
 SolidEnergies AxisymQuadGroup::FinishPass(const Nodes& nodes, double t, bool commit,
-                                          const PassEnergies& de) {
+                                          const PassEnergies& de, StepPool* pool) {
   if (commit) {
-    for (std::size_t l = 0; l < global_.size(); ++l) {
-      uc_r_[l] = nodes.u[0][global_[l]];
-      uc_z_[l] = nodes.u[1][global_[l]];
-    }
+    // The committed displacement, in pieces of nodes (each its own entries) on the threads.
+    constexpr int kNodePiece = 8192;
+    const int nl = static_cast<int>(global_.size());
+    const std::function<void(int)> copy = [&](int k) {
+      for (int l = k * kNodePiece; l < std::min(nl, (k + 1) * kNodePiece); ++l) {
+        uc_r_[l] = nodes.u[0][global_[l]];
+        uc_z_[l] = nodes.u[1][global_[l]];
+      }
+    };
+    const int np = (nl + kNodePiece - 1) / kNodePiece;
+    if (pool && np > 1)
+      pool->Run(np, copy);
+    else
+      for (int k = 0; k < np; ++k) copy(k);
     t_committed_ = t;
     has_committed_ = true;
   }

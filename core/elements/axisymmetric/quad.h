@@ -3,10 +3,12 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "core/base/step_pool.h"
 #include "core/elements/axisymmetric/kernel.h"
 #include "core/elements/truss.h"  // StableIncrement
 #include "core/materials/solid_material.h"
@@ -50,6 +52,9 @@ struct AxisymQuadSettings {
   // An element that inverts (centroid Jacobian <= 0) is deleted with a warning when true (set
   // it when the material has damage, i.e. can fail), otherwise the run stops with an Error.
   bool delete_inverted = false;
+  // Elements per piece of the threaded loops (a multiple of 128, whole tiles of both kernels):
+  // fixed by the mesh, never by the thread count. Smaller pieces only for tests.
+  int piece_elements = 4096;
 };
 
 // Cumulative energies of a group since t = 0 [J] (full 360 degrees).
@@ -171,6 +176,17 @@ struct InversionEvent {
 // Loops run in tiles of elements: a gather pass, vectorised arithmetic passes over
 // structure-of-arrays scratch, the material once per tile, and a scatter pass (no virtual call
 // per element, except Failed() when the material has state and deletion is on).
+//
+// Threads: the elements are cut into pieces of settings.piece_elements in element order (whole
+// tiles), on one thread as on many. A piece has its own tile scratch and event list and writes
+// only its own elements' history. A node belongs to the first piece that touches it: that
+// piece subtracts its elements' forces directly; a later piece's forces on it are kept in that
+// piece's deferred list and subtracted after all pieces, piece by piece in element order, so
+// every node receives the same operands in the same order as in one pass over the elements.
+// The energy increments are kept per tile (the kinematics' sums, the internal energy's eight
+// vector lanes) and added in tile order after the pieces, with each tile's rare events
+// (deletions, inversions) replayed in element order: the same sums, events and ledger as one
+// pass, on any number of threads.
 class AxisymQuadGroup {
  public:
   AxisymQuadGroup(std::string name, std::shared_ptr<const SolidMaterial> material,
@@ -183,11 +199,14 @@ class AxisymQuadGroup {
 
   // The committed update of the explicit step at time t (commit = true) or a trial evaluation
   // (commit = false: forces and energies at the state in nodes.u, history unchanged).
-  // Adds -f_int to nodes.f; returns the cumulative energies (with the trial increment).
-  SolidEnergies AddInternalForces(Nodes& nodes, double t, bool commit = true);
+  // Adds -f_int to nodes.f; returns the cumulative energies (with the trial increment). With a
+  // pool the pieces (below) run on its threads; the result is the same bit for bit.
+  SolidEnergies AddInternalForces(Nodes& nodes, double t, bool commit = true,
+                                  StepPool* pool = nullptr);
 
-  // Smallest element increment (deleted elements skipped) and one element's increment [s].
-  StableIncrement ComputeStableIncrement(const Nodes& nodes) const;
+  // Smallest element increment (deleted elements skipped; the lowest index among equals) and
+  // one element's increment [s]. With a pool the pieces run on its threads (same result).
+  StableIncrement ComputeStableIncrement(const Nodes& nodes, StepPool* pool = nullptr) const;
   double ElementIncrement(const Nodes& nodes, int e) const;
   // L_e = 2 c_d / omega_e of element e at the current configuration [m] (see above).
   double CharacteristicLengthOf(const Nodes& nodes, int e) const;
@@ -220,6 +239,12 @@ class AxisymQuadGroup {
   const std::vector<InversionEvent>& inversions() const { return inversions_; }
   const SolidEnergies& energies() const { return energies_; }  // committed
 
+  // The pieces of the threaded loops (see "Threads" above), as of the last AddInternalForces,
+  // and the number of node contributions a pass defers (nodes first touched by an earlier
+  // piece): 0 for a single piece.
+  int num_pieces() const { return static_cast<int>(pieces_.size()); }
+  int num_deferred() const { return num_deferred_; }
+
   const std::string& name() const { return name_; }
   const SolidMaterial& material() const { return *material_; }
   const AxisymQuadSettings& settings() const { return settings_; }
@@ -238,7 +263,7 @@ class AxisymQuadGroup {
   void Delete(int e);
   // The kFull versions (core/elements/axisymmetric/quad_full.cc,
   // core/elements/axisymmetric/increment.cc).
-  SolidEnergies AddInternalForcesFull(Nodes& nodes, double t, bool commit);
+  SolidEnergies AddInternalForcesFull(Nodes& nodes, double t, bool commit, StepPool* pool);
 
   // Stages the two force kernels share (core/elements/axisymmetric/kernel.h has the inline ones).
   // What the rare events of a tile need per element j: the inverted element's r and area (scaled
@@ -258,14 +283,43 @@ class AxisymQuadGroup {
   struct PassEnergies {
     double internal = 0.0, artificial = 0.0, viscous = 0.0;
   };
+  // A rare event a piece found, replayed in element order after the pieces: an inverted element
+  // (a commit only) or a failed one (the energies it takes back).
+  struct TileEvent {
+    int element = -1;
+    bool inverted = false;
+    InversionEvent inversion;
+    double back = 0.0, hourglass_back = 0.0, viscous_back = 0.0;
+  };
+  // One piece: its elements, its tile scratch, its events and its deferred node forces.
+  struct Piece {
+    int begin = 0, end = 0;  // elements [begin, end)
+    std::vector<double> deps, work, stress, state, hg, length;
+    std::vector<unsigned char> flag;
+    std::vector<TileEvent> events;
+    std::vector<int> deferred_node;  // global node indices, in element order
+    std::vector<double> deferred_r, deferred_z;
+    int num_deferred = 0;  // filled by the current pass
+  };
+  // Energy sums per tile: [0] artificial, [1] viscous (the kinematics' sums from 0), then the
+  // vector lanes of the internal energy's sum (axisym_kernel::EnergyLanes).
+  static constexpr int kTileSums = 2 + axisym_kernel::kLanes;
   axisym_kernel::NodeView ViewNodes(const Nodes& nodes) const;
   // Inverted elements (recorded at a commit, deleted with delete_inverted) and failed material
   // points (the element deleted at a commit, its energy taken back): flag[j] 1 / 3.
-  void HandleTileEvents(const Nodes& nodes, double t, bool commit, int e0, int n,
+  void DetectTileEvents(const Nodes& nodes, double t, bool commit, int e0, int n,
                         const TileEventInputs& in, const double* state, unsigned char* flag,
-                        PassEnergies& de);
+                        std::vector<TileEvent>& events) const;
+  // (Re)builds the pieces and the node ownership when the mesh changed; sizes the scratch.
+  void PreparePieces(int tile, std::size_t work_size, int points_per_tile);
+  // Subtracts the deferred node forces (piece order, element order), then adds the tile sums
+  // in tile order with each tile's events (elements [e0, e0 + tile)) replayed in order.
+  void FinishPieces(Nodes& nodes, bool commit, int tile, PassEnergies& de);
+  // Runs piece(k) for every piece: on the pool's threads, or in order on the caller.
+  void RunPieces(StepPool* pool, const std::function<void(int)>& piece) const;
   // Commits (the displacement, the time, the energies) or returns the trial energies.
-  SolidEnergies FinishPass(const Nodes& nodes, double t, bool commit, const PassEnergies& de);
+  SolidEnergies FinishPass(const Nodes& nodes, double t, bool commit, const PassEnergies& de,
+                           StepPool* pool);
   double ElementOmega2Full(const Nodes& nodes, int e, double* bulk_length) const;
   // Upper bound of omega_max^2 of element e alone [1/s^2]; *bulk_length = area / longest
   // diagonal [m] if not null.
@@ -306,10 +360,13 @@ class AxisymQuadGroup {
   std::vector<double> point_stress_;  // 24 per element [Pa]
   std::vector<double> point_state_;   // 4 num_state_ per element
 
-  // Scratch of one tile (no allocation in AddInternalForces after the first call).
-  std::vector<double> t_deps_, t_work_, t_stress_, t_state_, t_hg_;
-  std::vector<unsigned char> t_flag_;
-  std::vector<double> t_length_;  // kFull: char_length per point
+  // The pieces and their scratch (no allocation in AddInternalForces after the first call),
+  // each element's deferred nodes (bit a: node a belongs to an earlier piece) and the tile sums.
+  std::vector<Piece> pieces_;
+  std::vector<unsigned char> defer_;
+  std::vector<double> tile_sums_;
+  int pieces_for_ = -1;  // number of elements the pieces were built for
+  int num_deferred_ = 0;
 };
 
 }  // namespace stitchsim

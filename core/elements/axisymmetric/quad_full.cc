@@ -361,57 +361,66 @@ constexpr double kV = 2.0 * M_PI / 64.0, kH = 2.0 * M_PI / 16.0;
 
 }  // namespace
 
-SolidEnergies AxisymQuadGroup::AddInternalForcesFull(Nodes& nodes, double t, bool commit) {
+SolidEnergies AxisymQuadGroup::AddInternalForcesFull(Nodes& nodes, double t, bool commit,
+                                                     StepPool* pool) {
   constexpr int kP = 4 * kTileF;  // points per tile
-  const int ne = num_elements();
   const int ns = num_state_;
-  if (t_deps_.empty()) {
-    t_deps_.resize(6 * kP);
-    t_work_.resize(kNumElementFields * kTileF + kNumPointFields * kP);
-    t_stress_.resize(6 * kP);
-    t_state_.resize(std::max(1, ns) * kP);
-    t_flag_.resize(kTileF);
-    t_length_.resize(kP);
-  }
+  PreparePieces(kTileF, kNumElementFields * kTileF + kNumPointFields * kP, kP);
   const double dt = has_committed_ && t > t_committed_ ? t - t_committed_ : 0.0;
   const double inv_dt = dt > 0.0 ? 1.0 / dt : 0.0;
   const axisym_kernel::BulkViscosity bulk{rho_, wave_speed_, settings_.bulk_linear,
                                           settings_.bulk_quadratic * settings_.bulk_quadratic};
   const axisym_kernel::NodeView v = ViewNodes(nodes);
-  double* W = t_work_.data();
-  unsigned char* flag = t_flag_.data();
-  double* const fr[4] = {Field(W, kFr0), Field(W, kFr1), Field(W, kFr2), Field(W, kFr3)};
-  double* const fz[4] = {Field(W, kFz0), Field(W, kFz1), Field(W, kFz2), Field(W, kFz3)};
-  const TileEventInputs events{Field(W, kScr),  0.25,    Field(W, kDetMin), 0.25,
-                               Field(W, kBack), nullptr, Field(W, kBvHalf), 4};
 
-  PassEnergies de;
-  for (int e0 = 0; e0 < ne; e0 += kTileF) {
-    const int n = std::min(kTileF, ne - e0);
-    using axisym_kernel::TileSlice;
-    double* S = TileSlice(point_stress_, t_stress_, 24 * e0, 24 * n, commit);
-    double* Z = ns ? TileSlice(point_state_, t_state_, 4 * ns * e0, 4 * ns * n, commit) : nullptr;
-    GatherTile(v, &deleted_[e0], &char_length_[e0], n, e0, S, W, t_length_.data(), flag);
-    KinematicsTile(bulk, inv_dt, n, &bulk_stress_[e0], &sqrt_scale_[e0], W, de.viscous);
-    if (commit) {
-      std::copy(Field(W, kQbv), Field(W, kQbv) + n, &bulk_stress_[e0]);
-      std::copy(Field(W, kRate), Field(W, kRate) + n, &vol_rate_[e0]);
+  // One piece: its tiles in order, each tile's energy sums kept in its slot of tile_sums_.
+  const std::function<void(int)> piece = [&](int k) {
+    Piece& p = pieces_[k];
+    double* W = p.work.data();
+    unsigned char* flag = p.flag.data();
+    double* const fr[4] = {Field(W, kFr0), Field(W, kFr1), Field(W, kFr2), Field(W, kFr3)};
+    double* const fz[4] = {Field(W, kFz0), Field(W, kFz1), Field(W, kFz2), Field(W, kFz3)};
+    const TileEventInputs events{Field(W, kScr),  0.25,    Field(W, kDetMin), 0.25,
+                                 Field(W, kBack), nullptr, Field(W, kBvHalf), 4};
+    axisym_kernel::DeferredForces deferred{p.deferred_node.data(), p.deferred_r.data(),
+                                           p.deferred_z.data(), 0};
+    p.events.clear();
+    for (int e0 = p.begin; e0 < p.end; e0 += kTileF) {
+      const int n = std::min(kTileF, p.end - e0);
+      double* sums = &tile_sums_[static_cast<std::size_t>(kTileSums) * (e0 / kTileF)];
+      using axisym_kernel::TileSlice;
+      double* S = TileSlice(point_stress_, p.stress, 24 * e0, 24 * n, commit);
+      double* Z = ns ? TileSlice(point_state_, p.state, 4 * ns * e0, 4 * ns * n, commit) : nullptr;
+      GatherTile(v, &deleted_[e0], &char_length_[e0], n, e0, S, W, p.length.data(), flag);
+      double viscous = 0.0;
+      KinematicsTile(bulk, inv_dt, n, &bulk_stress_[e0], &sqrt_scale_[e0], W, viscous);
+      sums[0] = 0.0;
+      sums[1] = viscous;
+      if (commit) {
+        std::copy(Field(W, kQbv), Field(W, kQbv) + n, &bulk_stress_[e0]);
+        std::copy(Field(W, kRate), Field(W, kRate) + n, &vol_rate_[e0]);
+      }
+      MaterialTile(*material_, n, p.length.data(), S, Z, p.deps.data(), W);
+      double internal = 0.0;
+      ForcesTile(n, W, fr, fz, internal);
+      axisym_kernel::EnergyLanes(Field(W, kDe), n, sums + 2);
+      if (commit)
+        for (int j = 0; j < n; ++j) energy_[e0 + j] += Field(W, kDe)[j];
+      DetectTileEvents(nodes, t, commit, e0, n, events, Z, flag, p.events);
+      if (commit) AveragePoints(n, ns, S, Z, &stress_[6 * e0], ns ? &state_[ns * e0] : nullptr);
+      axisym_kernel::ScatterForces(nodes, v, e0, n, flag, &defer_[e0], deferred,
+                                   [&fr, &fz](int j, double* f_r, double* f_z) {
+                                     for (int a = 0; a < 4; ++a) {
+                                       f_r[a] = fr[a][j];
+                                       f_z[a] = fz[a][j];
+                                     }
+                                   });
     }
-    MaterialTile(*material_, n, t_length_.data(), S, Z, t_deps_.data(), W);
-    ForcesTile(n, W, fr, fz, de.internal);
-    if (commit)
-      for (int j = 0; j < n; ++j) energy_[e0 + j] += Field(W, kDe)[j];
-    HandleTileEvents(nodes, t, commit, e0, n, events, Z, flag, de);
-    if (commit) AveragePoints(n, ns, S, Z, &stress_[6 * e0], ns ? &state_[ns * e0] : nullptr);
-    axisym_kernel::ScatterForces(nodes, v, e0, n, flag,
-                                 [&fr, &fz](int j, double* f_r, double* f_z) {
-                                   for (int a = 0; a < 4; ++a) {
-                                     f_r[a] = fr[a][j];
-                                     f_z[a] = fz[a][j];
-                                   }
-                                 });
-  }
-  return FinishPass(nodes, t, commit, de);
+    p.num_deferred = deferred.count;
+  };
+  RunPieces(pool, piece);
+  PassEnergies de;
+  FinishPieces(nodes, commit, kTileF, de);
+  return FinishPass(nodes, t, commit, de, pool);
 }
 
 }  // namespace stitchsim

@@ -365,18 +365,11 @@ struct OnePointPass {
 
 }  // namespace
 
-SolidEnergies AxisymQuadGroup::AddInternalForces(Nodes& nodes, double t, bool commit) {
-  if (full()) return AddInternalForcesFull(nodes, t, commit);
-  const int ne = num_elements();
+SolidEnergies AxisymQuadGroup::AddInternalForces(Nodes& nodes, double t, bool commit,
+                                                 StepPool* pool) {
+  if (full()) return AddInternalForcesFull(nodes, t, commit, pool);
   const int ns = num_state_;
-  if (t_deps_.empty()) {
-    t_deps_.resize(6 * kTile);
-    t_work_.resize(kNumFields * kTile);
-    t_stress_.resize(6 * kTile);
-    t_state_.resize(std::max(1, ns) * kTile);
-    t_hg_.resize(2 * kTile);
-    t_flag_.resize(kTile);
-  }
+  PreparePieces(kTile, kNumFields * kTile, kTile);
   const double dt = has_committed_ && t > t_committed_ ? t - t_committed_ : 0.0;
   OnePointPass c;
   c.inv_dt = dt > 0.0 ? 1.0 / dt : 0.0;
@@ -386,35 +379,51 @@ SolidEnergies AxisymQuadGroup::AddInternalForces(Nodes& nodes, double t, bool co
   c.bulk = {rho_, wave_speed_, settings_.bulk_linear,
             settings_.bulk_quadratic * settings_.bulk_quadratic};
   const NodeView v = ViewNodes(nodes);
-  double* W = t_work_.data();
-  unsigned char* flag = t_flag_.data();
-  const TileEventInputs events{
-      Field(W, kRcNow),  1.0, Field(W, kTwoAreaNow), 0.5, Field(W, kBack), Field(W, kHgHalf),
-      Field(W, kBvHalf), 1};
 
-  PassEnergies de;
-  for (int e0 = 0; e0 < ne; e0 += kTile) {
-    const int n = std::min(kTile, ne - e0);
-    using axisym_kernel::TileSlice;
-    double* S = TileSlice(stress_, t_stress_, 6 * e0, 6 * n, commit);
-    double* Z = ns ? TileSlice(state_, t_state_, ns * e0, ns * n, commit) : nullptr;
-    double* H = TileSlice(hourglass_, t_hg_, 2 * e0, 2 * n, commit);
-    GatherTile(v, &deleted_[e0], e0, n, S, H, W, flag);
-    KinematicsTile(c, n, &bulk_stress_[e0], &sqrt_scale_[e0], W, de.artificial, de.viscous);
-    if (commit) {
-      std::copy(Field(W, kQbv), Field(W, kQbv) + n, &bulk_stress_[e0]);
-      std::copy(Field(W, kRate), Field(W, kRate) + n, &vol_rate_[e0]);
+  // One piece: its tiles in order, each tile's energy sums kept in its slot of tile_sums_.
+  const std::function<void(int)> piece = [&](int k) {
+    Piece& p = pieces_[k];
+    double* W = p.work.data();
+    unsigned char* flag = p.flag.data();
+    const TileEventInputs events{
+        Field(W, kRcNow),  1.0, Field(W, kTwoAreaNow), 0.5, Field(W, kBack), Field(W, kHgHalf),
+        Field(W, kBvHalf), 1};
+    axisym_kernel::DeferredForces deferred{p.deferred_node.data(), p.deferred_r.data(),
+                                           p.deferred_z.data(), 0};
+    p.events.clear();
+    for (int e0 = p.begin; e0 < p.end; e0 += kTile) {
+      const int n = std::min(kTile, p.end - e0);
+      double* sums = &tile_sums_[static_cast<std::size_t>(kTileSums) * (e0 / kTile)];
+      using axisym_kernel::TileSlice;
+      double* S = TileSlice(stress_, p.stress, 6 * e0, 6 * n, commit);
+      double* Z = ns ? TileSlice(state_, p.state, ns * e0, ns * n, commit) : nullptr;
+      double* H = TileSlice(hourglass_, p.hg, 2 * e0, 2 * n, commit);
+      GatherTile(v, &deleted_[e0], e0, n, S, H, W, flag);
+      double artificial = 0.0, viscous = 0.0;
+      KinematicsTile(c, n, &bulk_stress_[e0], &sqrt_scale_[e0], W, artificial, viscous);
+      sums[0] = artificial;
+      sums[1] = viscous;
+      if (commit) {
+        std::copy(Field(W, kQbv), Field(W, kQbv) + n, &bulk_stress_[e0]);
+        std::copy(Field(W, kRate), Field(W, kRate) + n, &vol_rate_[e0]);
+      }
+      MaterialTile(*material_, n, &char_length_[e0], S, Z, p.deps.data(), H, W);
+      double internal = 0.0;
+      CoefficientsTile(n, W, internal);
+      axisym_kernel::EnergyLanes(Field(W, kDe), n, sums + 2);
+      if (commit)
+        for (int j = 0; j < n; ++j) energy_[e0 + j] += Field(W, kDe)[j];
+      DetectTileEvents(nodes, t, commit, e0, n, events, Z, flag, p.events);
+      axisym_kernel::ScatterForces(
+          nodes, v, e0, n, flag, &defer_[e0], deferred,
+          [W](int j, double* f_r, double* f_z) { NodalForces(W, j, f_r, f_z); });
     }
-    MaterialTile(*material_, n, &char_length_[e0], S, Z, t_deps_.data(), H, W);
-    CoefficientsTile(n, W, de.internal);
-    if (commit)
-      for (int j = 0; j < n; ++j) energy_[e0 + j] += Field(W, kDe)[j];
-    HandleTileEvents(nodes, t, commit, e0, n, events, Z, flag, de);
-    axisym_kernel::ScatterForces(nodes, v, e0, n, flag, [W](int j, double* f_r, double* f_z) {
-      NodalForces(W, j, f_r, f_z);
-    });
-  }
-  return FinishPass(nodes, t, commit, de);
+    p.num_deferred = deferred.count;
+  };
+  RunPieces(pool, piece);
+  PassEnergies de;
+  FinishPieces(nodes, commit, kTile, de);
+  return FinishPass(nodes, t, commit, de, pool);
 }
 
 }  // namespace stitchsim
