@@ -103,6 +103,7 @@ class SplitContact final : public ForceContributor {
   double ViscousEnergy() const override { return inner_.ViscousEnergy(); }
   double ExternalWork() const override { return inner_.ExternalWork(); }
   double StableIncrement(const Model& m) const override { return inner_.StableIncrement(m); }
+  void set_pool(StepPool* pool) override { inner_.set_pool(pool); }
   std::string name() const override { return inner_.name(); }
   std::vector<std::string> HistoryNames() const override { return inner_.HistoryNames(); }
   std::vector<double> HistoryValues() const override { return inner_.HistoryValues(); }

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/base/error.h"
+#include "core/base/step_pool.h"
 #include "core/contact/needle_surface.h"
 #include "core/model/model.h"
 
@@ -215,13 +216,41 @@ double SolidNodeContact::AddForces(double t, Model& model) {
   // for all, then Distance with the normal for those that touch.
   int nc = 0, num_leaving = 0;
   if (needle_) {
-    nc = contiguous_
-             ? BoundingCandidates<true>(*needle_, nd, nodes_.data(), n, offset, touching_.data(),
-                                        ax_.data(), ay_.data(), az_.data(), cand_.data(),
-                                        leaving_.data(), &num_leaving)
-             : BoundingCandidates<false>(*needle_, nd, nodes_.data(), n, offset, touching_.data(),
-                                         ax_.data(), ay_.data(), az_.data(), cand_.data(),
-                                         leaving_.data(), &num_leaving);
+    // Nodes [lo, lo + m) of the set: their candidates and leaving nodes from slot lo on, with j
+    // counted from lo.
+    auto broad = [&](int lo, int m, int* left) {
+      return contiguous_ ? BoundingCandidates<true>(*needle_, nd, nodes_.data() + lo, m, offset,
+                                                    touching_.data() + lo, ax_.data() + lo,
+                                                    ay_.data() + lo, az_.data() + lo,
+                                                    cand_.data() + lo, leaving_.data() + lo, left)
+                         : BoundingCandidates<false>(*needle_, nd, nodes_.data() + lo, m, offset,
+                                                     touching_.data() + lo, ax_.data() + lo,
+                                                     ay_.data() + lo, az_.data() + lo,
+                                                     cand_.data() + lo, leaving_.data() + lo, left);
+    };
+    const int np = (n + kBroadPiece - 1) / kBroadPiece;
+    if (pool_ && np > 1) {
+      piece_counts_.resize(2 * np);
+      pool_->Run(np, [&](int k) {
+        const int lo = k * kBroadPiece;
+        piece_counts_[2 * k] =
+            broad(lo, std::min(n, lo + kBroadPiece) - lo, &piece_counts_[2 * k + 1]);
+      });
+      // The pieces' lists joined in order (moved towards the front: nc <= lo).
+      for (int k = 0; k < np; ++k) {
+        const int lo = k * kBroadPiece;
+        for (int c = 0; c < piece_counts_[2 * k]; ++c, ++nc) {
+          ax_[nc] = ax_[lo + c];
+          ay_[nc] = ay_[lo + c];
+          az_[nc] = az_[lo + c];
+          cand_[nc] = cand_[lo + c] + lo;
+        }
+        for (int c = 0; c < piece_counts_[2 * k + 1]; ++c)
+          leaving_[num_leaving++] = leaving_[lo + c] + lo;
+      }
+    } else {
+      nc = broad(0, n, &num_leaving);
+    }
     needle_->DistancesAndNormals(ax_.data(), ay_.data(), az_.data(), nc, ad_.data(), anx_.data(),
                                  any_.data(), anz_.data());
   } else {

@@ -95,6 +95,10 @@ class SolidNodeContact : public ForceContributor {
   // the friction force magnitudes [N] (mu times the normal force sum where all nodes slide).
   std::vector<std::string> HistoryNames() const override;
   std::vector<double> HistoryValues() const override;
+  // The needle's broad phase in pieces of kBroadPiece nodes on the pool's threads (each piece
+  // lists its candidates, the lists joined in piece order: the same list as one pass).
+  void set_pool(StepPool* pool) override { pool_ = pool; }
+  static constexpr int kBroadPiece = 8192;
 
   const std::vector<int>& nodes() const { return nodes_; }
   double friction() const { return settings_.friction; }  // mu
@@ -128,6 +132,8 @@ class SolidNodeContact : public ForceContributor {
   // Scratch (sized once: no allocation in AddForces).
   std::vector<double> px_, py_, pz_, d_;
   std::vector<int> cand_, leaving_;  // candidates' and leaving nodes' j
+  std::vector<int> piece_counts_;    // per broad-phase piece: candidates, leaving nodes
+  StepPool* pool_ = nullptr;
   std::vector<double> ax_, ay_, az_, ad_, anx_, any_, anz_;
   double t_prev_ = 0.0;
   bool started_ = false;

@@ -43,15 +43,16 @@ ExplicitSolver::ExplicitSolver(Model& model, ExplicitSettings settings)
   if (settings_.threads < 0)
     throw Error("threads = " + std::to_string(settings_.threads) +
                 ": must be >= 1, or 0 for every hardware thread");
-  if (StepPool::Resolve(settings_.threads) > 1) {
+  if (StepPool::Resolve(settings_.threads) > 1)
     pool_ = std::make_unique<StepPool>(settings_.threads);
-    op_.set_pool(pool_.get());
-  }
+  op_.set_pool(pool_.get());  // null: one thread (also for a contributor an earlier solver had)
   for (const ConstrainedDof& c : model_.constraints)
     if (c.dof < 0 || c.dof > 2 || c.node < 0 || c.node >= static_cast<int>(model_.nodes.size()))
       throw Error("constraint on node " + std::to_string(c.node) + " dof " + std::to_string(c.dof) +
                   ": out of range");
 }
+
+ExplicitSolver::~ExplicitSolver() { op_.set_pool(nullptr); }
 
 double ExplicitSolver::StableTimeIncrement(RunResult* r) const {
   double dt = std::numeric_limits<double>::infinity();

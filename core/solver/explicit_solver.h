@@ -108,6 +108,10 @@ struct RunResult {
 class ExplicitSolver {
  public:
   ExplicitSolver(Model& model, ExplicitSettings settings);
+  // Takes its threads back from the model's contributors.
+  ~ExplicitSolver();
+  ExplicitSolver(const ExplicitSolver&) = delete;
+  ExplicitSolver& operator=(const ExplicitSolver&) = delete;
 
   void AddObserver(std::function<void(const StepInfo&)> f) { observers_.push_back(std::move(f)); }
 

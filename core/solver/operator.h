@@ -37,6 +37,9 @@ class ForceContributor {
   }
   // Name for messages and output columns.
   virtual std::string name() const = 0;
+  // Threads for its loops that can use them (null: the caller alone); a contributor that uses
+  // them gives the same bits on any number of threads.
+  virtual void set_pool(StepPool*) {}
   // Extra history columns (name with unit) and their values at the last AddForces.
   virtual std::vector<std::string> HistoryNames() const { return {}; }
   virtual std::vector<double> HistoryValues() const { return {}; }
@@ -70,8 +73,12 @@ class SemiDiscreteOperator {
 
   Model& model() { return model_; }
 
-  // Threads for the element loops that can use them (null: the caller alone).
-  void set_pool(StepPool* pool) { pool_ = pool; }
+  // Threads for the element loops and the contributors that can use them (null: the caller
+  // alone).
+  void set_pool(StepPool* pool) {
+    pool_ = pool;
+    for (const auto& c : model_.contributors) c->set_pool(pool);
+  }
 
  private:
   Model& model_;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/base/error.h"
+#include "core/contact/solid.h"
 #include "core/elements/axisymmetric/mesh.h"
 #include "core/materials/crushable_foam.h"
 #include "core/model/scene.h"
@@ -41,14 +42,15 @@ struct Outcome {
   RunStatus status = RunStatus::kCompleted;
 };
 
-// The blunt needle at 40 m/s into a 24 x 20 disc (480 elements) for `steps` steps.
-Outcome NeedleRun(int threads, int piece_elements, AxisymIntegration integration, int steps) {
+// The blunt needle at `speed` into a nr x nz disc of height 4 mm for `steps` steps.
+Outcome NeedleRun(int threads, int piece_elements, AxisymIntegration integration, int steps,
+                  int nr = 24, int nz = 20, double speed = 40.0) {
   scenes::needle::NeedleSetup setup = scenes::needle::Blunt();
-  setup.mesh = scenes::needle::Disc(4e-3, 20, 2.0, 24);
+  setup.mesh = scenes::needle::Disc(4e-3, nz, 2.0, nr);
   setup.element.piece_elements = piece_elements;
   setup.element.integration = integration;
   Model m;
-  const scenes::needle::Scene scene = scenes::needle::Build(FragileFoam(), setup, 40.0, m);
+  const scenes::needle::Scene scene = scenes::needle::Build(FragileFoam(), setup, speed, m);
   ExplicitSettings es;
   es.duration = scene.duration;
   es.max_steps = steps;
@@ -140,6 +142,19 @@ TEST_P(AxisymThreads, ANeedleRunWithDeletionIsTheSameBitForBitInPiecesOnAnyThrea
 
 INSTANTIATE_TEST_SUITE_P(Integration, AxisymThreads,
                          ::testing::Values(AxisymIntegration::kReduced, AxisymIntegration::kFull));
+
+// The needle's contact on every node of a 400 x 24 disc (10025 nodes: two pieces of its broad
+// phase, SolidNodeContact::kBroadPiece) and three element pieces, the needle at 200 m/s so that
+// it is in the foam within the run: the same bits on 1, 2 and 3 threads.
+TEST(AxisymThreadsContact, TheNeedlesBroadPhaseInPiecesIsTheSameBitForBit) {
+  const Outcome one = NeedleRun(1, 4096, AxisymIntegration::kReduced, 300, 400, 24, 200.0);
+  ASSERT_EQ(one.pieces, 3);
+  ASSERT_GT(one.u[0].size(), static_cast<std::size_t>(SolidNodeContact::kBroadPiece));
+  EXPECT_GT(one.ledger.contact + one.ledger.frictional, 0.0) << "the needle must touch the foam";
+  for (int threads : {2, 3})
+    ExpectSame(one, NeedleRun(threads, 4096, AxisymIntegration::kReduced, 300, 400, 24, 200.0),
+               threads == 2 ? "2 threads" : "3 threads");
+}
 
 // A disc in a general deformation (both kernels): one force pass in pieces of 128 on two
 // threads gives the nodal forces of one piece exactly, the stable increment too.
