@@ -25,6 +25,7 @@ stitchsim_add_test(core_test
     core/hex_test.cc
     core/truss_test.cc
     core/threads_test.cc
+    core/axisym_threads_test.cc
     core/explicit_solver_test.cc
     core/fibre_contact_test.cc
     core/mass_scaling_test.cc

@@ -43,20 +43,20 @@ ExplicitSolver::ExplicitSolver(Model& model, ExplicitSettings settings)
   if (settings_.threads < 0)
     throw Error("threads = " + std::to_string(settings_.threads) +
                 ": must be >= 1, or 0 for every hardware thread");
-  if (StepPool::Resolve(settings_.threads) > 1) {
+  if (StepPool::Resolve(settings_.threads) > 1)
     pool_ = std::make_unique<StepPool>(settings_.threads);
-    op_.set_pool(pool_.get());
-  }
+  op_.set_pool(pool_.get());  // null: one thread (also for a contributor an earlier solver had)
   for (const ConstrainedDof& c : model_.constraints)
     if (c.dof < 0 || c.dof > 2 || c.node < 0 || c.node >= static_cast<int>(model_.nodes.size()))
       throw Error("constraint on node " + std::to_string(c.node) + " dof " + std::to_string(c.dof) +
                   ": out of range");
 }
 
+ExplicitSolver::~ExplicitSolver() { op_.set_pool(nullptr); }
+
 double ExplicitSolver::StableTimeIncrement(RunResult* r) const {
   double dt = std::numeric_limits<double>::infinity();
-  auto consider = [&](const auto& group) {
-    const StableIncrement s = group.ComputeStableIncrement(model_.nodes);
+  auto consider = [&](const auto& group, const StableIncrement& s) {
     if (s.dt < dt) {
       dt = s.dt;
       if (r) {
@@ -65,9 +65,10 @@ double ExplicitSolver::StableTimeIncrement(RunResult* r) const {
       }
     }
   };
-  for (const TrussGroup& g : model_.trusses) consider(g);
-  for (const AxisymQuadGroup& g : model_.axisym) consider(g);
-  for (const HexGroup& g : model_.hex) consider(g);
+  for (const TrussGroup& g : model_.trusses) consider(g, g.ComputeStableIncrement(model_.nodes));
+  for (const AxisymQuadGroup& g : model_.axisym)
+    consider(g, g.ComputeStableIncrement(model_.nodes, pool_.get()));
+  for (const HexGroup& g : model_.hex) consider(g, g.ComputeStableIncrement(model_.nodes));
   for (const auto& c : model_.contributors) {
     const double dc = c->StableIncrement(model_);
     if (dc < dt) {
