@@ -188,7 +188,9 @@ TEST(AxisymThreadsForces, TheNodesBetweenPiecesGetEveryElementsForceInElementOrd
       for (int d = 0; d < 3; ++d) std::fill(m.nodes.f[d].begin(), m.nodes.f[d].end(), 0.0);
       energies[k] = g.AddInternalForces(m.nodes, 2e-7, true, &pool);
       EXPECT_EQ(g.num_pieces(), k ? 4 : 1);
-      if (k) EXPECT_GT(g.num_deferred(), 3 * 23);  // a row of nodes at each boundary at least
+      if (k) {
+        EXPECT_GT(g.num_deferred(), 3 * 23);  // a row of nodes at each boundary at least
+      }
       f[k] = m.nodes.f[0];
       f[k].insert(f[k].end(), m.nodes.f[1].begin(), m.nodes.f[1].end());
       dt[k] = g.ComputeStableIncrement(m.nodes, &pool);
