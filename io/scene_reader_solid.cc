@@ -236,6 +236,16 @@ bool ReadSolidMaterial(const Source& src, Table& t, std::shared_ptr<const SolidM
   return can_fail;
 }
 
+// The keys a solid table has besides its mesh's: the material's and the element settings'.
+Keys WithMaterialAndElementKeys(Keys keys) {
+  for (const char* k :
+       {"material_file", "damage", "youngs_modulus_gpa", "youngs_modulus_mpa", "youngs_modulus_pa",
+        "poisson_ratio", "density_kg_m3", "integration", "hourglass", "hourglass_stiffness",
+        "hourglass_viscosity", "bulk_linear", "bulk_quadratic"})
+    keys.push_back(k);
+  return keys;
+}
+
 // The element settings: integration, hourglass control and bulk viscosity (AxisymQuadSettings
 // or HexSettings, whose keys are the same).
 template <class Settings, class Integration>
@@ -266,35 +276,10 @@ AxisymSolidSpec ReadAxisymSolid(const Source& src, const toml::table& tt, std::s
                                 const SceneSpec& scene) {
   const std::string label = NamedLabel(tt, "axisym_solid", index);
   Table t(src, tt, label,
-          {"name",
-           "r_inner_mm",
-           "r_inner_m",
-           "r_outer_mm",
-           "r_outer_m",
-           "z_bottom_mm",
-           "z_bottom_m",
-           "height_mm",
-           "height_m",
-           "elements_r",
-           "elements_z",
-           "grading_r",
-           "grading_z",
-           "core_radius_mm",
-           "core_radius_m",
-           "elements_core",
-           "material_file",
-           "damage",
-           "youngs_modulus_gpa",
-           "youngs_modulus_mpa",
-           "youngs_modulus_pa",
-           "poisson_ratio",
-           "density_kg_m3",
-           "integration",
-           "hourglass",
-           "hourglass_stiffness",
-           "hourglass_viscosity",
-           "bulk_linear",
-           "bulk_quadratic"});
+          WithMaterialAndElementKeys({"name", "r_inner_mm", "r_inner_m", "r_outer_mm", "r_outer_m",
+                                      "z_bottom_mm", "z_bottom_m", "height_mm", "height_m",
+                                      "elements_r", "elements_z", "grading_r", "grading_z",
+                                      "core_radius_mm", "core_radius_m", "elements_core"}));
   AxisymSolidSpec s;
   ReadSolidName(t, scene, s.mesh);
   ReadSolidGeometry(t, s.mesh);
@@ -310,52 +295,16 @@ AxisymSolidSpec ReadAxisymSolid(const Source& src, const toml::table& tt, std::s
 HexSolidSpec ReadHexSolid(const Source& src, const toml::table& tt, std::size_t index,
                           const SceneSpec& scene) {
   const std::string label = NamedLabel(tt, "solid", index);
-  Table t(src, tt, label,
-          {"name",
-           "shape",
-           "origin_mm",
-           "origin_m",
-           "size_mm",
-           "size_m",
-           "elements_x",
-           "elements_y",
-           "elements_z",
-           "grading_x",
-           "grading_y",
-           "grading_z",
-           "small_x",
-           "small_y",
-           "small_z",
-           "half_width_mm",
-           "half_width_m",
-           "hole_radius_mm",
-           "hole_radius_m",
-           "z_bottom_mm",
-           "z_bottom_m",
-           "height_mm",
-           "height_m",
-           "elements_around",
-           "elements_radial",
-           "grading_radial",
-           "symmetry",
-           "r_inner_mm",
-           "r_inner_m",
-           "r_outer_mm",
-           "r_outer_m",
-           "small_at",
-           "material_file",
-           "damage",
-           "youngs_modulus_gpa",
-           "youngs_modulus_mpa",
-           "youngs_modulus_pa",
-           "poisson_ratio",
-           "density_kg_m3",
-           "integration",
-           "hourglass",
-           "hourglass_stiffness",
-           "hourglass_viscosity",
-           "bulk_linear",
-           "bulk_quadratic"});
+  Table t(
+      src, tt, label,
+      WithMaterialAndElementKeys(
+          {"name",           "shape",        "origin_mm",      "origin_m",        "size_mm",
+           "size_m",         "elements_x",   "elements_y",     "elements_z",      "grading_x",
+           "grading_y",      "grading_z",    "small_x",        "small_y",         "small_z",
+           "half_width_mm",  "half_width_m", "hole_radius_mm", "hole_radius_m",   "z_bottom_mm",
+           "z_bottom_m",     "height_mm",    "height_m",       "elements_around", "elements_radial",
+           "grading_radial", "symmetry",     "r_inner_mm",     "r_inner_m",       "r_outer_mm",
+           "r_outer_m",      "small_at"}));
   HexSolidSpec s;
   s.name = ReadHexSolidName(t, scene);
   const int shape = t.RequiredEnum("shape", {"block", "hole_block", "tube"},
