@@ -3,12 +3,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "core/base/error.h"
 #include "core/contact/surface.h"
 #include "core/model/model.h"
 #include "core/model/scene.h"
+#include "core/solver/explicit_solver.h"
 #include "io/scene_reader.h"
 #include "tests/io/scene_test_util.h"
 
@@ -149,6 +151,68 @@ TEST(SceneReaderHex, BadInputNamesTheKeyValueAndWhatIsAllowed) {
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("a yarn node starts 0.1 mm inside the solid"));
   }
+}
+
+TEST(SceneReaderHex, ARigidPlatePressesAHexBlockThroughItsNodes) {
+  // An elastic cube of 1 mm (nu = 0, E = 100 MPa, held laterally) on a frictionless floor, a
+  // rigid plate on its top moved down 10 um in 1 ms (1000 transits of the cube's wave:
+  // quasi-static): uniaxial strain, the rate-form elastic stress E |ln(1 - delta / H)| (the
+  // Jaumann rate integrates to the log strain), 1.00503 N on the plate, less the contact's sink,
+  // p h / (2 f E delta) = 0.25 % at penalty_factor 100 (the solid contact's estimate, h =
+  // 0.5 mm).
+  constexpr char kPlate[] = R"([scene]
+name = "plate"
+
+[[solid]]
+name = "cube"
+shape = "block"
+origin_mm = [0.0, 0.0, 0.0]
+size_mm = [1.0, 1.0, 1.0]
+elements_x = 2
+elements_y = 2
+elements_z = 2
+youngs_modulus_mpa = 100.0
+poisson_ratio = 0.0
+density_kg_m3 = 100.0
+
+[[boundary]]
+node_set = "cube.zmin"
+fix = ["z"]
+
+[[rigid]]
+name = "plate"
+shape = "plane"
+point_mm = [0.0, 0.0, 1.0]
+normal = [0.0, 0.0, -1.0]
+displacement_mm = [0.0, 0.0, -0.01]
+amplitude = "smooth_step"
+start_s = 0.0
+end_s = 1.0e-3
+
+[[contact]]
+node_set = "cube.zmax"
+rigid = "plate"
+penalty_factor = 100.0
+
+[solver]
+duration_s = 1.2e-3
+)";
+  const SceneSpec s = ParseScene(kPlate, kSource);
+  Model m = BuildModel(s);
+  m.Fix("cube.all", 0);  // no lateral motion is needed at nu = 0: hold x and y
+  m.Fix("cube.all", 1);
+  ExplicitSolver solver(m, s.solver);
+  const RunResult r = solver.Run();
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  const std::vector<std::string> names = m.contributors[0]->HistoryNames();
+  const std::vector<double> values = m.contributors[0]->HistoryValues();
+  double fz = 0.0;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i].find("rigid_fz") != std::string::npos) fz = values[i];
+  const double expected = 100.0 * -std::log(1.0 - 0.01);  // E A = 100 N times the log strain
+  EXPECT_LT(fz, expected);                                // the sink only lowers it
+  EXPECT_GT(fz, expected * (1.0 - 2 * 0.0025));           // a bound: twice the sink estimate
+  EXPECT_LT(r.ledger.relative_error(), 1e-2);
 }
 
 }  // namespace
