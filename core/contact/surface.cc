@@ -363,11 +363,13 @@ double SurfaceContact::AddForces(double t, Model& model) {
       double dv[3];
       for (int d = 0; d < 3; ++d) dv[d] = nd.Position(i, d) - b.p[d];
       const bool outside = Dot(dv, b.normal) >= 0.0;
-      if (outside && b.dist > 0.0) {
-        gap = b.dist - r;
-        for (int d = 0; d < 3; ++d) n[d] = dv[d] / b.dist;
+      if (b.dist > 0.0) {
+        // n = the gradient of the gap in x: d / |d| outside, -d / |d| inside (towards the
+        // surface; the triangle's normal only where q is inside the triangle, not at an edge).
+        gap = (outside ? b.dist : -b.dist) - r;
+        for (int d = 0; d < 3; ++d) n[d] = (outside ? dv[d] : -dv[d]) / b.dist;
       } else {
-        gap = (outside ? 0.0 : -b.dist) - r;
+        gap = -r;
         for (int d = 0; d < 3; ++d) n[d] = b.normal[d];
       }
     }

@@ -81,9 +81,10 @@ class HexGroupFaces final : public ContactFaces {
 // the surface is continuous in the node positions, so the penalty energy is conservative, as in
 // the fibre contact): with d = x - p and n_t the outward normal of that triangle, the node is
 // outside when d . n_t >= 0, gap g = |d| - r along n = d / |d|, and inside otherwise (it went
-// through the face), g = -|d| - r along n = n_t. The force F = f_n n + f_t acts on the yarn
-// node and -F on p, carried to the face's nodes by the weights of p (barycentric in its
-// triangle, the centre's share split equally over the four nodes).
+// through the face), g = -|d| - r along n = -d / |d| (the gap's gradient, so that the force is
+// conservative also where q lies on an edge of its triangle, where n_t is not that gradient). The
+// force F = f_n n + f_t acts on the yarn node and -F on p, carried to the face's nodes by the
+// weights of p (barycentric in its triangle, the centre's share split equally over the four nodes).
 // What it does not see: a yarn segment that cuts a convex edge of the solid between two of its
 // nodes (node-to-surface only; the yarn's elements should not be much longer than the faces
 // are wide where it bends over an edge), and a node touching two separate parts of the surface

@@ -108,6 +108,37 @@ TEST(SurfaceContact, ANodeOverAConvexEdgeIsOutside) {
   }
 }
 
+TEST(SurfaceContact, ANodeInsideAtAConcaveEdgeIsPushedAlongTheGapsGradient) {
+  // A floor (z = 0, x >= 0, normal +z) and a wall (x = 0, z >= 0, normal +x) meet at a concave
+  // edge; the solid is x < 0 or z < 0. A yarn node inside at (-a, y, -a) is nearest to the
+  // edge, q = (0, y, 0): the gap -|d| - r has the gradient (1, 0, 1) / sqrt 2 in x, so the force
+  // must point along it, not along either face's normal.
+  SceneSpec s;
+  const double a = 0.05 * kR;
+  s.chains.push_back(Yarn({-a, 0.1e-3, -a}, {-a + 1e-3, 0.1e-3, 2e-3}, 1));
+  Model m = BuildModel(s);
+  const int first = static_cast<int>(m.nodes.size());
+  for (const Vec3& p : std::vector<Vec3>{{0, 0, 0},
+                                         {1e-3, 0, 0},
+                                         {1e-3, 0.2e-3, 0},
+                                         {0, 0.2e-3, 0},
+                                         {0, 0, 1e-3},
+                                         {0, 0.2e-3, 1e-3}})
+    m.nodes.Add(p[0], p[1], p[2]);
+  HoldFixed(m, first);
+  const std::vector<std::array<int, 4>> faces = {
+      {first, first + 1, first + 2, first + 3},   // floor, normal +z
+      {first, first + 3, first + 5, first + 4}};  // wall x = 0, normal +x
+  SurfaceContact::Settings cs;
+  cs.yarn_radius = kR;
+  SurfaceContact c(m, {0}, std::make_shared<FixedFaces>("corner", faces), cs);
+  c.AddForces(0.0, m);
+  const double fx = m.nodes.f[0][0], fy = m.nodes.f[1][0], fz = m.nodes.f[2][0];
+  ASSERT_GT(fz, 0.0);
+  EXPECT_NEAR(fx / fz, 1.0, 1e-12);
+  EXPECT_NEAR(fy, 0.0, 1e-12 * fz);
+}
+
 TEST(SurfaceContact, TheStableIncrementBoundsAYarnOnStiffSprings) {
   // Every node of a yarn on the plane with a spring ten times its elements' axial stiffness k
   // (penalty factor 10, no damping), free in z only. The bound omega_A^2 + lambda_B is at the
