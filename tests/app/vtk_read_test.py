@@ -2,20 +2,24 @@
 """Opens every kind of VTK file `stitchsim run` writes with VTK's own readers.
 
 ParaView reads our hand-written XML through vtkXMLPolyDataReader (.vtp) and
-vtkXMLUnstructuredGridReader (.vtu); this runs a chain scene and a solid scene and checks
+vtkXMLUnstructuredGridReader (.vtu); this runs a chain scene, an axisymmetric solid scene and
+a block of hexahedra and checks
 that those readers (Debian's python3-vtk9) accept every frame without an error or warning,
 and that what they read is what the scene implies (io/run_output.cc is the writer):
-  - chain.pvd / solid.pvd (XML; VTK has no .pvd reader outside ParaView): vtk_frames + 1
+  - chain.pvd / solid.pvd / hex.pvd (XML; VTK has no .pvd reader outside ParaView): vtk_frames + 1
     DataSets, one at t = 0 and one per vtk interval duration / vtk_frames, each at the first
     history.csv row at or after k * interval, the last at t = duration; times increasing;
     every file there, and no other frame files in vtk/;
   - points and cells: a chain of N elements has N + 1 points and N lines; an
     elements_r x elements_z disc (no damage, so no deleted elements) has
-    (elements_r + 1)(elements_z + 1) points and elements_r * elements_z quads;
+    (elements_r + 1)(elements_z + 1) points and elements_r * elements_z quads; a block of
+    nx x ny x nz hexahedra (hex.pvd) has (nx + 1)(ny + 1)(nz + 1) points and nx ny nz
+    VTK_HEXAHEDRON cells;
   - every point and cell array the writer writes, with its component count, one tuple per
     point or cell, all finite;
   - the last frame (t = duration, the last history.csv row) against history.csv: the chain's
-    probe displacements, and the disc's top nodes' displacements.
+    probe displacements, the disc's top nodes' displacements, and the block's top nodes'
+    prescribed displacement.
 Usage: vtk_read_test.py STITCHSIM SCRATCH_DIR SOURCE_DIR; exit 0 when all holds, else 1.
 """
 import csv
@@ -44,6 +48,9 @@ CHAIN_CELL = {"axial_force_N": 1, "axial_stress_Pa": 1}
 SOLID_POINT = CHAIN_POINT
 SOLID_CELL = {n: 1 for n in ("pressure_Pa", "mises_Pa", "stress_rr_Pa", "stress_zz_Pa",
                              "stress_tt_Pa", "stress_rz_Pa")}
+HEX_CELL = {n: 1 for n in ("pressure_Pa", "mises_Pa", "stress_xx_Pa", "stress_yy_Pa",
+                           "stress_zz_Pa", "stress_xy_Pa", "stress_yz_Pa", "stress_zx_Pa",
+                           "deleted")}
 FOAM_STATE = ["eps_vol_pl", "PEEQ", "pc_Pa", "table_segment"]  # CrushableFoam::StateNames
 FOAM_DAMAGE_STATE = ["damage_D", "damage_initiation", "u_pl_m", "sigma_y0_Pa"]
 
@@ -195,6 +202,62 @@ def main(stitchsim, scratch, source):
     u = last.GetPointData().GetArray("displacement_m")
     for vtk_u, csv_u in zip(sorted(u.GetTuple(i) for i in top), sorted(probes.values())):
         check_displacement(frames[-1], vtk_u, csv_u, "a top node")
+
+    # A block of 3D hexahedra (elastic, its bottom held, its top pushed down 1 um): hex.pvd.
+    nx, ny, nz, drop = 3, 2, 2, 1e-6
+    text = f"""[scene]
+name = "hex_block"
+
+[[solid]]
+name = "block"
+shape = "block"
+origin_mm = [0.0, 0.0, 0.0]
+size_mm = [3.0, 2.0, 2.0]
+elements_x = {nx}
+elements_y = {ny}
+elements_z = {nz}
+youngs_modulus_mpa = 100.0
+poisson_ratio = 0.3
+density_kg_m3 = 100.0
+
+[[boundary]]
+node_set = "block.zmin"
+fix = ["x", "y", "z"]
+
+[[prescribed]]
+node_set = "block.zmax"
+dof = "z"
+displacement_m = {-drop}
+amplitude = "smooth_step"
+start_s = 0.0
+end_s = 2.0e-5
+
+[solver]
+duration_s = 2.0e-5
+
+[output]
+vtk_frames = 4
+"""
+    path = os.path.join(scratch, "hex_block.toml")
+    os.makedirs(scratch, exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text)
+    scene = tomllib.loads(text)
+    out = os.path.join(scratch, "hex")
+    history = run(stitchsim, path, out)
+    frames = check_collection(out, "hex", "vtu", scene, history)
+    cells = nx * ny * nz
+    _, last = check_frames(frames, vtkXMLUnstructuredGridReader, (nx + 1) * (ny + 1) * (nz + 1),
+                           cells, SOLID_POINT, HEX_CELL)
+    check(all(last.GetCellType(c) == 12 for c in range(cells)), frames[-1],
+          "not all VTK_HEXAHEDRON")
+    u = last.GetPointData().GetArray("displacement_m")
+    top = [i for i in range(last.GetNumberOfPoints())
+           if close(last.GetPoint(i)[2] - u.GetTuple(i)[2], 2e-3)]
+    check(len(top) == (nx + 1) * (ny + 1), frames[-1], f"{len(top)} points on the top")
+    for i in top:
+        check(close(u.GetTuple(i)[2], -drop, 1e-9), frames[-1],
+              f"top point {i} moved {u.GetTuple(i)[2]} m in z, not {-drop}")
 
 
 if __name__ == "__main__":
