@@ -270,19 +270,26 @@ void RunOutput::WriteChainFrame(const StepInfo& s, int frame) {
   WriteCollection("chain", "vtp");
 }
 
-void RunOutput::WriteSolidFrame(const StepInfo& s, int frame) {
-  // The r-z meshes as one unstructured grid of quads (VTK_QUAD = 9) in the x-y plane (x = r,
-  // y = z; ParaView's "Rotational Extrusion" about y revolves it); deleted elements are left
-  // out, as ABAQUS leaves out eroded elements.
-  const Nodes& n = model_.nodes;
+namespace {
+
+// The frame of one kind of solid group (axisymmetric quads or hexahedra) as a VTK XML
+// unstructured grid: the cells of every group of that kind (deleted ones left out, or kept with
+// a `deleted` flag), their nodes as points in the order the cells first meet them, the
+// displacement and velocity per point (dims components, the rest written 0), and per cell the
+// pressure, the Mises stress, the stress components, the flag, and the material's named state
+// where every group's material names it the same.
+template <class Group, std::size_t N>
+std::string SolidGrid(const Nodes& n, const std::vector<Group>& groups, const StepInfo& s, int dims,
+                      bool keep_deleted, const std::vector<const char*>& stress_names,
+                      int vtk_type) {
   std::vector<int> point_of(n.size(), -1), points;
-  std::vector<std::array<int, 4>> cells;
-  std::vector<const AxisymQuadGroup*> cell_group;
+  std::vector<std::array<int, N>> cells;
+  std::vector<const Group*> cell_group;
   std::vector<int> cell_element;
-  for (const AxisymQuadGroup& g : model_.axisym)
+  for (const Group& g : groups)
     for (int e = 0; e < g.num_elements(); ++e) {
-      if (g.deleted(e)) continue;
-      std::array<int, 4> c = g.element_nodes(e);
+      if (!keep_deleted && g.deleted(e)) continue;
+      std::array<int, N> c = g.element_nodes(e);
       for (int& node : c) {
         if (point_of[node] < 0) {
           point_of[node] = static_cast<int>(points.size());
@@ -302,7 +309,14 @@ void RunOutput::WriteSolidFrame(const StepInfo& s, int frame) {
   auto vec_array = [&](const char* name, auto get) {
     o << "<DataArray type=\"Float64\" Name=\"" << name
       << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-    for (int i : points) o << get(0, i) << ' ' << get(1, i) << " 0\n";
+    for (int i : points) {
+      o << get(0, i) << ' ' << get(1, i) << ' ';
+      if (dims == 3)
+        o << get(2, i);
+      else
+        o << '0';
+      o << '\n';
+    }
     o << "</DataArray>\n";
   };
   o << "<PointData Vectors=\"displacement_m\">\n";
@@ -315,104 +329,57 @@ void RunOutput::WriteSolidFrame(const StepInfo& s, int frame) {
       o << get(*cell_group[k], cell_element[k]) << '\n';
     o << "</DataArray>\n";
   };
-  cell_array("pressure_Pa", [](const AxisymQuadGroup& g, int e) { return g.pressure(e); });
-  cell_array("mises_Pa", [](const AxisymQuadGroup& g, int e) { return g.mises(e); });
-  static const char* kStress[4] = {"stress_rr_Pa", "stress_zz_Pa", "stress_tt_Pa", "stress_rz_Pa"};
-  for (int c = 0; c < 4; ++c)
-    cell_array(kStress[c], [c](const AxisymQuadGroup& g, int e) { return g.stress(e)[c]; });
-  // Material state by name, where every group's material names it the same.
-  const std::vector<std::string> names = model_.axisym.front().material().StateNames();
+  cell_array("pressure_Pa", [](const Group& g, int e) { return g.pressure(e); });
+  cell_array("mises_Pa", [](const Group& g, int e) { return g.mises(e); });
+  for (std::size_t c = 0; c < stress_names.size(); ++c)
+    cell_array(stress_names[c], [c](const Group& g, int e) { return g.stress(e)[c]; });
+  if (keep_deleted)
+    cell_array("deleted", [](const Group& g, int e) { return g.deleted(e) ? 1 : 0; });
+  const std::vector<std::string> names = groups.front().material().StateNames();
   bool same = true;
-  for (const AxisymQuadGroup& g : model_.axisym) same = same && g.material().StateNames() == names;
+  for (const Group& g : groups) same = same && g.material().StateNames() == names;
   if (same)
     for (std::size_t k = 0; k < names.size(); ++k)
-      cell_array(names[k], [k](const AxisymQuadGroup& g, int e) { return g.state(e)[k]; });
+      cell_array(names[k], [k](const Group& g, int e) { return g.state(e)[k]; });
   o << "</CellData>\n<Points>\n";
   vec_array("position_m", [&](int d, int i) { return n.X[d][i] + n.u[d][i]; });
   o << "</Points>\n<Cells>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (const auto& c : cells) o << c[0] << ' ' << c[1] << ' ' << c[2] << ' ' << c[3] << '\n';
+  for (const auto& c : cells)
+    for (std::size_t a = 0; a < N; ++a) o << c[a] << (a + 1 == N ? '\n' : ' ');
   o << "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n";
-  for (std::size_t k = 1; k <= cells.size(); ++k) o << 4 * k << '\n';
+  for (std::size_t k = 1; k <= cells.size(); ++k) o << N * k << '\n';
   o << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (std::size_t k = 0; k < cells.size(); ++k) o << "9\n";
+  for (std::size_t k = 0; k < cells.size(); ++k) o << vtk_type << '\n';
   o << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  return o.str();
+}
+
+}  // namespace
+
+void RunOutput::WriteSolidFrame(const StepInfo& s, int frame) {
+  // The r-z meshes as one unstructured grid of quads (VTK_QUAD = 9) in the x-y plane (x = r,
+  // y = z; ParaView's "Rotational Extrusion" about y revolves it); deleted elements are left
+  // out, as ABAQUS leaves out eroded elements.
+  const std::string grid = SolidGrid<AxisymQuadGroup, 4>(
+      model_.nodes, model_.axisym, s, 2, false,
+      {"stress_rr_Pa", "stress_zz_Pa", "stress_tt_Pa", "stress_rz_Pa"}, 9);
   char name[64];
   std::snprintf(name, sizeof name, "solid_%06d.vtu", frame);
-  WriteFileAtomic((fs::path(dir_) / "vtk" / name).string(), o.str());
+  WriteFileAtomic((fs::path(dir_) / "vtk" / name).string(), grid);
   WriteCollection("solid", "vtu");
 }
 
 void RunOutput::WriteHexFrame(const StepInfo& s, int frame) {
   // The hexahedra of every hex group as one unstructured grid of VTK_HEXAHEDRON (12) cells (the
   // node order of ABAQUS C3D8 is VTK's), every element written with a `deleted` flag (0 / 1;
-  // ParaView's Threshold on it hides the eroded ones) and, per cell, pressure, Mises stress, the
-  // six stress components and the material's named state.
-  const Nodes& n = model_.nodes;
-  std::vector<int> point_of(n.size(), -1), points;
-  std::vector<std::array<int, 8>> cells;
-  std::vector<const HexGroup*> cell_group;
-  std::vector<int> cell_element;
-  for (const HexGroup& g : model_.hex)
-    for (int e = 0; e < g.num_elements(); ++e) {
-      std::array<int, 8> c = g.element_nodes(e);
-      for (int& node : c) {
-        if (point_of[node] < 0) {
-          point_of[node] = static_cast<int>(points.size());
-          points.push_back(node);
-        }
-        node = point_of[node];
-      }
-      cells.push_back(c);
-      cell_group.push_back(&g);
-      cell_element.push_back(e);
-    }
-  std::ostringstream o;
-  o.precision(12);
-  o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
-       "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\""
-    << points.size() << "\" NumberOfCells=\"" << cells.size() << "\">\n";
-  auto vec_array = [&](const char* name, auto get) {
-    o << "<DataArray type=\"Float64\" Name=\"" << name
-      << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-    for (int i : points) o << get(0, i) << ' ' << get(1, i) << ' ' << get(2, i) << '\n';
-    o << "</DataArray>\n";
-  };
-  o << "<PointData Vectors=\"displacement_m\">\n";
-  vec_array("displacement_m", [&](int d, int i) { return n.u[d][i]; });
-  vec_array("velocity_m_s", [&](int d, int i) { return (*s.velocity)[d][i]; });
-  o << "</PointData>\n<CellData Scalars=\"pressure_Pa\">\n";
-  auto cell_array = [&](const std::string& name, auto get) {
-    o << "<DataArray type=\"Float64\" Name=\"" << name << "\" format=\"ascii\">\n";
-    for (std::size_t k = 0; k < cells.size(); ++k)
-      o << get(*cell_group[k], cell_element[k]) << '\n';
-    o << "</DataArray>\n";
-  };
-  cell_array("pressure_Pa", [](const HexGroup& g, int e) { return g.pressure(e); });
-  cell_array("mises_Pa", [](const HexGroup& g, int e) { return g.mises(e); });
-  static const char* kStress[6] = {"stress_xx_Pa", "stress_yy_Pa", "stress_zz_Pa",
-                                   "stress_xy_Pa", "stress_yz_Pa", "stress_zx_Pa"};
-  for (int c = 0; c < 6; ++c)
-    cell_array(kStress[c], [c](const HexGroup& g, int e) { return g.stress(e)[c]; });
-  cell_array("deleted", [](const HexGroup& g, int e) { return g.deleted(e) ? 1 : 0; });
-  const std::vector<std::string> names = model_.hex.front().material().StateNames();
-  bool same = true;
-  for (const HexGroup& g : model_.hex) same = same && g.material().StateNames() == names;
-  if (same)
-    for (std::size_t k = 0; k < names.size(); ++k)
-      cell_array(names[k], [k](const HexGroup& g, int e) { return g.state(e)[k]; });
-  o << "</CellData>\n<Points>\n";
-  vec_array("position_m", [&](int d, int i) { return n.X[d][i] + n.u[d][i]; });
-  o << "</Points>\n<Cells>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (const auto& c : cells)
-    for (int a = 0; a < 8; ++a) o << c[a] << (a == 7 ? '\n' : ' ');
-  o << "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n";
-  for (std::size_t k = 1; k <= cells.size(); ++k) o << 8 * k << '\n';
-  o << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (std::size_t k = 0; k < cells.size(); ++k) o << "12\n";
-  o << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  // ParaView's Threshold on it hides the eroded ones).
+  const std::string grid = SolidGrid<HexGroup, 8>(model_.nodes, model_.hex, s, 3, true,
+                                                  {"stress_xx_Pa", "stress_yy_Pa", "stress_zz_Pa",
+                                                   "stress_xy_Pa", "stress_yz_Pa", "stress_zx_Pa"},
+                                                  12);
   char name[64];
   std::snprintf(name, sizeof name, "hex_%06d.vtu", frame);
-  WriteFileAtomic((fs::path(dir_) / "vtk" / name).string(), o.str());
+  WriteFileAtomic((fs::path(dir_) / "vtk" / name).string(), grid);
   WriteCollection("hex", "vtu");
 }
 
