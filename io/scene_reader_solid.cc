@@ -47,6 +47,7 @@ const Units kOriginUnits = {{"origin_mm", 1e-3}, {"origin_m", 1.0}};
 const Units kSizeUnits = {{"size_mm", 1e-3}, {"size_m", 1.0}};
 const Units kHalfWidthUnits = {{"half_width_mm", 1e-3}, {"half_width_m", 1.0}};
 const Units kHoleRadiusUnits = {{"hole_radius_mm", 1e-3}, {"hole_radius_m", 1.0}};
+const Units kRadiusUnits = {{"radius_mm", 1e-3}, {"radius_m", 1.0}};
 
 // At most 1e3 elements along a line of a 3D mesh (1e9 elements; the memory check refuses what
 // does not fit).
@@ -292,24 +293,72 @@ AxisymSolidSpec ReadAxisymSolid(const Source& src, const toml::table& tt, std::s
   return s;
 }
 
+void ReadHexQuarterCylinder(Table& t, HexCylinderSpec& s) {
+  const Given<double> r = t.RequiredQuantity(kRadiusUnits, "radius");
+  t.Require(r.value > 0.0 && r.si <= kMaxLength, r.key, "must be > 0 and at most 1e3 m");
+  s.radius = r.si;
+  if (const std::optional<Given<double>> zb = t.Quantity(kZBottomUnits)) {
+    t.Require(std::abs(zb->si) <= kMaxCoordinate, zb->key, "must be in -1e3 .. 1e3 m");
+    s.z_bottom = zb->si;
+  }
+  const Given<double> ht = t.RequiredQuantity(kHeightUnits, "height");
+  t.Require(ht.value > 0.0 && ht.si <= kMaxLength, ht.key, "must be > 0 and at most 1e3 m");
+  s.height = ht.si;
+  s.core_fraction = t.Number("core_fraction").value_or(s.core_fraction);
+  t.Require(s.core_fraction > 0.0 && s.core_fraction < 0.7071, "core_fraction",
+            "must be in (0, 0.7071) (the square core's side over the radius)");
+  s.elements_around = ReadCount(t, "elements_around", 2, "elements along the quarter circle");
+  t.Require(s.elements_around % 2 == 0, "elements_around",
+            "must be even (the core's two sides take half each)");
+  s.elements_radial = ReadCount(t, "elements_radial", 1, "elements from the core to the surface");
+  s.elements_z = ReadCount(t, "elements_z", 1, "elements along z");
+  s.grading_z = ReadGrading(t, "grading_z", "at the top");
+}
+
 HexSolidSpec ReadHexSolid(const Source& src, const toml::table& tt, std::size_t index,
                           const SceneSpec& scene) {
   const std::string label = NamedLabel(tt, "solid", index);
-  Table t(
-      src, tt, label,
-      WithMaterialAndElementKeys(
-          {"name",           "shape",        "origin_mm",      "origin_m",        "size_mm",
-           "size_m",         "elements_x",   "elements_y",     "elements_z",      "grading_x",
-           "grading_y",      "grading_z",    "small_x",        "small_y",         "small_z",
-           "half_width_mm",  "half_width_m", "hole_radius_mm", "hole_radius_m",   "z_bottom_mm",
-           "z_bottom_m",     "height_mm",    "height_m",       "elements_around", "elements_radial",
-           "grading_radial", "symmetry",     "r_inner_mm",     "r_inner_m",       "r_outer_mm",
-           "r_outer_m",      "small_at"}));
+  Table t(src, tt, label, WithMaterialAndElementKeys({"name",
+                                                      "shape",
+                                                      "origin_mm",
+                                                      "origin_m",
+                                                      "size_mm",
+                                                      "size_m",
+                                                      "elements_x",
+                                                      "elements_y",
+                                                      "elements_z",
+                                                      "grading_x",
+                                                      "grading_y",
+                                                      "grading_z",
+                                                      "small_x",
+                                                      "small_y",
+                                                      "small_z",
+                                                      "half_width_mm",
+                                                      "half_width_m",
+                                                      "hole_radius_mm",
+                                                      "hole_radius_m",
+                                                      "z_bottom_mm",
+                                                      "z_bottom_m",
+                                                      "height_mm",
+                                                      "height_m",
+                                                      "elements_around",
+                                                      "elements_radial",
+                                                      "grading_radial",
+                                                      "symmetry",
+                                                      "r_inner_mm",
+                                                      "r_inner_m",
+                                                      "r_outer_mm",
+                                                      "r_outer_m",
+                                                      "small_at",
+                                                      "radius_mm",
+                                                      "radius_m",
+                                                      "core_fraction"}));
   HexSolidSpec s;
   s.name = ReadHexSolidName(t, scene);
-  const int shape = t.RequiredEnum("shape", {"block", "hole_block", "tube"},
+  const int shape = t.RequiredEnum("shape", {"block", "hole_block", "tube", "quarter_cylinder"},
                                    "the mesh: a graded box, a square block with a cylindrical "
-                                   "hole along z, or a tube about z");
+                                   "hole along z, a tube about z, or a quarter of a solid "
+                                   "cylinder about z");
   if (shape == 0) {
     s.shape = HexSolidSpec::Shape::kBlock;
     s.block.name = s.name;
@@ -318,10 +367,14 @@ HexSolidSpec ReadHexSolid(const Source& src, const toml::table& tt, std::size_t 
     s.shape = HexSolidSpec::Shape::kHoleBlock;
     s.hole_block.name = s.name;
     ReadHexHoleBlock(t, s.hole_block);
-  } else {
+  } else if (shape == 2) {
     s.shape = HexSolidSpec::Shape::kTube;
     s.tube.name = s.name;
     ReadHexTube(t, s.tube);
+  } else {
+    s.shape = HexSolidSpec::Shape::kQuarterCylinder;
+    s.cylinder.name = s.name;
+    ReadHexQuarterCylinder(t, s.cylinder);
   }
   const bool can_fail = ReadSolidMaterial(src, t, &s.material, &s.material_source);
   ReadSolidSettings<HexSettings, HexIntegration>(t, s.settings);

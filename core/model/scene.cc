@@ -228,10 +228,21 @@ Model BuildModel(const SceneSpec& scene) {
   }
   for (const HexSolidSpec& solid : scene.hex_solids) {
     if (!solid.material) throw Error(src + ": solid '" + solid.name + "' has no material");
-    const HexMesh mesh = solid.shape == HexSolidSpec::Shape::kBlock ? BuildHexBlock(solid.block)
-                         : solid.shape == HexSolidSpec::Shape::kHoleBlock
-                             ? BuildHexHoleBlock(solid.hole_block)
-                             : BuildHexTube(solid.tube);
+    HexMesh mesh;
+    switch (solid.shape) {
+      case HexSolidSpec::Shape::kBlock:
+        mesh = BuildHexBlock(solid.block);
+        break;
+      case HexSolidSpec::Shape::kHoleBlock:
+        mesh = BuildHexHoleBlock(solid.hole_block);
+        break;
+      case HexSolidSpec::Shape::kTube:
+        mesh = BuildHexTube(solid.tube);
+        break;
+      case HexSolidSpec::Shape::kQuarterCylinder:
+        mesh = BuildHexQuarterCylinder(solid.cylinder);
+        break;
+    }
     AddHexMesh(model, solid.name, mesh, solid.material, solid.settings);
   }
   auto node_set = [&](const std::string& name, const std::string& where) {

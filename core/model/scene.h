@@ -157,14 +157,16 @@ struct AxisymSolidSpec {
 // A 3D solid of 8-node hexahedra ([[solid]]): one of the structured meshes of
 // core/elements/hex/mesh.h, one material, HexGroup settings. Its node sets are "<name>.<set>"
 // for the mesh's sets (a block: xmin, xmax, ymin, ymax, zmin, zmax; a block with a hole: also
-// hole; a tube: inner, outer, zmin, zmax; always all).
+// hole; a tube: inner, outer, zmin, zmax; a quarter cylinder: outer, xmin, ymin, zmin, zmax;
+// always all).
 struct HexSolidSpec {
-  enum class Shape { kBlock, kHoleBlock, kTube };
+  enum class Shape { kBlock, kHoleBlock, kTube, kQuarterCylinder };
   std::string name;
   Shape shape = Shape::kBlock;
   HexBlockSpec block;
   HexHoleBlockSpec hole_block;
   HexTubeSpec tube;
+  HexCylinderSpec cylinder;
   HexSettings settings;
   std::shared_ptr<const SolidMaterial> material;
   std::string material_source;  // file the material came from (for messages and output)

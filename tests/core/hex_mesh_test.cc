@@ -147,6 +147,38 @@ TEST(HexMesh, TubeIsTheAnnulusOfInscribedPolygons) {
   EXPECT_NEAR((m.x[1][0] - m.x[0][0]) / (m.x[4][0] - m.x[3][0]), 3.0, 1e-9);
 }
 
+TEST(HexMesh, QuarterCylinderIsTheQuarterOfTheInscribedPolygon) {
+  HexCylinderSpec s;
+  s.radius = 10e-3;
+  s.z_bottom = 0.0;
+  s.height = 10e-3;
+  s.elements_around = 8;
+  s.elements_radial = 3;
+  s.elements_z = 4;
+  s.grading_z = 2.0;
+  const HexMesh m = BuildHexQuarterCylinder(s);
+  EXPECT_EQ(m.num_elements(), (4 * 4 + 8 * 3) * 4);
+  EXPECT_EQ(m.num_nodes(), (25 + 9 * 3) * 5);
+  // Flat faces: the volume is the height times a quarter of the inscribed 32-gon.
+  const double polygon = 8 * 0.5 * s.radius * s.radius * std::sin(0.5 * std::numbers::pi / 8);
+  EXPECT_NEAR(Volume(m), s.height * polygon, m.num_elements() * 1e-16 * s.height * polygon);
+  ExpectValidWithCompleteFaceSets(m);
+  ExpectOutwardFaces(m);
+  for (int p : m.node_sets.at("outer"))
+    EXPECT_NEAR(std::hypot(m.x[p][0], m.x[p][1]), s.radius, 1e-15);
+  for (int p : m.node_sets.at("xmin")) EXPECT_EQ(m.x[p][0], 0.0);
+  for (int p : m.node_sets.at("ymin")) EXPECT_EQ(m.x[p][1], 0.0);
+  for (int p : m.node_sets.at("zmax")) EXPECT_EQ(m.x[p][2], 10e-3);
+  EXPECT_THROW(BuildHexQuarterCylinder([] {
+                 HexCylinderSpec b;
+                 b.radius = 1.0;
+                 b.height = 1.0;
+                 b.core_fraction = 0.8;
+                 return b;
+               }()),
+               Error);
+}
+
 TEST(HexMesh, DeletedElementsExposeTheirNeighboursFaces) {
   HexBlockSpec s;
   s.x = {0.0, 1.0, 3, 1.0, SmallAt::kMin};

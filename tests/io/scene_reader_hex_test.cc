@@ -111,6 +111,43 @@ TEST(SceneReaderHex, ReadsTheThreeShapesAndAYarnOnABlockAndBuildsThem) {
   EXPECT_NE(dynamic_cast<const SurfaceContact*>(m.contributors[0].get()), nullptr);
 }
 
+TEST(SceneReaderHex, ReadsAQuarterCylinder) {
+  constexpr char kDisc[] = R"([scene]
+name = "disc"
+
+[[solid]]
+name = "disc"
+shape = "quarter_cylinder"
+radius_mm = 10.0
+height_mm = 10.0
+core_fraction = 0.4
+elements_around = 6
+elements_radial = 4
+elements_z = 5
+youngs_modulus_mpa = 100.0
+poisson_ratio = 0.0
+density_kg_m3 = 52.0
+
+[solver]
+duration_s = 1.0e-3
+)";
+  const SceneSpec s = ParseScene(kDisc, kSource);
+  ASSERT_EQ(s.hex_solids.size(), 1u);
+  EXPECT_EQ(s.hex_solids[0].shape, HexSolidSpec::Shape::kQuarterCylinder);
+  EXPECT_DOUBLE_EQ(s.hex_solids[0].cylinder.core_fraction, 0.4);
+  const Model m = BuildModel(s);
+  EXPECT_EQ(m.hex[0].num_elements(), (3 * 3 + 6 * 4) * 5);
+  EXPECT_EQ(m.NodeSet("disc.outer").size(), 7u * 6u);
+  std::string odd = kDisc;
+  odd.replace(odd.find("elements_around = 6"), 19, "elements_around = 5");
+  try {
+    ParseScene(odd, kSource);
+    ADD_FAILURE() << "an odd elements_around was accepted";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("must be even"));
+  }
+}
+
 TEST(SceneReaderHex, BadInputNamesTheKeyValueAndWhatIsAllowed) {
   const std::string base = kHex;
   auto error = [&](const std::string& from, const std::string& to) {

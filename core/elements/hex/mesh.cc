@@ -285,6 +285,84 @@ HexMesh BuildHexTube(const HexTubeSpec& s) {
   return m;
 }
 
+HexMesh BuildHexQuarterCylinder(const HexCylinderSpec& s) {
+  const std::string where = "hex quarter cylinder '" + s.name + "'";
+  if (!(s.radius > 0.0) || !std::isfinite(s.radius))
+    throw BadKey(where, "radius", s.radius, "finite and > 0");
+  if (!std::isfinite(s.z_bottom)) throw BadKey(where, "z_bottom", s.z_bottom, "finite");
+  if (!(s.height > 0.0) || !std::isfinite(s.height))
+    throw BadKey(where, "height", s.height, "finite and > 0");
+  if (!(s.core_fraction > 0.0 && s.core_fraction < std::sqrt(0.5)))
+    throw BadKey(where, "core_fraction", s.core_fraction, "in (0, 1/sqrt(2))");
+  const int n = s.elements_around;
+  if (n < 2 || n % 2 != 0) throw BadKey(where, "elements_around", n, "even and >= 2");
+  if (s.elements_radial < 1) throw BadKey(where, "elements_radial", s.elements_radial, ">= 1");
+  if (s.elements_z < 1) throw BadKey(where, "elements_z", s.elements_z, ">= 1");
+  if (!(s.grading_z >= 1.0) || !std::isfinite(s.grading_z))
+    throw BadKey(where, "grading_z", s.grading_z, ">= 1");
+  const int m = n / 2, nr = s.elements_radial, nz = s.elements_z;
+  const double c = s.core_fraction * s.radius, R = s.radius;
+  const std::vector<double> z =
+      GradedLine(s.z_bottom, s.z_bottom + s.height, nz, s.grading_z, false);
+  // A layer: the core's (m + 1)^2 nodes (i along x, j along y), then the ring's nodes (k along
+  // the quarter, i = 1 .. nr outward; i = 0 are the core's sides).
+  const int core_nodes = (m + 1) * (m + 1);
+  const int per_layer = core_nodes + (n + 1) * nr;
+  auto core = [&](int i, int j, int l) { return l * per_layer + j * (m + 1) + i; };
+  auto ring = [&](int k, int i, int l) {
+    if (i > 0) return l * per_layer + core_nodes + k * nr + (i - 1);
+    return k <= m ? core(m, k, l) : core(n - k, m, l);  // on the core's sides x = c, y = c
+  };
+  HexMesh mesh;
+  mesh.x.resize(static_cast<size_t>(per_layer) * (nz + 1));
+  for (int l = 0; l <= nz; ++l) {
+    for (int j = 0; j <= m; ++j)
+      for (int i = 0; i <= m; ++i) mesh.x[core(i, j, l)] = {c * i / m, c * j / m, z[l]};
+    for (int k = 0; k <= n; ++k) {
+      const double theta = 0.5 * std::numbers::pi * k / n;
+      const double ox = k == n ? 0.0 : R * std::cos(theta), oy = k == 0 ? 0.0 : R * std::sin(theta);
+      const double ix = k <= m ? c : c * (n - k) / m, iy = k <= m ? c * k / m : c;
+      for (int i = 1; i <= nr; ++i) {
+        const double t = static_cast<double>(i) / nr;
+        mesh.x[ring(k, i, l)] = {i == nr ? ox : ix + t * (ox - ix),
+                                 i == nr ? oy : iy + t * (oy - iy), z[l]};
+      }
+    }
+  }
+  for (int l = 0; l < nz; ++l) {
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < m; ++i)
+        mesh.elements.push_back({core(i, j, l), core(i + 1, j, l), core(i + 1, j + 1, l),
+                                 core(i, j + 1, l), core(i, j, l + 1), core(i + 1, j, l + 1),
+                                 core(i + 1, j + 1, l + 1), core(i, j + 1, l + 1)});
+    for (int k = 0; k < n; ++k)
+      for (int i = 0; i < nr; ++i)
+        mesh.elements.push_back({ring(k, i, l), ring(k, i + 1, l), ring(k + 1, i + 1, l),
+                                 ring(k + 1, i, l), ring(k, i, l + 1), ring(k, i + 1, l + 1),
+                                 ring(k + 1, i + 1, l + 1), ring(k + 1, i, l + 1)});
+  }
+  const int per_element_layer = m * m + n * nr;
+  auto core_element = [&](int i, int j, int l) { return l * per_element_layer + j * m + i; };
+  auto ring_element = [&](int k, int i, int l) {
+    return l * per_element_layer + m * m + k * nr + i;
+  };
+  for (int l = 0; l < nz; ++l) {
+    for (int j = 0; j < m; ++j) AddToSet(mesh, "xmin", core_element(0, j, l), 5);
+    for (int i = 0; i < m; ++i) AddToSet(mesh, "ymin", core_element(i, 0, l), 2);
+    for (int i = 0; i < nr; ++i) {
+      AddToSet(mesh, "ymin", ring_element(0, i, l), 2);      // theta = 0: y = 0
+      AddToSet(mesh, "xmin", ring_element(n - 1, i, l), 4);  // theta = 90 degrees: x = 0
+    }
+    for (int k = 0; k < n; ++k) AddToSet(mesh, "outer", ring_element(k, nr - 1, l), 3);
+  }
+  for (int e = 0; e < per_element_layer; ++e) {
+    AddToSet(mesh, "zmin", e, 0);
+    AddToSet(mesh, "zmax", (nz - 1) * per_element_layer + e, 1);
+  }
+  FinishSets(mesh);
+  return mesh;
+}
+
 std::vector<HexFace> ExteriorFaces(const HexMesh& m, const std::vector<unsigned char>* alive) {
   // A face is interior when another alive element has the same four nodes; count by the
   // sorted node quadruple.

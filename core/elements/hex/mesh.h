@@ -124,6 +124,27 @@ struct HexTubeSpec {
 };
 HexMesh BuildHexTube(const HexTubeSpec& spec);
 
+// A quarter of a solid cylinder about the z axis (x, y >= 0: a disc or a rod, the quarter model
+// of a body symmetric about the planes x = 0 and y = 0), as a "butterfly" O-grid: a square core
+// [0, c]^2 of (n / 2) x (n / 2) elements, c = core_fraction R, and a ring of elements_radial
+// elements from the core's sides (x = c and y = c, equally spaced) to the circle (equal angles),
+// n = elements_around (even, >= 2) along the quarter circle; elements_z graded with the
+// smallest at the top. The curved surface is flat facets (the inscribed polygon).
+// Face and node sets "outer" (the curved surface), "xmin" (the plane x = 0), "ymin" (y = 0),
+// "zmin", "zmax"; "all" nodes.
+struct HexCylinderSpec {
+  std::string name = "cylinder";
+  double radius = 0.0;         // R [m], > 0
+  double z_bottom = 0.0;       // [m]
+  double height = 0.0;         // [m], > 0
+  double core_fraction = 0.5;  // c / R, in (0, 1 / sqrt 2)
+  int elements_around = 4;     // along the quarter circle, even, >= 2
+  int elements_radial = 1;     // >= 1
+  int elements_z = 1;          // >= 1
+  double grading_z = 1.0;      // >= 1
+};
+HexMesh BuildHexQuarterCylinder(const HexCylinderSpec& spec);
+
 // The faces that belong to one element only (the mesh's boundary), in element then face
 // order; with `alive` (one flag per element, nonzero = present) only the alive elements count,
 // so the faces that deleted neighbours expose are included.
