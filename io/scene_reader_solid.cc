@@ -66,6 +66,17 @@ double ReadGrading(Table& t, const char* key, const std::string& where_small) {
   return g;
 }
 
+// The bottom (optional, default 0) and the height along z of a 3D solid [m].
+void ReadZRange(Table& t, double* z_bottom, double* height) {
+  if (const std::optional<Given<double>> zb = t.Quantity(kZBottomUnits)) {
+    t.Require(std::abs(zb->si) <= kMaxCoordinate, zb->key, "must be in -1e3 .. 1e3 m");
+    *z_bottom = zb->si;
+  }
+  const Given<double> ht = t.RequiredQuantity(kHeightUnits, "height");
+  t.Require(ht.value > 0.0 && ht.si <= kMaxLength, ht.key, "must be > 0 and at most 1e3 m");
+  *height = ht.si;
+}
+
 void ReadHexBlock(Table& t, HexBlockSpec& b) {
   const Given<Vec3> o = t.RequiredVectorQuantity(kOriginUnits, "corner with the smallest x, y, z");
   for (double v : o.si)
@@ -98,13 +109,7 @@ void ReadHexHoleBlock(Table& t, HexHoleBlockSpec& h) {
   t.Require(r0.value > 0.0 && r0.si < h.half_width, r0.key,
             "must be > 0 and below the half width (radius of the hole)");
   h.hole_radius = r0.si;
-  if (const std::optional<Given<double>> zb = t.Quantity(kZBottomUnits)) {
-    t.Require(std::abs(zb->si) <= kMaxCoordinate, zb->key, "must be in -1e3 .. 1e3 m");
-    h.z_bottom = zb->si;
-  }
-  const Given<double> ht = t.RequiredQuantity(kHeightUnits, "height");
-  t.Require(ht.value > 0.0 && ht.si <= kMaxLength, ht.key, "must be > 0 and at most 1e3 m");
-  h.height = ht.si;
+  ReadZRange(t, &h.z_bottom, &h.height);
   h.elements_around = ReadCount(t, "elements_around", 2, "elements around a quarter of the hole");
   t.Require(h.elements_around % 2 == 0, "elements_around",
             "must be even (the two sides of a quarter meet at its diagonal)");
@@ -123,13 +128,7 @@ void ReadHexTube(Table& t, HexTubeSpec& s) {
   t.Require(r1.si > s.r_inner && r1.si <= kMaxLength, r1.key,
             "must be > the inner radius and at most 1e3 m");
   s.r_outer = r1.si;
-  if (const std::optional<Given<double>> zb = t.Quantity(kZBottomUnits)) {
-    t.Require(std::abs(zb->si) <= kMaxCoordinate, zb->key, "must be in -1e3 .. 1e3 m");
-    s.z_bottom = zb->si;
-  }
-  const Given<double> ht = t.RequiredQuantity(kHeightUnits, "height");
-  t.Require(ht.value > 0.0 && ht.si <= kMaxLength, ht.key, "must be > 0 and at most 1e3 m");
-  s.height = ht.si;
+  ReadZRange(t, &s.z_bottom, &s.height);
   s.around = ReadCount(t, "elements_around", 3, "elements around the whole circumference");
   s.elements_radial = ReadCount(t, "elements_radial", 1, "elements through the wall");
   s.elements_z = ReadCount(t, "elements_z", 1, "elements along z");
@@ -297,13 +296,7 @@ void ReadHexQuarterCylinder(Table& t, HexCylinderSpec& s) {
   const Given<double> r = t.RequiredQuantity(kRadiusUnits, "radius");
   t.Require(r.value > 0.0 && r.si <= kMaxLength, r.key, "must be > 0 and at most 1e3 m");
   s.radius = r.si;
-  if (const std::optional<Given<double>> zb = t.Quantity(kZBottomUnits)) {
-    t.Require(std::abs(zb->si) <= kMaxCoordinate, zb->key, "must be in -1e3 .. 1e3 m");
-    s.z_bottom = zb->si;
-  }
-  const Given<double> ht = t.RequiredQuantity(kHeightUnits, "height");
-  t.Require(ht.value > 0.0 && ht.si <= kMaxLength, ht.key, "must be > 0 and at most 1e3 m");
-  s.height = ht.si;
+  ReadZRange(t, &s.z_bottom, &s.height);
   s.core_fraction = t.Number("core_fraction").value_or(s.core_fraction);
   t.Require(s.core_fraction > 0.0 && s.core_fraction < 0.7071, "core_fraction",
             "must be in (0, 0.7071) (the square core's side over the radius)");
