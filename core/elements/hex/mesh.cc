@@ -19,6 +19,17 @@ Error BadKey(const std::string& where, const char* key, double value, const char
   return Error(where + buf);
 }
 
+// The checks the meshes about the z axis share.
+void CheckZRange(const std::string& where, double z_bottom, double height) {
+  if (!std::isfinite(z_bottom)) throw BadKey(where, "z_bottom", z_bottom, "finite");
+  if (!(height > 0.0) || !std::isfinite(height))
+    throw BadKey(where, "height", height, "finite and > 0");
+}
+void CheckCounts(const std::string& where, int elements_radial, int elements_z) {
+  if (elements_radial < 1) throw BadKey(where, "elements_radial", elements_radial, ">= 1");
+  if (elements_z < 1) throw BadKey(where, "elements_z", elements_z, ">= 1");
+}
+
 std::vector<double> AxisLine(const std::string& where, const char* name, const HexAxis& a) {
   const std::string key = std::string(name);
   if (!std::isfinite(a.lo)) throw BadKey(where, (key + ".lo").c_str(), a.lo, "finite");
@@ -143,13 +154,10 @@ HexMesh BuildHexHoleBlock(const HexHoleBlockSpec& s) {
   const double a = s.half_width, r0 = s.hole_radius;
   if (!(a > 0.0) || !std::isfinite(a)) throw BadKey(where, "half_width", a, "finite and > 0");
   if (!(r0 > 0.0 && r0 < a)) throw BadKey(where, "hole_radius", r0, "> 0 and < half_width");
-  if (!std::isfinite(s.z_bottom)) throw BadKey(where, "z_bottom", s.z_bottom, "finite");
-  if (!(s.height > 0.0) || !std::isfinite(s.height))
-    throw BadKey(where, "height", s.height, "finite and > 0");
+  CheckZRange(where, s.z_bottom, s.height);
   const int n = s.elements_around;
   if (n < 2 || n % 2 != 0) throw BadKey(where, "elements_around", n, "even and >= 2");
-  if (s.elements_radial < 1) throw BadKey(where, "elements_radial", s.elements_radial, ">= 1");
-  if (s.elements_z < 1) throw BadKey(where, "elements_z", s.elements_z, ">= 1");
+  CheckCounts(where, s.elements_radial, s.elements_z);
   if (!(s.grading_radial >= 1.0) || !std::isfinite(s.grading_radial))
     throw BadKey(where, "grading_radial", s.grading_radial, ">= 1");
   if (!(s.grading_z >= 1.0) || !std::isfinite(s.grading_z))
@@ -243,12 +251,9 @@ HexMesh BuildHexTube(const HexTubeSpec& s) {
     throw BadKey(where, "r_inner", s.r_inner, "finite and > 0");
   if (!(s.r_outer > s.r_inner) || !std::isfinite(s.r_outer))
     throw BadKey(where, "r_outer", s.r_outer, "finite and > r_inner");
-  if (!std::isfinite(s.z_bottom)) throw BadKey(where, "z_bottom", s.z_bottom, "finite");
-  if (!(s.height > 0.0) || !std::isfinite(s.height))
-    throw BadKey(where, "height", s.height, "finite and > 0");
+  CheckZRange(where, s.z_bottom, s.height);
   if (s.around < 3) throw BadKey(where, "around", s.around, ">= 3");
-  if (s.elements_radial < 1) throw BadKey(where, "elements_radial", s.elements_radial, ">= 1");
-  if (s.elements_z < 1) throw BadKey(where, "elements_z", s.elements_z, ">= 1");
+  CheckCounts(where, s.elements_radial, s.elements_z);
   if (!(s.grading_radial >= 1.0) || !std::isfinite(s.grading_radial))
     throw BadKey(where, "grading_radial", s.grading_radial, ">= 1");
   const int na = s.around, nr = s.elements_radial, nz = s.elements_z;
@@ -289,15 +294,12 @@ HexMesh BuildHexQuarterCylinder(const HexCylinderSpec& s) {
   const std::string where = "hex quarter cylinder '" + s.name + "'";
   if (!(s.radius > 0.0) || !std::isfinite(s.radius))
     throw BadKey(where, "radius", s.radius, "finite and > 0");
-  if (!std::isfinite(s.z_bottom)) throw BadKey(where, "z_bottom", s.z_bottom, "finite");
-  if (!(s.height > 0.0) || !std::isfinite(s.height))
-    throw BadKey(where, "height", s.height, "finite and > 0");
+  CheckZRange(where, s.z_bottom, s.height);
   if (!(s.core_fraction > 0.0 && s.core_fraction < std::sqrt(0.5)))
     throw BadKey(where, "core_fraction", s.core_fraction, "in (0, 1/sqrt(2))");
   const int n = s.elements_around;
   if (n < 2 || n % 2 != 0) throw BadKey(where, "elements_around", n, "even and >= 2");
-  if (s.elements_radial < 1) throw BadKey(where, "elements_radial", s.elements_radial, ">= 1");
-  if (s.elements_z < 1) throw BadKey(where, "elements_z", s.elements_z, ">= 1");
+  CheckCounts(where, s.elements_radial, s.elements_z);
   if (!(s.grading_z >= 1.0) || !std::isfinite(s.grading_z))
     throw BadKey(where, "grading_z", s.grading_z, ">= 1");
   const int m = n / 2, nr = s.elements_radial, nz = s.elements_z;
