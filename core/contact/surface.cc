@@ -166,6 +166,8 @@ SurfaceContact::SurfaceContact(const Model& model, const std::vector<int>& group
   if (yarn_.empty()) throw Error(name_ + ": no yarn nodes (the truss groups have no chains)");
   state_.resize(yarn_.size());
   touching_.assign(yarn_.size(), 0);
+  touched_face_.assign(yarn_.size(), {-1, -1, -1, -1});
+  stored_last_.assign(yarn_.size(), 0.0);
 }
 
 void SurfaceContact::BuildGrid(const Model& model) {
@@ -344,9 +346,35 @@ void SurfaceContact::Prepare(const Model& model) {
   prepared_ = true;
 }
 
+void SurfaceContact::ReleaseRemovedFaces(const std::vector<std::array<int, 4>>& faces) {
+  auto key = [](std::array<int, 4> f) {
+    std::sort(f.begin(), f.end());
+    return f;
+  };
+  std::vector<std::array<int, 4>> now;
+  now.reserve(faces.size());
+  for (const std::array<int, 4>& f : faces) now.push_back(key(f));
+  std::sort(now.begin(), now.end());
+  for (std::size_t j = 0; j < yarn_.size(); ++j) {
+    if (!touching_[j] || std::binary_search(now.begin(), now.end(), key(touched_face_[j])))
+      continue;
+    released_ += stored_last_[j];
+    stored_last_[j] = 0.0;
+    state_[j] = ContactPointState{};
+    touching_[j] = 0;
+    rehomed_[j] = 1;
+  }
+}
+
 double SurfaceContact::AddForces(double t, Model& model) {
   faces_->Update(model);
   if (!prepared_) Prepare(model);
+  const bool faces_changed = started_ && faces_->revision() != faces_seen_;
+  if (faces_changed) {
+    rehomed_.assign(yarn_.size(), 0);
+    ReleaseRemovedFaces(faces_->faces());
+  }
+  faces_seen_ = faces_->revision();
   Nodes& nd = model.nodes;
   const double dt_prev = started_ ? t - t_prev_ : 0.0;
   UpdateLists(model);
@@ -378,6 +406,7 @@ double SurfaceContact::AddForces(double t, Model& model) {
         state_[j] = ContactPointState{};
         touching_[j] = 0;
       }
+      stored_last_[j] = 0.0;
       continue;
     }
     const std::array<int, 4>& f = faces[b.face];
@@ -398,7 +427,12 @@ double SurfaceContact::AddForces(double t, Model& model) {
       nd.f[d][i] += cf.f[d];
       for (int a = 0; a < 4; ++a) nd.f[d][f[a]] -= b.w[a] * cf.f[d];
     }
+    // A node whose face was removed and that touches another one at once: its new spring takes
+    // over the energy (the jump between the two is what the removal released).
+    if (faces_changed && rehomed_[j]) released_ -= cf.stored;
     touching_[j] = 1;
+    touched_face_[j] = f;
+    stored_last_[j] = cf.stored;
     stored += cf.stored;
     onset_ += cf.onset;
     normal_sum_ += cf.fn;
@@ -407,7 +441,7 @@ double SurfaceContact::AddForces(double t, Model& model) {
   }
   t_prev_ = t;
   started_ = true;
-  return stored;
+  return stored + released_;
 }
 
 double SurfaceContact::StableIncrement(const Model& model) const {
@@ -483,11 +517,11 @@ double SurfaceContact::SmallestGap(const Model& model) {
 
 std::vector<std::string> SurfaceContact::HistoryNames() const {
   const std::string p = "surface_contact_" + faces_->name() + "_";
-  return {p + "normal_force_N", p + "friction_force_N", p + "points"};
+  return {p + "normal_force_N", p + "friction_force_N", p + "points", p + "released_by_deletion_J"};
 }
 
 std::vector<double> SurfaceContact::HistoryValues() const {
-  return {normal_sum_, friction_sum_, static_cast<double>(active_)};
+  return {normal_sum_, friction_sum_, static_cast<double>(active_), released_};
 }
 
 }  // namespace stitchsim

@@ -122,6 +122,12 @@ class HexGroupFaces final : public ContactFaces {
 // s(x) =
 // sqrt(1 + x^2) - x for the contact damping. It holds for the listed contacts at any positions;
 // the solver recomputes it every dt_update_interval steps.
+// Faces removed (the solid deleted elements): a yarn node touching a face that is gone loses
+// its contact; the energy its spring stored goes with it, as the energy of a deleted element
+// does, and is held in the contact's energy from then on (released_by_deletion in the history),
+// so the ledger stays closed. A node that touches another face at once (a neighbour, or a newly
+// exposed face it finds itself inside) keeps a spring of that face's gap: the jump between the
+// two springs' energies is what the removal released (negative when the new one is deeper).
 // Broad phase: a Verlet list of faces per yarn node within r + skin (skin = max(r / 2, the
 // longest face edge / 4)), found through a uniform grid of face centres; rebuilt when a yarn or
 // face node has moved more than skin / 4 since the last build, or the faces changed.
@@ -147,7 +153,7 @@ class SurfaceContact : public ForceContributor {
   double StableIncrement(const Model& model) const override;
   std::string name() const override { return name_; }
   // At the last AddForces: the sum of the normal forces [N], of the friction force magnitudes
-  // [N], and the number of yarn nodes in contact.
+  // [N], the number of yarn nodes in contact, and the energy released by deleted faces [J].
   std::vector<std::string> HistoryNames() const override;
   std::vector<double> HistoryValues() const override;
 
@@ -189,6 +195,15 @@ class SurfaceContact : public ForceContributor {
   std::vector<double> k_;  // k_n per yarn node [N/m] (Prepare)
   std::vector<ContactPointState> state_;
   std::vector<unsigned char> touching_;
+  // Per yarn node touching: its face's nodes and its spring's stored energy [J] at the last
+  // evaluation (for the faces a deletion removes).
+  std::vector<std::array<int, 4>> touched_face_;
+  std::vector<double> stored_last_;
+  long faces_seen_ = -1;                // the faces' revision at the last evaluation
+  double released_ = 0.0;               // energy of the springs whose face was removed [J]
+  std::vector<unsigned char> rehomed_;  // lost its face at this evaluation
+  // Drops the contacts whose face the last change of the faces removed (books their energy).
+  void ReleaseRemovedFaces(const std::vector<std::array<int, 4>>& faces);
   double t_prev_ = 0.0;
   bool started_ = false;
   double dissipated_ = 0.0, viscous_ = 0.0, onset_ = 0.0;

@@ -6,9 +6,12 @@
 #include "core/base/error.h"
 #include "core/contact/surface.h"
 #include "core/elements/hex/mesh.h"
+#include "core/materials/crushable_foam.h"
 #include "core/model/scene.h"
 #include "core/solver/explicit_solver.h"
+#include "io/material_reader.h"
 #include "scenes/die.h"
+#include "verification/suite.h"
 
 namespace stitchsim {
 namespace {
@@ -337,6 +340,68 @@ TEST(SurfaceContact, AYarnPressedOnAnElasticHexBlockIsCarriedByItsFaces) {
   for (int a : m.NodeSet("block.zmax")) dent = std::min(dent, m.nodes.u[2][a]);
   EXPECT_LT(dent, 0.0);
   EXPECT_LT(r.ledger.relative_error(), 1e-2);
+}
+
+TEST(SurfaceContact, FacesExposedByDeletionJoinAndTheRemovedSpringsEnergyIsBooked) {
+  // A straight yarn (radius 0.1 mm, its nodes held in x and y) pressed 0.45 mm down into a
+  // block of Rohacell 71 RIST (2 x 1 x 1 mm, 8 x 4 x 4 hexahedra of 0.25 mm) whose ductile
+  // damage starts at a PEEQ of 0.2 with G_f = 0.01 J/m^2: the layer under the yarn fails and
+  // is deleted, the yarn falls free, then touches the faces the deletion exposed (the next
+  // layer's tops, z = 0.75 mm), crushes that layer too and falls through it.
+  SceneSpec s;
+  s.chains.push_back(Yarn({-0.5e-3, 0.5e-3, 1.1e-3}, {2.5e-3, 0.5e-3, 1.1e-3}, 12));
+  s.chains[0].material = {73e9, 1800.0, M_PI * kR * kR};
+  s.boundaries.push_back({"yarn.all", {true, true, false}});
+  s.prescribed.push_back({"yarn.all", 2, -0.45e-3, {AmplitudeShape::kSmoothStep, 0.0, 1e-3}});
+  s.solver.duration = 1e-3;
+  s.solver.output_interval = 1e-6;  // the observer below every microsecond
+  Model m = BuildModel(s);
+  CrushableFoamParameters par = ReadFoamMaterial(DataPath("foam/rohacell_71rist.toml")).parameters;
+  ASSERT_TRUE(par.damage.has_value());
+  par.damage->initiation_strain = 0.2;
+  par.damage->fracture_energy = 0.01;
+  HexBlockSpec b;
+  b.x = {0.0, 2e-3, 8, 1.0, SmallAt::kMin};
+  b.y = {0.0, 1e-3, 4, 1.0, SmallAt::kMin};
+  b.z = {0.0, 1e-3, 4, 1.0, SmallAt::kMin};
+  HexSettings hs;
+  hs.delete_inverted = true;
+  const int g = AddHexMesh(m, "foam", BuildHexBlock(b), std::make_shared<CrushableFoam>(par), hs);
+  m.AssembleMass();
+  for (int d = 0; d < 3; ++d) m.Fix("foam.zmin", d);
+  SurfaceContact::Settings cs;
+  cs.yarn_radius = kR;
+  m.contributors.push_back(std::make_unique<SurfaceContact>(
+      m, std::vector<int>{0}, std::make_shared<HexGroupFaces>(m, g), cs));
+  const auto& c = static_cast<const SurfaceContact&>(*m.contributors.back());
+  // Phases: 0 touching the top, 1 free after the first deletions, 2 touching again.
+  int phase = 0;
+  double lowest_touch = 0.0;  // the lowest yarn node while touching in phase 2 [m]
+  ExplicitSolver solver(m, s.solver);
+  solver.AddObserver([&](const StepInfo&) {
+    const int deleted = static_cast<int>(m.hex[g].DeletedElements().size());
+    if (phase == 0 && deleted > 0 && c.active() == 0) phase = 1;
+    if (phase == 1 && c.active() > 0) {
+      phase = 2;
+      lowest_touch = 1.0;
+      for (int a : m.NodeSet("yarn.all"))
+        lowest_touch = std::min(lowest_touch, m.nodes.Position(a, 2));
+    }
+  });
+  const RunResult r = solver.Run();
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_EQ(phase, 2);
+  // It touched the exposed tops of the second layer (z = 0.75 mm) first: the lowest yarn node
+  // one radius above them, within the remaining column's elastic strain sigma_c0 / E x 0.75 mm
+  // = 11 um (it springs back and vibrates after the first layer went; measured +2.3 um).
+  EXPECT_NEAR(lowest_touch, 0.75e-3 + kR, 11e-6);
+  // The springs whose faces were deleted held energy, now booked in the contact's energy; the
+  // balance error stays a small part of it (without the booking, -0.13 of the largest energy,
+  // the energy released; with it the error is the contact's integration error during the
+  // crushing, 2.7e-2 of the largest energy, 0.17 of the released energy).
+  const double released = c.HistoryValues()[3];
+  EXPECT_GT(released, 0.1 * r.ledger.largest);
+  EXPECT_LT(std::abs(r.ledger.balance_error), 0.3 * released);
 }
 
 TEST(SurfaceContact, RefusesBadSettingsNamingTheValue) {
