@@ -470,7 +470,7 @@ SurfaceContactSpec ReadSurfaceContact(const Source& src, const toml::table& tt, 
                                       const SceneSpec& scene) {
   Table t(src, tt, Label("surface_contact", index),
           {"chains", "solid", "yarn_radius_mm", "yarn_radius_m", "friction", "penalty_factor",
-           "stick_factor", "damping_ratio"});
+           "stick_factor", "damping_ratio", "samples_per_segment"});
   SurfaceContactSpec c;
   const std::optional<std::vector<std::string>> chains = t.StringArray("chains");
   if (!chains) t.Fail("missing key 'chains' (names of the [[chain]]s that touch the solid)");
@@ -489,6 +489,9 @@ SurfaceContactSpec ReadSurfaceContact(const Source& src, const toml::table& tt, 
             "must be >= 0 and at most 0.1 m (radius of the yarn)");
   c.yarn_radius = radius.si;
   ReadContactLaw(t, &c.friction, &c.penalty_factor, &c.stick_factor, &c.damping_ratio);
+  c.samples_per_segment = t.Integer("samples_per_segment").value_or(c.samples_per_segment);
+  t.Require(c.samples_per_segment >= 1 && c.samples_per_segment <= 64, "samples_per_segment",
+            "must be an integer 1 .. 64 (capsule samples per yarn segment; 1: the nodes only)");
   t.Finish();
   return c;
 }

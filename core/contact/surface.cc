@@ -141,6 +141,9 @@ SurfaceContact::SurfaceContact(const Model& model, const std::vector<int>& group
     throw bad("stick_factor", s.stick_factor, "> 0");
   if (!(s.damping_ratio >= 0.0 && s.damping_ratio < 1.0))
     throw bad("damping_ratio", s.damping_ratio, "in [0, 1)");
+  if (!(s.samples_per_segment >= 1 && s.samples_per_segment <= 64))
+    throw bad("samples_per_segment", s.samples_per_segment, "an integer in 1 .. 64");
+  const int q_count = s.samples_per_segment;
   for (int gi : groups) {
     if (gi < 0 || gi >= static_cast<int>(model.trusses.size()))
       throw bad("truss group", gi, "an existing truss group");
@@ -158,16 +161,22 @@ SurfaceContact::SurfaceContact(const Model& model, const std::vector<int>& group
           k = std::max(k, ea / g.rest_length(c.first_element + i));
           nb[2] = c.first_element + i;
         }
+        const int j = static_cast<int>(yarn_.size());
         yarn_.push_back(c.first_node + i);
         yarn_k_.push_back(k);
         yarn_elements_.push_back(nb);
+        // The segment's samples from its first node (the chain's last node on its own).
+        const int samples = i < c.num_elements ? q_count : 1;
+        for (int q = 0; q < samples; ++q)
+          points_.push_back(
+              {j, i < c.num_elements ? j + 1 : j, static_cast<double>(q) / q_count, 1.0 / q_count});
       }
   }
   if (yarn_.empty()) throw Error(name_ + ": no yarn nodes (the truss groups have no chains)");
-  state_.resize(yarn_.size());
-  touching_.assign(yarn_.size(), 0);
-  touched_face_.assign(yarn_.size(), {-1, -1, -1, -1});
-  stored_last_.assign(yarn_.size(), 0.0);
+  state_.resize(points_.size());
+  touching_.assign(points_.size(), 0);
+  touched_face_.assign(points_.size(), {-1, -1, -1, -1});
+  stored_last_.assign(points_.size(), 0.0);
 }
 
 void SurfaceContact::BuildGrid(const Model& model) {
@@ -214,6 +223,7 @@ void SurfaceContact::UpdateLists(const Model& model) {
   };
   for (std::size_t j = 0; j < yarn_.size() && !rebuild; ++j)
     rebuild = moved(yarn_[j], &built_yarn_[3 * j]);
+  // (A sample moves at most as far as the farther of its two nodes.)
   for (std::size_t q = 0; q < face_nodes_.size() && !rebuild; ++q)
     rebuild = moved(face_nodes_[q], &built_face_[3 * q]);
   if (!rebuild) return;
@@ -232,11 +242,16 @@ void SurfaceContact::UpdateLists(const Model& model) {
     for (int d = 0; d < 3; ++d) built_face_[3 * q + d] = n.Position(face_nodes_[q], d);
   // Each yarn node's faces: those with a point within `longest` of the centre (the cell size
   // minus the reach) and the centre within reach of the node plus that.
-  list_start_.assign(yarn_.size() + 1, 0);
+  list_start_.assign(points_.size() + 1, 0);
   list_.clear();
-  for (std::size_t j = 0; j < yarn_.size(); ++j) {
+  for (std::size_t j = 0; j < points_.size(); ++j) {
     list_start_[j] = static_cast<int>(list_.size());
-    const double* x = &built_yarn_[3 * j];
+    double x[3];
+    const SamplePoint& sp = points_[j];
+    for (int d = 0; d < 3; ++d)
+      x[d] = sp.xi > 0.0
+                 ? (1.0 - sp.xi) * built_yarn_[3 * sp.a + d] + sp.xi * built_yarn_[3 * sp.b + d]
+                 : built_yarn_[3 * sp.a + d];
     long long c[3];
     for (int d = 0; d < 3; ++d) c[d] = static_cast<long long>(std::floor(x[d] / cell_));
     for (long long dx = -1; dx <= 1; ++dx)
@@ -261,14 +276,14 @@ void SurfaceContact::UpdateLists(const Model& model) {
           }
         }
   }
-  list_start_[yarn_.size()] = static_cast<int>(list_.size());
+  list_start_[points_.size()] = static_cast<int>(list_.size());
 }
 
 SurfaceContact::Nearest SurfaceContact::Find(const Model& model, int j) const {
   const Nodes& n = model.nodes;
   const std::vector<std::array<int, 4>>& faces = faces_->faces();
-  const int i = yarn_[j];
-  const double x[3] = {n.Position(i, 0), n.Position(i, 1), n.Position(i, 2)};
+  double x[3];
+  PointPosition(n, j, x);
   Nearest best;
   double best2 = kInf, best_align = -kInf;
   for (int l = list_start_[j]; l < list_start_[j + 1]; ++l) {
@@ -325,6 +340,20 @@ SurfaceContact::Nearest SurfaceContact::Find(const Model& model, int j) const {
   return best;
 }
 
+void SurfaceContact::PointPosition(const Nodes& n, int j, double* x) const {
+  const SamplePoint& sp = points_[j];
+  const int i0 = yarn_[sp.a], i1 = yarn_[sp.b];
+  for (int d = 0; d < 3; ++d)
+    x[d] = sp.xi > 0.0 ? (1.0 - sp.xi) * n.Position(i0, d) + sp.xi * n.Position(i1, d)
+                       : n.Position(i0, d);
+}
+
+double SurfaceContact::PointPenalty(std::size_t j, double k_s) const {
+  const SamplePoint& sp = points_[j];
+  const double k_y = sp.xi > 0.0 ? std::max(yarn_k_[sp.a], yarn_k_[sp.b]) : yarn_k_[sp.a];
+  return sp.weight * settings_.penalty_factor * std::min(k_y, k_s);
+}
+
 void SurfaceContact::Prepare(const Model& model) {
   // k_s: the mean m omega^2 of the surface's nodes with mass, at the first evaluation (the
   // assembled, scaled mass and the elements as meshed); fixed from then on, so that every
@@ -340,9 +369,8 @@ void SurfaceContact::Prepare(const Model& model) {
       if (model.nodes.mass[a] > 0.0 && w > 0.0) sum += model.nodes.mass[a] * w * w, ++count;
     }
   k_s_ = count > 0 ? sum / count : kInf;
-  k_.resize(yarn_.size());
-  for (std::size_t j = 0; j < yarn_.size(); ++j)
-    k_[j] = settings_.penalty_factor * std::min(yarn_k_[j], k_s_);
+  k_.resize(points_.size());
+  for (std::size_t j = 0; j < points_.size(); ++j) k_[j] = PointPenalty(j, k_s_);
   prepared_ = true;
 }
 
@@ -355,7 +383,7 @@ void SurfaceContact::ReleaseRemovedFaces(const std::vector<std::array<int, 4>>& 
   now.reserve(faces.size());
   for (const std::array<int, 4>& f : faces) now.push_back(key(f));
   std::sort(now.begin(), now.end());
-  for (std::size_t j = 0; j < yarn_.size(); ++j) {
+  for (std::size_t j = 0; j < points_.size(); ++j) {
     if (!touching_[j] || std::binary_search(now.begin(), now.end(), key(touched_face_[j])))
       continue;
     released_ += stored_last_[j];
@@ -371,7 +399,7 @@ double SurfaceContact::AddForces(double t, Model& model) {
   if (!prepared_) Prepare(model);
   const bool faces_changed = started_ && faces_->revision() != faces_seen_;
   if (faces_changed) {
-    rehomed_.assign(yarn_.size(), 0);
+    rehomed_.assign(points_.size(), 0);
     ReleaseRemovedFaces(faces_->faces());
   }
   faces_seen_ = faces_->revision();
@@ -383,13 +411,16 @@ double SurfaceContact::AddForces(double t, Model& model) {
   normal_sum_ = friction_sum_ = 0.0;
   active_ = 0;
   double stored = 0.0;
-  for (int j = 0; j < static_cast<int>(yarn_.size()); ++j) {
-    const int i = yarn_[j];
+  for (int j = 0; j < static_cast<int>(points_.size()); ++j) {
+    const SamplePoint& sp = points_[j];
+    const int i = yarn_[sp.a], i1 = yarn_[sp.b];
+    const double w0 = 1.0 - sp.xi, w1 = sp.xi;
     const Nearest b = Find(model, j);
     double n[3], gap = kInf;
     if (b.face >= 0) {
-      double dv[3];
-      for (int d = 0; d < 3; ++d) dv[d] = nd.Position(i, d) - b.p[d];
+      double x[3], dv[3];
+      PointPosition(nd, j, x);
+      for (int d = 0; d < 3; ++d) dv[d] = x[d] - b.p[d];
       const bool outside = Dot(dv, b.normal) >= 0.0;
       if (b.dist > 0.0) {
         // n = the gradient of the gap in x: d / |d| outside, -d / |d| inside (towards the
@@ -411,12 +442,14 @@ double SurfaceContact::AddForces(double t, Model& model) {
     }
     const std::array<int, 4>& f = faces[b.face];
     double du[3];
-    double inv_mc = nd.inv_mass[i];
+    double inv_mc =
+        w1 > 0.0 ? w0 * w0 * nd.inv_mass[i] + w1 * w1 * nd.inv_mass[i1] : nd.inv_mass[i];
     for (int a = 0; a < 4; ++a) inv_mc += b.w[a] * b.w[a] * nd.inv_mass[f[a]];
     for (int d = 0; d < 3; ++d) {
       double vf = 0.0;
       for (int a = 0; a < 4; ++a) vf += b.w[a] * nd.v[d][f[a]];
-      du[d] = dt_prev * (nd.v[d][i] - vf);
+      const double vy = w1 > 0.0 ? w0 * nd.v[d][i] + w1 * nd.v[d][i1] : nd.v[d][i];
+      du[d] = dt_prev * (vy - vf);
     }
     const double k = k_[j];
     const ContactLaw law{k, settings_.stick_factor * k, settings_.friction,
@@ -424,7 +457,12 @@ double SurfaceContact::AddForces(double t, Model& model) {
     const ContactForce cf = EvaluateContact(law, gap, n, du, inv_mc > 0.0 ? 1.0 / inv_mc : 0.0,
                                             dt_prev, &state_[j], &dissipated_, &viscous_);
     for (int d = 0; d < 3; ++d) {
-      nd.f[d][i] += cf.f[d];
+      if (w1 > 0.0) {
+        nd.f[d][i] += w0 * cf.f[d];
+        nd.f[d][i1] += w1 * cf.f[d];
+      } else {
+        nd.f[d][i] += cf.f[d];
+      }
       for (int a = 0; a < 4; ++a) nd.f[d][f[a]] -= b.w[a] * cf.f[d];
     }
     // A node whose face was removed and that touches another one at once: its new spring takes
@@ -466,22 +504,29 @@ double SurfaceContact::StableIncrement(const Model& model) const {
       omega2 = std::max(omega2, w * w);
     }
   const double k_s = prepared_ ? k_s_ : k_count > 0 ? k_sum / k_count : kInf;
-  // Yarn rows (one contact each, on any face) and the face nodes' rows (each listed yarn node
-  // once, at a weight of at most 1; at least one contact at every face node).
-  double lambda = 0.0, row_kmax = 0.0;
-  std::vector<double> face_row(lists ? nd.size() : 0, 0.0);
-  std::vector<int> seen(lists ? nd.size() : 0, -1);
+  // The yarn nodes' elements.
   for (std::size_t j = 0; j < yarn_.size(); ++j) {
-    const int i = yarn_[j];
     const std::array<int, 3>& el = yarn_elements_[j];
     for (int q = 1; q < 3; ++q)
       if (el[q] >= 0)
         omega2 =
             std::max(omega2, std::pow(2.0 / model.trusses[el[0]].ElementIncrement(nd, el[q]), 2));
-    const double k = kfac / settings_.penalty_factor *
-                     (prepared_ ? k_[j] : settings_.penalty_factor * std::min(yarn_k_[j], k_s));
-    const double gy = std::sqrt(nd.inv_mass[i]);
-    lambda = std::max(lambda, k * gy * (gy + g_max));
+  }
+  // Yarn rows (each point one contact, on any face, carried to its two nodes by (1 - xi, xi))
+  // and the face nodes' rows (each listed point once, at a weight of at most 1; at least one
+  // contact at every face node).
+  double lambda = 0.0, row_kmax = 0.0;
+  std::vector<double> yarn_row(yarn_.size(), 0.0);
+  std::vector<double> face_row(lists ? nd.size() : 0, 0.0);
+  std::vector<int> seen(lists ? nd.size() : 0, -1);
+  for (std::size_t j = 0; j < points_.size(); ++j) {
+    const SamplePoint& sp = points_[j];
+    const double k = kfac / settings_.penalty_factor * (prepared_ ? k_[j] : PointPenalty(j, k_s));
+    const double ga = std::sqrt(nd.inv_mass[yarn_[sp.a]]);
+    const double gb = std::sqrt(nd.inv_mass[yarn_[sp.b]]);
+    const double gy = sp.xi > 0.0 ? (1.0 - sp.xi) * ga + sp.xi * gb : ga;
+    yarn_row[sp.a] += k * (1.0 - sp.xi) * ga * (gy + g_max);
+    if (sp.xi > 0.0) yarn_row[sp.b] += k * sp.xi * gb * (gy + g_max);
     row_kmax = std::max(row_kmax, k * (gy + g_max));
     if (!lists) continue;
     for (int l = list_start_[j]; l < list_start_[j + 1]; ++l)
@@ -491,6 +536,7 @@ double SurfaceContact::StableIncrement(const Model& model) const {
           face_row[a] += k * (gy + g_max);
         }
   }
+  for (double row : yarn_row) lambda = std::max(lambda, row);
   for (std::size_t a = 0; a < nd.size(); ++a)
     if (is_face[a])
       lambda = std::max(lambda,
@@ -504,11 +550,12 @@ double SurfaceContact::SmallestGap(const Model& model) {
   list_start_.clear();
   UpdateLists(model);
   double smallest = kInf;
-  for (int j = 0; j < static_cast<int>(yarn_.size()); ++j) {
+  for (int j = 0; j < static_cast<int>(points_.size()); ++j) {
     const Nearest b = Find(model, j);
     if (b.face < 0) continue;
-    double dv[3];
-    for (int d = 0; d < 3; ++d) dv[d] = model.nodes.Position(yarn_[j], d) - b.p[d];
+    double x[3], dv[3];
+    PointPosition(model.nodes, j, x);
+    for (int d = 0; d < 3; ++d) dv[d] = x[d] - b.p[d];
     const double s = Dot(dv, b.normal) >= 0.0 ? b.dist : -b.dist;
     smallest = std::min(smallest, s - settings_.yarn_radius);
   }

@@ -71,39 +71,45 @@ class HexGroupFaces final : public ContactFaces {
   std::vector<int> adj_start_, adj_;  // node - first_node_ -> its elements (CSR)
 };
 
-// Contact of yarn nodes (the nodes of truss chains, spheres of the yarn's radius r) with the
-// boundary faces of a deformable solid, by penalty with Coulomb friction through the shared
-// contact law (core/contact/law.h), SI units.
+// Contact of a yarn (the chains of truss groups, capsules of the yarn's radius r about their
+// segments) with the boundary faces of a deformable solid, by penalty with Coulomb friction
+// through the shared contact law (core/contact/law.h), SI units.
 //
+// The capsule is sampled as the rigid contact's segment variant does it: Q = samples_per_segment
+// spheres of radius r per segment at x = (1 - xi) x_a + xi x_b, xi = q / Q (q = 0 .. Q - 1, and
+// the chain's last node), each with 1 / Q of the penalty and its force carried to the two nodes
+// by (1 - xi, xi); Q = 1 is node spheres only. Every interior node then has the node spheres'
+// stiffness against a uniform sink (the weights it collects sum to Q), and a segment across a
+// convex edge of the solid is held by the samples between its nodes, to within the sagitta
+// r - sqrt(r^2 - (a / 2Q)^2) of the sampling.
 // Geometry: each face is four flat triangles (node k, node k + 1, the face's centre c = the
-// mean of its nodes), so a warped face is covered without gaps. Every yarn node touches the
+// mean of its nodes), so a warped face is covered without gaps. Every sample touches the
 // surface at most once, at its nearest point p over all triangles within reach (the distance to
 // the surface is continuous in the node positions, so the penalty energy is conservative, as in
-// the fibre contact): with d = x - p and n_t the outward normal of that triangle, the node is
+// the fibre contact): with d = x - p and n_t the outward normal of that triangle, the sample is
 // outside when d . n_t >= 0, gap g = |d| - r along n = d / |d|, and inside otherwise (it went
 // through the face), g = -|d| - r along n = -d / |d| (the gap's gradient, so that the force is
 // conservative also where q lies on an edge of its triangle, where n_t is not that gradient). The
-// force F = f_n n + f_t acts on the yarn node and -F on p, carried to the face's nodes by the
+// force F = f_n n + f_t acts on the sample and -F on p, carried to the face's nodes by the
 // weights of p (barycentric in its triangle, the centre's share split equally over the four nodes).
-// What it does not see: a yarn segment that cuts a convex edge of the solid between two of its
-// nodes (node-to-surface only; the yarn's elements should not be much longer than the faces
-// are wide where it bends over an edge), and a node touching two separate parts of the surface
-// at once (it takes the nearer one).
+// What it does not see: a face node (a convex corner of the solid) pushed into the capsule
+// between two samples, and a sample touching two separate parts of the surface at once (it
+// takes the nearer one).
 //
 // Law: f_n = max(0, k_n <-g> - c v_n), c = 2 damping_ratio sqrt(k_n m_c), m_c the point's
-// reduced mass 1 / (1 / m_y + sum_a w_a^2 / m_a) (a massless face node is immovable and adds
-// nothing); friction: elastic slip, k_t = stick_factor k_n, |f_t| <= mu f_n; stored
-// 0.5 k_n g^2 + 0.5 |f_t|^2 / k_t; slip to E_FD, damping to E_VD (EvaluateContact); the relative
-// motion is the yarn node's against the face point's (sum_a w_a v_a).
-// Penalty: k_n = penalty_factor min(k_y, k_s) per yarn node, k_y = the largest E A / L0 of the
-// node's truss elements, k_s = the mean m_a omega_a^2 over the surface's nodes with mass
-// (omega_a from ContactFaces::NodeOmega), both taken at the first evaluation and fixed from
-// then on (a k_n that changed with the face touched, or with the deformation, would make
-// 0.5 k_n g^2 jump without work: energy from nothing): of the order of the softer side's own
-// stiffness, so a yarn on a foam sinks about as far as a rigid body on it would under the same
-// pressure at that factor (the solid node contact's estimate). Not the lightest node's (a
-// block's corner has an eighth of an element's mass): that penalty let a yarn sink through a
-// whole element, where the nearest face of the boundary can switch (a side instead of the
+// reduced mass 1 / ((1 - xi)^2 / m_0 + xi^2 / m_1 + sum_a w_a^2 / m_a) (m_0, m_1 the sample's
+// yarn nodes; a massless face node is immovable and adds nothing); friction: elastic slip, k_t =
+// stick_factor k_n, |f_t| <= mu f_n; stored 0.5 k_n g^2 + 0.5 |f_t|^2 / k_t; slip to E_FD, damping
+// to E_VD (EvaluateContact); the relative motion is the sample's ((1 - xi) v_0 + xi v_1) against
+// the face point's (sum_a w_a v_a). Penalty: k_n = penalty_factor min(k_y, k_s) / Q per sample, k_y
+// = the largest E A / L0 of the truss elements at its nodes, k_s = the mean m_a omega_a^2 over the
+// surface's nodes with mass (omega_a from ContactFaces::NodeOmega), both taken at the first
+// evaluation and fixed from then on (a k_n that changed with the face touched, or with the
+// deformation, would make 0.5 k_n g^2 jump without work: energy from nothing): of the order of the
+// softer side's own stiffness, so a yarn on a foam sinks about as far as a rigid body on it would
+// under the same pressure at that factor (the solid node contact's estimate). Not the lightest
+// node's (a block's corner has an eighth of an element's mass): that penalty let a yarn sink
+// through a whole element, where the nearest face of the boundary can switch (a side instead of the
 // top) and the distance with it.
 // Stable increment: with M^(-1/2) K M^(-1/2) = A + B, A the elements' part, B the contacts',
 // Weyl gives omega_max^2 <= lambda_max(A) + lambda_max(B). lambda_max(A) is bounded by the
@@ -112,23 +118,24 @@ class HexGroupFaces final : public ContactFaces {
 // elements (Irons' theorem), omega^2 <= max(omega_A^2 / (1 - beta), lambda_B / beta), smallest
 // at beta = lambda_B / (omega_A^2 + lambda_B), i.e. omega^2 <= omega_A^2 + lambda_B. lambda_B
 // is bounded by Gershgorin on the scaled contact stiffness: a contact's spring k = max(k_n, k_t)
-// couples u = (1 / sqrt(m_y), -w_a / sqrt(m_a)), so row i gets k |u_i| sum_j |u_j| <= k |u_i|
-// (1 / sqrt(m_y) + g), g the largest 1 / sqrt(m_a) of the face nodes; a yarn node has one
-// contact, a face node one for each yarn node in the Verlet lists of its faces (at weight at
-// most 1), and at least one. So
+// couples u = ((1 - xi) / sqrt(m_0), xi / sqrt(m_1), -w_a / sqrt(m_a)), so row i gets
+// k |u_i| sum_j |u_j| <= k |u_i| (g_y + g), g_y = (1 - xi) / sqrt(m_0) + xi / sqrt(m_1), g the
+// largest 1 / sqrt(m_a) of the face nodes; a yarn node's row sums its samples' (one contact
+// each), a face node's one for each sample in the Verlet lists of its faces (at weight at most
+// 1), and at least one. So
 //   dt = s(damping_ratio) 2 / sqrt(omega_A^2 + lambda_B),
 // omega_A^2 the largest over the yarn and face nodes of their elements' frequency bound (truss:
 // 2 / dt_e of each adjacent element, exact for it with its own lumped mass; solid: NodeOmega),
 // s(x) =
 // sqrt(1 + x^2) - x for the contact damping. It holds for the listed contacts at any positions;
 // the solver recomputes it every dt_update_interval steps.
-// Faces removed (the solid deleted elements): a yarn node touching a face that is gone loses
+// Faces removed (the solid deleted elements): a sample touching a face that is gone loses
 // its contact; the energy its spring stored goes with it, as the energy of a deleted element
 // does, and is held in the contact's energy from then on (released_by_deletion in the history),
-// so the ledger stays closed. A node that touches another face at once (a neighbour, or a newly
+// so the ledger stays closed. A sample that touches another face at once (a neighbour, or a newly
 // exposed face it finds itself inside) keeps a spring of that face's gap: the jump between the
 // two springs' energies is what the removal released (negative when the new one is deeper).
-// Broad phase: a Verlet list of faces per yarn node within r + skin (skin = max(r / 2, the
+// Broad phase: a Verlet list of faces per sample within r + skin (skin = max(r / 2, the
 // longest face edge / 4)), found through a uniform grid of face centres; rebuilt when a yarn or
 // face node has moved more than skin / 4 since the last build, or the faces changed.
 class SurfaceContact : public ForceContributor {
@@ -139,6 +146,7 @@ class SurfaceContact : public ForceContributor {
     double penalty_factor = 0.1;  // > 0
     double stick_factor = 1.0;    // k_t / k_n, > 0
     double damping_ratio = 0.2;   // [0, 1)
+    int samples_per_segment = 4;  // Q, 1 .. 64: 1 = the nodes only
   };
 
   // The yarn: every chain of the given truss groups. Throws Error for a group out of range or
@@ -179,8 +187,17 @@ class SurfaceContact : public ForceContributor {
   std::shared_ptr<ContactFaces> faces_;
   Settings settings_;
   std::string name_;
-  std::vector<int> yarn_;       // model node of yarn node j
-  std::vector<double> yarn_k_;  // per yarn node: largest E A / L0 [N/m]
+  // A contact point of the yarn: x = (1 - xi) x_a + xi x_b on the segment from yarn node a to
+  // b (b = a for a chain's last node), with `weight` (1 / Q) of the penalty.
+  struct SamplePoint {
+    int a = 0, b = 0;
+    double xi = 0.0, weight = 1.0;
+  };
+  std::vector<SamplePoint> points_;
+  void PointPosition(const Nodes& n, int j, double* x) const;
+  double PointPenalty(std::size_t j, double k_s) const;  // weight x penalty_factor x min(k_y, k_s)
+  std::vector<int> yarn_;                                // model node of yarn node j
+  std::vector<double> yarn_k_;                           // per yarn node: largest E A / L0 [N/m]
   // Per yarn node: its truss group and its elements before and after it (-1: none).
   std::vector<std::array<int, 3>> yarn_elements_;
   double skin_ = 0.0, reach_ = 0.0, cell_ = 0.0;

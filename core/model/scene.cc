@@ -143,6 +143,7 @@ void AddContacts(const SceneSpec& scene, const std::string& src, Model* model) {
     s.penalty_factor = c.penalty_factor;
     s.stick_factor = c.stick_factor;
     s.damping_ratio = c.damping_ratio;
+    s.samples_per_segment = c.samples_per_segment;
     std::unique_ptr<SurfaceContact> contact;
     try {
       contact = std::make_unique<SurfaceContact>(*model, groups,

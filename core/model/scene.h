@@ -182,6 +182,7 @@ struct SurfaceContactSpec {
   double penalty_factor = 0.1;  // > 0
   double stick_factor = 1.0;    // > 0
   double damping_ratio = 0.2;   // [0, 1)
+  int samples_per_segment = 4;  // capsule samples per yarn segment, 1 .. 64 (1: the nodes)
 };
 
 struct OutputSpec {

@@ -59,27 +59,38 @@ std::vector<std::array<int, 4>> FlatFaces(Model& m, int nx, int ny, double h, do
 }
 
 TEST(SurfaceContact, YarnPressedOnFacesSinksByTheLoadOverThePenalty) {
-  // A yarn along x at height r over a plane of faces, every node pushed down by 1 mN; the faces
-  // are fixed and without element frequency, so k_n = penalty_factor E A / L0 and each node sinks F
-  // / k_n, wherever it sits on a face (on an edge, a node or inside a triangle).
-  SceneSpec s;
-  s.chains.push_back(Yarn({0.13e-3, 0.37e-3, kR}, {2.13e-3, 0.37e-3, kR}, 10));
-  s.boundaries.push_back({"yarn.all", {true, true, false}});
-  s.loads.push_back({"yarn.all", {0, 0, -1e-3}, {}});
-  s.solver.duration = 2e-3;
-  Model m = BuildModel(s);
-  const auto faces = FlatFaces(m, 6, 3, 0.4e-3, 0.0, 0.0);
-  SurfaceContact::Settings cs;
-  cs.yarn_radius = kR;
-  m.contributors.push_back(std::make_unique<SurfaceContact>(
-      m, std::vector<int>{0}, std::make_shared<FixedFaces>("plane", faces), cs));
-  ExplicitSolver solver(m, s.solver);
-  const RunResult r = solver.Run();
-  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
-  const double kn = 0.1 * 3e9 * M_PI * kR * kR / 0.2e-3;
-  for (int i = 1; i < 10; ++i)  // interior nodes (the ends carry half the truss stiffness)
-    EXPECT_NEAR(m.nodes.u[2][i], -1e-3 / kn, 1e-2 * 1e-3 / kn) << "node " << i;
-  EXPECT_LT(r.ledger.relative_error(), 1e-2);
+  // A yarn along x at height r over a plane of faces, pushed down node by node; the faces are
+  // fixed and without element frequency, so k_n = penalty_factor E A / L0. Node spheres (Q = 1)
+  // with 1 mN on every node: each sinks F / k_n, wherever it sits on a face (on an edge, a node
+  // or inside a triangle). Capsules (Q = 4): a uniform sink delta needs on each node the sum of
+  // its samples' weights times k_n delta / Q: k_n delta inside, 2.5 / 4 of it at either end
+  // (samples at xi = 0, 1/4, 1/2, 3/4 of the first segment; 1/4, 1/2, 3/4 of the last and the
+  // last node), so with those loads every node sinks F / k_n too.
+  for (const int q : {1, 4}) {
+    SceneSpec s;
+    s.chains.push_back(Yarn({0.13e-3, 0.37e-3, kR}, {2.13e-3, 0.37e-3, kR}, 10));
+    s.boundaries.push_back({"yarn.all", {true, true, false}});
+    s.loads.push_back({"yarn.all", {0, 0, -1e-3}, {}});
+    if (q == 4) {
+      s.loads.push_back({"yarn.start", {0, 0, 0.375e-3}, {}});
+      s.loads.push_back({"yarn.end", {0, 0, 0.375e-3}, {}});
+    }
+    s.solver.duration = 2e-3;
+    Model m = BuildModel(s);
+    const auto faces = FlatFaces(m, 6, 3, 0.4e-3, 0.0, 0.0);
+    SurfaceContact::Settings cs;
+    cs.yarn_radius = kR;
+    cs.samples_per_segment = q;
+    m.contributors.push_back(std::make_unique<SurfaceContact>(
+        m, std::vector<int>{0}, std::make_shared<FixedFaces>("plane", faces), cs));
+    ExplicitSolver solver(m, s.solver);
+    const RunResult r = solver.Run();
+    ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+    const double kn = 0.1 * 3e9 * M_PI * kR * kR / 0.2e-3;
+    for (int i = q == 1 ? 1 : 0; i < (q == 1 ? 10 : 11); ++i)  // Q = 1: the ends have half EA/L0
+      EXPECT_NEAR(m.nodes.u[2][i], -1e-3 / kn, 1e-2 * 1e-3 / kn) << "Q " << q << " node " << i;
+    EXPECT_LT(r.ledger.relative_error(), 1e-2);
+  }
 }
 
 TEST(SurfaceContact, ANodeOverAConvexEdgeIsOutside) {
@@ -106,8 +117,47 @@ TEST(SurfaceContact, ANodeOverAConvexEdgeIsOutside) {
         {first, first + 1, first + 2, first + 3}};  // top, normal +z
     SurfaceContact::Settings cs;
     cs.yarn_radius = kR;
+    cs.samples_per_segment = 1;
     SurfaceContact c(m, {0}, std::make_shared<FixedFaces>("box", faces), cs);
     EXPECT_NEAR(c.SmallestGap(m), -0.1 * kR, 1e-12 * kR) << "x = " << x;
+  }
+}
+
+TEST(SurfaceContact, ASegmentAcrossAConvexEdgeIsHeldByItsCapsule) {
+  // The box of ANodeOverAConvexEdgeIsOutside (top z = 0 for x in [0, 1] mm, side x = 0 below)
+  // and one yarn element from (-0.3, -0.28) to (0.3, 0.32) mm in x, z: both nodes are clear of
+  // the box (0.3 and 0.32 mm from it, r = 0.1 mm), its midpoint 0.02 mm above the edge. Node
+  // spheres (Q = 1) do not see it; the capsule's midpoint sample (Q = 4) touches the top at the
+  // edge, gap 0.02 - 0.1 mm, pushed along +z with a quarter of k_n = 0.1 E A / L0 (the faces are
+  // fixed: no k_s), half of it on each node. The other samples are clear (0.15, 0.17 mm).
+  SceneSpec s;
+  s.chains.push_back(Yarn({-0.3e-3, 0.1e-3, -0.28e-3}, {0.3e-3, 0.1e-3, 0.32e-3}, 1));
+  for (const int q : {1, 4}) {
+    Model m = BuildModel(s);
+    const int first = static_cast<int>(m.nodes.size());
+    for (const Vec3& p : std::vector<Vec3>{{0, 0, 0},
+                                           {1e-3, 0, 0},
+                                           {1e-3, 0.2e-3, 0},
+                                           {0, 0.2e-3, 0},
+                                           {0, 0, -1e-3},
+                                           {0, 0.2e-3, -1e-3}})
+      m.nodes.Add(p[0], p[1], p[2]);
+    HoldFixed(m, first);
+    const std::vector<std::array<int, 4>> faces = {{first + 4, first, first + 3, first + 5},
+                                                   {first, first + 1, first + 2, first + 3}};
+    SurfaceContact::Settings cs;
+    cs.yarn_radius = kR;
+    cs.samples_per_segment = q;
+    SurfaceContact c(m, {0}, std::make_shared<FixedFaces>("box", faces), cs);
+    const double gap = q == 1 ? 0.3e-3 - kR : 0.02e-3 - kR;
+    EXPECT_NEAR(c.SmallestGap(m), gap, 1e-12) << "Q = " << q;
+    c.AddForces(0.0, m);
+    const double l0 = std::sqrt(0.72) * 1e-3;
+    const double f = q == 1 ? 0.0 : 0.25 * 0.1 * 3e9 * M_PI * kR * kR / l0 * -gap;
+    for (int a = 0; a < 2; ++a) {
+      EXPECT_NEAR(m.nodes.f[2][a], 0.5 * f, 1e-12 * f + 1e-300) << "Q = " << q << " node " << a;
+      EXPECT_NEAR(m.nodes.f[0][a], 0.0, 1e-12 * f + 1e-300) << "Q = " << q << " node " << a;
+    }
   }
 }
 
@@ -134,6 +184,7 @@ TEST(SurfaceContact, ANodeInsideAtAConcaveEdgeIsPushedAlongTheGapsGradient) {
       {first, first + 3, first + 5, first + 4}};  // wall x = 0, normal +x
   SurfaceContact::Settings cs;
   cs.yarn_radius = kR;
+  cs.samples_per_segment = 1;
   SurfaceContact c(m, {0}, std::make_shared<FixedFaces>("corner", faces), cs);
   c.AddForces(0.0, m);
   const double fx = m.nodes.f[0][0], fy = m.nodes.f[1][0], fz = m.nodes.f[2][0];
@@ -166,6 +217,7 @@ TEST(SurfaceContact, TheStableIncrementBoundsAYarnOnStiffSprings) {
     cs.yarn_radius = kR;
     cs.penalty_factor = 10.0;
     cs.damping_ratio = 0.0;
+    cs.samples_per_segment = 1;
     m.contributors.push_back(std::make_unique<SurfaceContact>(
         m, std::vector<int>{0}, std::make_shared<FixedFaces>("plane", faces), cs));
     // The alternating mode, small.
@@ -173,6 +225,45 @@ TEST(SurfaceContact, TheStableIncrementBoundsAYarnOnStiffSprings) {
     ExplicitSolver solver(m, s.solver);
     const RunResult r = solver.Run();
     if (safety < 1.1)
+      EXPECT_EQ(r.status, RunStatus::kCompleted) << r.message;
+    else
+      EXPECT_NE(r.status, RunStatus::kCompleted) << "safety " << safety;
+  }
+}
+
+TEST(SurfaceContact, TheStableIncrementBoundsAYarnOfCapsulesOnStiffSprings) {
+  // As above with capsules (Q = 4 samples a segment, each with a quarter of the penalty): the
+  // samples couple neighbouring nodes, and the bound sums each node's samples (weights summing
+  // to 4 inside, 2.5 at the ends) over the Gershgorin rows: omega_A^2 + lambda_B = (4 + 11.58)
+  // k / m. The chain's highest mode on its springs, from the 11 x 11 stiffness of the samples
+  // sum (10 k / 4) w w^T with the lumped masses (computed apart, by power iteration), is
+  // 10.88 k / m: the true limit is sqrt(15.58 / 10.88) = 1.197 times the bound. Measured:
+  // stable at 1.20, growing (the guard stops it) at 1.21. Held by the loads whose sink is
+  // uniform (YarnPressedOnFacesSinksByTheLoadOverThePenalty).
+  for (const double safety : {1.0, 1.15, 1.25}) {
+    SceneSpec s;
+    const double sink = 1e-3 / (10.0 * 3e9 * M_PI * kR * kR / 0.2e-3);
+    s.chains.push_back(Yarn({0.13e-3, 0.37e-3, kR - sink}, {2.13e-3, 0.37e-3, kR - sink}, 10));
+    s.boundaries.push_back({"yarn.all", {true, true, false}});
+    s.loads.push_back({"yarn.all", {0, 0, -1e-3}, {}});
+    s.loads.push_back({"yarn.start", {0, 0, 0.375e-3}, {}});
+    s.loads.push_back({"yarn.end", {0, 0, 0.375e-3}, {}});
+    s.solver.duration = 2e-4;
+    s.solver.safety_factor = safety;
+    s.solver.dt_update_interval = 1;
+    Model m = BuildModel(s);
+    const auto faces = FlatFaces(m, 6, 3, 0.4e-3, 0.0, 0.0);
+    SurfaceContact::Settings cs;
+    cs.yarn_radius = kR;
+    cs.penalty_factor = 10.0;
+    cs.damping_ratio = 0.0;
+    cs.samples_per_segment = 4;
+    m.contributors.push_back(std::make_unique<SurfaceContact>(
+        m, std::vector<int>{0}, std::make_shared<FixedFaces>("plane", faces), cs));
+    for (int i = 0; i <= 10; ++i) m.nodes.v[2][i] = (i % 2 ? 1e-5 : -1e-5);
+    ExplicitSolver solver(m, s.solver);
+    const RunResult r = solver.Run();
+    if (safety < 1.197)
       EXPECT_EQ(r.status, RunStatus::kCompleted) << r.message;
     else
       EXPECT_NE(r.status, RunStatus::kCompleted) << "safety " << safety;
@@ -282,6 +373,7 @@ TEST(SurfaceContact, YarnOverAFinelyFacetedDieGivesTheCapstanRatioOfTheAnalytica
       cs.yarn_radius = d.fibre_radius;
       cs.friction = d.mu;
       cs.penalty_factor = 1.0;  // the rigid node contact's k_n = E A / L0
+      cs.samples_per_segment = 1;
       m.contributors.push_back(std::make_unique<SurfaceContact>(
           m, std::vector<int>{0},
           std::make_shared<FixedFaces>("die", FacetedCylinder(m, d.die_radius, 1440, -1e-3, 1e-3)),
@@ -334,7 +426,7 @@ TEST(SurfaceContact, AYarnPressedOnAnElasticHexBlockIsCarriedByItsFaces) {
   const RunResult r = solver.Run();
   ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
   const auto& c = static_cast<const SurfaceContact&>(*m.contributors.back());
-  EXPECT_EQ(c.active(), 11);
+  EXPECT_EQ(c.active(), 41);  // 4 samples on each of 10 segments and the last node
   EXPECT_NEAR(c.HistoryValues()[0], 11e-3, 1e-2 * 11e-3);  // the sum of the normal forces [N]
   double dent = 0.0;
   for (int a : m.NodeSet("block.zmax")) dent = std::min(dent, m.nodes.u[2][a]);

@@ -99,6 +99,7 @@ TEST(SceneReaderHex, ReadsTheThreeShapesAndAYarnOnABlockAndBuildsThem) {
   EXPECT_EQ(s.hex_solids[2].tube.around, 36);
   ASSERT_EQ(s.surface_contacts.size(), 1u);
   EXPECT_DOUBLE_EQ(s.surface_contacts[0].yarn_radius, 0.2e-3);
+  EXPECT_EQ(s.surface_contacts[0].samples_per_segment, 4);  // the capsule by default
   const Model m = BuildModel(s);
   ASSERT_EQ(m.hex.size(), 3u);
   EXPECT_EQ(m.hex[0].num_elements(), 16);
@@ -175,6 +176,8 @@ TEST(SceneReaderHex, BadInputNamesTheKeyValueAndWhatIsAllowed) {
               HasSubstr("hole_radius_mm"));
   EXPECT_THAT(error("solid = \"block\"", "solid = \"nope\""), HasSubstr("nope"));
   EXPECT_THAT(error("yarn_radius_mm = 0.2", "yarn_radius_mm = -0.2"), HasSubstr("yarn_radius_mm"));
+  EXPECT_THAT(error("friction = 0.3", "friction = 0.3\nsamples_per_segment = 0"),
+              HasSubstr("'samples_per_segment' = 0: must be an integer 1 .. 64"));
   // The yarn starting inside the block.
   EXPECT_THAT(error("start_mm = [0.0, 0.5, 1.2]\nend_mm = [2.0, 0.5, 1.2]",
                     "start_mm = [0.0, 0.5, 1.1]\nend_mm = [2.0, 0.5, 1.1]"),
