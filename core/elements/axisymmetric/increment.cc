@@ -40,7 +40,7 @@ double AxisymQuadGroup::ElementOmega2(const Nodes& nodes, int e, double* bulk_le
   const double inv_rho = 1.0 / (rho_ * density_scale_[e]);
   double w[4], grr = 0.0, gzz = 0.0, grt = 0.0, grg = 0.0, gtg = 0.0, wsum = 0.0;
   for (int a = 0; a < 4; ++a) {
-    w[a] = inv_rho / moment_[4 * e + a];
+    w[a] = inv_rho / node_volume_[4 * e + a];
     grr += w[a] * br[a] * br[a];
     gzz += w[a] * bz[a] * bz[a];
     grt += w[a] * br[a] * q;
@@ -85,7 +85,7 @@ double AxisymQuadGroup::ElementOmega2Full(const Nodes& nodes, int e, double* bul
   }
   const double inv_rho = 1.0 / (rho_ * density_scale_[e]);
   double w[4];
-  for (int a = 0; a < 4; ++a) w[a] = inv_rho / moment_[4 * e + a];
+  for (int a = 0; a < 4; ++a) w[a] = inv_rho / node_volume_[4 * e + a];
   double omega2 = 0.0;
   for (int g = 0; g < 4; ++g) {
     double N[4], br[4], bz[4], q[4];

@@ -1,6 +1,7 @@
 // What the two force kernels of AxisymQuadGroup share (quad_reduced.cc: one point, quad_full.cc: 2
 // x 2 points): the gather of an element's nodes, the bulk viscosity, the scatter of the nodal
-// forces and the tile's slice of the committed history. Internal to core/elements/axisymmetric.
+// forces and (from core/elements/solid_group.h) the tile's slice of the committed history.
+// Internal to core/elements/axisymmetric.
 // Everything is inline: the kernels' passes call these per element and must stay vectorised.
 #ifndef STITCHSIM_CORE_ELEMENTS_AXISYMMETRIC_KERNEL_H_
 #define STITCHSIM_CORE_ELEMENTS_AXISYMMETRIC_KERNEL_H_
@@ -10,6 +11,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/elements/solid_group.h"
 #include "core/model/nodes.h"
 
 namespace stitchsim::axisym_kernel {
@@ -135,14 +137,8 @@ inline double AddLanes(double s, const double* lanes) {
   return s;
 }
 
-// The tile's slice [first, first + count) of a committed per-element (or per-point) array: the
-// array itself when committing, else a copy in the trial scratch (the history stays unchanged).
-inline double* TileSlice(std::vector<double>& committed, std::vector<double>& trial,
-                         std::size_t first, std::size_t count, bool commit) {
-  if (commit) return committed.data() + first;
-  std::copy(committed.data() + first, committed.data() + first + count, trial.data());
-  return trial.data();
-}
+// The tile's slice of a committed array (core/elements/solid_group.h).
+using solid_kernel::TileSlice;
 
 }  // namespace stitchsim::axisym_kernel
 

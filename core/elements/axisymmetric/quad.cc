@@ -45,35 +45,12 @@ void MomentIntegrals(const double* r, const double* z, double* m) {
 
 AxisymQuadGroup::AxisymQuadGroup(std::string name, std::shared_ptr<const SolidMaterial> material,
                                  AxisymQuadSettings settings)
-    : name_(std::move(name)), material_(std::move(material)), settings_(settings) {
-  const std::string where = "axisym quad group '" + name_ + "'";
-  if (!material_) throw Error(where + ": no material");
-  if (!(settings_.hourglass_stiffness >= 0.0) || !(settings_.hourglass_viscosity >= 0.0))
-    throw Error(where + ": hourglass coefficients must be >= 0");
-  if (!(settings_.bulk_linear >= 0.0) || !(settings_.bulk_quadratic >= 0.0))
-    throw Error(where + ": bulk viscosity coefficients must be >= 0");
+    : SolidGroup("axisym quad", std::move(name), std::move(material), settings,
+                 settings.integration == AxisymIntegration::kFull ? 4 : 1, 2) {
   if (settings_.piece_elements < 128 || settings_.piece_elements % 128 != 0)
-    throw Error(where + ": piece_elements = " + std::to_string(settings_.piece_elements) +
+    throw Error("axisym quad group '" + name_ +
+                "': piece_elements = " + std::to_string(settings_.piece_elements) +
                 " must be a positive multiple of 128 (whole tiles)");
-  num_state_ = material_->num_state();
-  rho_ = material_->density();
-  shear_ = material_->shear_modulus();
-  lambda_ = material_->bulk_modulus() - 2.0 * shear_ / 3.0;
-  wave_speed_ = material_->WaveSpeed(rho_);
-  if (!(rho_ > 0.0) || !(wave_speed_ > 0.0) || !std::isfinite(wave_speed_))
-    throw Error(where + ": the material '" + material_->name() +
-                "' needs a density > 0 and a finite wave speed");
-}
-
-int AxisymQuadGroup::LocalNode(int global) {
-  if (global >= static_cast<int>(local_of_.size())) local_of_.resize(global + 1, -1);
-  if (local_of_[global] < 0) {
-    local_of_[global] = static_cast<int>(global_.size());
-    global_.push_back(global);
-    uc_r_.push_back(0.0);
-    uc_z_.push_back(0.0);
-  }
-  return local_of_[global];
 }
 
 int AxisymQuadGroup::AddElement(const Nodes& nodes, const std::array<int, 4>& n) {
@@ -102,45 +79,11 @@ int AxisymQuadGroup::AddElement(const Nodes& nodes, const std::array<int, 4>& n)
   }
   double m[4];
   MomentIntegrals(r, z, m);
-  for (int a = 0; a < 4; ++a) {
-    conn_.push_back(LocalNode(n[a]));
-    moment_.push_back(kTwoPi * m[a]);
-  }
-  stress_.insert(stress_.end(), 6, 0.0);
-  const std::size_t s0 = state_.size();
-  state_.resize(s0 + num_state_, 0.0);
-  if (num_state_) material_->InitState(&state_[s0]);
-  if (full()) {
-    point_stress_.insert(point_stress_.end(), 24, 0.0);
-    const std::size_t p0 = point_state_.size();
-    point_state_.resize(p0 + 4 * num_state_, 0.0);
-    for (int g = 0; g < 4 && num_state_; ++g)
-      material_->InitState(&point_state_[p0 + g * num_state_]);
-  }
-  hourglass_.insert(hourglass_.end(), 2, 0.0);
-  bulk_stress_.push_back(0.0);
-  vol_rate_.push_back(0.0);
-  energy_.push_back(0.0);
-  density_scale_.push_back(1.0);
-  sqrt_scale_.push_back(1.0);
-  char_length_.push_back(std::sqrt(area));
-  deleted_.push_back(0);
+  for (double& v : m) v *= kTwoPi;
+  AppendElement(n, m, std::sqrt(area));
+  uc_r_.resize(global_.size(), 0.0);
+  uc_z_.resize(global_.size(), 0.0);
   return e;
-}
-
-std::array<int, 4> AxisymQuadGroup::element_nodes(int e) const {
-  return {global_[conn_[4 * e]], global_[conn_[4 * e + 1]], global_[conn_[4 * e + 2]],
-          global_[conn_[4 * e + 3]]};
-}
-
-void AxisymQuadGroup::Delete(int e) {
-  deleted_[e] = 1;
-  ++num_deleted_;
-  std::fill(&stress_[6 * e], &stress_[6 * e] + 6, 0.0);
-  if (full()) std::fill(&point_stress_[24 * e], &point_stress_[24 * e] + 24, 0.0);
-  hourglass_[2 * e] = hourglass_[2 * e + 1] = 0.0;
-  bulk_stress_[e] = vol_rate_[e] = 0.0;
-  energies_.eroded += energy_[e];
 }
 
 axisym_kernel::NodeView AxisymQuadGroup::ViewNodes(const Nodes& nodes) const {
@@ -151,38 +94,17 @@ axisym_kernel::NodeView AxisymQuadGroup::ViewNodes(const Nodes& nodes) const {
 void AxisymQuadGroup::DetectTileEvents(const Nodes& nodes, double t, bool commit, int e0, int n,
                                        const TileEventInputs& in, const double* state,
                                        unsigned char* flag, std::vector<TileEvent>& events) const {
-  const int ns = num_state_;
-  const bool check_failure = settings_.element_deletion && ns > 0;
-  for (int j = 0; j < n; ++j) {
-    const int e = e0 + j;
-    if (flag[j] == 1 && commit) {
-      TileEvent te;
-      te.element = e;
-      te.inverted = true;
-      InversionEvent& ev = te.inversion;
-      ev.element = e;
-      ev.time = t;
-      ev.r = in.r_scale * in.r[j];
-      double z = 0.0;
-      for (int a = 0; a < 4; ++a) z += 0.25 * nodes.Position(global_[conn_[4 * e + a]], 1);
-      ev.z = z;
-      ev.area = in.area_scale * in.area[j];
-      ev.deleted = settings_.delete_inverted;
-      events.push_back(te);
-    } else if (flag[j] == 0 && check_failure) {
-      bool failed = false;
-      for (int g = 0; g < in.points; ++g)
-        failed = failed || material_->Failed(state + ns * (in.points * j + g));
-      if (!failed) continue;
-      flag[j] = 3;
-      TileEvent te;
-      te.element = e;
-      te.back = in.back[j];
-      if (in.hourglass_back) te.hourglass_back = in.hourglass_back[j];
-      te.viscous_back = in.viscous_back[j];
-      events.push_back(te);
-    }
-  }
+  SolidGroup::DetectTileEvents(t, commit, e0, n,
+                               {in.back, in.hourglass_back, in.viscous_back, in.points}, state,
+                               flag, events, [&](int j, InversionEvent& ev) {
+                                 const int e = e0 + j;
+                                 ev.r = in.r_scale * in.r[j];
+                                 double z = 0.0;
+                                 for (int a = 0; a < 4; ++a)
+                                   z += 0.25 * nodes.Position(global_[conn_[4 * e + a]], 1);
+                                 ev.z = z;
+                                 ev.area = in.area_scale * in.area[j];
+                               });
 }
 
 void AxisymQuadGroup::PreparePieces(int tile, std::size_t work_size, int points_per_tile) {
@@ -212,13 +134,7 @@ void AxisymQuadGroup::PreparePieces(int tile, std::size_t work_size, int points_
     Piece& p = pieces_[k];
     p.begin = k * size;
     p.end = std::min(ne, (k + 1) * size);
-    p.deps.resize(6 * pts);
-    p.work.resize(work_size);
-    p.stress.resize(6 * pts);
-    p.state.resize(std::max(1, num_state_) * pts);
-    p.hg.resize(2 * tile);
-    p.length.resize(pts);
-    p.flag.resize(tile);
+    SizeScratch(p, tile, work_size, pts);
     p.deferred_node.resize(count[k]);
     p.deferred_r.resize(count[k]);
     p.deferred_z.resize(count[k]);
@@ -251,26 +167,8 @@ void AxisymQuadGroup::FinishPieces(Nodes& nodes, bool commit, int tile, PassEner
       if (!full()) de.artificial += sums[0];
       de.viscous += sums[1];
       de.internal = axisym_kernel::AddLanes(de.internal, sums + 2);
-      // The tile's events in element order. A failed element: deleted at t_n, its forces f_n
-      // are never applied: of each trapezoid only the half of the forces at t_(n-1) did work
-      // (the central difference pairs f_n with the next half step), so the other half is taken
-      // back.
-      const int e1 = std::min(p.end, e0 + tile);
-      for (; ev < p.events.size() && p.events[ev].element < e1; ++ev) {
-        const TileEvent& te = p.events[ev];
-        if (te.inverted) {
-          inversions_.push_back(te.inversion);
-          if (te.inversion.deleted) Delete(te.element);
-          continue;
-        }
-        de.internal -= te.back;
-        if (!full()) de.artificial -= te.hourglass_back;
-        de.viscous -= te.viscous_back;
-        if (commit) {
-          energy_[te.element] -= te.back;
-          Delete(te.element);
-        }
-      }
+      // The tile's events in element order (SolidGroup::ReplayEvents).
+      ReplayEvents(p.events, &ev, std::min(p.end, e0 + tile), commit, de);
     }
   }
 }
@@ -292,47 +190,10 @@ SolidEnergies AxisymQuadGroup::FinishPass(const Nodes& nodes, double t, bool com
       pool->Run(np, copy);
     else
       for (int k = 0; k < np; ++k) copy(k);
-    t_committed_ = t;
-    has_committed_ = true;
   }
-  SolidEnergies out = energies_;
-  out.internal += de.internal;
-  out.artificial += de.artificial;
-  out.viscous += de.viscous;
-  if (commit) energies_ = out;
-  return out;
+  return EndPass(t, commit, de);
 }
 
-void AxisymQuadGroup::AddLumpedMass(Nodes& nodes) const {
-  for (int e = 0; e < num_elements(); ++e) {
-    const double f = rho_ * density_scale_[e];
-    for (int a = 0; a < 4; ++a) nodes.mass[global_[conn_[4 * e + a]]] += f * moment_[4 * e + a];
-  }
-}
-
-double AxisymQuadGroup::element_mass(int e) const {
-  const double* m = &moment_[4 * e];
-  return rho_ * density_scale_[e] * (m[0] + m[1] + m[2] + m[3]);
-}
-
-double AxisymQuadGroup::pressure(int e) const {
-  const double* s = stress(e);
-  return -(s[0] + s[1] + s[2]) / 3.0;
-}
-
-double AxisymQuadGroup::mises(int e) const {
-  const double* s = stress(e);
-  const double p = (s[0] + s[1] + s[2]) / 3.0;
-  const double a = s[0] - p, b = s[1] - p, c = s[2] - p;
-  const double ss = a * a + b * b + c * c + 2.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
-  return std::sqrt(1.5 * ss);
-}
-
-std::vector<int> AxisymQuadGroup::DeletedElements() const {
-  std::vector<int> out;
-  for (int e = 0; e < num_elements(); ++e)
-    if (deleted_[e]) out.push_back(e);
-  return out;
-}
+template class SolidGroup<4, AxisymQuadSettings, InversionEvent>;
 
 }  // namespace stitchsim

@@ -10,17 +10,12 @@
 
 #include "core/base/step_pool.h"
 #include "core/elements/axisymmetric/kernel.h"
+#include "core/elements/solid_group.h"
 #include "core/elements/truss.h"  // StableIncrement
 #include "core/materials/solid_material.h"
 #include "core/model/nodes.h"
 
 namespace stitchsim {
-
-// Hourglass control of the one-point quad (Flanagan and Belytschko 1981).
-enum class HourglassForm {
-  kStiffness,  // dQ_i = k dq_i, elastic: its energy is stored (and booked as artificial)
-  kViscous,    // Q_i = c dq_i/dt, dissipative (its energy is booked as artificial too)
-};
 
 // Integration of the quad (see AxisymQuadGroup).
 enum class AxisymIntegration {
@@ -28,53 +23,33 @@ enum class AxisymIntegration {
   kFull,     // 2 x 2 Gauss points, no hourglass control (CAX4-like)
 };
 
-// Element-group settings, ABAQUS/Explicit-like defaults.
-struct AxisymQuadSettings {
+// Element-group settings, ABAQUS/Explicit-like defaults (the shared ones: SolidSettings, in
+// core/elements/solid_group.h). The hourglass coefficients for this element:
+//   Stiffness form: k = hourglass_stiffness * G * V * (b_ia b_ia) [N/m]. 0.005 is the factor
+//   ABAQUS scales the shear modulus by for the displacement hourglass stiffness of solids; with
+//   this normalisation a square element's hourglass stiffness is 8 * 0.005 = 4 % of that of the
+//   fully integrated bilinear element (nu = 0, plane), enough to suppress the mode, too small
+//   to stiffen bending noticeably.
+//   Viscous form: c = hourglass_viscosity / 4 * rho * c_d * V * sqrt(b_ia b_ia / 2) [kg/s]:
+//   for a square of side h the mode then decays at 4 * hourglass_viscosity * c_d / h, i.e.
+//   hourglass_viscosity is its damping fraction at the element frequency 2 c_d / h (0.1 as the
+//   usual Flanagan-Belytschko/LS-DYNA default; it is added to xi of the stable increment).
+//   delete_inverted: an element inverts when its centroid Jacobian is <= 0 (kFull: any Gauss
+//   point's).
+struct AxisymQuadSettings : SolidSettings {
   AxisymIntegration integration = AxisymIntegration::kReduced;
-  // Hourglass settings apply to kReduced only (kFull has no hourglass mode).
-  HourglassForm hourglass = HourglassForm::kStiffness;
-  // Stiffness form: k = hourglass_stiffness * G * V * (b_ia b_ia) [N/m]. 0.005 is the factor
-  // ABAQUS scales the shear modulus by for the displacement hourglass stiffness of solids; with
-  // this normalisation a square element's hourglass stiffness is 8 * 0.005 = 4 % of that of the
-  // fully integrated bilinear element (nu = 0, plane), enough to suppress the mode, too small
-  // to stiffen bending noticeably.
-  double hourglass_stiffness = 0.005;
-  // Viscous form: c = hourglass_viscosity / 4 * rho * c_d * V * sqrt(b_ia b_ia / 2) [kg/s]:
-  // for a square of side h the mode then decays at 4 * hourglass_viscosity * c_d / h, i.e.
-  // hourglass_viscosity is its damping fraction at the element frequency 2 c_d / h (0.1 as the
-  // usual Flanagan-Belytschko/LS-DYNA default; it is added to xi of the stable increment).
-  double hourglass_viscosity = 0.1;
-  double bulk_linear = 0.06;    // b1 [-] (ABAQUS default)
-  double bulk_quadratic = 1.2;  // b2 [-] (ABAQUS default), compression only
-  // Delete an element whose material point reports Failed() after its update (only looked at
-  // when the material has state variables).
-  bool element_deletion = true;
-  // An element that inverts (centroid Jacobian <= 0) is deleted with a warning when true (set
-  // it when the material has damage, i.e. can fail), otherwise the run stops with an Error.
-  bool delete_inverted = false;
   // Elements per piece of the threaded loops (a multiple of 128, whole tiles of both kernels):
   // fixed by the mesh, never by the thread count. Smaller pieces only for tests.
   int piece_elements = 4096;
 };
 
-// Cumulative energies of a group since t = 0 [J] (full 360 degrees).
-struct SolidEnergies {
-  double internal = 0.0;    // E_I: integral of sigma : d dV, elastic + plastic, eroded included
-  double artificial = 0.0;  // E_AE: hourglass work
-  double viscous = 0.0;     // E_VD share: bulk viscosity dissipation
-  double eroded = 0.0;      // part of `internal` held by deleted elements at their deletion
-};
-
 // An element found inverted (centroid Jacobian <= 0; kFull: any Gauss point's) at a committed
-// update.
-struct InversionEvent {
-  int element = -1;
-  double time = 0.0;        // [s]
+// update (element, time, deleted: SolidInversion).
+struct InversionEvent : SolidInversion {
   double r = 0.0, z = 0.0;  // node-average position at that time [m]
   // Signed area (4 x centroid Jacobian) [m^2]; kFull: 4 x the smallest Gauss-point Jacobian at
   // the current configuration (or the mid-step one if that is smaller).
   double area = 0.0;
-  bool deleted = false;  // true: deleted (delete_inverted); false: the run must stop
 };
 
 // A group of 4-node axisymmetric quads with one-point integration (CAX4R-like), or with 2 x 2
@@ -187,7 +162,7 @@ struct InversionEvent {
 // vector lanes) and added in tile order after the pieces, with each tile's rare events
 // (deletions, inversions) replayed in element order: the same sums, events and ledger as one
 // pass, on any number of threads.
-class AxisymQuadGroup {
+class AxisymQuadGroup : public SolidGroup<4, AxisymQuadSettings, InversionEvent> {
  public:
   AxisymQuadGroup(std::string name, std::shared_ptr<const SolidMaterial> material,
                   AxisymQuadSettings settings = {});
@@ -211,33 +186,10 @@ class AxisymQuadGroup {
   // L_e = 2 c_d / omega_e of element e at the current configuration [m] (see above).
   double CharacteristicLengthOf(const Nodes& nodes, int e) const;
 
-  // Adds this group's lumped mass to nodes.mass.
-  void AddLumpedMass(Nodes& nodes) const;
-  // rho scale_e 2 pi integral r dA of element e [kg].
-  double element_mass(int e) const;
-
-  // Output hooks (stress at the last committed update, Voigt [rr, zz, tt, rz, 0, 0] [Pa]).
-  const double* stress(int e) const { return &stress_[6 * e]; }
-  const double* state(int e) const { return num_state_ ? &state_[num_state_ * e] : nullptr; }
-  int num_state() const { return num_state_; }
-  // kFull: stress and state of Gauss point g (0..3, next to node g) of element e; kReduced:
-  // those of the element's one point whatever g.
-  int num_points() const { return full() ? 4 : 1; }
-  const double* point_stress(int e, int g) const {
-    return full() ? &point_stress_[24 * e + 6 * g] : stress(e);
-  }
-  const double* point_state(int e, int g) const {
-    return !num_state_ ? nullptr : full() ? &point_state_[num_state_ * (4 * e + g)] : state(e);
-  }
-  double pressure(int e) const;                              // p = -tr(sigma) / 3 [Pa]
-  double mises(int e) const;                                 // q = sqrt(3/2 s : s) [Pa]
-  double element_energy(int e) const { return energy_[e]; }  // its share of E_I [J]
-
-  bool deleted(int e) const { return deleted_[e] != 0; }
-  int num_deleted() const { return num_deleted_; }
-  std::vector<int> DeletedElements() const;
-  const std::vector<InversionEvent>& inversions() const { return inversions_; }
-  const SolidEnergies& energies() const { return energies_; }  // committed
+  // SolidGroup has the rest: the lumped mass and element_mass (rho scale_e 2 pi integral r dA),
+  // the outputs (stress at the last committed update, Voigt [rr, zz, tt, rz, 0, 0] [Pa]; kFull:
+  // point_stress and point_state of Gauss point g (0..3, next to node g); the element's
+  // char_length is sqrt(A_0) [m]), deletion, the inversions and the energies.
 
   // The pieces of the threaded loops (see "Threads" above), as of the last AddInternalForces,
   // and the number of node contributions a pass defers (nodes first touched by an earlier
@@ -245,22 +197,8 @@ class AxisymQuadGroup {
   int num_pieces() const { return static_cast<int>(pieces_.size()); }
   int num_deferred() const { return num_deferred_; }
 
-  const std::string& name() const { return name_; }
-  const SolidMaterial& material() const { return *material_; }
-  const AxisymQuadSettings& settings() const { return settings_; }
-  int num_elements() const { return static_cast<int>(deleted_.size()); }
-  std::array<int, 4> element_nodes(int e) const;               // global node indices
-  double char_length(int e) const { return char_length_[e]; }  // sqrt(A_0) [m]
-  double density_scale(int e) const { return density_scale_[e]; }
-  void set_density_scale(int e, double s) {
-    density_scale_[e] = s;
-    sqrt_scale_[e] = std::sqrt(s);
-  }
-
  private:
   bool full() const { return settings_.integration == AxisymIntegration::kFull; }
-  int LocalNode(int global);
-  void Delete(int e);
   // The kFull versions (core/elements/axisymmetric/quad_full.cc,
   // core/elements/axisymmetric/increment.cc).
   SolidEnergies AddInternalForcesFull(Nodes& nodes, double t, bool commit, StepPool* pool);
@@ -279,24 +217,10 @@ class AxisymQuadGroup {
     const double* viscous_back;
     int points;
   };
-  // Energy increments of a pass [J].
-  struct PassEnergies {
-    double internal = 0.0, artificial = 0.0, viscous = 0.0;
-  };
-  // A rare event a piece found, replayed in element order after the pieces: an inverted element
-  // (a commit only) or a failed one (the energies it takes back).
-  struct TileEvent {
-    int element = -1;
-    bool inverted = false;
-    InversionEvent inversion;
-    double back = 0.0, hourglass_back = 0.0, viscous_back = 0.0;
-  };
-  // One piece: its elements, its tile scratch, its events and its deferred node forces.
-  struct Piece {
-    int begin = 0, end = 0;  // elements [begin, end)
-    std::vector<double> deps, work, stress, state, hg, length;
-    std::vector<unsigned char> flag;
-    std::vector<TileEvent> events;
+  // One piece: its elements, its tile scratch and events (SolidGroup::TileScratch) and its
+  // deferred node forces.
+  struct Piece : TileScratch {
+    int begin = 0, end = 0;          // elements [begin, end)
     std::vector<int> deferred_node;  // global node indices, in element order
     std::vector<double> deferred_r, deferred_z;
     int num_deferred = 0;  // filled by the current pass
@@ -325,40 +249,8 @@ class AxisymQuadGroup {
   // diagonal [m] if not null.
   double ElementOmega2(const Nodes& nodes, int e, double* bulk_length) const;
 
-  std::string name_;
-  std::shared_ptr<const SolidMaterial> material_;
-  AxisymQuadSettings settings_;
-  int num_state_ = 0;
-  double rho_ = 0.0, shear_ = 0.0, lambda_ = 0.0;  // density, G, Lame's lambda [kg/m^3, Pa]
-  double wave_speed_ = 0.0;                        // c_d at rho [m/s]
-
-  // Nodes: the group's local numbering and the displacement of the last committed update.
-  std::vector<int> global_;          // local -> global node index
-  std::vector<int> local_of_;        // global -> local (-1), grown on demand
-  std::vector<double> uc_r_, uc_z_;  // u at the last commit [m]
-  double t_committed_ = 0.0;
-  bool has_committed_ = false;
-
-  // Per element.
-  std::vector<int> conn_;              // 4 local node indices per element
-  std::vector<double> moment_;         // 2 pi integral N_a r dA, 4 per element [m^3]
-  std::vector<double> stress_;         // 6 per element [Pa]
-  std::vector<double> state_;          // num_state_ per element
-  std::vector<double> hourglass_;      // Q_r, Q_z per element [N]
-  std::vector<double> bulk_stress_;    // q_bv of the last commit [Pa]
-  std::vector<double> vol_rate_;       // eps_v of the last commit [1/s]
-  std::vector<double> energy_;         // internal energy [J]
-  std::vector<double> density_scale_;  // >= 1
-  std::vector<double> sqrt_scale_;     // sqrt(density_scale_)
-  std::vector<double> char_length_;    // sqrt(A_0) [m], for damage regularisation
-  std::vector<unsigned char> deleted_;
-  int num_deleted_ = 0;
-  SolidEnergies energies_;
-  std::vector<InversionEvent> inversions_;
-
-  // kFull only: 4 points per element, point g of element e at 4 e + g.
-  std::vector<double> point_stress_;  // 24 per element [Pa]
-  std::vector<double> point_state_;   // 4 num_state_ per element
+  // The displacement of the last committed update per local node (SolidGroup::global_) [m].
+  std::vector<double> uc_r_, uc_z_;
 
   // The pieces and their scratch (no allocation in AddInternalForces after the first call),
   // each element's deferred nodes (bit a: node a belongs to an earlier piece) and the tile sums.
@@ -368,6 +260,8 @@ class AxisymQuadGroup {
   int pieces_for_ = -1;  // number of elements the pieces were built for
   int num_deferred_ = 0;
 };
+
+extern template class SolidGroup<4, AxisymQuadSettings, InversionEvent>;
 
 }  // namespace stitchsim
 
