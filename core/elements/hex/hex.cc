@@ -1,5 +1,6 @@
-// HexGroup (core/elements/hex/hex.h): set-up, lumped mass, the stable increment, deletion and
-// the stages the two force kernels share (hex_reduced.cc, hex_full.cc).
+// HexGroup (core/elements/hex/hex.h): set-up, the stable increment and the stages the two force
+// kernels share (hex_reduced.cc, hex_full.cc); the bookkeeping is SolidGroup's
+// (core/elements/solid_group.h).
 #include "core/elements/hex/hex.h"
 
 #include <algorithm>
@@ -16,32 +17,8 @@ using hex_geometry::kH;
 
 HexGroup::HexGroup(std::string name, std::shared_ptr<const SolidMaterial> material,
                    HexSettings settings)
-    : name_(std::move(name)), material_(std::move(material)), settings_(settings) {
-  const std::string where = "hex group '" + name_ + "'";
-  if (!material_) throw Error(where + ": no material");
-  if (!(settings_.hourglass_stiffness >= 0.0) || !(settings_.hourglass_viscosity >= 0.0))
-    throw Error(where + ": hourglass coefficients must be >= 0");
-  if (!(settings_.bulk_linear >= 0.0) || !(settings_.bulk_quadratic >= 0.0))
-    throw Error(where + ": bulk viscosity coefficients must be >= 0");
-  num_state_ = material_->num_state();
-  rho_ = material_->density();
-  shear_ = material_->shear_modulus();
-  lambda_ = material_->bulk_modulus() - 2.0 * shear_ / 3.0;
-  wave_speed_ = material_->WaveSpeed(rho_);
-  if (!(rho_ > 0.0) || !(wave_speed_ > 0.0) || !std::isfinite(wave_speed_))
-    throw Error(where + ": the material '" + material_->name() +
-                "' needs a density > 0 and a finite wave speed");
-}
-
-int HexGroup::LocalNode(int global) {
-  if (global >= static_cast<int>(local_of_.size())) local_of_.resize(global + 1, -1);
-  if (local_of_[global] < 0) {
-    local_of_[global] = static_cast<int>(global_.size());
-    global_.push_back(global);
-    uc_.insert(uc_.end(), 3, 0.0);
-  }
-  return local_of_[global];
-}
+    : SolidGroup("hex", std::move(name), std::move(material), settings,
+                 settings.integration == HexIntegration::kFull ? 8 : 1, 12) {}
 
 int HexGroup::AddElement(const Nodes& nodes, const std::array<int, 8>& n) {
   const int e = num_elements();
@@ -69,36 +46,9 @@ int HexGroup::AddElement(const Nodes& nodes, const std::array<int, 8>& n) {
   }
   double m[8];
   hex_geometry::NodeVolumes(x, y, z, m);
-  for (int a = 0; a < 8; ++a) {
-    conn_.push_back(LocalNode(n[a]));
-    node_volume_.push_back(m[a]);
-  }
-  stress_.insert(stress_.end(), 6, 0.0);
-  const std::size_t s0 = state_.size();
-  state_.resize(s0 + num_state_, 0.0);
-  if (num_state_) material_->InitState(&state_[s0]);
-  if (full()) {
-    point_stress_.insert(point_stress_.end(), 48, 0.0);
-    const std::size_t p0 = point_state_.size();
-    point_state_.resize(p0 + 8 * num_state_, 0.0);
-    for (int g = 0; g < 8 && num_state_; ++g)
-      material_->InitState(&point_state_[p0 + g * num_state_]);
-  }
-  hourglass_.insert(hourglass_.end(), 12, 0.0);
-  bulk_stress_.push_back(0.0);
-  vol_rate_.push_back(0.0);
-  energy_.push_back(0.0);
-  density_scale_.push_back(1.0);
-  sqrt_scale_.push_back(1.0);
-  char_length_.push_back(std::cbrt(vol));
-  deleted_.push_back(0);
+  AppendElement(n, m, std::cbrt(vol));
+  uc_.resize(3 * global_.size(), 0.0);
   return e;
-}
-
-std::array<int, 8> HexGroup::element_nodes(int e) const {
-  std::array<int, 8> out;
-  for (int a = 0; a < 8; ++a) out[a] = global_[conn_[8 * e + a]];
-  return out;
 }
 
 void HexGroup::ElementPositions(const Nodes& nodes, int e, double* x, double* y, double* z) const {
@@ -116,107 +66,35 @@ double HexGroup::ElementVolume(const Nodes& nodes, int e) const {
   return hex_geometry::VolumeGradient(x, y, z, vb);
 }
 
-void HexGroup::Delete(int e) {
-  deleted_[e] = 1;
-  ++num_deleted_;
-  std::fill(&stress_[6 * e], &stress_[6 * e] + 6, 0.0);
-  if (full()) std::fill(&point_stress_[48 * e], &point_stress_[48 * e] + 48, 0.0);
-  std::fill(&hourglass_[12 * e], &hourglass_[12 * e] + 12, 0.0);
-  bulk_stress_[e] = vol_rate_[e] = 0.0;
-  energies_.eroded += energy_[e];
-}
-
 void HexGroup::HandleTileEvents(const Nodes& nodes, double t, bool commit, int e0, int n,
                                 const double* volume, const double* back, const double* hg_back,
                                 const double* bv_back, const double* state, unsigned char* flag,
                                 PassEnergies& de) {
-  const int ns = num_state_;
-  const int points = num_points();
-  const bool check_failure = settings_.element_deletion && ns > 0;
-  for (int j = 0; j < n; ++j) {
-    const int e = e0 + j;
-    if (flag[j] == 1 && commit) {
-      HexInversionEvent ev;
-      ev.element = e;
-      ev.time = t;
-      for (int a = 0; a < 8; ++a)
-        for (int d = 0; d < 3; ++d) ev.x[d] += 0.125 * nodes.Position(global_[conn_[8 * e + a]], d);
-      ev.volume = volume[j];
-      ev.deleted = settings_.delete_inverted;
-      inversions_.push_back(ev);
-      if (ev.deleted) Delete(e);
-    } else if (flag[j] == 0 && check_failure) {
-      bool failed = false;
-      for (int g = 0; g < points; ++g)
-        failed = failed || material_->Failed(state + ns * (points * j + g));
-      if (!failed) continue;
-      // Deleted at t_n, its forces f_n are never applied: the second half of each trapezoid
-      // is taken back (see the quad).
-      de.internal -= back[j];
-      if (hg_back) de.artificial -= hg_back[j];
-      de.viscous -= bv_back[j];
-      flag[j] = 3;
-      if (commit) {
-        energy_[e] -= back[j];
-        Delete(e);
-      }
-    }
-  }
+  std::vector<TileEvent>& events = scratch_.events;
+  events.clear();
+  DetectTileEvents(t, commit, e0, n, {back, hg_back, bv_back, num_points()}, state, flag, events,
+                   [&](int j, HexInversionEvent& ev) {
+                     const int e = e0 + j;
+                     for (int a = 0; a < 8; ++a)
+                       for (int d = 0; d < 3; ++d)
+                         ev.x[d] += 0.125 * nodes.Position(global_[conn_[8 * e + a]], d);
+                     ev.volume = volume[j];
+                   });
+  std::size_t next = 0;
+  ReplayEvents(events, &next, e0 + n, commit, de);
 }
 
 SolidEnergies HexGroup::FinishPass(const Nodes& nodes, double t, bool commit,
                                    const PassEnergies& de) {
-  if (commit) {
+  if (commit)
     for (std::size_t l = 0; l < global_.size(); ++l)
       for (int d = 0; d < 3; ++d) uc_[3 * l + d] = nodes.u[d][global_[l]];
-    t_committed_ = t;
-    has_committed_ = true;
-  }
-  SolidEnergies out = energies_;
-  out.internal += de.internal;
-  out.artificial += de.artificial;
-  out.viscous += de.viscous;
-  if (commit) energies_ = out;
-  return out;
+  return EndPass(t, commit, de);
 }
 
 SolidEnergies HexGroup::AddInternalForces(Nodes& nodes, double t, bool commit) {
   return full() ? AddInternalForcesFull(nodes, t, commit)
                 : AddInternalForcesReduced(nodes, t, commit);
-}
-
-void HexGroup::AddLumpedMass(Nodes& nodes) const {
-  for (int e = 0; e < num_elements(); ++e) {
-    const double f = rho_ * density_scale_[e];
-    for (int a = 0; a < 8; ++a)
-      nodes.mass[global_[conn_[8 * e + a]]] += f * node_volume_[8 * e + a];
-  }
-}
-
-double HexGroup::element_mass(int e) const {
-  double v = 0.0;
-  for (int a = 0; a < 8; ++a) v += node_volume_[8 * e + a];
-  return rho_ * density_scale_[e] * v;
-}
-
-double HexGroup::pressure(int e) const {
-  const double* s = stress(e);
-  return -(s[0] + s[1] + s[2]) / 3.0;
-}
-
-double HexGroup::mises(int e) const {
-  const double* s = stress(e);
-  const double p = (s[0] + s[1] + s[2]) / 3.0;
-  const double a = s[0] - p, b = s[1] - p, c = s[2] - p;
-  const double ss = a * a + b * b + c * c + 2.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
-  return std::sqrt(1.5 * ss);
-}
-
-std::vector<int> HexGroup::DeletedElements() const {
-  std::vector<int> out;
-  for (int e = 0; e < num_elements(); ++e)
-    if (deleted_[e]) out.push_back(e);
-  return out;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -303,5 +181,7 @@ StableIncrement HexGroup::ComputeStableIncrement(const Nodes& nodes) const {
   }
   return best;
 }
+
+template class SolidGroup<8, HexSettings, HexInversionEvent>;
 
 }  // namespace stitchsim

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/elements/axisymmetric/quad.h"  // HourglassForm, SolidEnergies
-#include "core/elements/truss.h"              // StableIncrement
+#include "core/elements/solid_group.h"
+#include "core/elements/truss.h"  // StableIncrement
 #include "core/materials/solid_material.h"
 #include "core/model/nodes.h"
 
@@ -20,42 +20,29 @@ enum class HexIntegration {
   kFull,     // 2 x 2 x 2 Gauss points, no hourglass control (C3D8-like)
 };
 
-// Element-group settings, ABAQUS/Explicit-like defaults (as AxisymQuadSettings).
-struct HexSettings {
+// Element-group settings, ABAQUS/Explicit-like defaults (the shared ones: SolidSettings, in
+// core/elements/solid_group.h). The hourglass coefficients for this element:
+//   Stiffness form: k = hourglass_stiffness * G * V * (b_ia b_ia) [N/m], the quad's
+//   normalisation. For a cube of side h (b.b = 3 / (2 h^2), gamma.gamma = 8) at nu = 0 the mode
+//   energy is then 24 x 0.005 = 12 % of that of the fully integrated trilinear element for the
+//   three modes like xi eta, and 54 x 0.005 = 27 % for xi eta zeta (their exact energies
+//   2 G d^2 h and 8/9 G d^2 h for nodal amplitude d): stiffer than the quad's 4 %, still well
+//   below the physical mode.
+//   Viscous form: c = hourglass_viscosity / 16 * rho * c_d * V * sqrt(2 b.b / 3) [kg/s]: for a
+//   cube of side h with its lumped masses rho h^3 / 8 each mode then has the damping fraction
+//   hourglass_viscosity at the frequency 2 c_d / h (the quad's normalisation carried to 8
+//   nodes; it is added to xi of the stable increment).
+//   element_deletion: kFull, any of the 8 points failed.
+struct HexSettings : SolidSettings {
   HexIntegration integration = HexIntegration::kReduced;
-  // Hourglass settings apply to kReduced only.
-  HourglassForm hourglass = HourglassForm::kStiffness;
-  // Stiffness form: k = hourglass_stiffness * G * V * (b_ia b_ia) [N/m], the quad's
-  // normalisation. For a cube of side h (b.b = 3 / (2 h^2), gamma.gamma = 8) at nu = 0 the mode
-  // energy is then 24 x 0.005 = 12 % of that of the fully integrated trilinear element for the
-  // three modes like xi eta, and 54 x 0.005 = 27 % for xi eta zeta (their exact energies
-  // 2 G d^2 h and 8/9 G d^2 h for nodal amplitude d): stiffer than the quad's 4 %, still well
-  // below the physical mode.
-  double hourglass_stiffness = 0.005;
-  // Viscous form: c = hourglass_viscosity / 16 * rho * c_d * V * sqrt(2 b.b / 3) [kg/s]: for a
-  // cube of side h with its lumped masses rho h^3 / 8 each mode then has the damping fraction
-  // hourglass_viscosity at the frequency 2 c_d / h (the quad's normalisation carried to 8
-  // nodes; it is added to xi of the stable increment).
-  double hourglass_viscosity = 0.1;
-  double bulk_linear = 0.06;    // b1 [-] (ABAQUS default)
-  double bulk_quadratic = 1.2;  // b2 [-] (ABAQUS default), compression only
-  // Delete an element whose material point reports Failed() after its update (only looked at
-  // when the material has state variables); kFull: any of its 8 points.
-  bool element_deletion = true;
-  // An element that inverts is deleted with a warning when true (set it when the material can
-  // fail), otherwise the run stops with an Error.
-  bool delete_inverted = false;
 };
 
-// An inverted hexahedron found at a committed update.
-struct HexInversionEvent {
-  int element = -1;
-  double time = 0.0;                       // [s]
+// An inverted hexahedron found at a committed update (element, time, deleted: SolidInversion).
+struct HexInversionEvent : SolidInversion {
   std::array<double, 3> x{0.0, 0.0, 0.0};  // node-average position at that time [m]
   // kReduced: the volume (the integral of det J) at mid-step or now, whichever is smaller;
   // kFull: 8 x the smallest Gauss-point det J, mid-step or now [m^3].
   double volume = 0.0;
-  bool deleted = false;  // true: deleted (delete_inverted); false: the run must stop
 };
 
 // A group of 8-node trilinear hexahedra (C3D8R-like with one point, C3D8-like with kFull) in
@@ -134,7 +121,7 @@ struct HexInversionEvent {
 // Loops run in tiles of elements: a gather pass into structure-of-arrays scratch, the geometry
 // and kinematics passes over the tile, the material once per tile, the rare events, a scatter
 // (the per-element arithmetic is not yet vectorised across the tile).
-class HexGroup {
+class HexGroup : public SolidGroup<8, HexSettings, HexInversionEvent> {
  public:
   HexGroup(std::string name, std::shared_ptr<const SolidMaterial> material,
            HexSettings settings = {});
@@ -154,57 +141,22 @@ class HexGroup {
   // L_e = 2 c_d / omega_e of element e at the current configuration [m].
   double CharacteristicLengthOf(const Nodes& nodes, int e) const;
 
-  void AddLumpedMass(Nodes& nodes) const;
-  double element_mass(int e) const;  // rho scale_e V_0 [kg]
   // Volume integral det J of element e at the current configuration [m^3].
   double ElementVolume(const Nodes& nodes, int e) const;
 
-  // Output hooks (stress at the last committed update, Voigt [xx, yy, zz, xy, yz, zx] [Pa]).
-  const double* stress(int e) const { return &stress_[6 * e]; }
-  const double* state(int e) const { return num_state_ ? &state_[num_state_ * e] : nullptr; }
-  int num_state() const { return num_state_; }
-  int num_points() const { return full() ? 8 : 1; }
-  const double* point_stress(int e, int g) const {
-    return full() ? &point_stress_[48 * e + 6 * g] : stress(e);
-  }
-  const double* point_state(int e, int g) const {
-    return !num_state_ ? nullptr : full() ? &point_state_[num_state_ * (8 * e + g)] : state(e);
-  }
-  double pressure(int e) const;                              // p = -tr(sigma) / 3 [Pa]
-  double mises(int e) const;                                 // q = sqrt(3/2 s : s) [Pa]
-  double element_energy(int e) const { return energy_[e]; }  // its share of E_I [J]
-
-  bool deleted(int e) const { return deleted_[e] != 0; }
-  int num_deleted() const { return num_deleted_; }
-  std::vector<int> DeletedElements() const;
-  const std::vector<HexInversionEvent>& inversions() const { return inversions_; }
-  const SolidEnergies& energies() const { return energies_; }  // committed
-
-  const std::string& name() const { return name_; }
-  const SolidMaterial& material() const { return *material_; }
-  const HexSettings& settings() const { return settings_; }
-  int num_elements() const { return static_cast<int>(deleted_.size()); }
-  std::array<int, 8> element_nodes(int e) const;               // global node indices
-  double char_length(int e) const { return char_length_[e]; }  // V_0^(1/3) [m]
-  double density_scale(int e) const { return density_scale_[e]; }
-  void set_density_scale(int e, double s) {
-    density_scale_[e] = s;
-    sqrt_scale_[e] = std::sqrt(s);
-  }
+  // SolidGroup has the rest: the lumped mass and element_mass (rho scale_e V_0), the outputs
+  // (stress at the last committed update, Voigt [xx, yy, zz, xy, yz, zx] [Pa]; kFull:
+  // point_stress and point_state of Gauss point g (0..7, next to node g); the element's
+  // char_length is V_0^(1/3) [m]), deletion, the inversions and the energies.
 
  private:
   bool full() const { return settings_.integration == HexIntegration::kFull; }
-  int LocalNode(int global);
-  void Delete(int e);
   SolidEnergies AddInternalForcesReduced(Nodes& nodes, double t, bool commit);
   SolidEnergies AddInternalForcesFull(Nodes& nodes, double t, bool commit);
-  // Energy increments of a pass [J].
-  struct PassEnergies {
-    double internal = 0.0, artificial = 0.0, viscous = 0.0;
-  };
   // Inverted elements (flag 1: recorded at a commit, deleted with delete_inverted) and failed
   // material points (flag set to 3, the element deleted at a commit, the second halves of its
-  // trapezoids back[j], hg_back[j] (may be null) and bv_back[j] taken back).
+  // trapezoids back[j], hg_back[j] (may be null) and bv_back[j] taken back), found and replayed
+  // in element order (SolidGroup::DetectTileEvents, ReplayEvents).
   void HandleTileEvents(const Nodes& nodes, double t, bool commit, int e0, int n,
                         const double* volume, const double* back, const double* hg_back,
                         const double* bv_back, const double* state, unsigned char* flag,
@@ -215,43 +167,14 @@ class HexGroup {
   double ElementOmega2(const Nodes& nodes, int e, double* bulk_length) const;
   void ElementPositions(const Nodes& nodes, int e, double* x, double* y, double* z) const;
 
-  std::string name_;
-  std::shared_ptr<const SolidMaterial> material_;
-  HexSettings settings_;
-  int num_state_ = 0;
-  double rho_ = 0.0, shear_ = 0.0, lambda_ = 0.0;  // density, G, Lame's lambda [kg/m^3, Pa]
-  double wave_speed_ = 0.0;                        // c_d at rho [m/s]
-
-  std::vector<int> global_;    // local -> global node index
-  std::vector<int> local_of_;  // global -> local (-1), grown on demand
-  std::vector<double> uc_;     // u at the last commit, 3 per local node [m]
-  double t_committed_ = 0.0;
-  bool has_committed_ = false;
-
-  std::vector<int> conn_;              // 8 local node indices per element
-  std::vector<double> node_volume_;    // integral N_a dV, 8 per element (reference) [m^3]
-  std::vector<double> stress_;         // 6 per element [Pa]
-  std::vector<double> state_;          // num_state_ per element
-  std::vector<double> hourglass_;      // Q_i,alpha, 12 per element (i fastest) [N]
-  std::vector<double> bulk_stress_;    // q_bv of the last commit [Pa]
-  std::vector<double> vol_rate_;       // eps_v of the last commit [1/s]
-  std::vector<double> energy_;         // internal energy [J]
-  std::vector<double> density_scale_;  // >= 1
-  std::vector<double> sqrt_scale_;     // sqrt(density_scale_)
-  std::vector<double> char_length_;    // V_0^(1/3) [m]
-  std::vector<unsigned char> deleted_;
-  int num_deleted_ = 0;
-  SolidEnergies energies_;
-  std::vector<HexInversionEvent> inversions_;
-
-  // kFull only: 8 points per element, point g of element e at 8 e + g.
-  std::vector<double> point_stress_;  // 48 per element [Pa]
-  std::vector<double> point_state_;   // 8 num_state_ per element
+  // The displacement of the last committed update, 3 per local node (SolidGroup::global_) [m].
+  std::vector<double> uc_;
 
   // Scratch of one tile (no allocation in AddInternalForces after the first call).
-  std::vector<double> t_work_, t_deps_, t_stress_, t_state_, t_hg_, t_length_;
-  std::vector<unsigned char> t_flag_;
+  TileScratch scratch_;
 };
+
+extern template class SolidGroup<8, HexSettings, HexInversionEvent>;
 
 }  // namespace stitchsim
 

@@ -41,33 +41,20 @@ inline double Work(const double* s, const double* d) {
   return s[0] * d[0] + s[1] * d[1] + s[2] * d[2] + 2.0 * (s[3] * d[3] + s[4] * d[4] + s[5] * d[5]);
 }
 
-double* Slice(std::vector<double>& committed, std::vector<double>& trial, std::size_t first,
-              std::size_t count, bool commit) {
-  if (commit) return committed.data() + first;
-  std::copy(committed.data() + first, committed.data() + first + count, trial.data());
-  return trial.data();
-}
-
 }  // namespace
 
 SolidEnergies HexGroup::AddInternalForcesFull(Nodes& nodes, double t, bool commit) {
   const int ne = num_elements();
   const int ns = num_state_;
-  if (t_work_.empty()) {
-    t_work_.resize((kNumElementFields + 8 * kNumPointFields) * kTileF);
-    t_deps_.resize(48 * kTileF);
-    t_stress_.resize(48 * kTileF);
-    t_state_.resize(std::max(1, 8 * ns) * kTileF);
-    t_length_.resize(8 * kTileF);
-    t_flag_.resize(kTileF);
-  }
+  if (scratch_.work.empty())
+    SizeScratch(scratch_, kTileF, (kNumElementFields + 8 * kNumPointFields) * kTileF, 8 * kTileF);
   const double dt = has_committed_ && t > t_committed_ ? t - t_committed_ : 0.0;
   const double inv_dt = dt > 0.0 ? 1.0 / dt : 0.0;
   const double b1 = settings_.bulk_linear,
                b2sq = settings_.bulk_quadratic * settings_.bulk_quadratic;
-  double* W = t_work_.data();
-  double* D = t_deps_.data();
-  unsigned char* flag = t_flag_.data();
+  double* W = scratch_.work.data();
+  double* D = scratch_.deps.data();
+  unsigned char* flag = scratch_.flag.data();
   const double* X[3] = {nodes.X[0].data(), nodes.X[1].data(), nodes.X[2].data()};
   const double* U[3] = {nodes.u[0].data(), nodes.u[1].data(), nodes.u[2].data()};
   double* F[3] = {nodes.f[0].data(), nodes.f[1].data(), nodes.f[2].data()};
@@ -75,11 +62,13 @@ SolidEnergies HexGroup::AddInternalForcesFull(Nodes& nodes, double t, bool commi
   PassEnergies de;
   for (int e0 = 0; e0 < ne; e0 += kTileF) {
     const int n = std::min(kTileF, ne - e0);
-    double* S = Slice(point_stress_, t_stress_, 48 * e0, 48 * n, commit);
-    double* Z = ns ? Slice(point_state_, t_state_, 8 * ns * e0, 8 * ns * n, commit) : nullptr;
+    double* S = solid_kernel::TileSlice(point_stress_, scratch_.stress, 48 * e0, 48 * n, commit);
+    double* Z =
+        ns ? solid_kernel::TileSlice(point_state_, scratch_.state, 8 * ns * e0, 8 * ns * n, commit)
+           : nullptr;
     for (int j = 0; j < n; ++j) {
       const int e = e0 + j;
-      for (int g = 0; g < 8; ++g) t_length_[8 * j + g] = char_length_[e];
+      for (int g = 0; g < 8; ++g) scratch_.length[8 * j + g] = char_length_[e];
       // Gather.
       double du[24], xm[24], xc[24];
       for (int a = 0; a < 8; ++a) {
@@ -154,7 +143,7 @@ SolidEnergies HexGroup::AddInternalForcesFull(Nodes& nodes, double t, bool commi
       std::copy(Field(W, kQbv), Field(W, kQbv) + n, &bulk_stress_[e0]);
       std::copy(Field(W, kRate), Field(W, kRate) + n, &vol_rate_[e0]);
     }
-    material_->Update(8 * n, D, t_length_.data(), S, Z);
+    material_->Update(8 * n, D, scratch_.length.data(), S, Z);
     for (int j = 0; j < n; ++j) {
       double back = 0.0, dei = 0.0;
       for (int g = 0; g < 8; ++g) {

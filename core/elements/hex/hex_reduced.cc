@@ -225,26 +225,12 @@ inline void NodalForces(const double* W, const double* S, int j, double* f) {
   }
 }
 
-double* Slice(std::vector<double>& committed, std::vector<double>& trial, std::size_t first,
-              std::size_t count, bool commit) {
-  if (commit) return committed.data() + first;
-  std::copy(committed.data() + first, committed.data() + first + count, trial.data());
-  return trial.data();
-}
-
 }  // namespace
 
 SolidEnergies HexGroup::AddInternalForcesReduced(Nodes& nodes, double t, bool commit) {
   const int ne = num_elements();
   const int ns = num_state_;
-  if (t_work_.empty()) {
-    t_work_.resize(kNumFields * kTile);
-    t_deps_.resize(6 * kTile);
-    t_stress_.resize(6 * kTile);
-    t_state_.resize(std::max(1, ns) * kTile);
-    t_hg_.resize(12 * kTile);
-    t_flag_.resize(kTile);
-  }
+  if (scratch_.work.empty()) SizeScratch(scratch_, kTile, kNumFields * kTile, kTile);
   const double dt = has_committed_ && t > t_committed_ ? t - t_committed_ : 0.0;
   Pass c;
   c.inv_dt = dt > 0.0 ? 1.0 / dt : 0.0;
@@ -255,27 +241,28 @@ SolidEnergies HexGroup::AddInternalForcesReduced(Nodes& nodes, double t, bool co
   c.wave_speed = wave_speed_;
   c.b1 = settings_.bulk_linear;
   c.b2sq = settings_.bulk_quadratic * settings_.bulk_quadratic;
-  double* W = t_work_.data();
-  unsigned char* flag = t_flag_.data();
+  double* W = scratch_.work.data();
+  unsigned char* flag = scratch_.flag.data();
   double* F[3] = {nodes.f[0].data(), nodes.f[1].data(), nodes.f[2].data()};
 
   PassEnergies de;
   for (int e0 = 0; e0 < ne; e0 += kTile) {
     const int n = std::min(kTile, ne - e0);
-    double* S = Slice(stress_, t_stress_, 6 * e0, 6 * n, commit);
-    double* Z = ns ? Slice(state_, t_state_, ns * e0, ns * n, commit) : nullptr;
-    double* H = Slice(hourglass_, t_hg_, 12 * e0, 12 * n, commit);
+    double* S = solid_kernel::TileSlice(stress_, scratch_.stress, 6 * e0, 6 * n, commit);
+    double* Z =
+        ns ? solid_kernel::TileSlice(state_, scratch_.state, ns * e0, ns * n, commit) : nullptr;
+    double* H = solid_kernel::TileSlice(hourglass_, scratch_.hg, 12 * e0, 12 * n, commit);
     GatherTile(nodes, conn_.data(), global_.data(), uc_.data(), &deleted_[e0], e0, n, H, W, flag);
-    KinematicsTile(c, n, &bulk_stress_[e0], &sqrt_scale_[e0], S, t_deps_.data(), W, de.artificial,
-                   de.viscous);
+    KinematicsTile(c, n, &bulk_stress_[e0], &sqrt_scale_[e0], S, scratch_.deps.data(), W,
+                   de.artificial, de.viscous);
     for (int j = 0; j < n; ++j)
       for (int k = 0; k < 12; ++k) H[12 * j + k] = Field(W, kQ + k)[j];
     if (commit) {
       std::copy(Field(W, kQbv), Field(W, kQbv) + n, &bulk_stress_[e0]);
       std::copy(Field(W, kRate), Field(W, kRate) + n, &vol_rate_[e0]);
     }
-    material_->Update(n, t_deps_.data(), &char_length_[e0], S, Z);
-    EnergyTile(n, S, t_deps_.data(), W, de.internal);
+    material_->Update(n, scratch_.deps.data(), &char_length_[e0], S, Z);
+    EnergyTile(n, S, scratch_.deps.data(), W, de.internal);
     if (commit)
       for (int j = 0; j < n; ++j) energy_[e0 + j] += Field(W, kDe)[j];
     HandleTileEvents(nodes, t, commit, e0, n, Field(W, kVinv), Field(W, kBack), Field(W, kHgHalf),
