@@ -155,7 +155,6 @@ class ExplicitSolver {
   // that cannot be deleted sets r's status to kInverted (the run stops) with a message naming
   // it, the step, the time and its position.
   void ReportInversions(long step, double t, std::vector<std::size_t>* seen, RunResult* r) const;
-  void ReportHexInversions(long step, double t, std::vector<std::size_t>* seen, RunResult* r) const;
 
   Model& model_;
   ExplicitSettings settings_;
