@@ -93,6 +93,38 @@ TEST(PolygonCapstan, TendsToTheCapstanAtSecondOrderWithTheStatedCoefficient) {
   EXPECT_NEAR(oracles::PolygonKink(0.2, 0.6), 2.0 * std::asin(1.0 / 6.0), 1e-15);
 }
 
+TEST(SegmentCapstan, OneNodeIsTheBalanceOfTwoHalfMidpointForces) {
+  // Node k between chords k - 1 and k (kink b), each chord's midpoint force f (normal) and
+  // mu f (friction, against the sliding) half on the node: given T_(k-1) = 1 and f_(k-1) on
+  // the progression (f = q T), solve the node's two balances for T_k and f_k (Cramer); the
+  // progression's step T_k / T_(k-1) must be the oracle's per-node ratio and f_k = q T_k.
+  const double mu = 0.4, b = 0.7, c = std::cos(0.5 * b), s = std::sin(0.5 * b);
+  const double lambda = oracles::SegmentCapstanRatio(mu, b, b);
+  // f / T on the progression, from the tangential balance with T_k = lambda, f_k = lambda q.
+  const double q = 2.0 * c * (lambda - 1.0) / ((s + mu * c) - lambda * (s - mu * c));
+  // Unknowns (T_k, f_k):  c T_k + (s - mu c) / 2 f_k = c + (s + mu c) / 2 q
+  //                      -s T_k + (c + mu s) / 2 f_k = s - (c - mu s) / 2 q
+  const double a11 = c, a12 = 0.5 * (s - mu * c), a21 = -s, a22 = 0.5 * (c + mu * s);
+  const double r1 = c + 0.5 * (s + mu * c) * q, r2 = s - 0.5 * (c - mu * s) * q;
+  const double det = a11 * a22 - a12 * a21;
+  const double tk = (r1 * a22 - a12 * r2) / det, fk = (a11 * r2 - a21 * r1) / det;
+  EXPECT_NEAR(tk, lambda, 1e-13);
+  EXPECT_NEAR(fk, lambda * q, 1e-13);
+  EXPECT_GT(q, 0.0);  // the contact pushes
+}
+
+TEST(SegmentCapstan, TendsToTheCapstanAtSecondOrderWithTheStatedConstant) {
+  const double mu = 0.3, alpha = M_PI / 2;
+  for (double b : {0.1, 0.05, 0.025}) {
+    const double error =
+        oracles::SegmentCapstanRatio(mu, alpha, b) / oracles::CapstanRatio(mu, alpha) - 1.0;
+    const double leading = oracles::SegmentCapstanConstant(mu, alpha) * b * b;
+    EXPECT_LT(leading, 0.0);
+    EXPECT_NEAR(error / leading, 1.0, b * b) << b;
+  }
+  EXPECT_DOUBLE_EQ(oracles::SegmentCapstanRatio(0.0, alpha, 0.1), 1.0);
+}
+
 // A chain of n equal elements of length a over the circle of radius r with leads of l_in and
 // l_out (the lead-in's length at zero pull), inextensible.
 oracles::PolygonChain Chain(double mu, double a, double r, double l_in, double l_out) {

@@ -40,6 +40,31 @@ inline double PolygonCapstanPhaseBound(double mu, double beta) {
   return mu * (1.0 + mu * mu) / 12.0 * beta * beta * beta;
 }
 
+// A chord polygon over a convex surface touched by segment (capsule) contact at each chord's
+// midpoint only (the die: nodes on the circle r_p = r_c / cos(b / 2), so each chord is tangent to
+// the contact circle r_c at its midpoint, kink b = a / r_p at each node, a the nodes' spacing in
+// arc length). The midpoint's contact force f_k (along the chord's normal n_k, friction mu f_k
+// along the chord, against the sliding) goes half to each of the chord's nodes, so node k,
+// between chords k - 1 and k (unit directions turned by b), balances
+//   along the node's tangent:  (T_k - T_(k-1)) c + f_k (s - mu c) / 2 - f_(k-1) (s + mu c) / 2 = 0
+//   along its normal:         -(T_k + T_(k-1)) s + f_k (c + mu s) / 2 + f_(k-1) (c - mu s) / 2 = 0
+// (c = cos(b/2), s = sin(b/2)). A progression T_k, f_k ~ lambda^k solves both when
+//   lambda^2 - 2 mu sin(b) lambda - 1 = 0,  lambda = mu sin b + sqrt(1 + mu^2 sin^2 b),
+// that is ln lambda = asinh(mu sin b) per node (the other root, -1 / lambda, is a mode of
+// alternating contact forces, set by the wrap's ends). Over alpha / b nodes:
+//   T_high / T_low = exp((alpha / b) asinh(mu sin b)),
+// below exp(mu alpha) by mu (1 + mu^2) alpha b^2 / 6 relative (SegmentCapstanConstant times
+// b^2): second order in a / r, with the opposite sign of and twice the polygon capstan's node
+// contact excess above. The wrap's two ends (where the leads join the polygon) are not in it.
+inline double SegmentCapstanRatio(double mu, double alpha, double b) {
+  return std::exp(alpha / b * std::asinh(mu * std::sin(b)));
+}
+// The relative error constant C of T_high / T_low against exp(mu alpha): the ratio is
+// exp(mu alpha) (1 + C b^2 + O(b^4)) with C = -mu (1 + mu^2) alpha / 6.
+inline double SegmentCapstanConstant(double mu, double alpha) {
+  return -mu * (1.0 + mu * mu) * alpha / 6.0;
+}
+
 inline double CapstanTension(double t_low, double mu, double theta) {
   return t_low * std::exp(mu * theta);
 }
