@@ -16,28 +16,59 @@
 //    as a^2). Estimate: the 60-element run's deviation over 4 (measured 6.2e-3 -> 1.6e-3),
 //    plus 1e-5. The ratio's estimate: see the row (the capsule's tilted normals, second order
 //    in a / R, read at 60 elements).
-//  - with friction, mu in {0.1, 0.3, 0.5}: the ratio at 120 elements against exp(mu alpha),
-//    and the distribution T(theta) = T_low exp(mu theta) over the wrap at 120 elements
-//    (elements whose midpoint lies on the wrap, one element in from each end: an element's
-//    tension is constant over its chord, a / R = 0.03 rad, and measured against the chord's
-//    midpoint angle the first-order part cancels to O((a / R)^2)); both with the estimate of
-//    ChordEstimate below: the error at 60 elements over 4 (the chord error's order 2, the
-//    polygon's kinks mu alpha (a/R)^2 / 12 in the ratio) plus the quasi-static 1e-5. And the
-//    observed order of the ratio error between 30 and 120 elements (a = 0.67 and 0.1675 mm),
-//    a bound >= 1.9: the three meshes' errors do not fall at one order (see ChordEstimate), so
-//    no two-sided order is asserted; the sequence goes on falling to 480 elements (9.7e-6 at
-//    mu = 0.3, the orders 2.8, 2.5, 1.5, 1.8 from 30 elements on). The ratio at the end of the
-//    pull also depends on how the motion stopped: held 5 ms more, the 240-element ratio falls
-//    by a further 1.2e-4, and with no contact damping at all the ratio at the end of the pull
-//    is 27 % low: the wrap relaxes under the yarn's residual vibration, which the measured
-//    errors carry. Where the sequence flattens: at mu = 0.3 the IDA twin (cases/implicit_ida.cc,
-//    the same 120-element model solved quasi-statically) is 7.6e-5 off exp(mu alpha) and the
-//    explicit run 9.3e-5, so about 2-3e-5 of the explicit error at 120 elements is the 0.01 s
-//    pull's quasi-static error (the twin measures 2.8e-5 in the ratio; it falls as 1 / T), the
-//    floor the finer meshes run into. Below it the mesh error itself does not fall at order 2
-//    either: 60 -> 120 elements, explicit 5.4e-4 less its ~3e-5 against IDA's 7.6e-5, order
-//    2.7. A second-order constant plus a large higher-order term at these a / R (0.12 .. 0.03),
-//    or a term of the capsule's sampling; not resolved, so the orders stay a one-sided bound.
+//  - with friction, mu in {0.1, 0.3, 0.5}, on three meshes whose wrap begins and ends at a node
+//    (AlignedSetup: 13 r elements on the arc, two leads of 9 r, N = 31 r; rows at r = 2, 4, 8,
+//    N = 62, 124, 248, a = 0.332, 0.166, 0.083 mm). The mesh error is derived
+//    (oracles::SegmentCapstanRatio): only each chord's midpoint sample touches the die (the
+//    midpoint sinks by 4 T a^2 / (r E A) under its k_n / 4, the quarter samples clear the die by
+//    a^2 / (32 r), the ratio 128 T / (E A) <= 0.16 here at every a), its force goes half to each
+//    node, and the nodes' balance gives T_high / T_low = exp((alpha / b) asinh(mu sin b)),
+//    b = a / r_p: below exp(mu alpha) by mu (1 + mu^2) alpha b^2 / 6 (the constant C of the
+//    rows), second order. Rows:
+//    - the ratio at N = 248 against exp(mu alpha), estimate ChordEstimate (the 124-element
+//      error over 4 plus the quasi-static 1e-5);
+//    - the observed order on both pairs, 62 -> 124 and 124 -> 248, within 1.8 .. 2.2 (a
+//      criterion, kOrderBand; measured 1.92, 2.03 at mu = 0.1, 1.98, 1.99 at 0.3, 1.98, 1.99 at
+//      0.5);
+//    - the error constant, error / b^2 at N = 248, within a factor 2 of the derived C (a
+//      criterion, kOrderBand; the sign must agree; measured -0.0305, -0.0911, -0.1698 against
+//      -0.0264, -0.0856, -0.1636: 1.15, 1.06 and 1.04 times C; at 62 and 124 elements 1.11 ..
+//      1.18 times C at mu = 0.1, 1.04 .. 1.06 at 0.3, 1.02 .. 1.04 at 0.5);
+//    - the distribution T(theta) = T_low exp(mu theta) over the wrap at N = 248 (elements whose
+//      midpoint lies on the wrap, one element in from each end: an element's tension is
+//      constant over its chord, and measured against the chord's midpoint angle the first-
+//      order part cancels to O((a / R)^2)), estimate ChordEstimate of the 124-element value.
+//    A factor 1.05 on the contact's mu fails every one of these rows (the errors become
+//    +7.9e-3 .. +4.0e-2 at every mesh: order 0, the constant's sign wrong), and so would C / 2
+//    (the node polygon's b^2 / 12 magnitude: 2.1 times off at mu = 0.3).
+//    Measured at mu = 0.3, explicit (0.01 s pull): ratio errors -1.472e-3, -3.243e-4,
+//    -8.243e-5, -2.079e-5, -4.587e-6 at N = 31, 62, 124, 248, 496 (orders 2.18, 1.98, 1.99,
+//    2.18), against the derived -1.249e-3, -3.124e-4, -7.811e-5, -1.953e-5, -4.882e-6: the
+//    remainder is -2.2e-4, -1.2e-5, -4.3e-6, -1.3e-6, +3e-7 (the wrap's ends, which the derived
+//    ratio leaves out, and the explicit run's quasi-static error; the IDA twin of the same
+//    meshes, quasi-static, has -1.9e-5, -7.4e-6, -3.3e-6 at 31, 62, 124). So the sequence is in
+//    its asymptotic range from 62 elements and reaches the explicit run's floor of ~1e-6 at 496
+//    (the remainder changes sign there and the order is at the band's edge); at 31 the
+//    remainder is 15 % of the error (order 31 -> 62 2.18 .. 2.24 over the three mu). Hence 62,
+//    124, 248.
+//    Why the former meshes (30 r elements of 0.67 / r mm, the leads each half of what the arc
+//    leaves) had erratic orders (ratio errors 3.7e-3, 5.4e-4, 9.3e-5, 3.3e-5, 9.7e-6 at 30 ..
+//    480 elements, orders 2.8, 2.5, 1.5, 1.8): their wrap ends fall inside an element, at a
+//    phase frac(lead_in / a) = 0.54, 0.10, 0.21, 0.42, 0.85 that changes with the mesh, so the
+//    end structure (which node the lead runs to, how the first chords share the contact; the
+//    derivation's second root, a mode of alternating contact forces, is set there and decays
+//    only as exp(-mu theta) along the wrap) differs from mesh to mesh.
+//    The IDA twin (quasi-static) of those meshes: -2.26e-3, -3.13e-4, -7.61e-5, -1.39e-5 at 30
+//    .. 240 elements against the derived -1.26e-3, -3.17e-4, -7.94e-5, -1.98e-5, so -1.0e-3 of
+//    end effect at 30 elements and +3 .. +6e-6 beyond it (IDA's own tolerance there: rtol 1e-7
+//    -> 1e-8 moves the 120-element ratio by 4.5e-6); the explicit run differed from its twin by
+//    -1.45e-3, -2.3e-4 and -1.7e-5 at 30, 60 and 120 elements (a 4 times slower pull: -9.3e-5
+//    at 60), and held 5 ms after the pull the 240-element ratio moved by 1.2e-4: the end
+//    structure relaxes under the yarn's residual vibration. With the ends on nodes, held 5 ms
+//    more, the ratio moves by 5.1e-7 (124 elements) and 1.2e-8 (248). Not an end effect, and
+//    not removed: with no contact damping at all the ratio is far low on either kind of mesh
+//    (-17 % and -31 % at 62 and 124 elements with the ends on nodes, -22 % at the former 120),
+//    so the contact damping of 0.2 of critical is part of the model these rows verify.
 #include "verification/oracles/capstan.h"
 
 #include <algorithm>
@@ -90,12 +121,10 @@ CapstanRun Run(const scenes::DieSetup& d) {
 }
 
 // The estimate on the finest of three meshes (element lengths a, a/2, a/4): the middle mesh's
-// error over 4 (the chord error's order 2 with the constant measured there), plus the
-// quasi-static error of the 0.01 s pull, 1e-5 (the explicit runs against IDA's quasi-static
-// twin, cases/implicit_ida.cc: 4.9e-6 in T_low, 1.0e-5 in the frictionless T_high / T_low).
-// Not the order the meshes show: it is erratic (ratio errors 3.2e-3, 4.9e-4, 2.1e-5 for
-// mu = 0.1, 8.6e-3, 6.6e-4, 1.8e-4 for mu = 0.5: observed orders 4.6 and 1.9 on the last
-// pair), so extrapolating with it under-estimates the finest error by up to 3 (mu = 0.5).
+// error over 4 (the order 2 of SegmentCapstanRatio's b^2 term, with the constant measured
+// there), plus the quasi-static error of the 0.01 s pull, 1e-5 (the explicit runs against IDA's
+// quasi-static twin, cases/implicit_ida.cc: 4.9e-6 in T_low, 1.0e-5 in the frictionless
+// T_high / T_low).
 double ChordEstimate(double e_middle) { return e_middle / 4.0 + 1e-5; }
 
 scenes::DieSetup Setup(double mu, int refine) {
@@ -103,6 +132,25 @@ scenes::DieSetup Setup(double mu, int refine) {
   d.mu = mu;
   d.elements = 30 * refine;
   d.element_length = 0.67e-3 / refine;
+  return d;
+}
+
+// A mesh whose wrap begins and ends at a node (see the header): 13 r elements on the arc of
+// pi / 2, a = r_p alpha / (13 r) with r_p = r_c / cos(a / 2 r_p) (scenes/die.cc's chords tangent
+// to the die), and two leads of 9 r elements each (N = 31 r; a = 0.666 mm at r = 1).
+scenes::DieSetup AlignedSetup(double mu, int refine) {
+  scenes::DieSetup d;
+  d.mu = mu;
+  const int arc = 13 * refine, lead = 9 * refine;
+  const double rc = d.die_radius + d.fibre_radius;
+  double rp = rc, a = rc * d.alpha / arc;
+  for (int it = 0; it < 50; ++it) {
+    rp = rc / std::cos(0.5 * a / rp);
+    a = rp * d.alpha / arc;
+  }
+  d.elements = arc + 2 * lead;
+  d.element_length = a;
+  d.lead_out = lead * a;
   return d;
 }
 
@@ -143,29 +191,56 @@ std::vector<CheckRow> RunCapstan() {
                                     h60 / 4.0 + 1e-5, 0.0));
   }
   for (double mu : {0.1, 0.3, 0.5}) {
-    const scenes::DieSetup coarse = Setup(mu, 1), middle = Setup(mu, 2), fine = Setup(mu, 4);
+    // Three meshes with the wrap's ends on nodes, 62, 124 and 248 elements (a = 0.332, 0.166
+    // and 0.083 mm, a / r_p = 0.060, 0.030, 0.015).
+    const scenes::DieSetup coarse = AlignedSetup(mu, 2), middle = AlignedSetup(mu, 4),
+                           fine = AlignedSetup(mu, 8);
     const CapstanRun rc = Run(coarse), rm = Run(middle), rf = Run(fine);
     const double ratio = oracles::CapstanRatio(mu, fine.alpha);
-    const double e_coarse = std::abs(rc.t_high / rc.t_low / ratio - 1.0);
-    const double e_middle = std::abs(rm.t_high / rm.t_low / ratio - 1.0);
-    const double e_fine = std::abs(rf.t_high / rf.t_low / ratio - 1.0);
-    std::fprintf(stderr, "  mu=%.1f: ratio errors %.3g %.3g %.3g, distribution %.3g %.3g %.3g\n",
-                 mu, e_coarse, e_middle, e_fine, rc.worst_distribution, rm.worst_distribution,
+    const bool ok = rc.completed && rm.completed && rf.completed;
+    // Signed errors, and each mesh's error over b^2 (b = a / r_p, the kink at a node).
+    double e[3], c[3];
+    const CapstanRun* runs[3] = {&rc, &rm, &rf};
+    const scenes::DieSetup* setups[3] = {&coarse, &middle, &fine};
+    for (int k = 0; k < 3; ++k) {
+      e[k] = runs[k]->t_high / runs[k]->t_low / ratio - 1.0;
+      const double b = setups[k]->element_length / runs[k]->geometry.path_radius;
+      c[k] = e[k] / (b * b);
+    }
+    const double c_derived = oracles::SegmentCapstanConstant(mu, fine.alpha);
+    std::fprintf(stderr,
+                 "  mu=%.1f: ratio errors %+.4e %+.4e %+.4e (N = %d, %d, %d), over b^2 %+.4f "
+                 "%+.4f %+.4f (derived %+.4f), distribution %.3g %.3g %.3g\n",
+                 mu, e[0], e[1], e[2], coarse.elements, middle.elements, fine.elements, c[0], c[1],
+                 c[2], c_derived, rc.worst_distribution, rm.worst_distribution,
                  rf.worst_distribution);
-    std::snprintf(q, sizeof q, "mu=%.1f: T_high/T_low vs exp(mu alpha), N=120", mu);
-    rows.push_back(MakeEstimatedRow(name, q, ratio, rf.completed ? rf.t_high / rf.t_low : NAN,
-                                    ChordEstimate(e_middle), rc.wall + rm.wall + rf.wall));
-    std::snprintf(q, sizeof q, "mu=%.1f: observed order of the ratio error, N=30->120", mu);
-    rows.push_back(MakeAtLeastRow(name, q, 1.9, std::log(e_coarse / e_fine) / std::log(4.0), 0.0,
-                                  RowKind::kBound, "one-sided, two meshes; the chord's order 2"));
-    std::snprintf(q, sizeof q, "mu=%.1f: max |T(theta)/(T_low e^(mu theta)) - 1|, N=120", mu);
-    rows.push_back(MakeEstimatedRow(name, q, 0.0, rf.completed ? rf.worst_distribution : NAN,
+    std::snprintf(q, sizeof q, "mu=%.1f: T_high/T_low vs exp(mu alpha), N=%d", mu, fine.elements);
+    rows.push_back(MakeEstimatedRow(name, q, ratio, ok ? rf.t_high / rf.t_low : NAN,
+                                    ChordEstimate(std::abs(e[1])), rc.wall + rm.wall + rf.wall));
+    for (int k = 0; k < 2; ++k) {
+      std::snprintf(q, sizeof q, "mu=%.1f: |order of the ratio error - 2| / 2, N=%d->%d", mu,
+                    setups[k]->elements, setups[k + 1]->elements);
+      rows.push_back(MakeCriterionRow(name, q,
+                                      ok ? std::abs(std::log2(e[k] / e[k + 1]) - 2.0) / 2.0 : NAN,
+                                      0.1, kOrderBand, 0.0));
+    }
+    // The error constant against the derived one (within a factor 2: |log2(C / C_derived)| <=
+    // 1; NaN, so failing, when the sign differs).
+    std::snprintf(q, sizeof q, "mu=%.1f: |log2(error / b^2 / (-mu(1+mu^2)alpha/6))|, N=%d", mu,
+                  fine.elements);
+    rows.push_back(MakeCriterionRow(name, q, ok ? std::abs(std::log2(c[2] / c_derived)) : NAN, 1.0,
+                                    kOrderBand, 0.0));
+    std::snprintf(q, sizeof q, "mu=%.1f: max |T(theta)/(T_low e^(mu theta)) - 1|, N=%d", mu,
+                  fine.elements);
+    rows.push_back(MakeEstimatedRow(name, q, 0.0, ok ? rf.worst_distribution : NAN,
                                     ChordEstimate(rm.worst_distribution), 0.0, 1.0));
   }
   // Larger wraps at mu = 0.3: alpha = pi (planar, 45 -> 180 elements) and a helix of 3 pi / 2
   // advancing 2 mm along the die (60 -> 240 elements; helix angle 4.4 deg, oracle
   // exp(mu alpha cos psi), 0.4 % below the planar exp(mu alpha), which the tolerance resolves).
-  // Same tolerances and reasons as above.
+  // The ratio's tolerance as above. Their meshes are the former kind, the wrap's ends inside an
+  // element at a phase that changes with the mesh (see the header), so their orders are erratic
+  // and stay a one-sided bound.
   for (int helix = 0; helix < 2; ++helix) {
     scenes::DieSetup coarse = Setup(0.3, 1);
     coarse.alpha = helix ? 1.5 * M_PI : M_PI;

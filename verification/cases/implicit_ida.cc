@@ -34,9 +34,10 @@
 // time is the honest twin. A smoothed (C1) penalty onset for the implicit path only was not
 // tried: it would be another contact law than the explicit run's, so not the same discrete
 // model, and the step count did not come from the kinks.
-// 1. Frictional die benchmark (the capstan case's mu = 0.3 run at 120 elements of 0.1675 mm,
-//    segment contact, k_n = k_t = E A / L0, contact damping 0.2, pulled by 0.1 % of the length
-//    with a smooth step), IDA with T_ida = 0.25 s (25 times the scene's 0.01 s). Rows:
+// 1. Frictional die benchmark (mu = 0.3 at 120 elements of 0.1675 mm, the capstan case's former
+//    fine mesh, whose wrap ends fall inside an element (see cases/capstan.cc), segment contact,
+//    k_n = k_t = E A / L0, contact damping 0.2, pulled by 0.1 % of the length with a smooth
+//    step), IDA with T_ida = 0.25 s (25 times the scene's 0.01 s). Rows:
 //    - IDA's T_high / T_low against the capstan oracle exp(mu alpha): the mesh's error, second
 //      order (the capstan case), estimated as the explicit run's on 60 elements over 4, plus
 //      IDA's own (kIdaRatio); there is no quasi-static error to add here;
@@ -94,7 +95,7 @@ struct DieTensions {
 };
 
 scenes::DieSetup FrictionalDie(double pull_time, int elements = 120) {
-  scenes::DieSetup d;  // the capstan case's fine run: mu = 0.3, 120 elements of 0.1675 mm
+  scenes::DieSetup d;  // mu = 0.3, 120 elements of 0.1675 mm (see the header)
   d.mu = 0.3;
   d.elements = elements;
   d.element_length = 0.67e-3 / 4 * 120 / elements;
