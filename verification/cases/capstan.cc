@@ -38,9 +38,13 @@
 //      midpoint lies on the wrap, one element in from each end: an element's tension is
 //      constant over its chord, and measured against the chord's midpoint angle the first-
 //      order part cancels to O((a / R)^2)), estimate ChordEstimate of the 124-element value.
+//    The same rows at alpha = pi, mu = 0.3, on 44, 88, 176 elements (26 r on the wrap, same a
+//    as 31, 62, 124): orders 2.01, 2.00, the constant -0.1733 against the derived -0.1712 (1.01
+//    times; 1.02 and 1.01 times at 44 and 88; at 352 elements 0.96 times: the floor, below).
 //    A factor 1.05 on the contact's mu fails every one of these rows (the errors become
 //    +7.9e-3 .. +4.0e-2 at every mesh: order 0, the constant's sign wrong), and so would C / 2
-//    (the node polygon's b^2 / 12 magnitude: 2.1 times off at mu = 0.3).
+//    (the node polygon's b^2 / 12 magnitude: 2.1 times off at mu = 0.3, from the measured
+//    constants).
 //    Measured at mu = 0.3, explicit (0.01 s pull): ratio errors -1.472e-3, -3.243e-4,
 //    -8.243e-5, -2.079e-5, -4.587e-6 at N = 31, 62, 124, 248, 496 (orders 2.18, 1.98, 1.99,
 //    2.18), against the derived -1.249e-3, -3.124e-4, -7.811e-5, -1.953e-5, -4.882e-6: the
@@ -135,23 +139,75 @@ scenes::DieSetup Setup(double mu, int refine) {
   return d;
 }
 
-// A mesh whose wrap begins and ends at a node (see the header): 13 r elements on the arc of
-// pi / 2, a = r_p alpha / (13 r) with r_p = r_c / cos(a / 2 r_p) (scenes/die.cc's chords tangent
-// to the die), and two leads of 9 r elements each (N = 31 r; a = 0.666 mm at r = 1).
-scenes::DieSetup AlignedSetup(double mu, int refine) {
+// A mesh whose wrap begins and ends at a node (see the header): `arc` r elements on the wrap
+// alpha, a = r_p alpha / (arc r) with r_p = r_c / cos(a / 2 r_p) (scenes/die.cc's chords tangent
+// to the die), and two leads of 9 r elements each (a = 0.666 mm at r = 1 for 13 elements on
+// pi / 2 or 26 on pi).
+scenes::DieSetup AlignedSetup(double mu, int refine, double alpha = M_PI / 2, int arc = 13) {
   scenes::DieSetup d;
   d.mu = mu;
-  const int arc = 13 * refine, lead = 9 * refine;
+  d.alpha = alpha;
+  const int on_arc = arc * refine, lead = 9 * refine;
   const double rc = d.die_radius + d.fibre_radius;
-  double rp = rc, a = rc * d.alpha / arc;
+  double rp = rc, a = rc * d.alpha / on_arc;
   for (int it = 0; it < 50; ++it) {
     rp = rc / std::cos(0.5 * a / rp);
-    a = rp * d.alpha / arc;
+    a = rp * d.alpha / on_arc;
   }
-  d.elements = arc + 2 * lead;
+  d.elements = on_arc + 2 * lead;
   d.element_length = a;
   d.lead_out = lead * a;
   return d;
+}
+
+// The rows of three aligned meshes (refinements r, 2 r, 4 r; see the header): the ratio on the
+// finest against exp(mu alpha), the observed order on both pairs two-sided, the error constant
+// against the derived one, and with `distribution` T(theta) over the finest wrap.
+void AlignedRows(const std::string& name, const std::string& label, double mu, double alpha,
+                 int arc, int refine, bool distribution, std::vector<CheckRow>* rows) {
+  const scenes::DieSetup setups[3] = {AlignedSetup(mu, refine, alpha, arc),
+                                      AlignedSetup(mu, 2 * refine, alpha, arc),
+                                      AlignedSetup(mu, 4 * refine, alpha, arc)};
+  const CapstanRun runs[3] = {Run(setups[0]), Run(setups[1]), Run(setups[2])};
+  const double ratio = oracles::CapstanRatio(mu, alpha);
+  const bool ok = runs[0].completed && runs[1].completed && runs[2].completed;
+  // Signed errors, and each mesh's error over b^2 (b = a / r_p, the kink at a node).
+  double e[3], c[3];
+  for (int k = 0; k < 3; ++k) {
+    e[k] = runs[k].t_high / runs[k].t_low / ratio - 1.0;
+    const double b = setups[k].element_length / runs[k].geometry.path_radius;
+    c[k] = e[k] / (b * b);
+  }
+  const double c_derived = oracles::SegmentCapstanConstant(mu, alpha);
+  std::fprintf(stderr,
+               "  %s: ratio errors %+.4e %+.4e %+.4e (N = %d, %d, %d), over b^2 %+.4f %+.4f "
+               "%+.4f (derived %+.4f), distribution %.3g %.3g %.3g\n",
+               label.c_str(), e[0], e[1], e[2], setups[0].elements, setups[1].elements,
+               setups[2].elements, c[0], c[1], c[2], c_derived, runs[0].worst_distribution,
+               runs[1].worst_distribution, runs[2].worst_distribution);
+  char q[160];
+  const int n = setups[2].elements;
+  std::snprintf(q, sizeof q, "%s: T_high/T_low vs exp(mu alpha), N=%d", label.c_str(), n);
+  rows->push_back(MakeEstimatedRow(name, q, ratio, ok ? runs[2].t_high / runs[2].t_low : NAN,
+                                   ChordEstimate(std::abs(e[1])),
+                                   runs[0].wall + runs[1].wall + runs[2].wall));
+  for (int k = 0; k < 2; ++k) {
+    std::snprintf(q, sizeof q, "%s: |order of the ratio error - 2| / 2, N=%d->%d", label.c_str(),
+                  setups[k].elements, setups[k + 1].elements);
+    rows->push_back(MakeCriterionRow(name, q,
+                                     ok ? std::abs(std::log2(e[k] / e[k + 1]) - 2.0) / 2.0 : NAN,
+                                     0.1, kOrderBand, 0.0));
+  }
+  // The error constant against the derived one (within a factor 2: |log2(C / C_derived)| <= 1;
+  // NaN, so failing, when the sign differs).
+  std::snprintf(q, sizeof q, "%s: |log2(error / b^2 / (-mu(1+mu^2)alpha/6))|, N=%d", label.c_str(),
+                n);
+  rows->push_back(MakeCriterionRow(name, q, ok ? std::abs(std::log2(c[2] / c_derived)) : NAN, 1.0,
+                                   kOrderBand, 0.0));
+  if (!distribution) return;
+  std::snprintf(q, sizeof q, "%s: max |T(theta)/(T_low e^(mu theta)) - 1|, N=%d", label.c_str(), n);
+  rows->push_back(MakeEstimatedRow(name, q, 0.0, ok ? runs[2].worst_distribution : NAN,
+                                   ChordEstimate(runs[1].worst_distribution), 0.0, 1.0));
 }
 
 }  // namespace
@@ -190,62 +246,25 @@ std::vector<CheckRow> RunCapstan() {
                                     1e-6 * r.t_low / (M_PI * d.fibre_radius * d.fibre_radius),
                                     h60 / 4.0 + 1e-5, 0.0));
   }
+  // Three meshes with the wrap's ends on nodes, 62, 124 and 248 elements (a = 0.332, 0.166 and
+  // 0.083 mm, a / r_p = 0.060, 0.030, 0.015).
   for (double mu : {0.1, 0.3, 0.5}) {
-    // Three meshes with the wrap's ends on nodes, 62, 124 and 248 elements (a = 0.332, 0.166
-    // and 0.083 mm, a / r_p = 0.060, 0.030, 0.015).
-    const scenes::DieSetup coarse = AlignedSetup(mu, 2), middle = AlignedSetup(mu, 4),
-                           fine = AlignedSetup(mu, 8);
-    const CapstanRun rc = Run(coarse), rm = Run(middle), rf = Run(fine);
-    const double ratio = oracles::CapstanRatio(mu, fine.alpha);
-    const bool ok = rc.completed && rm.completed && rf.completed;
-    // Signed errors, and each mesh's error over b^2 (b = a / r_p, the kink at a node).
-    double e[3], c[3];
-    const CapstanRun* runs[3] = {&rc, &rm, &rf};
-    const scenes::DieSetup* setups[3] = {&coarse, &middle, &fine};
-    for (int k = 0; k < 3; ++k) {
-      e[k] = runs[k]->t_high / runs[k]->t_low / ratio - 1.0;
-      const double b = setups[k]->element_length / runs[k]->geometry.path_radius;
-      c[k] = e[k] / (b * b);
-    }
-    const double c_derived = oracles::SegmentCapstanConstant(mu, fine.alpha);
-    std::fprintf(stderr,
-                 "  mu=%.1f: ratio errors %+.4e %+.4e %+.4e (N = %d, %d, %d), over b^2 %+.4f "
-                 "%+.4f %+.4f (derived %+.4f), distribution %.3g %.3g %.3g\n",
-                 mu, e[0], e[1], e[2], coarse.elements, middle.elements, fine.elements, c[0], c[1],
-                 c[2], c_derived, rc.worst_distribution, rm.worst_distribution,
-                 rf.worst_distribution);
-    std::snprintf(q, sizeof q, "mu=%.1f: T_high/T_low vs exp(mu alpha), N=%d", mu, fine.elements);
-    rows.push_back(MakeEstimatedRow(name, q, ratio, ok ? rf.t_high / rf.t_low : NAN,
-                                    ChordEstimate(std::abs(e[1])), rc.wall + rm.wall + rf.wall));
-    for (int k = 0; k < 2; ++k) {
-      std::snprintf(q, sizeof q, "mu=%.1f: |order of the ratio error - 2| / 2, N=%d->%d", mu,
-                    setups[k]->elements, setups[k + 1]->elements);
-      rows.push_back(MakeCriterionRow(name, q,
-                                      ok ? std::abs(std::log2(e[k] / e[k + 1]) - 2.0) / 2.0 : NAN,
-                                      0.1, kOrderBand, 0.0));
-    }
-    // The error constant against the derived one (within a factor 2: |log2(C / C_derived)| <=
-    // 1; NaN, so failing, when the sign differs).
-    std::snprintf(q, sizeof q, "mu=%.1f: |log2(error / b^2 / (-mu(1+mu^2)alpha/6))|, N=%d", mu,
-                  fine.elements);
-    rows.push_back(MakeCriterionRow(name, q, ok ? std::abs(std::log2(c[2] / c_derived)) : NAN, 1.0,
-                                    kOrderBand, 0.0));
-    std::snprintf(q, sizeof q, "mu=%.1f: max |T(theta)/(T_low e^(mu theta)) - 1|, N=%d", mu,
-                  fine.elements);
-    rows.push_back(MakeEstimatedRow(name, q, 0.0, ok ? rf.worst_distribution : NAN,
-                                    ChordEstimate(rm.worst_distribution), 0.0, 1.0));
+    std::snprintf(q, sizeof q, "mu=%.1f", mu);
+    AlignedRows(name, q, mu, M_PI / 2, 13, 2, true, &rows);
   }
-  // Larger wraps at mu = 0.3: alpha = pi (planar, 45 -> 180 elements) and a helix of 3 pi / 2
-  // advancing 2 mm along the die (60 -> 240 elements; helix angle 4.4 deg, oracle
-  // exp(mu alpha cos psi), 0.4 % below the planar exp(mu alpha), which the tolerance resolves).
-  // The ratio's tolerance as above. Their meshes are the former kind, the wrap's ends inside an
-  // element at a phase that changes with the mesh (see the header), so their orders are erratic
-  // and stay a one-sided bound.
-  for (int helix = 0; helix < 2; ++helix) {
+  // alpha = pi at mu = 0.3: 26 r elements on the wrap, r = 1, 2, 4 (44, 88, 176 elements, the
+  // same a as 31, 62, 124 above).
+  AlignedRows(name, "mu=0.3 alpha=pi", 0.3, M_PI, 26, 1, false, &rows);
+  // A helix of 3 pi / 2 at mu = 0.3, advancing 2 mm along the die (60 -> 240 elements; helix
+  // angle 4.4 deg, oracle exp(mu alpha cos psi), 0.4 % below the planar exp(mu alpha), which the
+  // tolerance resolves). The ratio's tolerance as above. Its meshes are the former kind, the
+  // wrap's ends inside an element at a phase that changes with the mesh (see the header), so its
+  // order is erratic and stays a one-sided bound.
+  {
     scenes::DieSetup coarse = Setup(0.3, 1);
-    coarse.alpha = helix ? 1.5 * M_PI : M_PI;
-    coarse.elements = helix ? 60 : 45;
-    coarse.helix_advance = helix ? 2e-3 : 0.0;
+    coarse.alpha = 1.5 * M_PI;
+    coarse.elements = 60;
+    coarse.helix_advance = 2e-3;
     scenes::DieSetup middle = coarse, fine = coarse;
     middle.elements *= 2;
     middle.element_length /= 2;
@@ -259,13 +278,12 @@ std::vector<CheckRow> RunCapstan() {
     };
     const double ratio_f = oracles::CapstanRatioHelix(0.3, fine.alpha, rf.geometry.helix_angle);
     const double e_coarse = error(rc), e_middle = error(rm), e_fine = error(rf);
-    std::fprintf(stderr, "  wrap %.3g: ratio errors %.3g %.3g %.3g\n", coarse.alpha, e_coarse,
-                 e_middle, e_fine);
-    const char* what = helix ? "helix 3pi/2" : "alpha=pi";
-    std::snprintf(q, sizeof q, "mu=0.3 %s: T_high/T_low vs capstan, N=%d", what, fine.elements);
+    std::fprintf(stderr, "  helix 3pi/2: ratio errors %.3g %.3g %.3g\n", e_coarse, e_middle,
+                 e_fine);
+    std::snprintf(q, sizeof q, "mu=0.3 helix 3pi/2: T_high/T_low vs capstan, N=%d", fine.elements);
     rows.push_back(MakeEstimatedRow(name, q, ratio_f, rf.completed ? rf.t_high / rf.t_low : NAN,
                                     ChordEstimate(e_middle), rc.wall + rm.wall + rf.wall));
-    std::snprintf(q, sizeof q, "mu=0.3 %s: observed order of the ratio error, N=%d->%d", what,
+    std::snprintf(q, sizeof q, "mu=0.3 helix 3pi/2: observed order of the ratio error, N=%d->%d",
                   coarse.elements, fine.elements);
     rows.push_back(MakeAtLeastRow(name, q, 1.9, std::log(e_coarse / e_fine) / std::log(4.0), 0.0,
                                   RowKind::kBound, "one-sided, two meshes; the chord's order 2"));
