@@ -2,9 +2,9 @@
 // the capstan relation. A yarn (fibre radius 0.5 mm, E = 3 GPa, rho = 1153 kg/m^3) wraps a
 // rigid die of radius 5 mm by alpha = pi/2, clamped on the lead-in side and pulled out on the
 // lead-out side by 0.1 % of its length with a smooth step over 0.01 s (800 axial transit times:
-// quasi-static; tripling the pull time changes the ratio by < 2e-4 at 60 elements and 1e-5 at
-// 120). Segment (capsule) contact with 4 samples per segment, penalty k_n = E A / L0, stick
-// stiffness k_t = k_n, contact damping 0.2 of critical. Geometry and oracle:
+// quasi-static; on the former meshes below, tripling the pull time changed the ratio by < 2e-4
+// at 60 elements and 1e-5 at 120). Segment (capsule) contact with 4 samples per segment, penalty
+// k_n = E A / L0, stick stiffness k_t = k_n, contact damping 0.2 of critical. Geometry and oracle:
 // scenes/die.cc and verification/oracles/capstan.h. Rows, and why each tolerance:
 //  - frictionless (mu = 0): T_high / T_low = 1 and T_low against Hooke's law over the path,
 //    T = E A delta / L (our version of the thesis's Eq. 4.4, 51.1 MPa Hooke against 49.1 MPa
@@ -21,7 +21,7 @@
 //    N = 62, 124, 248, a = 0.332, 0.166, 0.083 mm). The mesh error is derived
 //    (oracles::SegmentCapstanRatio): only each chord's midpoint sample touches the die (the
 //    midpoint sinks by 4 T a^2 / (r E A) under its k_n / 4, the quarter samples clear the die by
-//    a^2 / (32 r), the ratio 128 T / (E A) <= 0.16 here at every a), its force goes half to each
+//    a^2 / (32 r), the ratio 128 T / (E A) <= 0.23 here at every a), its force goes half to each
 //    node, and the nodes' balance gives T_high / T_low = exp((alpha / b) asinh(mu sin b)),
 //    b = a / r_p: below exp(mu alpha) by mu (1 + mu^2) alpha b^2 / 6 (the constant C of the
 //    rows), second order. Rows:
@@ -41,6 +41,13 @@
 //    The same rows at alpha = pi, mu = 0.3, on 44, 88, 176 elements (26 r on the wrap, same a
 //    as 31, 62, 124): orders 2.01, 2.00, the constant -0.1733 against the derived -0.1712 (1.01
 //    times; 1.02 and 1.01 times at 44 and 88; at 352 elements 0.96 times: the floor, below).
+//    And at mu = 0.3 on a helix of 3 pi / 2 advancing 2 mm along the die (57, 114, 228
+//    elements, 39 r on the wrap; helix angle psi = 4.4 deg, oracle exp(mu alpha cos psi)): the
+//    helix is a geodesic, so its chords kink in the plane of the die's normal, by b = a cos^2(psi)
+//    / r_p (its curvature cos^2(psi) / r_p), and turn by alpha cos(psi) in all, so the derived
+//    constant is the planar one with alpha cos(psi) (the samples' normals, perpendicular to the
+//    axis, lie in that plane): orders 2.04, 2.00, the constant -0.2579 against -0.2561 (1.01
+//    times; 1.04 and 1.01 at 57 and 114).
 //    A factor 1.05 on the contact's mu fails every one of these rows (the errors become
 //    +7.9e-3 .. +4.0e-2 at every mesh: order 0, the constant's sign wrong), and so would C / 2
 //    (the node polygon's b^2 / 12 magnitude: 2.1 times off at mu = 0.3, from the measured
@@ -73,6 +80,8 @@
 //    not removed: with no contact damping at all the ratio is far low on either kind of mesh
 //    (-17 % and -31 % at 62 and 124 elements with the ends on nodes, -22 % at the former 120),
 //    so the contact damping of 0.2 of critical is part of the model these rows verify.
+// The whole case: 19 s on one core (15 explicit runs of 44 to 248 elements and the two frictionless
+// ones).
 #include "verification/oracles/capstan.h"
 
 #include <algorithm>
@@ -140,19 +149,21 @@ scenes::DieSetup Setup(double mu, int refine) {
 }
 
 // A mesh whose wrap begins and ends at a node (see the header): `arc` r elements on the wrap
-// alpha, a = r_p alpha / (arc r) with r_p = r_c / cos(a / 2 r_p) (scenes/die.cc's chords tangent
-// to the die), and two leads of 9 r elements each (a = 0.666 mm at r = 1 for 13 elements on
-// pi / 2 or 26 on pi).
-scenes::DieSetup AlignedSetup(double mu, int refine, double alpha = M_PI / 2, int arc = 13) {
+// alpha (advancing `advance` along the die: a helix), a = hypot(r_p alpha, advance) / (arc r)
+// with r_p = r_c / cos(a / 2 r_p) (scenes/die.cc's chords tangent to the die), and two leads of
+// 9 r elements each (a = 0.666 mm at r = 1 for 13 elements on pi / 2 or 26 on pi).
+scenes::DieSetup AlignedSetup(double mu, int refine, double alpha = M_PI / 2, int arc = 13,
+                              double advance = 0.0) {
   scenes::DieSetup d;
   d.mu = mu;
   d.alpha = alpha;
+  d.helix_advance = advance;
   const int on_arc = arc * refine, lead = 9 * refine;
   const double rc = d.die_radius + d.fibre_radius;
   double rp = rc, a = rc * d.alpha / on_arc;
   for (int it = 0; it < 50; ++it) {
     rp = rc / std::cos(0.5 * a / rp);
-    a = rp * d.alpha / on_arc;
+    a = std::hypot(rp * d.alpha, advance) / on_arc;
   }
   d.elements = on_arc + 2 * lead;
   d.element_length = a;
@@ -164,21 +175,26 @@ scenes::DieSetup AlignedSetup(double mu, int refine, double alpha = M_PI / 2, in
 // finest against exp(mu alpha), the observed order on both pairs two-sided, the error constant
 // against the derived one, and with `distribution` T(theta) over the finest wrap.
 void AlignedRows(const std::string& name, const std::string& label, double mu, double alpha,
-                 int arc, int refine, bool distribution, std::vector<CheckRow>* rows) {
-  const scenes::DieSetup setups[3] = {AlignedSetup(mu, refine, alpha, arc),
-                                      AlignedSetup(mu, 2 * refine, alpha, arc),
-                                      AlignedSetup(mu, 4 * refine, alpha, arc)};
+                 int arc, double advance, int refine, bool distribution,
+                 std::vector<CheckRow>* rows) {
+  const scenes::DieSetup setups[3] = {AlignedSetup(mu, refine, alpha, arc, advance),
+                                      AlignedSetup(mu, 2 * refine, alpha, arc, advance),
+                                      AlignedSetup(mu, 4 * refine, alpha, arc, advance)};
   const CapstanRun runs[3] = {Run(setups[0]), Run(setups[1]), Run(setups[2])};
-  const double ratio = oracles::CapstanRatio(mu, alpha);
+  const double psi = runs[2].geometry.helix_angle, cos_psi = std::cos(psi);
+  const double ratio = oracles::CapstanRatioHelix(mu, alpha, psi);  // exp(mu alpha) when planar
   const bool ok = runs[0].completed && runs[1].completed && runs[2].completed;
-  // Signed errors, and each mesh's error over b^2 (b = a / r_p, the kink at a node).
+  // Signed errors, and each mesh's error over b^2 (b = a cos^2(psi) / r_p, the kink at a node;
+  // a / r_p when planar).
   double e[3], c[3];
   for (int k = 0; k < 3; ++k) {
-    e[k] = runs[k].t_high / runs[k].t_low / ratio - 1.0;
-    const double b = setups[k].element_length / runs[k].geometry.path_radius;
+    const double psi_k = runs[k].geometry.helix_angle, cos_k = std::cos(psi_k);
+    e[k] = runs[k].t_high / runs[k].t_low / oracles::CapstanRatioHelix(mu, alpha, psi_k) - 1.0;
+    const double b = setups[k].element_length * cos_k * cos_k / runs[k].geometry.path_radius;
     c[k] = e[k] / (b * b);
   }
-  const double c_derived = oracles::SegmentCapstanConstant(mu, alpha);
+  const double c_derived = oracles::SegmentCapstanConstant(mu, alpha * cos_psi);
+  const bool helix = advance != 0.0;
   std::fprintf(stderr,
                "  %s: ratio errors %+.4e %+.4e %+.4e (N = %d, %d, %d), over b^2 %+.4f %+.4f "
                "%+.4f (derived %+.4f), distribution %.3g %.3g %.3g\n",
@@ -187,7 +203,8 @@ void AlignedRows(const std::string& name, const std::string& label, double mu, d
                runs[1].worst_distribution, runs[2].worst_distribution);
   char q[160];
   const int n = setups[2].elements;
-  std::snprintf(q, sizeof q, "%s: T_high/T_low vs exp(mu alpha), N=%d", label.c_str(), n);
+  std::snprintf(q, sizeof q, "%s: T_high/T_low vs %s, N=%d", label.c_str(),
+                helix ? "capstan" : "exp(mu alpha)", n);
   rows->push_back(MakeEstimatedRow(name, q, ratio, ok ? runs[2].t_high / runs[2].t_low : NAN,
                                    ChordEstimate(std::abs(e[1])),
                                    runs[0].wall + runs[1].wall + runs[2].wall));
@@ -200,8 +217,8 @@ void AlignedRows(const std::string& name, const std::string& label, double mu, d
   }
   // The error constant against the derived one (within a factor 2: |log2(C / C_derived)| <= 1;
   // NaN, so failing, when the sign differs).
-  std::snprintf(q, sizeof q, "%s: |log2(error / b^2 / (-mu(1+mu^2)alpha/6))|, N=%d", label.c_str(),
-                n);
+  std::snprintf(q, sizeof q, "%s: |log2(error / b^2 / (-mu(1+mu^2)alpha%s/6))|, N=%d",
+                label.c_str(), helix ? " cos(psi)" : "", n);
   rows->push_back(MakeCriterionRow(name, q, ok ? std::abs(std::log2(c[2] / c_derived)) : NAN, 1.0,
                                    kOrderBand, 0.0));
   if (!distribution) return;
@@ -250,44 +267,15 @@ std::vector<CheckRow> RunCapstan() {
   // 0.083 mm, a / r_p = 0.060, 0.030, 0.015).
   for (double mu : {0.1, 0.3, 0.5}) {
     std::snprintf(q, sizeof q, "mu=%.1f", mu);
-    AlignedRows(name, q, mu, M_PI / 2, 13, 2, true, &rows);
+    AlignedRows(name, q, mu, M_PI / 2, 13, 0.0, 2, true, &rows);
   }
   // alpha = pi at mu = 0.3: 26 r elements on the wrap, r = 1, 2, 4 (44, 88, 176 elements, the
   // same a as 31, 62, 124 above).
-  AlignedRows(name, "mu=0.3 alpha=pi", 0.3, M_PI, 26, 1, false, &rows);
-  // A helix of 3 pi / 2 at mu = 0.3, advancing 2 mm along the die (60 -> 240 elements; helix
-  // angle 4.4 deg, oracle exp(mu alpha cos psi), 0.4 % below the planar exp(mu alpha), which the
-  // tolerance resolves). The ratio's tolerance as above. Its meshes are the former kind, the
-  // wrap's ends inside an element at a phase that changes with the mesh (see the header), so its
-  // order is erratic and stays a one-sided bound.
-  {
-    scenes::DieSetup coarse = Setup(0.3, 1);
-    coarse.alpha = 1.5 * M_PI;
-    coarse.elements = 60;
-    coarse.helix_advance = 2e-3;
-    scenes::DieSetup middle = coarse, fine = coarse;
-    middle.elements *= 2;
-    middle.element_length /= 2;
-    fine.elements *= 4;
-    fine.element_length /= 4;
-    const CapstanRun rc = Run(coarse), rm = Run(middle), rf = Run(fine);
-    auto error = [](const CapstanRun& r) {
-      return std::abs(r.t_high / r.t_low /
-                          oracles::CapstanRatioHelix(0.3, r.alpha, r.geometry.helix_angle) -
-                      1.0);
-    };
-    const double ratio_f = oracles::CapstanRatioHelix(0.3, fine.alpha, rf.geometry.helix_angle);
-    const double e_coarse = error(rc), e_middle = error(rm), e_fine = error(rf);
-    std::fprintf(stderr, "  helix 3pi/2: ratio errors %.3g %.3g %.3g\n", e_coarse, e_middle,
-                 e_fine);
-    std::snprintf(q, sizeof q, "mu=0.3 helix 3pi/2: T_high/T_low vs capstan, N=%d", fine.elements);
-    rows.push_back(MakeEstimatedRow(name, q, ratio_f, rf.completed ? rf.t_high / rf.t_low : NAN,
-                                    ChordEstimate(e_middle), rc.wall + rm.wall + rf.wall));
-    std::snprintf(q, sizeof q, "mu=0.3 helix 3pi/2: observed order of the ratio error, N=%d->%d",
-                  coarse.elements, fine.elements);
-    rows.push_back(MakeAtLeastRow(name, q, 1.9, std::log(e_coarse / e_fine) / std::log(4.0), 0.0,
-                                  RowKind::kBound, "one-sided, two meshes; the chord's order 2"));
-  }
+  AlignedRows(name, "mu=0.3 alpha=pi", 0.3, M_PI, 26, 0.0, 1, false, &rows);
+  // A helix of 3 pi / 2 at mu = 0.3, advancing 2 mm along the die: 39 r elements on the wrap,
+  // r = 1, 2, 4 (57, 114, 228 elements of 0.668 / r mm; helix angle psi = 4.4 deg, oracle
+  // exp(mu alpha cos psi), 0.4 % below the planar exp(mu alpha), which the rows resolve).
+  AlignedRows(name, "mu=0.3 helix 3pi/2", 0.3, 1.5 * M_PI, 39, 2e-3, 1, false, &rows);
   return rows;
 }
 

@@ -60,7 +60,9 @@ inline double SegmentCapstanRatio(double mu, double alpha, double b) {
   return std::exp(alpha / b * std::asinh(mu * std::sin(b)));
 }
 // The relative error constant C of T_high / T_low against exp(mu alpha): the ratio is
-// exp(mu alpha) (1 + C b^2 + O(b^4)) with C = -mu (1 + mu^2) alpha / 6.
+// exp(mu alpha) (1 + C b^2 + O(b^4)) with C = -mu (1 + mu^2) alpha / 6. On a helix at angle psi
+// (a geodesic: the chords kink in the plane of the surface normal, by b = a cos^2(psi) / r_p)
+// the turning is alpha cos(psi), so the constant is this one of alpha cos(psi).
 inline double SegmentCapstanConstant(double mu, double alpha) {
   return -mu * (1.0 + mu * mu) * alpha / 6.0;
 }
