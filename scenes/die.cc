@@ -82,4 +82,20 @@ SceneSpec DieScene(const DieSetup& d, DieGeometry* geo) {
   return s;
 }
 
+DieSetup AlignedDieSetup(int arc_elements, int lead_elements, double alpha, double advance) {
+  DieSetup d;
+  d.alpha = alpha;
+  d.helix_advance = advance;
+  const double rc = d.die_radius + d.fibre_radius;
+  double rp = rc, a = std::hypot(rc * alpha, advance) / arc_elements;
+  for (int it = 0; it < 50; ++it) {  // DieScene's iteration for r_p, with a tied to it
+    rp = rc / std::cos(0.5 * a / rp);
+    a = std::hypot(rp * alpha, advance) / arc_elements;
+  }
+  d.elements = arc_elements + 2 * lead_elements;
+  d.element_length = a;
+  d.lead_out = lead_elements * a;
+  return d;
+}
+
 }  // namespace stitchsim::scenes

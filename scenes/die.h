@@ -45,6 +45,15 @@ struct DieGeometry {
 
 SceneSpec DieScene(const DieSetup& setup, DieGeometry* geometry);
 
+// A segment-contact die mesh whose wrap begins and ends at a node: arc_elements on the wrap
+// alpha (advancing `advance` along the die, a helix, when != 0) and lead_elements on each lead,
+// all of one length a = hypot(r_p alpha, advance) / arc_elements with r_p = r_c / cos(a / 2 r_p)
+// (DieScene's chords tangent to the die); mu and the rest as DieSetup's defaults. With the
+// default leads' split (each half of what the wrap leaves) the wrap's ends fall inside an
+// element at a phase that changes with the mesh.
+DieSetup AlignedDieSetup(int arc_elements, int lead_elements, double alpha = 1.5707963267948966,
+                         double advance = 0.0);
+
 }  // namespace stitchsim::scenes
 
 #endif  // STITCHSIM_SCENES_DIE_H_

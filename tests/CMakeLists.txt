@@ -61,6 +61,7 @@ stitchsim_add_test(verification_test
     verification/oracles_test.cc
     verification/frequency_test.cc
     verification/check_test.cc
+    verification/die_scene_test.cc
   LABELS unit)
 
 # The verification suite, one ctest per case, through the same command users run; the cases are

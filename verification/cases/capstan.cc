@@ -17,8 +17,8 @@
 //    plus 1e-5. The ratio's estimate: see the row (the capsule's tilted normals, second order
 //    in a / R, read at 60 elements).
 //  - with friction, mu in {0.1, 0.3, 0.5}, on three meshes whose wrap begins and ends at a node
-//    (AlignedSetup: 13 r elements on the arc, two leads of 9 r, N = 31 r; rows at r = 2, 4, 8,
-//    N = 62, 124, 248, a = 0.332, 0.166, 0.083 mm). The mesh error is derived
+//    (scenes::AlignedDieSetup: 13 r elements on the arc, two leads of 9 r, N = 31 r; rows at
+//    r = 2, 4, 8, N = 62, 124, 248, a = 0.332, 0.166, 0.083 mm). The mesh error is derived
 //    (oracles::SegmentCapstanRatio): only each chord's midpoint sample touches the die (the
 //    midpoint sinks by 4 T a^2 / (r E A) under its k_n / 4, the quarter samples clear the die by
 //    a^2 / (32 r), the ratio 128 T / (E A) <= 0.23 here at every a), its force goes half to each
@@ -148,26 +148,11 @@ scenes::DieSetup Setup(double mu, int refine) {
   return d;
 }
 
-// A mesh whose wrap begins and ends at a node (see the header): `arc` r elements on the wrap
-// alpha (advancing `advance` along the die: a helix), a = hypot(r_p alpha, advance) / (arc r)
-// with r_p = r_c / cos(a / 2 r_p) (scenes/die.cc's chords tangent to the die), and two leads of
-// 9 r elements each (a = 0.666 mm at r = 1 for 13 elements on pi / 2 or 26 on pi).
-scenes::DieSetup AlignedSetup(double mu, int refine, double alpha = M_PI / 2, int arc = 13,
-                              double advance = 0.0) {
-  scenes::DieSetup d;
+// A mesh whose wrap begins and ends at a node (see the header): `arc` r elements on the wrap,
+// two leads of 9 r (a = 0.666 mm at r = 1 for 13 elements on pi / 2 or 26 on pi).
+scenes::DieSetup AlignedSetup(double mu, int refine, double alpha, int arc, double advance) {
+  scenes::DieSetup d = scenes::AlignedDieSetup(arc * refine, 9 * refine, alpha, advance);
   d.mu = mu;
-  d.alpha = alpha;
-  d.helix_advance = advance;
-  const int on_arc = arc * refine, lead = 9 * refine;
-  const double rc = d.die_radius + d.fibre_radius;
-  double rp = rc, a = rc * d.alpha / on_arc;
-  for (int it = 0; it < 50; ++it) {
-    rp = rc / std::cos(0.5 * a / rp);
-    a = std::hypot(rp * d.alpha, advance) / on_arc;
-  }
-  d.elements = on_arc + 2 * lead;
-  d.element_length = a;
-  d.lead_out = lead * a;
   return d;
 }
 
