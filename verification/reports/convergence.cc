@@ -102,12 +102,16 @@ std::string CapstanSection(const ReportContext& ctx) {
   const double mu = 0.3;
   std::vector<double> ratio(refine.size()), dist(refine.size()), wall(refine.size());
   std::vector<std::string> status(refine.size());
-  scenes::DieSetup base;
+  // Meshes whose wrap begins and ends at a node (13 r elements on the wrap, 9 r on each lead; see
+  // verification/cases/capstan.cc for why).
+  std::vector<scenes::DieSetup> setups(refine.size());
+  std::vector<double> kink(refine.size());  // b = a / r_p [rad]
+  for (std::size_t k = 0; k < refine.size(); ++k) {
+    setups[k] = scenes::AlignedDieSetup(13 * refine[k], 9 * refine[k]);
+    setups[k].mu = mu;
+  }
   ParallelFor(static_cast<int>(refine.size()), ctx.jobs, [&](int k) {
-    scenes::DieSetup d = base;
-    d.mu = mu;
-    d.elements = 30 * refine[k];
-    d.element_length = base.element_length / refine[k];
+    const scenes::DieSetup& d = setups[k];
     scenes::DieGeometry g;
     const SceneSpec sc = scenes::DieScene(d, &g);
     PreparedRun run = PrepareRun(sc);
@@ -118,30 +122,35 @@ std::string CapstanSection(const ReportContext& ctx) {
     const std::vector<double> N = m.trusses[0].AxialForces(m.nodes);
     ratio[k] = N.back() / N.front();
     dist[k] = DistributionError(m, N, mu, d.alpha, g.path_radius);
+    kink[k] = d.element_length / g.path_radius;
     wall[k] = r.wall_seconds;
     status[k] = ToString(r.status);
     ctx.Progress("convergence capstan N = " + std::to_string(d.elements) + " (" + Num(wall[k], 3) +
                  " s)");
   });
-  const double oracle = oracles::CapstanRatio(mu, base.alpha);
+  const double alpha = setups[0].alpha, oracle = oracles::CapstanRatio(mu, alpha);
   std::vector<std::vector<std::string>> md, csv;
   for (std::size_t k = 0; k < refine.size(); ++k) {
-    const double h = base.element_length / refine[k], e = std::abs(ratio[k] / oracle - 1.0);
+    const double h = setups[k].element_length, e = ratio[k] / oracle - 1.0;
+    const double derived = oracles::SegmentCapstanRatio(mu, alpha, kink[k]) / oracle - 1.0;
     double p = NAN, pd = NAN;
     if (k) {
-      const double hp = base.element_length / refine[k - 1];
-      p = ObservedOrder(std::abs(ratio[k - 1] / oracle - 1.0), hp, e, h);
+      const double hp = setups[k - 1].element_length;
+      p = ObservedOrder(std::abs(ratio[k - 1] / oracle - 1.0), hp, std::abs(e), h);
       pd = ObservedOrder(dist[k - 1], hp, dist[k], h);
     }
-    md.push_back({std::to_string(30 * refine[k]), Num(h * 1e3, 4), Num(ratio[k], 7), Num(e, 3),
-                  Num(p, 3), Num(dist[k], 3), Num(pd, 3), status[k], Num(wall[k], 3)});
-    csv.push_back(
-        {Num(std::log10(h * 1e3), 6), Num(std::log10(e), 6), Num(std::log10(dist[k]), 6)});
+    md.push_back({std::to_string(setups[k].elements), Num(h * 1e3, 4), Num(ratio[k], 7), Num(e, 3),
+                  Num(p, 3), Num(derived, 3), Num(dist[k], 3), Num(pd, 3), status[k],
+                  Num(wall[k], 3)});
+    csv.push_back({Num(std::log10(h * 1e3), 6), Num(std::log10(std::abs(e)), 6),
+                   Num(std::log10(std::abs(derived)), 6), Num(std::log10(dist[k]), 6)});
   }
   WriteReportFile(ctx, "convergence_capstan.csv",
                   CsvText({"die benchmark, mu = 0.3, alpha = pi/2: |ratio / exp(mu alpha) - 1| "
                            "and max over the wrap |T / (T_low exp(mu theta)) - 1|"},
-                          {"log10_element_mm", "log10_error", "log10_distribution_error"}, csv));
+                          {"log10_element_mm", "log10_error", "log10_derived_error",
+                           "log10_distribution_error"},
+                          csv));
   PlotSpec p;
   p.csv = "convergence_capstan.csv";
   p.png = "convergence_capstan.png";
@@ -151,18 +160,23 @@ std::string CapstanSection(const ReportContext& ctx) {
   p.x_column = "log10_element_mm";
   p.series = {
       {"log10_error", "ratio T_high/T_low vs exp(mu alpha)", "o-"},
+      {"log10_derived_error", "derived: exp((alpha/b) asinh(mu sin b)) vs exp(mu alpha)", "--"},
       {"log10_distribution_error", "max over the wrap of T(theta) vs T_low exp(mu theta)", "s-"}};
   std::string s =
       "## Capstan ratio and distribution (die benchmark, one fibre, mu = 0.3, "
       "alpha = pi/2)\n\n";
   s += "Oracle exp(mu alpha) = " + Num(oracle, 7) +
-       " (verification/oracles/capstan.h); segment contact, pull 0.1 % over 10 ms. "
+       " (verification/oracles/capstan.h); segment contact, pull 0.1 % over 10 ms, on meshes "
+       "whose wrap begins and ends at a node (13 r elements on the wrap, 9 r on each lead). "
+       "Ratio error signed; derived: the mesh error of the segment contact's chord polygon, "
+       "exp((alpha / b) asinh(mu sin b)) / exp(mu alpha) - 1 with b = a / r_p (second order, "
+       "-mu (1 + mu^2) alpha b^2 / 6; oracles::SegmentCapstanRatio), without the wrap's ends. "
        "Distribution: the largest |T_e / (T_low exp(mu theta_e)) - 1| over the elements on the "
        "wrap, theta_e the angle of the element's midpoint from the start of the wrap, T_low the "
        "lead-in tension; the first and last element on the wrap (chords across the contact's "
        "ends) are left out. Observed orders between a row and the one above.\n\n";
-  s += MdTable({"N", "element (mm)", "T_high/T_low", "ratio error", "order", "T(theta) error",
-                "order", "status", "wall (s)"},
+  s += MdTable({"N", "element (mm)", "T_high/T_low", "ratio error", "order", "derived error",
+                "T(theta) error", "order", "status", "wall (s)"},
                md);
   s += "\n" + Figure(ctx, p,
                      "capstan ratio and distribution error against element length "
@@ -362,12 +376,12 @@ std::string ElementSection(const ReportContext& ctx) {
 
 void WriteConvergenceReport(const ReportContext& ctx) {
   const Timer timer;
-  const int capstan_last = ctx.quick ? 60 : 240;
+  const int capstan_last = ctx.quick ? 62 : 248;
   const NeedleMesh coarse = Sized(ctx, {20, 5, 40}), fine = Sized(ctx, {60, 16, 120});
   std::string s =
       ReportHeader(ctx, "Convergence on element length",
                    {"string: modal analysis, N = 10 .. " + std::string(ctx.quick ? "40" : "320"),
-                    "capstan: explicit, 30 .. " + std::to_string(capstan_last) + " elements",
+                    "capstan: explicit, 31 .. " + std::to_string(capstan_last) + " elements",
                     "needle: explicit, five foam meshes (" + Label(coarse) + " .. " + Label(fine) +
                         "), mass scaling 1"});
   s += StringSection(ctx);
