@@ -588,5 +588,15 @@ TEST(AxisymQuadFull, StableIncrementBoundsTheEigenvaluesOfOneElement) {
   RecordProperty("increment_over_limit_highest", std::to_string(highest));
 }
 
+TEST(AxisymQuadFull, TheHourglassSettingsDoNotChangeItsIncrement) {
+  // Full integration has no hourglass control: the viscous form's damping must not shorten its
+  // increment (it did, by the viscous form's damping fraction, before).
+  const std::array<double, 4> r = {1, 1.001, 1.001, 1}, z = {0, 0, 0.001, 0.001};
+  AxisymQuadSettings stiff = Full(), viscous = Full();
+  viscous.hourglass = HourglassForm::kViscous;
+  OneQuad a(r, z, Foam(0.3), stiff), b(r, z, Foam(0.3), viscous);
+  EXPECT_EQ(a.group.ElementIncrement(a.nodes, 0), b.group.ElementIncrement(b.nodes, 0));
+}
+
 }  // namespace
 }  // namespace stitchsim

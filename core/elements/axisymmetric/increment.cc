@@ -107,9 +107,12 @@ double AxisymQuadGroup::ElementIncrement(const Nodes& nodes, int e) const {
   const double c = wave_speed_ / std::sqrt(density_scale_[e]);
   const double le = 2.0 * c / omega;
   // The viscous hourglass form damps the hourglass mode by about hourglass_viscosity of
-  // critical at this frequency: add it to the damping fraction (conservative).
-  const double xi_hg =
-      settings_.hourglass == HourglassForm::kViscous ? settings_.hourglass_viscosity : 0.0;
+  // critical at this frequency: add it to the damping fraction (conservative). Full
+  // integration has no hourglass control, so its settings do not apply.
+  const double xi_hg = settings_.integration == AxisymIntegration::kReduced &&
+                               settings_.hourglass == HourglassForm::kViscous
+                           ? settings_.hourglass_viscosity
+                           : 0.0;
   return DampedIncrement(le, lb, c, settings_.bulk_linear, settings_.bulk_quadratic, vol_rate_[e],
                          xi_hg);
 }
