@@ -93,6 +93,22 @@ TEST(SurfaceContact, YarnPressedOnFacesSinksByTheLoadOverThePenalty) {
   }
 }
 
+// Two fixed faces of a box meeting at the convex edge x = z = 0 (along y): the top, x in
+// [0, 1] mm at z = 0 (normal +z), and the side, z in [-1, 0] mm at x = 0 (normal -x, listed
+// first); y in [0, 0.2] mm.
+std::vector<std::array<int, 4>> ConvexEdgeFaces(Model& m) {
+  const int first = static_cast<int>(m.nodes.size());
+  for (const Vec3& p : std::vector<Vec3>{{0, 0, 0},
+                                         {1e-3, 0, 0},
+                                         {1e-3, 0.2e-3, 0},
+                                         {0, 0.2e-3, 0},
+                                         {0, 0, -1e-3},
+                                         {0, 0.2e-3, -1e-3}})
+    m.nodes.Add(p[0], p[1], p[2]);
+  HoldFixed(m, first);
+  return {{first + 4, first, first + 3, first + 5}, {first, first + 1, first + 2, first + 3}};
+}
+
 TEST(SurfaceContact, ANodeOverAConvexEdgeIsOutside) {
   // The top (normal +z) and a side (normal -x) of a box meet at the edge x = z = 0; a yarn node
   // straight above the edge (x within round-off of 0) is outside: its gap is its height less r,
@@ -102,19 +118,7 @@ TEST(SurfaceContact, ANodeOverAConvexEdgeIsOutside) {
     SceneSpec s;
     s.chains.push_back(Yarn({x, 0.1e-3, 0.9 * kR}, {x + 1e-3, 0.1e-3, 0.9 * kR}, 2));
     Model m = BuildModel(s);
-    const int first = static_cast<int>(m.nodes.size());
-    // Top: x in [0, 1] mm, side: z in [-1, 0] mm at x = 0; y in [0, 0.2] mm.
-    for (const Vec3& p : std::vector<Vec3>{{0, 0, 0},
-                                           {1e-3, 0, 0},
-                                           {1e-3, 0.2e-3, 0},
-                                           {0, 0.2e-3, 0},
-                                           {0, 0, -1e-3},
-                                           {0, 0.2e-3, -1e-3}})
-      m.nodes.Add(p[0], p[1], p[2]);
-    HoldFixed(m, first);
-    const std::vector<std::array<int, 4>> faces = {
-        {first + 4, first, first + 3, first + 5},   // side x = 0, normal -x (found first)
-        {first, first + 1, first + 2, first + 3}};  // top, normal +z
+    const std::vector<std::array<int, 4>> faces = ConvexEdgeFaces(m);
     SurfaceContact::Settings cs;
     cs.yarn_radius = kR;
     cs.samples_per_segment = 1;
@@ -134,17 +138,7 @@ TEST(SurfaceContact, ASegmentAcrossAConvexEdgeIsHeldByItsCapsule) {
   s.chains.push_back(Yarn({-0.3e-3, 0.1e-3, -0.28e-3}, {0.3e-3, 0.1e-3, 0.32e-3}, 1));
   for (const int q : {1, 4}) {
     Model m = BuildModel(s);
-    const int first = static_cast<int>(m.nodes.size());
-    for (const Vec3& p : std::vector<Vec3>{{0, 0, 0},
-                                           {1e-3, 0, 0},
-                                           {1e-3, 0.2e-3, 0},
-                                           {0, 0.2e-3, 0},
-                                           {0, 0, -1e-3},
-                                           {0, 0.2e-3, -1e-3}})
-      m.nodes.Add(p[0], p[1], p[2]);
-    HoldFixed(m, first);
-    const std::vector<std::array<int, 4>> faces = {{first + 4, first, first + 3, first + 5},
-                                                   {first, first + 1, first + 2, first + 3}};
+    const std::vector<std::array<int, 4>> faces = ConvexEdgeFaces(m);
     SurfaceContact::Settings cs;
     cs.yarn_radius = kR;
     cs.samples_per_segment = q;
@@ -193,81 +187,60 @@ TEST(SurfaceContact, ANodeInsideAtAConcaveEdgeIsPushedAlongTheGapsGradient) {
   EXPECT_NEAR(fy, 0.0, 1e-12 * fz);
 }
 
-TEST(SurfaceContact, TheStableIncrementBoundsAYarnOnStiffSprings) {
-  // Every node of a yarn on the plane with a spring ten times its elements' axial stiffness k
-  // (penalty factor 10, no damping), free in z only. The bound omega_A^2 + lambda_B is at the
-  // end nodes (half the mass m of the others): 4 k / m (their element's own limit) + 10 k /
-  // (m / 2); the chain has no transverse stiffness without tension, so its highest mode is an
-  // end node on its spring alone, 20 k / m: the true limit is sqrt(24 / 20) = 1.095 times the
-  // bound. Measured: stable at 1.05 and 1.08, growing (the guard stops it) at 1.10 and 1.12.
-  for (const double safety : {1.05, 1.12}) {
-    SceneSpec s;
-    // Held on the plane by 1 mN a node, at its equilibrium sink F / k_n (the faces are fixed:
-    // k_n = 10 E A / L0), so a small alternating motion keeps every node in contact.
-    const double sink = 1e-3 / (10.0 * 3e9 * M_PI * kR * kR / 0.2e-3);
-    s.chains.push_back(Yarn({0.13e-3, 0.37e-3, kR - sink}, {2.13e-3, 0.37e-3, kR - sink}, 10));
-    s.boundaries.push_back({"yarn.all", {true, true, false}});
-    s.loads.push_back({"yarn.all", {0, 0, -1e-3}, {}});
-    s.solver.duration = 2e-4;
-    s.solver.safety_factor = safety;
-    s.solver.dt_update_interval = 1;
-    Model m = BuildModel(s);
-    const auto faces = FlatFaces(m, 6, 3, 0.4e-3, 0.0, 0.0);
-    SurfaceContact::Settings cs;
-    cs.yarn_radius = kR;
-    cs.penalty_factor = 10.0;
-    cs.damping_ratio = 0.0;
-    cs.samples_per_segment = 1;
-    m.contributors.push_back(std::make_unique<SurfaceContact>(
-        m, std::vector<int>{0}, std::make_shared<FixedFaces>("plane", faces), cs));
-    // The alternating mode, small.
-    for (int i = 0; i <= 10; ++i) m.nodes.v[2][i] = (i % 2 ? 1e-5 : -1e-5);
-    ExplicitSolver solver(m, s.solver);
-    const RunResult r = solver.Run();
-    if (safety < 1.1)
-      EXPECT_EQ(r.status, RunStatus::kCompleted) << r.message;
-    else
-      EXPECT_NE(r.status, RunStatus::kCompleted) << "safety " << safety;
+// A yarn of 10 elements on a fixed plane of faces with penalty factor 10 (no damping), free in
+// z only, Q samples a segment, held down by 1 mN a node (less 0.375 mN at either end for
+// capsules, the loads whose sink is uniform: YarnPressedOnFacesSinksByTheLoadOverThePenalty) at
+// its equilibrium sink F / k_n, so a small alternating motion keeps every point in contact; run
+// at `safety` times the bound with the increment updated every step. Returns the run's status.
+RunStatus RunOnStiffSprings(int q, double safety) {
+  SceneSpec s;
+  const double sink = 1e-3 / (10.0 * 3e9 * M_PI * kR * kR / 0.2e-3);
+  s.chains.push_back(Yarn({0.13e-3, 0.37e-3, kR - sink}, {2.13e-3, 0.37e-3, kR - sink}, 10));
+  s.boundaries.push_back({"yarn.all", {true, true, false}});
+  s.loads.push_back({"yarn.all", {0, 0, -1e-3}, {}});
+  if (q > 1) {
+    s.loads.push_back({"yarn.start", {0, 0, 0.375e-3}, {}});
+    s.loads.push_back({"yarn.end", {0, 0, 0.375e-3}, {}});
   }
+  s.solver.duration = 2e-4;
+  s.solver.safety_factor = safety;
+  s.solver.dt_update_interval = 1;
+  Model m = BuildModel(s);
+  const auto faces = FlatFaces(m, 6, 3, 0.4e-3, 0.0, 0.0);
+  SurfaceContact::Settings cs;
+  cs.yarn_radius = kR;
+  cs.penalty_factor = 10.0;
+  cs.damping_ratio = 0.0;
+  cs.samples_per_segment = q;
+  m.contributors.push_back(std::make_unique<SurfaceContact>(
+      m, std::vector<int>{0}, std::make_shared<FixedFaces>("plane", faces), cs));
+  for (int i = 0; i <= 10; ++i) m.nodes.v[2][i] = (i % 2 ? 1e-5 : -1e-5);  // alternating, small
+  ExplicitSolver solver(m, s.solver);
+  return solver.Run().status;
+}
+
+TEST(SurfaceContact, TheStableIncrementBoundsAYarnOnStiffSprings) {
+  // Node spheres (Q = 1), each node's spring ten times its elements' axial stiffness k. The
+  // bound omega_A^2 + lambda_B is at the end nodes (half the mass m of the others): 4 k / m
+  // (their element's own limit) + 10 k / (m / 2); the chain has no transverse stiffness without
+  // tension, so its highest mode is an end node on its spring alone, 20 k / m: the true limit
+  // is sqrt(24 / 20) = 1.095 times the bound. Measured: stable at 1.05 and 1.08, growing (the
+  // guard stops it) at 1.10 and 1.12.
+  EXPECT_EQ(RunOnStiffSprings(1, 1.05), RunStatus::kCompleted);
+  EXPECT_NE(RunOnStiffSprings(1, 1.12), RunStatus::kCompleted);
 }
 
 TEST(SurfaceContact, TheStableIncrementBoundsAYarnOfCapsulesOnStiffSprings) {
-  // As above with capsules (Q = 4 samples a segment, each with a quarter of the penalty): the
-  // samples couple neighbouring nodes, and the bound sums each node's samples (weights summing
-  // to 4 inside, 2.5 at the ends) over the Gershgorin rows: omega_A^2 + lambda_B = (4 + 11.58)
-  // k / m. The chain's highest mode on its springs, from the 11 x 11 stiffness of the samples
+  // Capsules (Q = 4 samples a segment, each with a quarter of the penalty): the samples couple
+  // neighbouring nodes, and the bound sums each node's samples (weights summing to 4 inside,
+  // 2.5 at the ends) over the Gershgorin rows: omega_A^2 + lambda_B = (4 + 11.58) k / m. The
+  // chain's highest mode on its springs, from the 11 x 11 stiffness of the samples
   // sum (10 k / 4) w w^T with the lumped masses (computed apart, by power iteration), is
   // 10.88 k / m: the true limit is sqrt(15.58 / 10.88) = 1.197 times the bound. Measured:
-  // stable at 1.20, growing (the guard stops it) at 1.21. Held by the loads whose sink is
-  // uniform (YarnPressedOnFacesSinksByTheLoadOverThePenalty).
-  for (const double safety : {1.0, 1.15, 1.25}) {
-    SceneSpec s;
-    const double sink = 1e-3 / (10.0 * 3e9 * M_PI * kR * kR / 0.2e-3);
-    s.chains.push_back(Yarn({0.13e-3, 0.37e-3, kR - sink}, {2.13e-3, 0.37e-3, kR - sink}, 10));
-    s.boundaries.push_back({"yarn.all", {true, true, false}});
-    s.loads.push_back({"yarn.all", {0, 0, -1e-3}, {}});
-    s.loads.push_back({"yarn.start", {0, 0, 0.375e-3}, {}});
-    s.loads.push_back({"yarn.end", {0, 0, 0.375e-3}, {}});
-    s.solver.duration = 2e-4;
-    s.solver.safety_factor = safety;
-    s.solver.dt_update_interval = 1;
-    Model m = BuildModel(s);
-    const auto faces = FlatFaces(m, 6, 3, 0.4e-3, 0.0, 0.0);
-    SurfaceContact::Settings cs;
-    cs.yarn_radius = kR;
-    cs.penalty_factor = 10.0;
-    cs.damping_ratio = 0.0;
-    cs.samples_per_segment = 4;
-    m.contributors.push_back(std::make_unique<SurfaceContact>(
-        m, std::vector<int>{0}, std::make_shared<FixedFaces>("plane", faces), cs));
-    for (int i = 0; i <= 10; ++i) m.nodes.v[2][i] = (i % 2 ? 1e-5 : -1e-5);
-    ExplicitSolver solver(m, s.solver);
-    const RunResult r = solver.Run();
-    if (safety < 1.197)
-      EXPECT_EQ(r.status, RunStatus::kCompleted) << r.message;
-    else
-      EXPECT_NE(r.status, RunStatus::kCompleted) << "safety " << safety;
-  }
+  // stable at 1.20, growing (the guard stops it) at 1.21.
+  EXPECT_EQ(RunOnStiffSprings(4, 1.0), RunStatus::kCompleted);
+  EXPECT_EQ(RunOnStiffSprings(4, 1.15), RunStatus::kCompleted);
+  EXPECT_NE(RunOnStiffSprings(4, 1.25), RunStatus::kCompleted);
 }
 
 // Faces that disappear at t_off (as if the elements under them were deleted).
