@@ -465,7 +465,7 @@ double SurfaceContact::AddForces(double t, Model& model) {
       }
       for (int a = 0; a < 4; ++a) nd.f[d][f[a]] -= b.w[a] * cf.f[d];
     }
-    // A node whose face was removed and that touches another one at once: its new spring takes
+    // A sample whose face was removed and that touches another one at once: its new spring takes
     // over the energy (the jump between the two is what the removal released).
     if (faces_changed && rehomed_[j]) released_ -= cf.stored;
     touching_[j] = 1;
