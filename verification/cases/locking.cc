@@ -39,15 +39,17 @@
 //    the elastic effects the rigid-node oracle leaves out (the contact's compliance, the
 //    stretch's effect on the phase), not derived further.
 //  - segment variant (capsules): its mean ratio falls below exp(mu alpha) by a second-order
-//    amount (1.0 % at a / R = 0.33, 0.24 % at 0.17; a likely cause, not confirmed: several
-//    samples of one straight chord touch the edge at once with normals tilted from the chord's
-//    perpendicular by up to a / 2R, so their friction resists the chord's sliding by cos(tilt)
-//    of mu f_n; the leads' tilt of the node rows adds its share, also second order). Three
-//    meshes, a = 0.2, 0.1 and 0.05 mm: the observed order on both pairs within 1.8 .. 2.2 (a
-//    criterion; measured 2.09, 1.88 at rho = 0.1 mm and 1.99, 2.02 at 0.02 mm; with a = 0.4 mm
-//    too, 2.05 and 1.91), and the finest ratio against exp(mu alpha), estimate the a = 0.1 mm
-//    error over 4 plus the quasi-static error (measured 6.4e-4 against 5.9e-4, 8.4e-4 against
-//    8.6e-4). No error constant is predicted for it (its cause is not confirmed).
+//    amount (1.0 % at a / R = 0.33, 0.24 % at 0.17): the chord polygon touched at each chord's
+//    midpoint only, whose nodes' balance gives exp((alpha / b) asinh(mu sin b)) with b the kink
+//    at a node (verification/oracles/capstan.h, SegmentCapstanRatio, derived for the capstan
+//    case), below exp(mu alpha) by mu (1 + mu^2) alpha b^2 / 6; chords tangent to the circle R
+//    at their midpoints kink by b = 2 atan(a / 2R). Three meshes, a = 0.2, 0.1 and 0.05 mm: the
+//    observed order on both pairs within 1.8 .. 2.2 (a criterion; measured 2.09, 1.88 at rho =
+//    0.1 mm and 1.99, 2.02 at 0.02 mm; with a = 0.4 mm too, 2.05 and 1.91), the error constant
+//    at a = 0.05 mm within a factor 2 of that one (a criterion; measured 1.08 and 1.07 times
+//    it: the leads' tilt of the node rows and the sliding's phase average add their share),
+//    and the finest ratio against exp(mu alpha), estimate the a = 0.1 mm error over 4 plus the
+//    quasi-static error (measured 6.4e-4 against 5.9e-4, 8.4e-4 against 8.6e-4).
 //  - smoothness: with elements no longer than R / 5 (a = 0.1 mm), the tension oscillation of
 //    both variants is below 1 % of the mean (a requirement, not a derived bound).
 // Found, and reported in docs/design.md rather than asserted: at the thesis's 0.67 mm elements,
@@ -143,6 +145,13 @@ std::vector<CheckRow> RunLocking() {
               name, q, all ? std::abs(std::log2(e[k] / e[k + 1]) - 2.0) / 2.0 : NAN, 0.1,
               kOrderBand, k == 0 ? finest.wall : 0.0));
         }
+        const double kink = 2.0 * std::atan(0.5 * 0.05e-3 / R);
+        const double predicted = oracles::SegmentCapstanConstant(kMu, M_PI / 2) * kink * kink;
+        std::snprintf(q, sizeof q,
+                      "rho=%.2fmm segment a=0.05mm: |log2(error / (-mu(1+mu^2)alpha b^2/6))|",
+                      rho * 1e3);
+        rows.push_back(MakeCriterionRow(name, q, all ? std::abs(std::log2(e[2] / predicted)) : NAN,
+                                        1.0, kOrderBand, 0.0));
         std::snprintf(q, sizeof q, "rho=%.2fmm segment a=0.05mm: T_out/T_in vs exp(mu alpha)",
                       rho * 1e3);
         rows.push_back(MakeEstimatedRow(name, q, capstan, all ? finest.ratio : NAN,
