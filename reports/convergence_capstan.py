@@ -14,6 +14,7 @@ def col(name):
 fig, ax = plt.subplots(figsize=(7, 4.5), dpi=110)
 x = col('log10_element_mm')
 ax.plot(x, col('log10_error'), 'o-', label='ratio T_high/T_low vs exp(mu alpha)', markersize=3)
+ax.plot(x, col('log10_derived_error'), '--', label='derived: exp((alpha/b) asinh(mu sin b)) vs exp(mu alpha)', markersize=3)
 ax.plot(x, col('log10_distribution_error'), 's-', label='max over the wrap of T(theta) vs T_low exp(mu theta)', markersize=3)
 ax.set_xlabel('log10 element length [mm]')
 ax.set_ylabel('log10 relative error')
