@@ -350,6 +350,15 @@ void ReadPrescribedMotion(Table& t, RigidSpec& r) {
   }
 }
 
+// samples_per_segment (capsule samples per yarn segment), 1 .. 64, `fallback` when absent;
+// `note` ends the message.
+int ReadSamplesPerSegment(Table& t, int fallback, const std::string& note) {
+  const int q = t.Integer("samples_per_segment").value_or(fallback);
+  t.Require(q >= 1 && q <= 64, "samples_per_segment",
+            "must be an integer 1 .. 64 (capsule samples per yarn segment; " + note + ")");
+  return q;
+}
+
 }  // namespace
 
 RigidSpec ReadRigid(const Source& src, const toml::table& tt, std::size_t index,
@@ -436,9 +445,7 @@ ContactSpec ReadContact(const Source& src, const toml::table& tt, std::size_t in
             "must be > 0 and at most 0.1 m (radius of the fibre)");
   c.fibre_radius = radius.si;
   ReadContactLaw(t, &c.friction, &c.penalty_factor, &c.stick_factor, &c.damping_ratio);
-  c.samples_per_segment = t.Integer("samples_per_segment").value_or(c.samples_per_segment);
-  t.Require(c.samples_per_segment >= 1 && c.samples_per_segment <= 64, "samples_per_segment",
-            "must be an integer 1 .. 64 (capsule samples per segment, variant \"segment\")");
+  c.samples_per_segment = ReadSamplesPerSegment(t, c.samples_per_segment, "variant \"segment\"");
   t.Finish();
   return c;
 }
@@ -489,9 +496,7 @@ SurfaceContactSpec ReadSurfaceContact(const Source& src, const toml::table& tt, 
             "must be >= 0 and at most 0.1 m (radius of the yarn)");
   c.yarn_radius = radius.si;
   ReadContactLaw(t, &c.friction, &c.penalty_factor, &c.stick_factor, &c.damping_ratio);
-  c.samples_per_segment = t.Integer("samples_per_segment").value_or(c.samples_per_segment);
-  t.Require(c.samples_per_segment >= 1 && c.samples_per_segment <= 64, "samples_per_segment",
-            "must be an integer 1 .. 64 (capsule samples per yarn segment; 1: the nodes only)");
+  c.samples_per_segment = ReadSamplesPerSegment(t, c.samples_per_segment, "1: the nodes only");
   t.Finish();
   return c;
 }
