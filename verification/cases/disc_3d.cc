@@ -5,15 +5,14 @@
 // "quarter_cylinder"`, symmetry planes x = 0 and y = 0): four times the quarter's reaction
 // against the axisymmetric one.
 //
-// The disc: radius R = 10 mm, height H = 10 mm, E = 75 MPa, nu = 0.3, rho = 52 kg/m^3 (the
-// elastic constants of Rohacell 71 RIST, no plasticity: the two element families are compared,
-// not the foam); bottom clamped, top clamped and pushed down 0.1 mm (1 %) by a smooth step
-// over 2 ms (240 axial transit times), the reaction read 0.2 ms after the step. Both models run
-// the same dynamic problem, so its small quasi-static error is common to both and drops out of
-// the comparison; what remains are the two meshes' errors.
-// The meshes: axisymmetric n x n quads (n = 12, 24); the quarter with k elements around its arc,
-// k / 2 across the ring and k layers (k = 6, 8, 12: the full section is the inscribed 4k-gon).
-// Rows:
+// The disc: radius R = 10 mm, height H = 10 mm, E = 75 MPa and rho = 52 kg/m^3 (Rohacell 51
+// WF's) with nu = 0.3 (so that the clamped faces' lateral restraint matters), linear elastic:
+// the two element families are compared, not the foam; bottom clamped, top clamped and pushed down
+// 0.1 mm (1 %) by a smooth step over 2 ms (240 axial transit times), the reaction read 0.2 ms after
+// the step. Both models run the same dynamic problem, so its small quasi-static error is common to
+// both and drops out of the comparison; what remains are the two meshes' errors. The meshes:
+// axisymmetric n x n quads (n = 12, 24); the quarter with k elements around its arc, k / 2 across
+// the ring and k layers (k = 6, 8, 12: the full section is the inscribed 4k-gon). Rows:
 //  - ORACLE: 4 F_quarter(k = 12) against F_axisym(n = 24). Estimate: the hexahedral mesh's error
 //    by Richardson from k = 8 and 12 at order 2, |F_12 - F_8| / (1.5^2 - 1), plus the
 //    axisymmetric reference's own, |F_24 - F_12| / 3 (it is converged to ~3e-5: n = 48 gives
