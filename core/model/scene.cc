@@ -37,6 +37,20 @@ void RefuseOverlap(const std::string& where, const char* what, const char* remed
   throw Error(where + buf);
 }
 
+// The truss group of each chain name, in order; an unknown name is an Error naming `where`.
+std::vector<int> TrussGroupsNamed(const Model& model, const std::vector<std::string>& names,
+                                  const std::string& where) {
+  std::vector<int> groups;
+  for (const std::string& name : names) {
+    int group = -1;
+    for (std::size_t g = 0; g < model.trusses.size(); ++g)
+      if (model.trusses[g].name() == name) group = static_cast<int>(g);
+    if (group < 0) throw Error(where + ": no chain named '" + name + "'");
+    groups.push_back(group);
+  }
+  return groups;
+}
+
 void AddContacts(const SceneSpec& scene, const std::string& src, Model* model) {
   std::map<std::string, std::shared_ptr<const RigidSurface>> rigids;
   for (const RigidSpec& r : scene.rigids) {
@@ -103,10 +117,7 @@ void AddContacts(const SceneSpec& scene, const std::string& src, Model* model) {
       continue;
     }
     const std::string where = src + ": [[contact]] '" + c.chain + "'-'" + c.rigid + "'";
-    int group = -1;
-    for (std::size_t g = 0; g < model->trusses.size(); ++g)
-      if (model->trusses[g].name() == c.chain) group = static_cast<int>(g);
-    if (group < 0) throw Error(where + ": no chain named '" + c.chain + "'");
+    const int group = TrussGroupsNamed(*model, {c.chain}, where).front();
     auto it = rigids.find(c.rigid);
     if (it == rigids.end()) throw Error(where + ": no [[rigid]] named '" + c.rigid + "'");
     RigidContact::Settings s;
@@ -125,14 +136,7 @@ void AddContacts(const SceneSpec& scene, const std::string& src, Model* model) {
   }
   for (const SurfaceContactSpec& c : scene.surface_contacts) {
     const std::string where = src + ": [[surface_contact]] '" + c.solid + "'";
-    std::vector<int> groups;
-    for (const std::string& name : c.chains) {
-      int group = -1;
-      for (std::size_t g = 0; g < model->trusses.size(); ++g)
-        if (model->trusses[g].name() == name) group = static_cast<int>(g);
-      if (group < 0) throw Error(where + ": no chain named '" + name + "'");
-      groups.push_back(group);
-    }
+    const std::vector<int> groups = TrussGroupsNamed(*model, c.chains, where);
     int solid = -1;
     for (std::size_t g = 0; g < model->hex.size(); ++g)
       if (model->hex[g].name() == c.solid) solid = static_cast<int>(g);
@@ -151,20 +155,13 @@ void AddContacts(const SceneSpec& scene, const std::string& src, Model* model) {
     } catch (const Error& e) {
       throw Error(where + ": " + e.what());
     }
-    RefuseOverlap(where, "a yarn node starts %.4g mm inside the solid", "move them apart",
+    RefuseOverlap(where, "the yarn starts %.4g mm inside the solid", "move them apart",
                   contact->SmallestGap(*model), std::max(c.yarn_radius, 1e-9));
     model->contributors.push_back(std::move(contact));
   }
   for (const FibreContactSpec& c : scene.fibre_contacts) {
     const std::string where = src + ": [[fibre_contact]]";
-    std::vector<int> groups;
-    for (const std::string& name : c.chains) {
-      int group = -1;
-      for (std::size_t g = 0; g < model->trusses.size(); ++g)
-        if (model->trusses[g].name() == name) group = static_cast<int>(g);
-      if (group < 0) throw Error(where + ": no chain named '" + name + "'");
-      groups.push_back(group);
-    }
+    const std::vector<int> groups = TrussGroupsNamed(*model, c.chains, where);
     FibreContact::Settings s;
     s.fibre_radius = c.fibre_radius;
     s.friction = c.friction;

@@ -189,7 +189,7 @@ TEST(SceneReaderHex, BadInputNamesTheKeyValueAndWhatIsAllowed) {
     BuildModel(ParseScene(inside, kSource));
     ADD_FAILURE() << "a yarn inside the block was accepted";
   } catch (const Error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("a yarn node starts 0.1 mm inside the solid"));
+    EXPECT_THAT(e.what(), HasSubstr("the yarn starts 0.1 mm inside the solid"));
   }
 }
 
