@@ -35,6 +35,7 @@ const Units kTipLengthUnits = {{"tip_length_mm", 1e-3}, {"tip_length_m", 1.0}};
 const Units kFilletUnits = {{"fillet_mm", 1e-3}, {"fillet_m", 1.0}};
 const Units kTipRadiusUnits = {{"tip_radius_mm", 1e-3}, {"tip_radius_m", 1.0}};
 const Units kTipYUnits = {{"tip_y_mm", 1e-3}, {"tip_y_m", 1.0}};
+const Units kTipZUnits = {{"tip_z_mm", 1e-3}, {"tip_z_m", 1.0}};
 const Units kLengthUnits = {{"length_mm", 1e-3}, {"length_m", 1.0}};
 
 // Vector arithmetic for walking chain paths.
@@ -228,10 +229,18 @@ void ReadNeedle(Table& t, RigidSpec& r) {
               "default R / 30)");
     n.tip_radius = f->si;
   }
-  const Given<double> tip_y =
-      t.RequiredQuantity(kTipYUnits, "height y of the needle's lowest point at t = 0");
+  // The axis of revolution: y (the axisymmetric solids' axis) or z (3D solids about z).
+  const bool along_z = t.Enum("axis", {"y", "z"}).value_or(0) == 1;
+  n.axis = along_z ? NeedleProfile::Axis::kZ : NeedleProfile::Axis::kY;
+  t.Forbid(along_z ? kTipYUnits : kTipZUnits,
+           along_z ? "the needle's axis is z: its lowest point is tip_z_mm"
+                   : "the needle's axis is y (axis = \"z\" for one along z): its lowest point is "
+                     "tip_y_mm");
+  const std::string c = along_z ? "z" : "y";
+  const Given<double> tip_y = t.RequiredQuantity(
+      along_z ? kTipZUnits : kTipYUnits, "height " + c + " of the needle's lowest point at t = 0");
   t.Require(std::abs(tip_y.si) <= kMaxCoordinate, tip_y.key,
-            "must be in -1e3 .. 1e3 m (height y of the needle's lowest point at t = 0)");
+            "must be in -1e3 .. 1e3 m (height " + c + " of the needle's lowest point at t = 0)");
   n.tip_y = tip_y.si;
   const Given<double> len = t.RequiredQuantity(kLengthUnits, "length of the needle from its tip");
   t.Require(len.value > 0.0 && len.si <= kMaxLength, len.key,
@@ -290,10 +299,11 @@ void ReadRigidShape(Table& t, RigidSpec& r) {
   const int shape = t.RequiredEnum("shape", shapes, "kind of rigid surface");
   if (shape != 2) {
     const std::string reason = "only allowed with shape = \"needle\"";
-    for (const Units* u :
-         {&kTipLengthUnits, &kFilletUnits, &kTipRadiusUnits, &kTipYUnits, &kLengthUnits})
+    for (const Units* u : {&kTipLengthUnits, &kFilletUnits, &kTipRadiusUnits, &kTipYUnits,
+                           &kTipZUnits, &kLengthUnits})
       t.Forbid(*u, reason);
     if (t.Has("tip")) t.FailKey("tip", reason);
+    if (t.Has("axis")) t.FailKey("axis", reason + " (a cylinder's axis is axis_start, axis_end)");
   }
   if (shape == 2)
     ReadNeedle(t, r);
@@ -364,12 +374,14 @@ int ReadSamplesPerSegment(Table& t, int fallback, const std::string& note) {
 RigidSpec ReadRigid(const Source& src, const toml::table& tt, std::size_t index,
                     const std::vector<RigidSpec>& previous) {
   Table t(src, tt, NamedLabel(tt, "rigid", index),
-          {"name",          "shape",         "point_mm",        "point_m",        "normal",
-           "axis_start_mm", "axis_start_m",  "axis_end_mm",     "axis_end_m",     "radius_mm",
-           "radius_m",      "tip",           "tip_length_mm",   "tip_length_m",   "fillet_mm",
-           "fillet_m",      "tip_radius_mm", "tip_radius_m",    "tip_y_mm",       "tip_y_m",
-           "length_mm",     "length_m",      "displacement_mm", "displacement_m", "amplitude",
-           "start_s",       "end_s",         "velocity_m_s",    "ramp_s"});
+          {"name",          "shape",           "point_mm",       "point_m",
+           "normal",        "axis_start_mm",   "axis_start_m",   "axis_end_mm",
+           "axis_end_m",    "radius_mm",       "radius_m",       "tip",
+           "tip_length_mm", "tip_length_m",    "fillet_mm",      "fillet_m",
+           "tip_radius_mm", "tip_radius_m",    "tip_y_mm",       "tip_y_m",
+           "tip_z_mm",      "tip_z_m",         "axis",           "length_mm",
+           "length_m",      "displacement_mm", "displacement_m", "amplitude",
+           "start_s",       "end_s",           "velocity_m_s",   "ramp_s"});
   RigidSpec r;
   r.name = ReadRigidName(t, previous);
   ReadRigidShape(t, r);

@@ -48,6 +48,7 @@ const Units kSizeUnits = {{"size_mm", 1e-3}, {"size_m", 1.0}};
 const Units kHalfWidthUnits = {{"half_width_mm", 1e-3}, {"half_width_m", 1.0}};
 const Units kHoleRadiusUnits = {{"hole_radius_mm", 1e-3}, {"hole_radius_m", 1.0}};
 const Units kRadiusUnits = {{"radius_mm", 1e-3}, {"radius_m", 1.0}};
+const Units kRingRadiusUnits = {{"ring_radius_mm", 1e-3}, {"ring_radius_m", 1.0}};
 
 // At most 1e3 elements along a line of a 3D mesh (1e9 elements; the memory check refuses what
 // does not fit).
@@ -306,6 +307,17 @@ void ReadHexQuarterCylinder(Table& t, HexCylinderSpec& s) {
   s.elements_radial = ReadCount(t, "elements_radial", 1, "elements from the core to the surface");
   s.elements_z = ReadCount(t, "elements_z", 1, "elements along z");
   s.grading_z = ReadGrading(t, "grading_z", "at the top");
+  // An optional circle of nodes (a mesh line at a needle's radius).
+  if (const std::optional<Given<double>> rm = t.Quantity(kRingRadiusUnits)) {
+    t.Require(rm->value > 0.0 && rm->si < s.radius, rm->key,
+              "must be > 0 and below the radius (a circle of nodes inside the cylinder)");
+    s.ring_radius = rm->si;
+    s.elements_ring = ReadCount(t, "elements_ring", 1, "elements from the core to the ring");
+    s.grading_radial = ReadGrading(t, "grading_radial", "at the ring");
+  } else {
+    for (const char* key : {"elements_ring", "grading_radial"})
+      t.Require(!t.Has(key), key, "only allowed with ring_radius_mm (a circle of nodes)");
+  }
 }
 
 HexSolidSpec ReadHexSolid(const Source& src, const toml::table& tt, std::size_t index,
@@ -345,7 +357,10 @@ HexSolidSpec ReadHexSolid(const Source& src, const toml::table& tt, std::size_t 
                                                       "small_at",
                                                       "radius_mm",
                                                       "radius_m",
-                                                      "core_fraction"}));
+                                                      "core_fraction",
+                                                      "ring_radius_mm",
+                                                      "ring_radius_m",
+                                                      "elements_ring"}));
   HexSolidSpec s;
   s.name = ReadHexSolidName(t, scene);
   const int shape = t.RequiredEnum("shape", {"block", "hole_block", "tube", "quarter_cylinder"},

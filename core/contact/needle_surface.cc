@@ -146,6 +146,7 @@ NeedleSurface::NeedleSurface(std::string name, const NeedleProfile& profile,
   y_lo_ = pieces_.front().y0;
   y_hi_ = pieces_.back().y1;
   r2_ = R * R;
+  along_z_ = p.axis == NeedleProfile::Axis::kZ;
 }
 
 double NeedleSurface::ProfileRadius(double y) const {
@@ -260,19 +261,19 @@ void NeedleSurface::Evaluate(const double* x, const double* y, const double* z, 
 
 double NeedleSurface::Distance(const Vec& x, Vec* n) const {
   double d;
-  Evaluate<true>(&x[0], &x[1], &x[2], 1, &d, &(*n)[0], &(*n)[1], &(*n)[2]);
+  EvaluateWorld<true>(&x[0], &x[1], &x[2], 1, &d, &(*n)[0], &(*n)[1], &(*n)[2]);
   return d;
 }
 
 void NeedleSurface::Distances(const double* x, const double* y, const double* z, int count,
                               double* d) const {
-  Evaluate<false>(x, y, z, count, d, nullptr, nullptr, nullptr);
+  EvaluateWorld<false>(x, y, z, count, d, nullptr, nullptr, nullptr);
 }
 
 void NeedleSurface::DistancesAndNormals(const double* x, const double* y, const double* z,
                                         int count, double* d, double* nx, double* ny,
                                         double* nz) const {
-  Evaluate<true>(x, y, z, count, d, nx, ny, nz);
+  EvaluateWorld<true>(x, y, z, count, d, nx, ny, nz);
 }
 
 double NeedleSurface::SegmentDistance(const Vec& p, const Vec& q, double* s, Vec* n) const {
@@ -280,7 +281,7 @@ double NeedleSurface::SegmentDistance(const Vec& p, const Vec& q, double* s, Vec
     const double px = p[0] + t * (q[0] - p[0]), py = p[1] + t * (q[1] - p[1]),
                  pz = p[2] + t * (q[2] - p[2]);
     double d;
-    Evaluate<false>(&px, &py, &pz, 1, &d, nullptr, nullptr, nullptr);
+    EvaluateWorld<false>(&px, &py, &pz, 1, &d, nullptr, nullptr, nullptr);
     return d;
   };
   // Golden-section search of the convex f on [0, 1].

@@ -12,6 +12,11 @@ namespace stitchsim {
 // down (-y). SI units. No profile has a sharp edge: every corner is rounded and the profile
 // is tangent-continuous (C1) everywhere, and convex (so is the needle).
 struct NeedleProfile {
+  // The world axis the frame's y axis is: y (the axisymmetric models' axis) or z (3D solids
+  // built about z). With kZ a point (x, y, z) is evaluated as (x, z, y) and the normal mapped
+  // back: the needle is a solid of revolution, so the swap (a reflection) changes nothing else.
+  enum class Axis { kY, kZ };
+  Axis axis = Axis::kY;
   enum class Tip {
     kBlunt,  // a flat end face, its edge rounded by a fillet of radius `fillet`
     kCone,   // a straight cone, sharp length tip_length, apex sphere tip_radius, fillet at the
@@ -98,7 +103,8 @@ class NeedleSurface final : public RigidSurface {
   // square root): a point outside it is outside the needle (d > 0). The broad phase of a
   // contact with many nodes.
   bool InBoundingCylinder(double x, double y, double z) const {
-    return x * x + z * z < r2_ && y > y_lo_ && y < y_hi_;
+    const double a = along_z_ ? z : y, b = along_z_ ? y : z;
+    return x * x + b * b < r2_ && a > y_lo_ && a < y_hi_;
   }
 
   const NeedleProfile& profile() const { return profile_; }  // with defaults filled in
@@ -117,6 +123,15 @@ class NeedleSurface final : public RigidSurface {
   template <bool kNormals>
   void Evaluate(const double* x, const double* y, const double* z, int count, double* d, double* nx,
                 double* ny, double* nz) const;
+  // Evaluate in the frame: y and z (and ny, nz) swapped for a needle along z.
+  template <bool kNormals>
+  void EvaluateWorld(const double* x, const double* y, const double* z, int count, double* d,
+                     double* nx, double* ny, double* nz) const {
+    if (along_z_)
+      Evaluate<kNormals>(x, z, y, count, d, nx, nz, ny);
+    else
+      Evaluate<kNormals>(x, y, z, count, d, nx, ny, nz);
+  }
   void AddLine(double r0, double y0, double r1, double y1);
   void AddArc(double cr, double cy, double radius, double r0, double y0, double r1, double y1);
 
@@ -124,6 +139,7 @@ class NeedleSurface final : public RigidSurface {
   std::vector<ProfilePiece> pieces_;
   double y_lo_ = 0.0, y_hi_ = 0.0;
   double r2_ = 0.0;  // R^2 [m^2]
+  bool along_z_ = false;
   double apex_y_ = 0.0, base_y_ = 0.0;
 };
 

@@ -86,6 +86,10 @@ void AddContacts(const SceneSpec& scene, const std::string& src, Model* model) {
         if (r.name != c.rigid || r.shape != RigidSpec::Shape::kNeedle) continue;
         for (const AxisymSolidSpec& a : scene.solids) {
           if (a.mesh.name != solid) continue;
+          if (r.needle.axis != NeedleProfile::Axis::kY)
+            throw Error(where +
+                        ": the needle's axis is z, an axisymmetric solid's axis is y "
+                        "(omit axis, or mesh the foam as a [[solid]] about z)");
           char buf[300];
           if (r.needle.radius >= a.mesh.r_outer) {
             std::snprintf(buf, sizeof buf,

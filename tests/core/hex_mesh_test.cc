@@ -179,6 +179,44 @@ TEST(HexMesh, QuarterCylinderIsTheQuarterOfTheInscribedPolygon) {
                Error);
 }
 
+TEST(HexMesh, QuarterCylinderWithARingHasACircleOfNodesAtTheRingRadius) {
+  HexCylinderSpec s;
+  s.radius = 20e-3;
+  s.height = 5e-3;
+  s.elements_around = 12;
+  s.elements_radial = 6;
+  s.elements_z = 3;
+  s.ring_radius = 1.5e-3;
+  s.elements_ring = 4;
+  s.grading_radial = 10.0;
+  const HexMesh m = BuildHexQuarterCylinder(s);
+  EXPECT_EQ(m.num_elements(), (6 * 6 + 12 * (4 + 6)) * 3);
+  EXPECT_EQ(m.num_nodes(), (49 + 13 * (4 + 6)) * 4);
+  const double polygon = 12 * 0.5 * s.radius * s.radius * std::sin(0.5 * std::numbers::pi / 12);
+  EXPECT_NEAR(Volume(m), s.height * polygon, m.num_elements() * 1e-16 * s.height * polygon);
+  ExpectValidWithCompleteFaceSets(m);
+  ExpectOutwardFaces(m);
+  // Layer 0: the ring's nodes follow the core's 49, ray k has i = 1 .. 10 at 49 + 10 k + i - 1.
+  const double pi = std::numbers::pi;
+  for (int k = 0; k <= 12; ++k) {
+    const std::array<double, 3>& on_ring = m.x[49 + 10 * k + 3];
+    EXPECT_NEAR(std::hypot(on_ring[0], on_ring[1]), 1.5e-3, 1e-18);
+    EXPECT_NEAR(std::atan2(on_ring[1], on_ring[0]), 0.5 * pi * k / 12, 1e-14);
+    // Outside the ring radial, graded: the last element 10 times the first.
+    auto r = [&](int i) {
+      return std::hypot(m.x[49 + 10 * k + i - 1][0], m.x[49 + 10 * k + i - 1][1]);
+    };
+    EXPECT_NEAR((r(10) - r(9)) / (r(5) - r(4)), 10.0, 1e-9);
+    EXPECT_NEAR(r(10), s.radius, 1e-17);
+  }
+  EXPECT_THROW(BuildHexQuarterCylinder([&] {
+                 HexCylinderSpec b = s;
+                 b.ring_radius = 25e-3;
+                 return b;
+               }()),
+               Error);
+}
+
 TEST(HexMesh, DeletedElementsExposeTheirNeighboursFaces) {
   HexBlockSpec s;
   s.x = {0.0, 1.0, 3, 1.0, SmallAt::kMin};

@@ -310,6 +310,51 @@ void ExpectError(const NeedleProfile& p, const std::string& part) {
   }
 }
 
+// A needle along z is the needle along y with y and z swapped, to the last bit: distances,
+// normals (ny and nz swapped), the batched queries, segments and the bounding cylinder.
+TEST(NeedleSurface, AlongZItIsTheNeedleAlongYWithYAndZSwapped) {
+  for (NeedleProfile::Tip tip :
+       {NeedleProfile::Tip::kBlunt, NeedleProfile::Tip::kCone, NeedleProfile::Tip::kOgive}) {
+    const NeedleSurface y = Needle(tip);
+    NeedleProfile pz = Profile(tip);
+    pz.axis = NeedleProfile::Axis::kZ;
+    const NeedleSurface z("n", pz, {}, {});
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-3.0 * kMm, 25.0 * kMm);
+    std::vector<double> xs, ys, zs;
+    for (int i = 0; i < 200; ++i) {
+      const Vec p{0.1 * u(rng), u(rng), 0.1 * u(rng)};  // mostly near the axis
+      const Vec q{p[0], p[2], p[1]};
+      Vec ny, nz;
+      const double dy = y.Distance(p, &ny), dz = z.Distance(q, &nz);
+      EXPECT_EQ(dy, dz);
+      EXPECT_EQ(ny[0], nz[0]);
+      EXPECT_EQ(ny[1], nz[2]);
+      EXPECT_EQ(ny[2], nz[1]);
+      EXPECT_EQ(y.InBoundingCylinder(p[0], p[1], p[2]), z.InBoundingCylinder(q[0], q[1], q[2]));
+      const Vec p2{p[0] + 0.5 * kMm, p[1] - 2.0 * kMm, p[2]}, q2{p2[0], p2[2], p2[1]};
+      double sy, sz;
+      EXPECT_EQ(y.SegmentDistance(p, p2, &sy, &ny), z.SegmentDistance(q, q2, &sz, &nz));
+      EXPECT_EQ(sy, sz);
+      xs.push_back(p[0]);
+      ys.push_back(p[1]);
+      zs.push_back(p[2]);
+    }
+    const int n = static_cast<int>(xs.size());
+    std::vector<double> d1(n), d2(n), a(n), b(n), c(n), e(n), f(n), g(n);
+    y.DistancesAndNormals(xs.data(), ys.data(), zs.data(), n, d1.data(), a.data(), b.data(),
+                          c.data());
+    z.DistancesAndNormals(xs.data(), zs.data(), ys.data(), n, d2.data(), e.data(), f.data(),
+                          g.data());
+    EXPECT_EQ(d1, d2);
+    EXPECT_EQ(a, e);
+    EXPECT_EQ(b, g);
+    EXPECT_EQ(c, f);
+    z.Distances(xs.data(), zs.data(), ys.data(), n, d2.data());
+    EXPECT_EQ(d1, d2);
+  }
+}
+
 TEST(NeedleSurface, BadInputIsRefusedNamingTheValueAndWhatIsAllowed) {
   using Tip = NeedleProfile::Tip;
   NeedleProfile p = Profile(Tip::kCone);

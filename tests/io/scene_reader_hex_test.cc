@@ -149,6 +149,75 @@ duration_s = 1.0e-3
   }
 }
 
+TEST(SceneReaderHex, ReadsAQuarterCylinderWithARingAndANeedleAlongZ) {
+  constexpr char kQuarter[] = R"([scene]
+name = "quarter"
+
+[[solid]]
+name = "foam"
+shape = "quarter_cylinder"
+radius_mm = 20.0
+height_mm = 30.0
+elements_around = 4
+ring_radius_mm = 1.5
+elements_ring = 2
+elements_radial = 3
+grading_radial = 10.0
+elements_z = 2
+youngs_modulus_mpa = 100.0
+poisson_ratio = 0.0
+density_kg_m3 = 52.0
+
+[[rigid]]
+name = "needle"
+shape = "needle"
+axis = "z"
+tip = "cone"
+radius_mm = 1.5
+tip_length_mm = 6.0
+tip_z_mm = 30.5
+length_mm = 60.0
+velocity_m_s = [0.0, 0.0, -5.0]
+ramp_s = 4.0e-5
+
+[[contact]]
+node_set = "foam.all"
+rigid = "needle"
+
+[solver]
+duration_s = 1.0e-3
+)";
+  const SceneSpec s = ParseScene(kQuarter, kSource);
+  ASSERT_EQ(s.hex_solids.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.hex_solids[0].cylinder.ring_radius, 1.5e-3);
+  EXPECT_EQ(s.hex_solids[0].cylinder.elements_ring, 2);
+  EXPECT_DOUBLE_EQ(s.hex_solids[0].cylinder.grading_radial, 10.0);
+  ASSERT_EQ(s.rigids.size(), 1u);
+  EXPECT_EQ(s.rigids[0].needle.axis, NeedleProfile::Axis::kZ);
+  EXPECT_DOUBLE_EQ(s.rigids[0].needle.tip_y, 30.5e-3);
+  const Model m = BuildModel(s);
+  EXPECT_EQ(m.hex[0].num_elements(), (2 * 2 + 4 * (2 + 3)) * 2);
+  auto error = [&](const std::string& from, const std::string& to) {
+    std::string text = kQuarter;
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    try {
+      ParseScene(text, kSource);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(error("tip_z_mm = 30.5", "tip_y_mm = 30.5"),
+              HasSubstr("the needle's axis is z: its lowest point is tip_z_mm"));
+  EXPECT_THAT(error("axis = \"z\"\n", ""), HasSubstr("tip_z_mm"));
+  EXPECT_THAT(error("axis = \"z\"", "axis = \"x\""), HasSubstr("axis"));
+  EXPECT_THAT(error("ring_radius_mm = 1.5", "ring_radius_mm = 20.0"),
+              HasSubstr("below the radius"));
+  EXPECT_THAT(error("ring_radius_mm = 1.5\n", ""), HasSubstr("only allowed with ring_radius_mm"));
+}
+
 TEST(SceneReaderHex, BadInputNamesTheKeyValueAndWhatIsAllowed) {
   const std::string base = kHex;
   auto error = [&](const std::string& from, const std::string& to) {

@@ -302,8 +302,21 @@ HexMesh BuildHexQuarterCylinder(const HexCylinderSpec& s) {
   CheckCounts(where, s.elements_radial, s.elements_z);
   if (!(s.grading_z >= 1.0) || !std::isfinite(s.grading_z))
     throw BadKey(where, "grading_z", s.grading_z, ">= 1");
-  const int m = n / 2, nr = s.elements_radial, nz = s.elements_z;
-  const double c = s.core_fraction * s.radius, R = s.radius;
+  const bool with_ring = s.ring_radius != 0.0;
+  if (with_ring) {
+    if (!(s.ring_radius > 0.0 && s.ring_radius < s.radius))
+      throw BadKey(where, "ring_radius", s.ring_radius, "0 (none) or in (0, radius)");
+    if (s.elements_ring < 1) throw BadKey(where, "elements_ring", s.elements_ring, ">= 1");
+    if (!(s.grading_radial >= 1.0) || !std::isfinite(s.grading_radial))
+      throw BadKey(where, "grading_radial", s.grading_radial, ">= 1");
+  }
+  // n1 elements from the core to the ring's circle (none without a ring), then n2 to R.
+  const int n1 = with_ring ? s.elements_ring : 0, n2 = s.elements_radial;
+  const int m = n / 2, nr = n1 + n2, nz = s.elements_z;
+  const double R = s.radius, rm = s.ring_radius;
+  const double c = s.core_fraction * (with_ring ? rm : R);
+  const std::vector<double> outside =
+      with_ring ? GradedLine(rm, R, n2, s.grading_radial, true) : std::vector<double>{};
   const std::vector<double> z =
       GradedLine(s.z_bottom, s.z_bottom + s.height, nz, s.grading_z, false);
   // A layer: the core's (m + 1)^2 nodes (i along x, j along y), then the ring's nodes (k along
@@ -324,11 +337,27 @@ HexMesh BuildHexQuarterCylinder(const HexCylinderSpec& s) {
       const double theta = 0.5 * std::numbers::pi * k / n;
       const double ox = k == n ? 0.0 : R * std::cos(theta), oy = k == 0 ? 0.0 : R * std::sin(theta);
       const double ix = k <= m ? c : c * (n - k) / m, iy = k <= m ? c * k / m : c;
-      for (int i = 1; i <= nr; ++i) {
-        const double t = static_cast<double>(i) / nr;
-        mesh.x[ring(k, i, l)] = {i == nr ? ox : ix + t * (ox - ix),
-                                 i == nr ? oy : iy + t * (oy - iy), z[l]};
+      if (!with_ring) {
+        for (int i = 1; i <= nr; ++i) {
+          const double t = static_cast<double>(i) / nr;
+          mesh.x[ring(k, i, l)] = {i == nr ? ox : ix + t * (ox - ix),
+                                   i == nr ? oy : iy + t * (oy - iy), z[l]};
+        }
+        continue;
       }
+      // On the ray at theta: the circle r (exact zeros on the symmetry planes).
+      auto at = [&](double r) {
+        return std::array<double, 3>{k == n ? 0.0 : r * std::cos(theta),
+                                     k == 0 ? 0.0 : r * std::sin(theta), z[l]};
+      };
+      const std::array<double, 3> on_ring = at(rm);
+      for (int i = 1; i <= n1; ++i) {
+        const double t = static_cast<double>(i) / n1;
+        mesh.x[ring(k, i, l)] = i == n1 ? on_ring
+                                        : std::array<double, 3>{ix + t * (on_ring[0] - ix),
+                                                                iy + t * (on_ring[1] - iy), z[l]};
+      }
+      for (int i = 1; i <= n2; ++i) mesh.x[ring(k, n1 + i, l)] = at(i == n2 ? R : outside[i]);
     }
   }
   for (int l = 0; l < nz; ++l) {

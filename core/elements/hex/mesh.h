@@ -130,18 +130,25 @@ HexMesh BuildHexTube(const HexTubeSpec& spec);
 // elements from the core's sides (x = c and y = c, equally spaced) to the circle (equal angles),
 // n = elements_around (even, >= 2) along the quarter circle; elements_z graded with the
 // smallest at the top. The curved surface is flat facets (the inscribed polygon).
+// With ring_radius r_m > 0 the ring has a circle of nodes at r_m (a mesh line at a needle's
+// radius): the core's side is then c = core_fraction r_m, elements_ring straight elements go
+// from the core's sides to that circle (equally spaced) and elements_radial radial ones from it
+// to the surface, graded by grading_radial with the smallest at r_m.
 // Face and node sets "outer" (the curved surface), "xmin" (the plane x = 0), "ymin" (y = 0),
 // "zmin", "zmax"; "all" nodes.
 struct HexCylinderSpec {
   std::string name = "cylinder";
-  double radius = 0.0;         // R [m], > 0
-  double z_bottom = 0.0;       // [m]
-  double height = 0.0;         // [m], > 0
-  double core_fraction = 0.5;  // c / R, in (0, 1 / sqrt 2)
-  int elements_around = 4;     // along the quarter circle, even, >= 2
-  int elements_radial = 1;     // >= 1
-  int elements_z = 1;          // >= 1
-  double grading_z = 1.0;      // >= 1
+  double radius = 0.0;          // R [m], > 0
+  double z_bottom = 0.0;        // [m]
+  double height = 0.0;          // [m], > 0
+  double core_fraction = 0.5;   // c / R, in (0, 1 / sqrt 2)
+  int elements_around = 4;      // along the quarter circle, even, >= 2
+  int elements_radial = 1;      // >= 1
+  int elements_z = 1;           // >= 1
+  double grading_z = 1.0;       // >= 1
+  double ring_radius = 0.0;     // r_m [m]: 0 (no ring) or in (0, R)
+  int elements_ring = 1;        // >= 1, with a ring: core's sides to r_m
+  double grading_radial = 1.0;  // >= 1, with a ring: r_m to R
 };
 HexMesh BuildHexQuarterCylinder(const HexCylinderSpec& spec);
 
