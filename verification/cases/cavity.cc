@@ -12,7 +12,7 @@
 //    oracle's slice), the hole's surface pushed out by 1.125 mm (prescribed u_r, smooth step over
 //    2 ms: the wall at most 1.1 m/s; KE/IE at the end 5e-5), n elements uniform over [a0, R]
 //    (the crushed layer) and 2 n graded 8 to b0. The wall pressure is the prescribed nodes'
-//    reaction over 2 pi R h, the work per unit length E_I / h. Meshes n = 5, 10, 20 (and 40).
+//    reaction over 2 pi R h, the work per unit length E_I / h. Meshes n = 10, 20 (and 5, 40).
 //    Measured (this machine, release): p/sigma_c0 1.12397, 1.12465, 1.12440 (40: 1.12438);
 //    W 11.6949, 11.6804, 11.6782 N (40: 11.6778); the oracle 1.12436, 11.6772.
 //    Rows (oracle): p(R) and W(R) of n = 20 against the oracle's. Tolerance: the FE's mesh error
@@ -22,10 +22,10 @@
 //    in 1/T, below, so the change is half of it), plus the oracle's own error: W to 1e-4 (400
 //    elements, 200 increments; its sequence converges at second order to within 1e-4), p to
 //    5e-4 (its scatter with the increments, tests/verification/cavity_expansion_test.cc).
-//    Row (bound): the observed order of W over n = 5, 10, 20 at least 1.5 (bilinear elements:
-//    2; measured 2.79), a guard. At the 2 ms push the sequence meets a floor after n = 20 (10,
-//    20, 40: 2.17; 20, 40, 80: 1.34; W 11.67777 N at n = 40, 11.67758 at 80): the push's
-//    quasi-static error, which changes with the mesh.
+//    (A one-sided bound, the observed order of W over n = 5, 10, 20 at least 1.5, measured 2.79,
+//    stood here before the order study below asserted the order two-sided.) At the 2 ms push the
+//    sequence meets a floor after n = 20 (10, 20, 40: 2.17; 20, 40, 80: 1.34; W 11.67777 N at
+//    n = 40, 11.67758 at 80): the push's quasi-static error, which changes with the mesh.
 //    THE QUASI-STATIC ERROR is first order in 1/T, not O(1/T^2): halving the push's speed (T =
 //    1, 2, 4, 8, 16 ms) changes W at n = 10 by -9.6e-4, -4.6e-4, -2.2e-4, -1.1e-4 N (ratios
 //    2.10, 2.05, 2.03; n = 5 and 20 alike), p by -1.9e-4, -9.3e-5, -4.0e-5, -2.1e-5 sigma_c0. It
@@ -50,22 +50,39 @@
 //    to 160 lowers W by 9.5e-5 N, refining the core to 80 raises it by 7e-5): their O(h^2) terms
 //    largely cancel here, and the observed order is the remainder's. The order 2 of the sum would
 //    show only where W changes by less than 2e-5 N per refinement, the size of the push's remainder
-//    and of the slice's error: not asserted; reported (INFO) over n = 10, 20, 40: 3.30.
-//    Row (oracle): W_T extrapolated to h -> 0 from n = 10, 20, 40 with their observed order
-//    (11.677358 N) against the slice at 400 elements and 3200 increments (11.677382 N).
-//    Tolerance, no margin: the extrapolation's order is not known (2 or the observed 3.3), so
-//    the change to order 2 (11.677316: 4.2e-5 N); the push's remainder, the change when every
-//    mesh takes its 1/T^2 estimate (1.5e-5 N); the slice's error, bounded by its changes from
-//    1600 increments (1.4e-5 N) and from 200 elements (1.6e-5), each converging (3200 -> 6400
-//    increments -3.6e-6, 400 -> 800 elements -3.7e-6, a quarter of those); together 8.7e-5 N,
-//    7.4e-6 of W. Measured 2.1e-6.
-//    Row (criterion, the project's order band): the error constant, n = 20's W_T against that
-//    slice (1.86e-4 N, known to 3e-5) over the order-2 estimate from n = 20, 40, (W_T(20) -
-//    W_T(40)) 4 / 3 = 2.52e-4 N: ratio 0.74, |log2| 0.44 against 1 (with the observed order the
-//    estimate is 2.10e-4, ratio 0.89). At n = 40 the slice does not resolve the error (-3e-6 N
-//    against its 3e-5); the order-2 estimate there, 6.3e-5 N, is at least 1.9 times the error.
-//    Its six extra runs (n = 10, 20 over 1 ms, 20 over 4 ms, 40 over 1, 2, 4 ms) and the finer
-//    slice's three take about 32 s (measured with both cores busy).
+//    and of the slice's error. So the order study uses another family.
+//    THE ORDER STUDY: n elements over [a0, R] and n (not 2 n) graded 8 outside. The outer part's
+//    error is then four times the one above (its elements twice as wide), about +5e-4 N at n = 40
+//    (4 x 9.5e-5 x 4 / 3), against the core's -9e-5 (7e-5 x 4 / 3, the core unchanged; the sum
+//    4.1e-4, measured below 3.8e-4): the outer part's dominates, and the sum no longer cancels.
+//    W_T at n = 5, 10, 20, 40, 80 (160, not in the case): 11.725496, 11.685739, 11.678980,
+//    11.677736, 11.677452 (11.677379) N; observed orders 2.56, 2.44, 2.13 (40, 80, 160: 1.95),
+//    falling to 2; (W_T - 11.677358) n^2 = 0.65, 0.60, 0.60 at n = 20, 40, 80. Other families,
+//    W_T likewise, none within 1.8 .. 2.2 on the last three meshes run: n / 2 graded 8 outside
+//    2.30, 2.21 (n = 10 .. 80); n graded 4 2.38, 2.44 (10 .. 80); 2 n graded 1 1.83, 2.39, 2.94
+//    (5 .. 80); full integration with n graded 8 2.42, with 2 n 2.26 (10, 20, 40), three times
+//    the one-point element's cost (n = 40's three pushes 22.7 and 33.9 s against 7.6 s for
+//    n + n). Cost of the n + n family's three pushes, one core: 1.9, 7.6, 31.0 s at n = 20, 40,
+//    80 (123 s at 160); `threads` = 2 gains nothing (bit-identical, 2.16 against 2.35 s for one
+//    push at n = 40): the strip is far below one piece of the threaded loops (4096 elements), so
+//    it runs on the calling thread.
+//    Row (oracle): W_T of n = 20, 40, 80 extrapolated to h -> 0 at order 2 (11.677358 N) against
+//    the slice at 400 elements and 3200 increments (11.677382 N). Tolerance, no margin: the
+//    extrapolation's error, bounded by the change to the observed order (11.677369: 1.1e-5 N;
+//    from 40, 80, 160 at order 2 the limit is 11.677354, 3.4e-6 from 20, 40, 80's); the push's
+//    remainder, the change when every mesh takes its 1/T^2 estimate (1.6e-5 N); the slice's
+//    error, bounded by its changes from 1600 increments (1.4e-5 N) and from 200 elements
+//    (1.6e-5), each converging (3200 -> 6400 increments -3.6e-6, 400 -> 800 elements -3.7e-6, a
+//    quarter of those); together 5.7e-5 N, 4.9e-6 of W. Measured 2.1e-6 (2.4e-5 N).
+//    Row (criterion, the project's order band): the observed order of W_T over n = 20, 40, 80,
+//    2.13, within 1.8 .. 2.2 (|p - 2| / 2 = 0.066 against 0.1).
+//    Row (criterion, the same band): the error constant, n = 40's W_T against the slice (3.54e-4
+//    N, the slice known to 3e-5) over the order-2 estimate from the coarser pair n = 20, 40,
+//    (W_T(20) - W_T(40)) / 3 = 4.15e-4 N: ratio 0.85, |log2| 0.23 against 1. (n = 80's error,
+//    7.1e-5 N, the slice resolves only to about 40 %.)
+//    The study's nine runs and the finer slice's three take about 50 s of one core (41 s and
+//    8.6 s); with it the case's CPU time rose from 127 to 153 s (the study it replaced, n + 2 n
+//    at n = 10, 20, 40, reused three runs of the rows above).
 // 2. CONE: the thesis's cone (R = 1.5 mm, tip 6 mm, half-angle 14 degrees, apex sphere and
 //    fillet R as default) widening the same hole frictionless at 5 m/s to d = 11.2 mm through a
 //    disc 1.5 mm deeper, n = 4 and 6 core elements (graded 6 outside, square elements), the
@@ -151,10 +168,12 @@
 // the change from the coarser mesh, the quasi-static one by the change at half the speed or
 // twice the density, the oracle's own, the bracket's width), stated as the row's estimate with
 // no margin (MakeBoundedErrorRow).
-// A factor 1.05 on the solver's sigma_c (the oracle's unchanged) fails the five oracle rows of
-// parts 1-3 (4.9, 4.8, 6.3, 5.4 % against tolerances of 0.07 to 2.1 %, the strip's extrapolated
-// W 4.8 % against 8.3e-6), the strip's error constant (|log2| 10.6 against 1) and the tip's
-// friction (4.9 % against 1.4 %; the Coulomb row does not depend on it). A factor 1.05 on the solid
+// A factor 1.05 on the solver's sigma_c (core/materials/crushable_foam.cc: the table and pc0;
+// the oracle's unchanged) fails the five oracle rows of parts 1-3 (4.9, 4.8, 6.3, 5.4 % against
+// tolerances of 0.04 to 2.1 %, the strip's extrapolated W 4.8 % against 4.9e-6), the strip's
+// error constant (|log2| 10.2 against 1) and the tip's friction (4.9 % against 1.4 %; the
+// Coulomb row does not depend on it); the strip's observed order stays in its band (2.12: a
+// factor on the stresses scales every mesh's error alike). A factor 1.05 on the solid
 // contact's mu (core/contact/solid.cc; the oracle's and the rows' mu unchanged) fails the tip's
 // friction (3.5 % against 1.2 %) and the Coulomb row (5 %).
 // THE CONTACT PENALTY: the foam at the wall is crushed radially about 30 times (lambda_r = 0.03
@@ -162,10 +181,11 @@
 // 0.1 the nodes sink about 6 um into the needle, more than that, and at n = 12 three rows of
 // nodes touched the body; with 1 they sink 0.6 um (the contact's stable increment falls by
 // sqrt(2 / 1.1) = 1.35).
-// Run time about 190 s on one core: parts 1-3 about 127 s (the 48 mm tip 29 s, the thesis cone
-// at n = 6 19 s, the strip's order study 32 s, the oracle 4 s), part 4 about 65 s (the 48 mm tip
-// with friction 29 s, the 12 mm tip at n = 6 14 s, at density x 2 9 s, the other two cones 14 s,
-// its slices 2 s).
+// Run time: 153 s of one core's CPU time (127 s before the strip's order study took the n + n
+// family, of which it is now about 50 s). Earlier, in wall time with both cores busy, about
+// 190 s: parts 1-3 about 127 s (the 48 mm tip 29 s, the thesis cone at n = 6 19 s, the strip's
+// order study then 32 s, the oracle 4 s), part 4 about 65 s (the 48 mm tip with friction 29 s,
+// the 12 mm tip at n = 6 14 s, at density x 2 9 s, the other two cones 14 s, its slices 2 s).
 // CSV: with STITCHSIM_VERIFY_OUT set, cavity_strip.csv (the oracle's radial fields) and
 // cavity_cone.csv (the thesis cone's body pressure along the depth, n = 4 and 6).
 #include "verification/cases/cavity.h"
@@ -209,7 +229,9 @@ struct StripResult {
   double wall = 0.0;
 };
 
-StripResult RunStrip(const CrushableFoamParameters& foam_in, int n, double push_time) {
+// n elements uniform over [a0, R] and `outer` graded 8 to b0 (2 n when 0).
+StripResult RunStrip(const CrushableFoamParameters& foam_in, int n, double push_time,
+                     int outer = 0) {
   CrushableFoamParameters foam = foam_in;
   foam.density *= scenes::needle::kMassScaling;
   Model m;
@@ -218,7 +240,7 @@ StripResult RunStrip(const CrushableFoamParameters& foam_in, int n, double push_
   s.r_inner = kA0;
   s.r_outer = kB0;
   s.height = kStripHeight;
-  s.elements_r = 3 * n;
+  s.elements_r = n + (outer > 0 ? outer : 2 * n);
   s.r_core = kR;
   s.elements_core = n;
   s.elements_z = 1;
@@ -319,23 +341,20 @@ FineSlice RunFineSlice(const CrushableFoamParameters& foam) {
   return out;
 }
 
-// Part 1's mesh sequence n = 10, 20, 40 with the quasi-static error removed: W per mesh
-// extrapolated in the push time (order 1: 2 W(4 ms) - W(2 ms)), its remainder O(1/T^2) estimated
-// from 1 ms; then extrapolated in the mesh. st10, st20: the 2 ms runs, slow10: n = 10 over 4 ms.
-void AddStripOrderRows(const CrushableFoamParameters& foam, const StripResult& st10,
-                       const StripResult& st20, const StripResult& slow10,
-                       std::vector<CheckRow>* rows) {
-  const int meshes[3] = {10, 20, 40};
+// Part 1's order study: the family of n elements over [a0, R] and n graded 8 outside, n = 20,
+// 40, 80, with the quasi-static error removed: W per mesh extrapolated in the push time (order
+// 1: 2 W(4 ms) - W(2 ms)), its remainder O(1/T^2) estimated from 1 ms; then extrapolated in the
+// mesh at order 2, that order asserted in the project's band and the error constant against the
+// slice.
+void AddStripOrderRows(const CrushableFoamParameters& foam, std::vector<CheckRow>* rows) {
+  const int meshes[3] = {20, 40, 80};
   double w[3][3];  // [mesh][push 1, 2, 4 ms]
   double wall = 0.0;
   for (int k = 0; k < 3; ++k)
     for (int t = 0; t < 3; ++t) {
-      const StripResult* known = nullptr;
-      if (t == 1 && k < 2) known = k == 0 ? &st10 : &st20;
-      if (t == 2 && k == 0) known = &slow10;
       const StripResult r =
-          known ? *known : RunStrip(foam, meshes[k], 0.5 * kPushTime * std::ldexp(1.0, t));
-      if (!known) wall += r.wall;
+          RunStrip(foam, meshes[k], 0.5 * kPushTime * std::ldexp(1.0, t), meshes[k]);
+      wall += r.wall;
       w[k][t] = r.work;
     }
   double value[3], corrected[3];  // 2 W(4) - W(2), and with its O(1/T^2) remainder
@@ -343,78 +362,76 @@ void AddStripOrderRows(const CrushableFoamParameters& foam, const StripResult& s
     value[k] = 2.0 * w[k][2] - w[k][1];
     corrected[k] = value[k] + (value[k] - (2.0 * w[k][1] - w[k][0])) / 3.0;
     std::fprintf(stderr,
-                 "  strip n = %d, W over 1, 2, 4 ms: %.6f %.6f %.6f N; extrapolated %.6f, "
+                 "  strip n = %d + %d, W over 1, 2, 4 ms: %.6f %.6f %.6f N; extrapolated %.6f, "
                  "with the 1/T^2 remainder %.6f\n",
-                 meshes[k], w[k][0], w[k][1], w[k][2], value[k], corrected[k]);
+                 meshes[k], meshes[k], w[k][0], w[k][1], w[k][2], value[k], corrected[k]);
   }
   auto order = [](const double* v) { return std::log2((v[0] - v[1]) / (v[1] - v[2])); };
   auto limit = [](const double* v, double p) {
     return v[2] - (v[1] - v[2]) / (std::exp2(p) - 1.0);
   };
   const double p_obs = order(value);
-  const double w_inf = limit(value, p_obs);
+  const double w_inf = limit(value, 2.0);
   const FineSlice slice = RunFineSlice(foam);
   wall += slice.wall;
-  // The asymptotic order is not known to be p_obs (bilinear elements: 2): the extrapolation's
-  // error is bounded by the change to order 2; the push's remainder by the change when every
-  // mesh takes its 1/T^2 correction.
-  const double mesh_error = std::abs(w_inf - limit(value, 2.0));
-  const double push_error = std::abs(limit(corrected, order(corrected)) - w_inf);
+  // The extrapolation's error is bounded by the change to the observed order; the push's
+  // remainder by the change when every mesh takes its 1/T^2 correction.
+  const double mesh_error = std::abs(limit(value, p_obs) - w_inf);
+  const double push_error = std::abs(limit(corrected, 2.0) - w_inf);
   std::fprintf(stderr,
-               "  strip W extrapolated to h -> 0: %.6f N (observed order %.3f; at order 2 "
-               "%.6f; with the 1/T^2 remainders %.6f)\n",
-               w_inf, p_obs, limit(value, 2.0), limit(corrected, order(corrected)));
-  rows->push_back(MakeBoundedErrorRow(
-      kName, "strip: W(R) extrapolated to h -> 0 from n = 10, 20, 40 [N] vs slice 400 x 3200",
-      slice.work, w_inf, (mesh_error + push_error + slice.error) / slice.work, wall));
-  // The error constant: n = 20's error against the slice over the order-2 estimate from 20, 40.
-  const double estimate = (value[1] - value[2]) * 4.0 / 3.0;
+               "  strip W extrapolated to h -> 0 at order 2: %.6f N (observed order %.3f, with "
+               "it %.6f; with the 1/T^2 remainders %.6f)\n",
+               w_inf, p_obs, limit(value, p_obs), limit(corrected, 2.0));
+  rows->push_back(MakeBoundedErrorRow(kName,
+                                      "strip n + n: W(R) extrapolated to h -> 0 at order 2 from "
+                                      "n = 20, 40, 80 [N] vs slice 400 x 3200",
+                                      slice.work, w_inf,
+                                      (mesh_error + push_error + slice.error) / slice.work, wall));
   rows->push_back(MakeCriterionRow(
-      kName, "strip n=20: |log2(W error vs slice / order-2 estimate from n = 20, 40)|",
+      kName, "strip n + n: observed order of W, n = 20, 40, 80, push-extrapolated: |p - 2| / 2",
+      std::abs(p_obs - 2.0) / 2.0, 0.1, kOrderBand, 0.0));
+  // The error constant: n = 40's error against the slice over the order-2 estimate from the
+  // coarser pair, n = 20, 40 (NaN, so failing, when the signs differ).
+  const double estimate = (value[0] - value[1]) / 3.0;
+  rows->push_back(MakeCriterionRow(
+      kName, "strip n + n, n=40: |log2(W error vs slice / order-2 estimate from n = 20, 40)|",
       std::abs(std::log2((value[1] - slice.work) / estimate)), 1.0, kOrderBand, 0.0));
-  rows->push_back(MakeInfoRow(
-      kName, "strip: observed order of W, n = 10, 20, 40, push-extrapolated (bilinear: 2)", 2.0,
-      p_obs, 0.0));
 }
 
-// Part 1: the strip at three meshes and pushed twice as slowly, its rows against the slice.
+// Part 1: the strip at two meshes and pushed twice as slowly, its rows against the slice.
 void AddStripRows(const CrushableFoamParameters& foam, double sc0, const PlaneSlice& plane,
                   std::vector<CheckRow>* rows) {
-  const int meshes[3] = {5, 10, 20};
-  StripResult st[3];
+  const int meshes[2] = {10, 20};
+  StripResult st[2];
   double strip_wall = 0.0;
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 2; ++k) {
     st[k] = RunStrip(foam, meshes[k], kPushTime);
     strip_wall += st[k].wall;
   }
-  const StripResult slow = RunStrip(foam, meshes[1], 2.0 * kPushTime);
+  const StripResult slow = RunStrip(foam, meshes[0], 2.0 * kPushTime);
   strip_wall += slow.wall;
   std::fprintf(stderr,
                "  oracle (400 elements, 200 increments, %.2f s): p(R) %.6f sigma_c0, W(R) %.5f N, "
                "plastic radius %.3f mm, wall eps_vol_pl %.3f, lambda_r %.4f\n",
                plane.wall, plane.p0 / sc0, plane.w0, plane.result.plastic_radius * 1e3,
                plane.result.eps_vol_pl[0], plane.result.stretch_r[0]);
-  for (int k = 0; k < 3; ++k)
+  for (int k = 0; k < 2; ++k)
     std::fprintf(stderr, "  strip n = %d: p %.6f sigma_c0, W %.5f N (%ld steps, %.2f s)\n",
                  meshes[k], st[k].pressure / sc0, st[k].work, st[k].steps, st[k].wall);
-  std::fprintf(stderr, "  strip n = %d pushed over %.0f ms: p %.6f sigma_c0, W %.5f N\n", meshes[1],
+  std::fprintf(stderr, "  strip n = %d pushed over %.0f ms: p %.6f sigma_c0, W %.5f N\n", meshes[0],
                2e3 * kPushTime, slow.pressure / sc0, slow.work);
   // The quasi-static error is first order in 1/T (header): the 2 ms push's is twice its change
   // to the push over 4 ms.
-  const double qs_p = 2.0 * std::abs(slow.pressure - st[1].pressure) / plane.p0;
-  const double qs_w = 2.0 * std::abs(slow.work - st[1].work) / plane.w0;
-  const double tol_p = std::abs(st[2].pressure - st[1].pressure) / plane.p0 + qs_p + 5e-4;
-  const double tol_w = std::abs(st[2].work - st[1].work) / plane.w0 + qs_w + 1e-4;
+  const double qs_p = 2.0 * std::abs(slow.pressure - st[0].pressure) / plane.p0;
+  const double qs_w = 2.0 * std::abs(slow.work - st[0].work) / plane.w0;
+  const double tol_p = std::abs(st[1].pressure - st[0].pressure) / plane.p0 + qs_p + 5e-4;
+  const double tol_w = std::abs(st[1].work - st[0].work) / plane.w0 + qs_w + 1e-4;
   rows->push_back(MakeBoundedErrorRow(kName, "strip n=20: wall pressure p(R) [sigma_c0] vs oracle",
-                                      plane.p0 / sc0, st[2].pressure / sc0, tol_p,
+                                      plane.p0 / sc0, st[1].pressure / sc0, tol_p,
                                       strip_wall + plane.wall));
   rows->push_back(MakeBoundedErrorRow(kName, "strip n=20: work per length W(R) [N] vs oracle",
-                                      plane.w0, st[2].work, tol_w, 0.0));
-  const double strip_order = std::log2((st[0].work - st[1].work) / (st[1].work - st[2].work));
-  rows->push_back(MakeAtLeastRow(kName, "strip: observed order of W, n = 5, 10, 20 (bilinear: 2)",
-                                 1.5, strip_order, 0.0, RowKind::kBound,
-                                 "one-sided; bilinear elements: 2"));
-  AddStripOrderRows(foam, st[1], st[2], slow, rows);
+                                      plane.w0, st[1].work, tol_w, 0.0));
+  AddStripOrderRows(foam, rows);
 }
 
 // The slice's radial fields at the end, a = R (cavity_strip.csv).
