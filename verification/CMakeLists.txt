@@ -5,6 +5,7 @@ add_library(stitchsim_verification
   cases/bundle.cc
   cases/cavity.cc
   cases/cavity_friction.cc
+  cases/cavity_strip.cc
   cases/capstan.cc
   cases/energy_balance.cc
   cases/foam.cc

@@ -1,15 +1,16 @@
 #ifndef STITCHSIM_VERIFICATION_CASES_CAVITY_H_
 #define STITCHSIM_VERIFICATION_CASES_CAVITY_H_
 
-// What the two files of the cavity case share (cavity.cc: the strip, the thesis cone and the
-// slender cones; cavity_friction.cc: the slender cones with friction). The case, its rows and
-// their tolerances are described in cavity.cc's header.
+// What the three files of the cavity case share (cavity.cc: the oracle slice, the thesis cone and
+// the slender cones; cavity_strip.cc: the strip; cavity_friction.cc: the slender cones with
+// friction). The case, its rows and their tolerances are described in cavity.cc's header.
 #include <cmath>
 #include <vector>
 
 #include "core/materials/crushable_foam.h"
 #include "scenes/needle.h"
 #include "verification/check.h"
+#include "verification/oracles/cavity_expansion.h"
 
 namespace stitchsim::cases::cavity {
 
@@ -50,6 +51,22 @@ constexpr double kBandLo = 2e-3, kBandHi = 4e-3;  // depth below the top [m]
 
 // Runs one cone (cs) through the predrilled disc of the foam.
 ConeResult RunCone(const CrushableFoamParameters& foam, const ConeSpec& cs);
+
+// The plane-strain slice, the oracle of every row, with its spec and wall time.
+struct PlaneSlice {
+  oracles::CavityExpansionSpec spec;
+  oracles::CavityExpansionResult result;
+  double wall = 0.0;
+  double p0 = NAN, w0 = NAN;  // p(R) [Pa] and W(R) [N]
+};
+
+// Part 1 (cavity_strip.cc): the strip at two meshes and pushed twice as slowly, its rows against
+// the slice, then its order study.
+void AddStripRows(const CrushableFoamParameters& foam, double sc0, const PlaneSlice& plane,
+                  std::vector<CheckRow>* rows);
+
+// The slice's radial fields at the end, a = R (cavity_strip.csv).
+void WriteStripFields(const oracles::CavityExpansionResult& plane);
 
 // Part 4: the slender cones with friction mu = 0.3; the friction on the tip and on the body
 // against the slice with the wall shear.
