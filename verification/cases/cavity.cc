@@ -174,7 +174,11 @@
 // tolerances of 0.04 to 2.1 %, the strip's extrapolated W 4.8 % against 4.9e-6), the strip's
 // error constant (|log2| 10.2 against 1) and the tip's friction (4.9 % against 1.4 %; the
 // Coulomb row does not depend on it); the strip's observed order stays in its band (2.12: a
-// factor on the stresses scales every mesh's error alike). A factor 1.05 on the solid
+// factor on the stresses scales every mesh's error alike). A hoop strain rate from the inner
+// edge's two nodes only (core/elements/axisymmetric/quad_reduced.cc, sdr = 2 (dur[0] + dur[3]):
+// an inconsistent element, an O(h) error) fails all three strip order rows (measured with the
+// study's nine runs alone: order 0.95, |p - 2| / 2 = 0.52; the error constant 3.1 times its
+// estimate, |log2| 1.65; the extrapolated W 2.6e-3 off). A factor 1.05 on the solid
 // contact's mu (core/contact/solid.cc; the oracle's and the rows' mu unchanged) fails the tip's
 // friction (3.5 % against 1.2 %) and the Coulomb row (5 %).
 // THE CONTACT PENALTY: the foam at the wall is crushed radially about 30 times (lambda_r = 0.03
