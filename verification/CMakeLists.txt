@@ -10,6 +10,7 @@ add_library(stitchsim_verification
   cases/energy_balance.cc
   cases/foam.cc
   cases/foam_hex.cc
+  cases/denting.cc
   cases/disc_3d.cc
   cases/foam_modes.cc
   cases/foam_points.cc

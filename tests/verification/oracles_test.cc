@@ -37,6 +37,35 @@ TEST(Denting, ElasticEdgeIsTheWinklerColumnsSummedAndVanishesWithStiffColumns) {
   EXPECT_LT(std::abs(DentingElasticEdge(sc, 1e3 * m, h, r, delta)), 1e-2 * std::abs(edge));
 }
 
+TEST(Denting, WorkIsTheForceIntegratedOverTheDepth) {
+  const double sc = 1.6e6, m = 105e6, h = 2e-3, r = 80e-3, delta = 0.3e-3;
+  // Both forms against Simpson's rule over the depth of their forces (1e4 intervals; the
+  // column force has a kink where delta = u_y, at a node of the rule).
+  const double uy = sc * h / m;
+  auto simpson = [&](auto f, double a, double b) {
+    const int n = 10000;
+    double s = f(a) + f(b);
+    for (int i = 1; i < n; ++i) s += (i % 2 ? 4.0 : 2.0) * f(a + (b - a) * i / n);
+    return s * (b - a) / (3.0 * n);
+  };
+  auto plateau = [&](double d) { return DentingForcePerLength(sc, r, d); };
+  auto column = [&](double d) { return plateau(d) + DentingElasticEdge(sc, m, h, r, d); };
+  const double w = simpson(plateau, 0.0, delta);
+  EXPECT_NEAR(DentingWorkPerLength(sc, r, delta), w, 1e-6 * w);
+  const double wc = simpson(column, 0.0, uy) + simpson(column, uy, delta);
+  EXPECT_NEAR(DentingColumnWork(sc, m, h, r, delta), wc, 1e-6 * wc);
+  // The columns' energy summed directly (midpoint rule over 2e5 columns).
+  const double xc = 0.5 * DentingWidth(r, delta);
+  double e = 0.0;
+  for (int i = 0; i < 200000; ++i) {
+    const double x = (i + 0.5) * xc / 200000;
+    const double u = delta - r + std::sqrt(r * r - x * x);
+    e += (u > uy ? sc * (u - 0.5 * uy) : 0.5 * m * u * u / h) * 2 * xc / 200000;
+  }
+  EXPECT_NEAR(DentingColumnWork(sc, m, h, r, delta), e, 1e-7 * e);
+  EXPECT_LT(DentingColumnWork(sc, m, h, r, delta), DentingWorkPerLength(sc, r, delta));
+}
+
 TEST(StandingWave, StringFormulaGivesTheThesisTheoreticalValueAtStrain1e7) {
   // Table 5.6, strain 1e-7: T = E A eps, printed 50.32 Hz (the stretch is negligible here).
   const double T = 73e9 * 0.785e-6 * 1e-7;

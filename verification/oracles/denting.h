@@ -44,6 +44,51 @@ inline double DentingElasticEdge(double sigma_c, double modulus_m, double height
   return sigma_c * 2.0 * xy + edge - sigma_c * 2.0 * xc;
 }
 
+// The work per unit length of the indentation to depth delta, the force law integrated over
+// the depth [J/m = N]: sigma_c times the area of the circular segment below the foam's top,
+// R^2 acos((R - delta) / R) - (R - delta) sqrt(2 R delta - delta^2). A simulation's work is
+// smooth in the mesh where its force jumps as each node enters the contact.
+inline double DentingWorkPerLength(double sigma_c, double radius, double delta) {
+  const double d = std::clamp(delta, 0.0, 2.0 * radius);
+  return sigma_c * (radius * radius * std::acos((radius - d) / radius) -
+                    (radius - d) * std::sqrt(std::max(0.0, 2.0 * radius * d - d * d)));
+}
+
+// The column model's work per unit length at depth delta [N], DentingForcePerLength plus
+// DentingElasticEdge integrated over the depth: the columns' stored and dissipated energy,
+// psi(u) = M u^2 / (2 H) below u_y and sigma_c (u - u_y / 2) above, summed over the contact.
+// The plastic part in closed form (the integral of u as in DentingElasticEdge), the elastic
+// edge by 8-point Gauss-Legendre on [x_y, x_c], where u^2 is smooth (x_c < R): its error is
+// of order (x_c - x_y)^16 times u's 16th derivative, below round-off.
+inline double DentingColumnWork(double sigma_c, double modulus_m, double height, double radius,
+                                double delta) {
+  const double uy = sigma_c * height / modulus_m;
+  const double xc = 0.5 * DentingWidth(radius, delta);
+  const double xy = delta > uy ? 0.5 * DentingWidth(radius, delta - uy) : 0.0;
+  auto u = [&](double x) {
+    return delta - radius + std::sqrt(std::max(0.0, radius * radius - x * x));
+  };
+  auto prim = [&](double x) {
+    return (delta - radius) * x + 0.5 * (x * std::sqrt(std::max(0.0, radius * radius - x * x)) +
+                                         radius * radius * std::asin(std::min(1.0, x / radius)));
+  };
+  const double plastic = sigma_c * (prim(xy) - prim(0.0) - 0.5 * uy * xy);
+  // Gauss-Legendre nodes and weights on [-1, 1], 8 points.
+  static constexpr double kX[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                                   0.9602898564975363};
+  static constexpr double kW[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                                   0.1012285362903763};
+  const double mid = 0.5 * (xc + xy), half = 0.5 * (xc - xy);
+  double elastic = 0.0;
+  for (int i = 0; i < 4; ++i)
+    for (double sign : {-1.0, 1.0}) {
+      const double v = u(mid + sign * half * kX[i]);
+      elastic += kW[i] * v * v;
+    }
+  elastic *= half * modulus_m / (2.0 * height);
+  return 2.0 * (plastic + elastic);
+}
+
 }  // namespace stitchsim::oracles
 
 #endif  // STITCHSIM_VERIFICATION_ORACLES_DENTING_H_
