@@ -88,6 +88,19 @@ friction = 0.3
 duration_s = 1.0e-4
 )";
 
+// The error ParseScene gives for `text` with `from` replaced by `to` ("no error" if none).
+std::string ParseError(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  try {
+    ParseScene(text, kSource);
+  } catch (const Error& e) {
+    return std::string(e.what());
+  }
+  return std::string("no error");
+}
+
 TEST(SceneReaderHex, ReadsTheThreeShapesAndAYarnOnABlockAndBuildsThem) {
   const SceneSpec s = ParseScene(kHex, kSource);
   ASSERT_EQ(s.hex_solids.size(), 3u);
@@ -198,16 +211,7 @@ duration_s = 1.0e-3
   const Model m = BuildModel(s);
   EXPECT_EQ(m.hex[0].num_elements(), (2 * 2 + 4 * (2 + 3)) * 2);
   auto error = [&](const std::string& from, const std::string& to) {
-    std::string text = kQuarter;
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-    try {
-      ParseScene(text, kSource);
-    } catch (const Error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return ParseError(kQuarter, from, to);
   };
   EXPECT_THAT(error("tip_z_mm = 30.5", "tip_y_mm = 30.5"),
               HasSubstr("the needle's axis is z: its lowest point is tip_z_mm"));
@@ -219,18 +223,8 @@ duration_s = 1.0e-3
 }
 
 TEST(SceneReaderHex, BadInputNamesTheKeyValueAndWhatIsAllowed) {
-  const std::string base = kHex;
   auto error = [&](const std::string& from, const std::string& to) {
-    std::string text = base;
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-    try {
-      ParseScene(text, kSource);
-    } catch (const Error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return ParseError(kHex, from, to);
   };
   EXPECT_THAT(error("shape = \"block\"", "shape = \"sphere\""), HasSubstr("shape"));
   EXPECT_THAT(error("elements_around = 4", "elements_around = 3"),
@@ -251,7 +245,7 @@ TEST(SceneReaderHex, BadInputNamesTheKeyValueAndWhatIsAllowed) {
   EXPECT_THAT(error("start_mm = [0.0, 0.5, 1.2]\nend_mm = [2.0, 0.5, 1.2]",
                     "start_mm = [0.0, 0.5, 1.1]\nend_mm = [2.0, 0.5, 1.1]"),
               HasSubstr("no error"));  // the reader does not build; BuildModel refuses it
-  std::string inside = base;
+  std::string inside = kHex;
   inside.replace(inside.find("[0.0, 0.5, 1.2]"), 15, "[0.0, 0.5, 1.1]");
   inside.replace(inside.find("[2.0, 0.5, 1.2]"), 15, "[2.0, 0.5, 1.1]");
   try {

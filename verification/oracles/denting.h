@@ -30,18 +30,32 @@ inline double DentingForcePerLength(double sigma_c, double radius, double delta)
 // (negative: the edges carry less than the plateau), the size of the elastic edge's part of the
 // oracle's error (the columns' shear coupling, which this model leaves out too, spreads the
 // edge over about H, not less).
-inline double DentingElasticEdge(double sigma_c, double modulus_m, double height, double radius,
-                                 double delta) {
-  const double uy = sigma_c * height / modulus_m;
-  const double xc = 0.5 * DentingWidth(radius, delta);
-  const double xy = delta > uy ? 0.5 * DentingWidth(radius, delta - uy) : 0.0;
-  // integral of u over [xy, xc]: (delta - R) x + (x sqrt(R^2 - x^2) + R^2 asin(x / R)) / 2.
-  auto prim = [&](double x) {
+// The column model's geometry at depth delta: u_y = sigma_c H / M, the contact's half width
+// x_c and the plastic columns' x_y (0 while delta <= u_y), and the integral of the column's
+// shortening u(x) = delta - R + sqrt(R^2 - x^2) from 0 to x,
+// (delta - R) x + (x sqrt(R^2 - x^2) + R^2 asin(x / R)) / 2.
+struct DentingColumns {
+  double radius, delta, uy, xc, xy;
+  DentingColumns(double sigma_c, double modulus_m, double height, double r, double d)
+      : radius(r),
+        delta(d),
+        uy(sigma_c * height / modulus_m),
+        xc(0.5 * DentingWidth(r, d)),
+        xy(d > uy ? 0.5 * DentingWidth(r, d - uy) : 0.0) {}
+  double U(double x) const {
+    return delta - radius + std::sqrt(std::max(0.0, radius * radius - x * x));
+  }
+  double IntegralOfU(double x) const {
     return (delta - radius) * x + 0.5 * (x * std::sqrt(std::max(0.0, radius * radius - x * x)) +
                                          radius * radius * std::asin(std::min(1.0, x / radius)));
-  };
-  const double edge = 2.0 * modulus_m / height * (prim(xc) - prim(xy));
-  return sigma_c * 2.0 * xy + edge - sigma_c * 2.0 * xc;
+  }
+};
+
+inline double DentingElasticEdge(double sigma_c, double modulus_m, double height, double radius,
+                                 double delta) {
+  const DentingColumns c(sigma_c, modulus_m, height, radius, delta);
+  const double edge = 2.0 * modulus_m / height * (c.IntegralOfU(c.xc) - c.IntegralOfU(c.xy));
+  return sigma_c * 2.0 * c.xy + edge - sigma_c * 2.0 * c.xc;
 }
 
 // The work per unit length of the indentation to depth delta, the force law integrated over
@@ -62,27 +76,18 @@ inline double DentingWorkPerLength(double sigma_c, double radius, double delta) 
 // of order (x_c - x_y)^16 times u's 16th derivative, below round-off.
 inline double DentingColumnWork(double sigma_c, double modulus_m, double height, double radius,
                                 double delta) {
-  const double uy = sigma_c * height / modulus_m;
-  const double xc = 0.5 * DentingWidth(radius, delta);
-  const double xy = delta > uy ? 0.5 * DentingWidth(radius, delta - uy) : 0.0;
-  auto u = [&](double x) {
-    return delta - radius + std::sqrt(std::max(0.0, radius * radius - x * x));
-  };
-  auto prim = [&](double x) {
-    return (delta - radius) * x + 0.5 * (x * std::sqrt(std::max(0.0, radius * radius - x * x)) +
-                                         radius * radius * std::asin(std::min(1.0, x / radius)));
-  };
-  const double plastic = sigma_c * (prim(xy) - prim(0.0) - 0.5 * uy * xy);
+  const DentingColumns c(sigma_c, modulus_m, height, radius, delta);
+  const double plastic = sigma_c * (c.IntegralOfU(c.xy) - c.IntegralOfU(0.0) - 0.5 * c.uy * c.xy);
   // Gauss-Legendre nodes and weights on [-1, 1], 8 points.
   static constexpr double kX[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
                                    0.9602898564975363};
   static constexpr double kW[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
                                    0.1012285362903763};
-  const double mid = 0.5 * (xc + xy), half = 0.5 * (xc - xy);
+  const double mid = 0.5 * (c.xc + c.xy), half = 0.5 * (c.xc - c.xy);
   double elastic = 0.0;
   for (int i = 0; i < 4; ++i)
     for (double sign : {-1.0, 1.0}) {
-      const double v = u(mid + sign * half * kX[i]);
+      const double v = c.U(mid + sign * half * kX[i]);
       elastic += kW[i] * v * v;
     }
   elastic *= half * modulus_m / (2.0 * height);
