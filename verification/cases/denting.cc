@@ -39,15 +39,16 @@
 //
 // MESH: W at each radius extrapolated h -> 0 with its observed order (in the case R = 80 mm:
 // 1.13, R = 20 mm: 1.00; node contact resolves the contact's edge to O(h), so the expected order is
-// 1; asserted for R = 20 mm, within the band of kOrderBand for a first-order quantity, 0.9 ..
-// 1.1; R = 80 mm's is outside it and reported only: that sequence is not in its asymptotic
-// range by h = 0.05 mm (why, not found; h = 0.025 mm would take 4 minutes). The extrapolation's
-// error is bounded by the change to order 1. QUASI-STATIC: the R = 80 mm, h = 0.2 mm run pushed
-// twice as slowly; the error is first order in 1 / T, so twice that change: 0.17 % (mass x 100
-// instead of x 1000, i.e. 3.2 times slower, raises W by 0.14 % at h = 0.2 mm, the same error).
+// 1, but not derived: R = 80 mm's rises to 1.32 over h = 0.1, 0.05, 0.025 mm (measured outside
+// the case, 6 min), while its limit moves only from +0.090 % to +0.119 % of the column model,
+// about the extrapolation's error bound below (2.7e-4). So R = 20 mm's order is kept within 0.9
+// .. 1.1 as a regression bound and R = 80 mm's is reported). The extrapolation's error is bounded
+// by the change to order 1. QUASI-STATIC: the R = 80 mm, h = 0.2 mm run pushed twice as slowly; the
+// error is first order in 1 / T, so twice that change: 0.17 % (mass x 100 instead of x 1000,
+// i.e. 3.2 times slower, raises W by 0.14 % at h = 0.2 mm, the same error).
 //
 // Rows: (oracle) R = 80 mm: W extrapolated h -> 0 against the column model, estimate the sum of
-// the three errors above; (criterion) R = 20 mm's observed order; (info) R = 20 mm against the
+// the three errors above; (bound) R = 20 mm's observed order; (info) R = 20 mm against the
 // column model, R = 80 mm's observed order, and R = 80 mm, h =
 // 0.05 mm against sigma_c times the dent's area (the plateau law integrated, which leaves the
 // elastic edge out).
@@ -188,10 +189,12 @@ std::vector<CheckRow> RunDenting() {
                              column[1], seq[1].limit, 0.0));
   rows.push_back(MakeInfoRow(kName, "R = 80 mm: observed order of W, h = 0.2, 0.1, 0.05 mm", 1.0,
                              seq[0].order, 0.0));
-  rows.push_back(MakeCriterionRow(kName,
-                                  "R = 20 mm: observed order of W, h = 0.2, 0.1, 0.05 mm: "
-                                  "|p - 1| / 1 (first order)",
-                                  std::abs(seq[1].order - 1.0), 0.1, kOrderBand, 0.0));
+  rows.push_back(MakeBoundRow(kName,
+                              "R = 20 mm: observed order of W, h = 0.2, 0.1, 0.05 mm, "
+                              "within 0.9 .. 1.1",
+                              1.0, seq[1].order, 0.1, 0.0,
+                              "a regression bound: the asymptotic order is not derived (R = 80 "
+                              "mm's rises from 1.13 to 1.32 with h = 0.025 mm)"));
   rows.push_back(MakeInfoRow(kName,
                              "R = 80 mm, h = 0.05 mm: W vs sigma_c x the dent's area (no "
                              "elastic edge) [N]",
