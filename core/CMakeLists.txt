@@ -28,6 +28,7 @@ add_library(stitchsim_core
   model/model.cc
   model/scene.cc
   solver/explicit_solver.cc
+  solver/explicit_solver_inversions.cc
   solver/mass_scaling.cc
   solver/modal.cc
   solver/operator.cc
