@@ -310,11 +310,13 @@ HexMesh BuildHexQuarterCylinder(const HexCylinderSpec& s) {
     if (!(s.grading_radial >= 1.0) || !std::isfinite(s.grading_radial))
       throw BadKey(where, "grading_radial", s.grading_radial, ">= 1");
   }
-  // n1 elements from the core to the ring's circle (none without a ring), then n2 to R.
-  const int n1 = with_ring ? s.elements_ring : 0, n2 = s.elements_radial;
+  // n1 straight elements from the core's sides to the circle r_m, then n2 radial ones to R;
+  // without a ring the straight ones reach the surface (r_m = R, n2 = 0).
+  const int n1 = with_ring ? s.elements_ring : s.elements_radial;
+  const int n2 = with_ring ? s.elements_radial : 0;
   const int m = n / 2, nr = n1 + n2, nz = s.elements_z;
-  const double R = s.radius, rm = s.ring_radius;
-  const double c = s.core_fraction * (with_ring ? rm : R);
+  const double R = s.radius, rm = with_ring ? s.ring_radius : R;
+  const double c = s.core_fraction * rm;
   const std::vector<double> outside =
       with_ring ? GradedLine(rm, R, n2, s.grading_radial, true) : std::vector<double>{};
   const std::vector<double> z =
@@ -335,16 +337,7 @@ HexMesh BuildHexQuarterCylinder(const HexCylinderSpec& s) {
       for (int i = 0; i <= m; ++i) mesh.x[core(i, j, l)] = {c * i / m, c * j / m, z[l]};
     for (int k = 0; k <= n; ++k) {
       const double theta = 0.5 * std::numbers::pi * k / n;
-      const double ox = k == n ? 0.0 : R * std::cos(theta), oy = k == 0 ? 0.0 : R * std::sin(theta);
       const double ix = k <= m ? c : c * (n - k) / m, iy = k <= m ? c * k / m : c;
-      if (!with_ring) {
-        for (int i = 1; i <= nr; ++i) {
-          const double t = static_cast<double>(i) / nr;
-          mesh.x[ring(k, i, l)] = {i == nr ? ox : ix + t * (ox - ix),
-                                   i == nr ? oy : iy + t * (oy - iy), z[l]};
-        }
-        continue;
-      }
       // On the ray at theta: the circle r (exact zeros on the symmetry planes).
       auto at = [&](double r) {
         return std::array<double, 3>{k == n ? 0.0 : r * std::cos(theta),
