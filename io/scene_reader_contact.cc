@@ -489,7 +489,7 @@ SurfaceContactSpec ReadSurfaceContact(const Source& src, const toml::table& tt, 
                                       const SceneSpec& scene) {
   Table t(src, tt, Label("surface_contact", index),
           {"chains", "solid", "yarn_radius_mm", "yarn_radius_m", "friction", "penalty_factor",
-           "stick_factor", "damping_ratio", "samples_per_segment"});
+           "stick_factor", "damping_ratio", "samples_per_segment", "passes"});
   SurfaceContactSpec c;
   const std::optional<std::vector<std::string>> chains = t.StringArray("chains");
   if (!chains) t.Fail("missing key 'chains' (names of the [[chain]]s that touch the solid)");
@@ -509,6 +509,8 @@ SurfaceContactSpec ReadSurfaceContact(const Source& src, const toml::table& tt, 
   c.yarn_radius = radius.si;
   ReadContactLaw(t, &c.friction, &c.penalty_factor, &c.stick_factor, &c.damping_ratio);
   c.samples_per_segment = ReadSamplesPerSegment(t, c.samples_per_segment, "1: the nodes only");
+  const Keys passes = {"yarn", "surface", "both"};
+  c.passes = static_cast<SurfaceContactSpec::Passes>(t.Enum("passes", passes).value_or(0));
   t.Finish();
   return c;
 }

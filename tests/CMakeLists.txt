@@ -36,6 +36,7 @@ stitchsim_add_test(core_test
     core/rigid_surface_test.cc
     core/solid_contact_test.cc
     core/surface_contact_test.cc
+    core/surface_pass_test.cc
     core/random_scenes_test.cc
     core/stability_guard_test.cc
   LABELS unit)

@@ -162,6 +162,7 @@ SurfaceContact::SurfaceContact(const Model& model, const std::vector<int>& group
           nb[2] = c.first_element + i;
         }
         const int j = static_cast<int>(yarn_.size());
+        if (i < c.num_elements) segments_.push_back({j, j + 1});
         yarn_.push_back(c.first_node + i);
         yarn_k_.push_back(k);
         yarn_elements_.push_back(nb);
@@ -177,6 +178,13 @@ SurfaceContact::SurfaceContact(const Model& model, const std::vector<int>& group
   touching_.assign(points_.size(), 0);
   touched_face_.assign(points_.size(), {-1, -1, -1, -1});
   stored_last_.assign(points_.size(), 0.0);
+  if (surface_pass()) {
+    node_state_.resize(model.nodes.size());
+    node_stored_last_.assign(model.nodes.size(), 0.0);
+    node_normal_.assign(model.nodes.size(), {0.0, 0.0, 0.0});
+    node_touching_.assign(model.nodes.size(), 0);
+    node_on_surface_.assign(model.nodes.size(), 0);
+  }
 }
 
 void SurfaceContact::BuildGrid(const Model& model) {
@@ -244,7 +252,8 @@ void SurfaceContact::UpdateLists(const Model& model) {
   // minus the reach) and the centre within reach of the node plus that.
   list_start_.assign(points_.size() + 1, 0);
   list_.clear();
-  for (std::size_t j = 0; j < points_.size(); ++j) {
+  if (surface_pass()) BuildSegmentLists(model);
+  for (std::size_t j = 0; j < points_.size() && yarn_pass(); ++j) {
     list_start_[j] = static_cast<int>(list_.size());
     double x[3];
     const SamplePoint& sp = points_[j];
@@ -277,6 +286,168 @@ void SurfaceContact::UpdateLists(const Model& model) {
         }
   }
   list_start_[points_.size()] = static_cast<int>(list_.size());
+}
+
+void SurfaceContact::BuildSegmentLists(const Model& model) {
+  // The segments within reach of each surface node at the build positions, through a grid of
+  // the segments' midpoints (cell: half the longest segment plus the reach; 27 cells searched).
+  double longest = 0.0;
+  for (const std::array<int, 2>& sg : segments_) {
+    double l2 = 0.0;
+    for (int d = 0; d < 3; ++d)
+      l2 += std::pow(built_yarn_[3 * sg[1] + d] - built_yarn_[3 * sg[0] + d], 2);
+    longest = std::max(longest, std::sqrt(l2));
+  }
+  const double cell = std::max(0.5 * longest + reach_, 1e-12);
+  std::unordered_map<long long, std::vector<int>> grid;
+  for (int k = 0; k < static_cast<int>(segments_.size()); ++k) {
+    long long c[3];
+    for (int d = 0; d < 3; ++d)
+      c[d] = static_cast<long long>(std::floor(
+          0.5 * (built_yarn_[3 * segments_[k][0] + d] + built_yarn_[3 * segments_[k][1] + d]) /
+          cell));
+    grid[CellKey(c[0], c[1], c[2])].push_back(k);
+  }
+  // A node touching now that drops out of the lists (it cannot while the skin holds) loses its
+  // contact; its spring's energy, if any, is booked as released.
+  std::vector<int> old_near;
+  old_near.swap(near_nodes_);
+  seg_start_.assign(1, 0);
+  seg_list_.clear();
+  for (std::size_t q = 0; q < face_nodes_.size(); ++q) {
+    const double* x = &built_face_[3 * q];
+    long long c[3];
+    for (int d = 0; d < 3; ++d) c[d] = static_cast<long long>(std::floor(x[d] / cell));
+    const std::size_t before = seg_list_.size();
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz) {
+          auto it = grid.find(CellKey(c[0] + dx, c[1] + dy, c[2] + dz));
+          if (it == grid.end()) continue;
+          for (int k : it->second) {
+            const double* p0 = &built_yarn_[3 * segments_[k][0]];
+            const double* p1 = &built_yarn_[3 * segments_[k][1]];
+            double e[3], l2 = 0.0, dot = 0.0;
+            for (int d = 0; d < 3; ++d) {
+              e[d] = p1[d] - p0[d];
+              l2 += e[d] * e[d];
+              dot += (x[d] - p0[d]) * e[d];
+            }
+            const double t = l2 > 0.0 ? std::clamp(dot / l2, 0.0, 1.0) : 0.0;
+            double d2 = 0.0;
+            for (int d = 0; d < 3; ++d) d2 += std::pow(x[d] - p0[d] - t * e[d], 2);
+            if (d2 <= reach_ * reach_) seg_list_.push_back(k);
+          }
+        }
+    if (seg_list_.size() == before) continue;
+    near_nodes_.push_back(face_nodes_[q]);
+    seg_start_.push_back(static_cast<int>(seg_list_.size()));
+  }
+  std::vector<unsigned char> mark(model.nodes.size(), 0);
+  for (int a : near_nodes_) mark[a] = 1;
+  for (int a : old_near)
+    if (node_touching_[a] && !mark[a]) {
+      released_ += node_stored_last_[a];
+      node_stored_last_[a] = 0.0;
+      node_state_[a] = ContactPointState{};
+      node_touching_[a] = 0;
+    }
+}
+
+void SurfaceContact::NearestSegment(const Nodes& nd, int a, int l0, int l1, int* seg, double* t,
+                                    double* d2) const {
+  const double x[3] = {nd.Position(a, 0), nd.Position(a, 1), nd.Position(a, 2)};
+  *seg = -1;
+  *t = 0.0;
+  *d2 = kInf;
+  for (int l = l0; l < l1; ++l) {
+    const int k = seg_list_[l];
+    const int i0 = yarn_[segments_[k][0]], i1 = yarn_[segments_[k][1]];
+    double p[3], e[3], l2 = 0.0, dot = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      p[d] = nd.Position(i0, d);
+      e[d] = nd.Position(i1, d) - p[d];
+      l2 += e[d] * e[d];
+      dot += (x[d] - p[d]) * e[d];
+    }
+    const double tk = l2 > 0.0 ? std::clamp(dot / l2, 0.0, 1.0) : 0.0;
+    double dk = 0.0;
+    for (int d = 0; d < 3; ++d) dk += std::pow(x[d] - p[d] - tk * e[d], 2);
+    if (dk < *d2) *d2 = dk, *seg = k, *t = tk;
+  }
+}
+
+double SurfaceContact::SurfacePass(Model& model, double dt_prev, bool faces_changed) {
+  Nodes& nd = model.nodes;
+  // After a removal: the nodes no longer on the surface lose their contact (their energy held
+  // as released), and those it exposed are marked.
+  std::vector<unsigned char>& exposed = exposed_;
+  if (faces_changed || !started_) {
+    exposed.assign(nd.size(), 0);
+    for (int a : face_nodes_) exposed[a] = 1;
+    for (std::size_t a = 0; a < nd.size(); ++a) {
+      const unsigned char now = exposed[a];
+      if (node_touching_[a] && !now) {
+        released_ += node_stored_last_[a];
+        node_stored_last_[a] = 0.0;
+        node_state_[a] = ContactPointState{};
+        node_touching_[a] = 0;
+      }
+      exposed[a] = now && !node_on_surface_[a] && started_;
+      node_on_surface_[a] = now;
+    }
+  }
+  const double r = settings_.yarn_radius;
+  double stored = 0.0;
+  node_active_ = 0;
+  for (std::size_t p = 0; p < near_nodes_.size(); ++p) {
+    const int a = near_nodes_[p];
+    int k;
+    double t, d2;
+    NearestSegment(nd, a, seg_start_[p], seg_start_[p + 1], &k, &t, &d2);
+    const double dist = std::sqrt(d2);
+    std::array<double, 3>& n = node_normal_[a];
+    const bool on_axis = !(dist > 0.0);
+    if (k < 0 || !(dist < r) || (on_axis && n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0)) {
+      if (node_touching_[a]) {
+        node_state_[a] = ContactPointState{};
+        node_touching_[a] = 0;
+      }
+      node_stored_last_[a] = 0.0;
+      continue;
+    }
+    const int i0 = yarn_[segments_[k][0]], i1 = yarn_[segments_[k][1]];
+    const double w0 = 1.0 - t, w1 = t;
+    double du[3];
+    for (int d = 0; d < 3; ++d) {
+      const double q = w0 * nd.Position(i0, d) + w1 * nd.Position(i1, d);
+      if (!on_axis) n[d] = (nd.Position(a, d) - q) / dist;
+      du[d] = dt_prev * (nd.v[d][a] - (w0 * nd.v[d][i0] + w1 * nd.v[d][i1]));
+    }
+    const double inv_mc = nd.inv_mass[a] + w0 * w0 * nd.inv_mass[i0] + w1 * w1 * nd.inv_mass[i1];
+    if (!(node_k_[a] > 0.0)) node_k_[a] = NodePenalty(model, a);  // exposed since Prepare
+    const ContactLaw law{node_k_[a], settings_.stick_factor * node_k_[a], settings_.friction,
+                         settings_.damping_ratio};
+    const ContactForce cf =
+        EvaluateContact(law, dist - r, n.data(), du, inv_mc > 0.0 ? 1.0 / inv_mc : 0.0, dt_prev,
+                        &node_state_[a], &dissipated_, &viscous_);
+    for (int d = 0; d < 3; ++d) {
+      nd.f[d][a] += cf.f[d];
+      nd.f[d][i0] -= w0 * cf.f[d];
+      nd.f[d][i1] -= w1 * cf.f[d];
+    }
+    // A node that the removal exposed inside a capsule: its spring's energy is what the removal
+    // released (negative), as for a sample that takes another face at once.
+    if (faces_changed && exposed[a]) released_ -= cf.stored;
+    node_touching_[a] = 1;
+    node_stored_last_[a] = cf.stored;
+    stored += cf.stored;
+    onset_ += cf.onset;
+    normal_sum_ += cf.fn;
+    friction_sum_ += std::sqrt(Dot(node_state_[a].ft, node_state_[a].ft));
+    ++node_active_;
+  }
+  return stored;
 }
 
 SurfaceContact::Nearest SurfaceContact::Find(const Model& model, int j) const {
@@ -354,6 +525,13 @@ double SurfaceContact::PointPenalty(std::size_t j, double k_s) const {
   return sp.weight * settings_.penalty_factor * std::min(k_y, k_s);
 }
 
+double SurfaceContact::NodePenalty(const Model& model, int a) const {
+  const double w = faces_->NodeOmega(model, a);
+  const double k_a = model.nodes.mass[a] * w * w;
+  const double k_y = *std::min_element(yarn_k_.begin(), yarn_k_.end());
+  return settings_.penalty_factor * (k_a > 0.0 ? std::min(k_y, k_a) : k_y);
+}
+
 void SurfaceContact::Prepare(const Model& model) {
   // k_s: the mean m omega^2 of the surface's nodes with mass, at the first evaluation (the
   // assembled, scaled mass and the elements as meshed); fixed from then on, so that every
@@ -371,6 +549,12 @@ void SurfaceContact::Prepare(const Model& model) {
   k_s_ = count > 0 ? sum / count : kInf;
   k_.resize(points_.size());
   for (std::size_t j = 0; j < points_.size(); ++j) k_[j] = PointPenalty(j, k_s_);
+  if (surface_pass()) {
+    node_k_.assign(model.nodes.size(), 0.0);
+    for (const std::array<int, 4>& f : faces_->faces())
+      for (int a : f)
+        if (!(node_k_[a] > 0.0)) node_k_[a] = NodePenalty(model, a);
+  }
   prepared_ = true;
 }
 
@@ -411,7 +595,7 @@ double SurfaceContact::AddForces(double t, Model& model) {
   normal_sum_ = friction_sum_ = 0.0;
   active_ = 0;
   double stored = 0.0;
-  for (int j = 0; j < static_cast<int>(points_.size()); ++j) {
+  for (int j = 0; j < static_cast<int>(points_.size()) && yarn_pass(); ++j) {
     const SamplePoint& sp = points_[j];
     const int i = yarn_[sp.a], i1 = yarn_[sp.b];
     const double w0 = 1.0 - sp.xi, w1 = sp.xi;
@@ -477,6 +661,7 @@ double SurfaceContact::AddForces(double t, Model& model) {
     friction_sum_ += std::sqrt(Dot(state_[j].ft, state_[j].ft));
     ++active_;
   }
+  if (surface_pass()) stored += SurfacePass(model, dt_prev, faces_changed);
   t_prev_ = t;
   started_ = true;
   return stored + released_;
@@ -489,6 +674,11 @@ double SurfaceContact::StableIncrement(const Model& model) const {
   const std::vector<std::array<int, 4>>& faces = faces_->faces();
   const bool lists = !list_start_.empty() && revision_ == faces_->revision();
   const double kfac = settings_.penalty_factor * std::max(1.0, settings_.stick_factor);
+  // A node whose three DOFs are all fixed or prescribed has no row and no share in the others'
+  // (its column is not in the eigenproblem): g = 0 for it, g = 1 / sqrt(m) otherwise.
+  std::vector<unsigned char> held(nd.size(), 0);
+  for (const ConstrainedDof& c : model.constraints) held[c.node] |= 1 << c.dof;
+  auto g_of = [&](int a) { return held[a] == 7 ? 0.0 : std::sqrt(nd.inv_mass[a]); };
   // g_max: the largest 1 / sqrt(m) of the face nodes; omega_A^2 over every node that can touch;
   // k_s as Prepare takes it (before the first evaluation, from the current state).
   double g_max = 0.0, omega2 = 0.0, k_sum = 0.0;
@@ -500,13 +690,14 @@ double SurfaceContact::StableIncrement(const Model& model) const {
       is_face[a] = 1;
       const double w = faces_->NodeOmega(model, a);
       if (nd.mass[a] > 0.0 && w > 0.0) k_sum += nd.mass[a] * w * w, ++k_count;
-      g_max = std::max(g_max, std::sqrt(nd.inv_mass[a]));
-      omega2 = std::max(omega2, w * w);
+      g_max = std::max(g_max, g_of(a));
+      if (held[a] != 7) omega2 = std::max(omega2, w * w);
     }
   const double k_s = prepared_ ? k_s_ : k_count > 0 ? k_sum / k_count : kInf;
-  // The yarn nodes' elements.
+  // The yarn nodes' elements (of the nodes that can move).
   for (std::size_t j = 0; j < yarn_.size(); ++j) {
     const std::array<int, 3>& el = yarn_elements_[j];
+    if (held[yarn_[j]] == 7) continue;
     for (int q = 1; q < 3; ++q)
       if (el[q] >= 0)
         omega2 =
@@ -519,11 +710,11 @@ double SurfaceContact::StableIncrement(const Model& model) const {
   std::vector<double> yarn_row(yarn_.size(), 0.0);
   std::vector<double> face_row(lists ? nd.size() : 0, 0.0);
   std::vector<int> seen(lists ? nd.size() : 0, -1);
-  for (std::size_t j = 0; j < points_.size(); ++j) {
+  for (std::size_t j = 0; j < points_.size() && yarn_pass(); ++j) {
     const SamplePoint& sp = points_[j];
     const double k = kfac / settings_.penalty_factor * (prepared_ ? k_[j] : PointPenalty(j, k_s));
-    const double ga = std::sqrt(nd.inv_mass[yarn_[sp.a]]);
-    const double gb = std::sqrt(nd.inv_mass[yarn_[sp.b]]);
+    const double ga = g_of(yarn_[sp.a]);
+    const double gb = g_of(yarn_[sp.b]);
     const double gy = sp.xi > 0.0 ? (1.0 - sp.xi) * ga + sp.xi * gb : ga;
     yarn_row[sp.a] += k * (1.0 - sp.xi) * ga * (gy + g_max);
     if (sp.xi > 0.0) yarn_row[sp.b] += k * sp.xi * gb * (gy + g_max);
@@ -536,11 +727,42 @@ double SurfaceContact::StableIncrement(const Model& model) const {
           face_row[a] += k * (gy + g_max);
         }
   }
+  // The surface pass: each surface node's k_2 (as Prepare takes it, or would now) on its own row
+  // (one contact), and on each yarn node the sum of those of the surface nodes listed near its
+  // segments (each once; at least the largest of them).
+  double g_yarn = 0.0, k2_max = 0.0;
+  auto k2_of = [&](int a) {
+    const double k = !node_k_.empty() && node_k_[a] > 0.0 ? node_k_[a] : NodePenalty(model, a);
+    return kfac / settings_.penalty_factor * k;
+  };
+  if (surface_pass()) {
+    for (int i : yarn_) g_yarn = std::max(g_yarn, g_of(i));
+    for (std::size_t a = 0; a < nd.size(); ++a)
+      if (is_face[a]) k2_max = std::max(k2_max, k2_of(static_cast<int>(a)));
+    std::vector<double> k_sum(yarn_.size(), 0.0);
+    if (lists) {
+      std::vector<int> last(yarn_.size(), -1);
+      for (std::size_t p = 0; p < near_nodes_.size(); ++p) {
+        const double k = k2_of(near_nodes_[p]);
+        for (int l = seg_start_[p]; l < seg_start_[p + 1]; ++l)
+          for (int j : segments_[seg_list_[l]])
+            if (last[j] != static_cast<int>(p)) {
+              last[j] = static_cast<int>(p);
+              k_sum[j] += k;
+            }
+      }
+    }
+    for (std::size_t j = 0; j < yarn_.size(); ++j)
+      yarn_row[j] += g_of(yarn_[j]) * (g_max + g_yarn) * std::max(k2_max, k_sum[j]);
+  }
   for (double row : yarn_row) lambda = std::max(lambda, row);
   for (std::size_t a = 0; a < nd.size(); ++a)
-    if (is_face[a])
-      lambda = std::max(lambda,
-                        std::sqrt(nd.inv_mass[a]) * std::max(lists ? face_row[a] : 0.0, row_kmax));
+    if (is_face[a]) {
+      const double ga = g_of(static_cast<int>(a));
+      const double k2 = surface_pass() ? k2_of(static_cast<int>(a)) : 0.0;
+      lambda = std::max(
+          lambda, ga * std::max(lists ? face_row[a] : 0.0, row_kmax) + k2 * ga * (ga + g_yarn));
+    }
   const double z = settings_.damping_ratio;
   return (std::sqrt(1.0 + z * z) - z) * 2.0 / std::sqrt(omega2 + lambda);
 }
@@ -550,7 +772,14 @@ double SurfaceContact::SmallestGap(const Model& model) {
   list_start_.clear();
   UpdateLists(model);
   double smallest = kInf;
-  for (int j = 0; j < static_cast<int>(points_.size()); ++j) {
+  if (surface_pass())
+    for (std::size_t p = 0; p < near_nodes_.size(); ++p) {
+      int k;
+      double t, d2;
+      NearestSegment(model.nodes, near_nodes_[p], seg_start_[p], seg_start_[p + 1], &k, &t, &d2);
+      if (k >= 0) smallest = std::min(smallest, std::sqrt(d2) - settings_.yarn_radius);
+    }
+  for (int j = 0; j < static_cast<int>(points_.size()) && yarn_pass(); ++j) {
     const Nearest b = Find(model, j);
     if (b.face < 0) continue;
     double x[3], dv[3];
@@ -564,11 +793,17 @@ double SurfaceContact::SmallestGap(const Model& model) {
 
 std::vector<std::string> SurfaceContact::HistoryNames() const {
   const std::string p = "surface_contact_" + faces_->name() + "_";
-  return {p + "normal_force_N", p + "friction_force_N", p + "points", p + "released_by_deletion_J"};
+  std::vector<std::string> names = {p + "normal_force_N", p + "friction_force_N", p + "points",
+                                    p + "released_by_deletion_J"};
+  if (surface_pass()) names.push_back(p + "surface_nodes");
+  return names;
 }
 
 std::vector<double> SurfaceContact::HistoryValues() const {
-  return {normal_sum_, friction_sum_, static_cast<double>(active_), released_};
+  std::vector<double> values = {normal_sum_, friction_sum_, static_cast<double>(active_),
+                                released_};
+  if (surface_pass()) values.push_back(node_active_);
+  return values;
 }
 
 }  // namespace stitchsim

@@ -95,6 +95,21 @@ class HexGroupFaces final : public ContactFaces {
 // What it does not see: a face node (a convex corner of the solid) pushed into the capsule
 // between two samples, and a sample touching two separate parts of the surface at once (it
 // takes the nearer one).
+// The surface pass (passes = kSurface or kBoth), the other way round: every node of the
+// surface against the yarn's capsules, at its nearest point q = (1 - t) x_0 + t x_1 on the yarn's
+// polyline (one contact per surface node; the distance to a polyline is continuous in the node
+// positions, so this penalty energy is conservative too): gap g = |x_a - q| - r along n = (x_a -
+// q) / |x_a - q|, F on the surface node and -F on the segment's nodes by (1 - t, t); at |x_a - q|
+// = 0 (the node on the yarn's axis) the last step's normal is kept. It sees what the first pass
+// cannot: a convex edge or corner of the solid pressed into a capsule between its samples, and
+// a capsule lying in a dent, which the surface's nodes carry as distributed springs where one
+// nearest point per sample would wander over the many faces about as near. Its penalty is the
+// node's own, k_2 = penalty_factor min(k_y,min, m_a omega_a^2) (as the solid node contact's;
+// k_y,min the smallest E A / L0 of the yarn, the same whichever segment it touches), taken at
+// the first evaluation (for a node a deletion exposes later, at its first contact) and fixed
+// from then on; with it every node sinks about alike under a uniform pressure (its load and
+// m_a both go with its share of the surface). kBoth runs both passes: where a sample rests on a
+// surface node, both push (locally twice the penalty).
 //
 // Law: f_n = max(0, k_n <-g> - c v_n), c = 2 damping_ratio sqrt(k_n m_c), m_c the point's
 // reduced mass 1 / ((1 - xi)^2 / m_0 + xi^2 / m_1 + sum_a w_a^2 / m_a) (m_0, m_1 the sample's
@@ -122,7 +137,13 @@ class HexGroupFaces final : public ContactFaces {
 // k |u_i| sum_j |u_j| <= k |u_i| (g_y + g), g_y = (1 - xi) / sqrt(m_0) + xi / sqrt(m_1), g the
 // largest 1 / sqrt(m_a) of the face nodes; a yarn node's row sums its samples' (one contact
 // each), a face node's one for each sample in the Verlet lists of its faces (at weight at most
-// 1), and at least one. So
+// 1), and at least one. The surface pass's spring k_2 couples (1 / sqrt(m_a), -(1 - t) /
+// sqrt(m_0), -t / sqrt(m_1)): a surface node's row gets k_2 g_a (g_a + G_y) (one contact), a
+// yarn node's g_i (g + G_y) times the sum of k_2 over the surface nodes listed near its
+// segments (at weight at most 1; at least the largest k_2), G_y the largest 1 / sqrt(m) of the
+// yarn's nodes. A node whose three
+// DOFs are all fixed or prescribed is not in the eigenproblem: its 1 / sqrt(m) counts as 0 and
+// its elements' frequencies are left out (a prescribed yarn adds nothing). So
 //   dt = s(damping_ratio) 2 / sqrt(omega_A^2 + lambda_B),
 // omega_A^2 the largest over the yarn and face nodes of their elements' frequency bound (truss:
 // 2 / dt_e of each adjacent element, exact for it with its own lumped mass; solid: NodeOmega),
@@ -135,6 +156,9 @@ class HexGroupFaces final : public ContactFaces {
 // so the ledger stays closed. A sample that touches another face at once (a neighbour, or a newly
 // exposed face it finds itself inside) keeps a spring of that face's gap: the jump between the
 // two springs' energies is what the removal released (negative when the new one is deeper).
+// In the surface pass a node that is no longer on the surface loses its contact the same way,
+// and a node that a removal exposed and that is inside a capsule at once books its new spring's
+// energy the same way (negative).
 // Broad phase: a Verlet list of faces per sample within r + skin (skin = max(r / 2, the
 // longest face edge / 4)), found through a uniform grid of face centres; rebuilt when a yarn or
 // face node has moved more than skin / 4 since the last build, or the faces changed.
@@ -147,6 +171,9 @@ class SurfaceContact : public ForceContributor {
     double stick_factor = 1.0;    // k_t / k_n, > 0
     double damping_ratio = 0.2;   // [0, 1)
     int samples_per_segment = 4;  // Q, 1 .. 64: 1 = the nodes only
+    // kYarn: the yarn's samples against the faces; kSurface: the surface's nodes against the
+    // yarn's capsules; kBoth: both.
+    enum class Passes { kYarn, kSurface, kBoth } passes = Passes::kYarn;
   };
 
   // The yarn: every chain of the given truss groups. Throws Error for a group out of range or
@@ -161,12 +188,14 @@ class SurfaceContact : public ForceContributor {
   double StableIncrement(const Model& model) const override;
   std::string name() const override { return name_; }
   // At the last AddForces: the sum of the normal forces [N], of the friction force magnitudes
-  // [N], the number of yarn nodes in contact, and the energy released by deleted faces [J].
+  // [N], the number of yarn samples in contact, the energy released by deleted faces [J], and
+  // with the surface pass the number of surface nodes in contact.
   std::vector<std::string> HistoryNames() const override;
   std::vector<double> HistoryValues() const override;
 
-  // The smallest gap of the yarn nodes against the surface at the current state [m] (+inf when
-  // none is within reach); rebuilds the lists.
+  // The smallest gap of the yarn's samples against the surface, and with the surface pass of
+  // the surface's nodes against the capsules, at the current state [m] (+inf when none is within
+  // reach); rebuilds the lists.
   double SmallestGap(const Model& model);
   double friction() const { return settings_.friction; }
   int active() const { return active_; }
@@ -206,6 +235,30 @@ class SurfaceContact : public ForceContributor {
   std::vector<int> list_start_, list_;
   std::vector<double> built_yarn_, built_face_;  // positions at the last build
   std::vector<int> face_nodes_;                  // the nodes of the faces at the last build
+  // The surface pass: the yarn's segments (yarn node indices), the surface nodes with a
+  // segment within reach at the last build (model node numbers) and their segments (CSR), and
+  // per model node its contact state, its spring's energy at the last evaluation [J], its last
+  // normal, and whether it was a surface node at the last evaluation.
+  bool yarn_pass() const { return settings_.passes != Settings::Passes::kSurface; }
+  bool surface_pass() const { return settings_.passes != Settings::Passes::kYarn; }
+  std::vector<std::array<int, 2>> segments_;
+  std::vector<int> near_nodes_, seg_start_, seg_list_;
+  std::vector<ContactPointState> node_state_;
+  std::vector<double> node_stored_last_;
+  std::vector<std::array<double, 3>> node_normal_;
+  std::vector<unsigned char> node_touching_, node_on_surface_;
+  std::vector<unsigned char> exposed_;  // exposed by the faces' last change
+  int node_active_ = 0;
+  std::vector<double> node_k_;  // per model node: its k_n in the surface pass [N/m], 0 unset
+  // penalty_factor min(k_y,min, m_a omega_a^2) of surface node a (k_y,min without omega_a).
+  double NodePenalty(const Model& model, int a) const;
+  void BuildSegmentLists(const Model& model);
+  // The nearest point of the yarn to surface node a among the segments l0 .. l1 of seg_list_:
+  // the segment (-1: none), t, and the squared distance.
+  void NearestSegment(const Nodes& nd, int a, int l0, int l1, int* seg, double* t,
+                      double* d2) const;
+  // The surface pass's forces; returns its stored energy [J].
+  double SurfacePass(Model& model, double dt_prev, bool faces_changed);
   void Prepare(const Model& model);
   bool prepared_ = false;
   double k_s_ = 0.0;       // the face side's stiffness scale [N/m] (Prepare)

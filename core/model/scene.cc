@@ -152,6 +152,11 @@ void AddContacts(const SceneSpec& scene, const std::string& src, Model* model) {
     s.stick_factor = c.stick_factor;
     s.damping_ratio = c.damping_ratio;
     s.samples_per_segment = c.samples_per_segment;
+    s.passes = c.passes == SurfaceContactSpec::Passes::kYarn
+                   ? SurfaceContact::Settings::Passes::kYarn
+               : c.passes == SurfaceContactSpec::Passes::kSurface
+                   ? SurfaceContact::Settings::Passes::kSurface
+                   : SurfaceContact::Settings::Passes::kBoth;
     std::unique_ptr<SurfaceContact> contact;
     try {
       contact = std::make_unique<SurfaceContact>(*model, groups,

@@ -183,6 +183,9 @@ struct SurfaceContactSpec {
   double stick_factor = 1.0;    // > 0
   double damping_ratio = 0.2;   // [0, 1)
   int samples_per_segment = 4;  // capsule samples per yarn segment, 1 .. 64 (1: the nodes)
+  // yarn: the yarn's samples against the faces; surface: the faces' nodes against the yarn's
+  // capsules; both.
+  enum class Passes { kYarn, kSurface, kBoth } passes = Passes::kYarn;
 };
 
 struct OutputSpec {

@@ -113,6 +113,11 @@ TEST(SceneReaderHex, ReadsTheThreeShapesAndAYarnOnABlockAndBuildsThem) {
   ASSERT_EQ(s.surface_contacts.size(), 1u);
   EXPECT_DOUBLE_EQ(s.surface_contacts[0].yarn_radius, 0.2e-3);
   EXPECT_EQ(s.surface_contacts[0].samples_per_segment, 4);  // the capsule by default
+  EXPECT_EQ(s.surface_contacts[0].passes, SurfaceContactSpec::Passes::kYarn);  // by default
+  std::string both = kHex;
+  both.insert(both.find("friction = 0.3"), "passes = \"both\"\n");
+  EXPECT_EQ(ParseScene(both, kSource).surface_contacts[0].passes,
+            SurfaceContactSpec::Passes::kBoth);
   const Model m = BuildModel(s);
   ASSERT_EQ(m.hex.size(), 3u);
   EXPECT_EQ(m.hex[0].num_elements(), 16);
@@ -241,6 +246,8 @@ TEST(SceneReaderHex, BadInputNamesTheKeyValueAndWhatIsAllowed) {
   EXPECT_THAT(error("yarn_radius_mm = 0.2", "yarn_radius_mm = -0.2"), HasSubstr("yarn_radius_mm"));
   EXPECT_THAT(error("friction = 0.3", "friction = 0.3\nsamples_per_segment = 0"),
               HasSubstr("'samples_per_segment' = 0: must be an integer 1 .. 64"));
+  EXPECT_THAT(error("friction = 0.3", "friction = 0.3\npasses = \"sideways\""),
+              ::testing::AllOf(HasSubstr("passes"), HasSubstr("\"surface\"")));
   // The yarn starting inside the block.
   EXPECT_THAT(error("start_mm = [0.0, 0.5, 1.2]\nend_mm = [2.0, 0.5, 1.2]",
                     "start_mm = [0.0, 0.5, 1.1]\nend_mm = [2.0, 0.5, 1.1]"),
