@@ -47,8 +47,21 @@
 // error is first order in 1 / T, so twice that change: 0.17 % (mass x 100 instead of x 1000,
 // i.e. 3.2 times slower, raises W by 0.14 % at h = 0.2 mm, the same error).
 //
+// THE TAUT YARN: the same layer pressed by a straight yarn of the same radius R = 80 mm through
+// the surface contact's surface pass (the foam's boundary nodes against the yarn's capsule; the
+// yarn's nodes prescribed, the limit of infinite tension). On each mesh its W is the rigid
+// cylinder's within run-to-run noise (h = 0.2, 0.1, 0.05 mm: -8e-5, +5.9e-4, -6.3e-4 relative;
+// the two runs take different increments), which leaves its three meshes outside an asymptotic
+// range (observed order 0.05). So it is extrapolated at the expected order 1, with the whole
+// last step |W(0.05) - W(0.1)| as that extrapolation's error; its quasi-static error from its
+// own push at half speed, and the column model's shear bound as above. Measured: 4.094787 N,
+// -1.23e-3 of the column model, tolerance 3.88e-2 (3 x: mesh 2.9e-3, quasi-static 2.1e-3, shear
+// 8.0e-3, relative); about 54 s more.
+//
 // Rows: (oracle) R = 80 mm: W extrapolated h -> 0 against the column model, estimate the sum of
-// the three errors above; (bound) R = 20 mm's observed order; (info) R = 20 mm against the
+// the three errors above; (oracle) the taut yarn's W extrapolated at order 1 against the
+// column model, likewise; (info) the taut yarn against the rigid cylinder at h = 0.05 mm, and
+// its observed order; (bound) R = 20 mm's observed order; (info) R = 20 mm against the
 // column model, R = 80 mm's observed order, and R = 80 mm, h =
 // 0.05 mm against sigma_c times the dent's area (the plateau law integrated, which leaves the
 // elastic edge out).
@@ -80,31 +93,57 @@ constexpr double kHeight = 2e-3;    // H [m]
 constexpr double kDepth = 0.3e-3;   // d [m]
 constexpr double kPushTime = 2e-3;  // [s]
 
+// The indenter: the analytical rigid cylinder against the layer's top nodes, or a straight yarn
+// of the same radius (its nodes prescribed: a taut yarn in the limit of infinite tension; one
+// element across the slab, of density 1 kg/m^3 so that its kinetic energy, which the
+// prescribed motion puts in and takes out again, stays far below W) against the layer's
+// boundary through the surface contact's surface pass.
+enum class Indenter { kRigid, kYarn };
+
 // The scene of radius R [m] and element size h [m], pushed over push_time [s].
-std::string DentScene(double radius, double h, double push_time) {
+std::string DentScene(double radius, double h, double push_time, Indenter indenter) {
   const double xc = 0.5 * oracles::DentingWidth(radius, kDepth);
   const double width = std::ceil((xc + 1.5 * kHeight) / 1e-3) * 1e-3;
-  char b[1400];
-  std::snprintf(b, sizeof b,
+  const double axis = (kHeight + radius) * 1e3;  // [mm]
+  char solid[700], body[1200];
+  std::snprintf(solid, sizeof solid,
                 "[scene]\nname = \"denting\"\n"
                 "[[solid]]\nname = \"foam\"\nshape = \"block\"\norigin_mm = [0.0, 0.0, 0.0]\n"
                 "size_mm = [%.17g, %.17g, %.17g]\nelements_x = %d\nelements_y = 1\n"
-                "elements_z = %d\nmaterial_file = \"%s\"\ndamage = \"off\"\n"
-                "[[rigid]]\nname = \"cyl\"\nshape = \"cylinder\"\n"
-                "axis_start_mm = [0.0, -1.0, %.17g]\naxis_end_mm = [0.0, 1.0, %.17g]\n"
-                "radius_mm = %.17g\ndisplacement_mm = [0.0, 0.0, %.17g]\n"
-                "amplitude = \"smooth_step\"\nstart_s = 0.0\nend_s = %.17g\n"
-                "[[contact]]\nnode_set = \"foam.zmax\"\nrigid = \"cyl\"\nfriction = 0.0\n"
-                "penalty_factor = 10.0\n"
+                "elements_z = %d\nmaterial_file = \"%s\"\ndamage = \"off\"\n",
+                width * 1e3, h * 1e3, kHeight * 1e3, static_cast<int>(std::lround(width / h)),
+                static_cast<int>(std::lround(kHeight / h)),
+                DataPath("foam/rohacell_71rist.toml").c_str());
+  if (indenter == Indenter::kRigid)
+    std::snprintf(body, sizeof body,
+                  "[[rigid]]\nname = \"cyl\"\nshape = \"cylinder\"\n"
+                  "axis_start_mm = [0.0, -1.0, %.17g]\naxis_end_mm = [0.0, 1.0, %.17g]\n"
+                  "radius_mm = %.17g\ndisplacement_mm = [0.0, 0.0, %.17g]\n"
+                  "amplitude = \"smooth_step\"\nstart_s = 0.0\nend_s = %.17g\n"
+                  "[[contact]]\nnode_set = \"foam.zmax\"\nrigid = \"cyl\"\nfriction = 0.0\n"
+                  "penalty_factor = 10.0\n",
+                  axis, axis, radius * 1e3, -kDepth * 1e3, push_time);
+  else
+    std::snprintf(body, sizeof body,
+                  "[[chain]]\nname = \"yarn\"\nstart_mm = [0.0, -1.0, %.17g]\n"
+                  "end_mm = [0.0, 1.0, %.17g]\nelements = 1\narea_mm2 = %.17g\n"
+                  "youngs_modulus_gpa = 73.0\ndensity_kg_m3 = 1.0\n"
+                  "[[surface_contact]]\nchains = [\"yarn\"]\nsolid = \"foam\"\n"
+                  "yarn_radius_mm = %.17g\nfriction = 0.0\npenalty_factor = 10.0\n"
+                  "passes = \"surface\"\nsamples_per_segment = 1\n"
+                  "[[boundary]]\nnode_set = \"yarn.all\"\nfix = [\"x\", \"y\"]\n"
+                  "[[prescribed]]\nnode_set = \"yarn.all\"\ndof = \"z\"\n"
+                  "displacement_mm = %.17g\namplitude = \"smooth_step\"\nstart_s = 0.0\n"
+                  "end_s = %.17g\n",
+                  axis, axis, M_PI * radius * radius * 1e6, radius * 1e3, -kDepth * 1e3, push_time);
+  char tail[400];
+  std::snprintf(tail, sizeof tail,
                 "[[boundary]]\nnode_set = \"foam.zmin\"\nfix = [\"x\", \"y\", \"z\"]\n"
                 "[[boundary]]\nnode_set = \"foam.xmin\"\nfix = [\"x\"]\n"
                 "[[boundary]]\nnode_set = \"foam.all\"\nfix = [\"y\"]\n"
                 "[solver]\nduration_s = %.17g\nmass_scaling_factor = 1000.0\n",
-                width * 1e3, h * 1e3, kHeight * 1e3, static_cast<int>(std::lround(width / h)),
-                static_cast<int>(std::lround(kHeight / h)),
-                DataPath("foam/rohacell_71rist.toml").c_str(), (kHeight + radius) * 1e3,
-                (kHeight + radius) * 1e3, radius * 1e3, -kDepth * 1e3, push_time, push_time);
-  return b;
+                push_time);
+  return std::string(solid) + body + tail;
 }
 
 struct DentRun {
@@ -112,9 +151,9 @@ struct DentRun {
   double wall = 0.0;
 };
 
-DentRun RunDent(double radius, double h, double push_time) {
-  PreparedRun run =
-      PrepareRun(ParseScene(DentScene(radius, h, push_time), "denting (verification/cases)"));
+DentRun RunDent(double radius, double h, double push_time, Indenter indenter) {
+  PreparedRun run = PrepareRun(
+      ParseScene(DentScene(radius, h, push_time, indenter), "denting (verification/cases)"));
   ExplicitSolver solver(run.model, run.settings);
   Stopwatch w;
   const RunResult r = solver.Run();
@@ -132,11 +171,11 @@ struct Sequence {
   double wall = 0.0;
 };
 
-Sequence RunSequence(double radius) {
+Sequence RunSequence(double radius, Indenter indenter) {
   Sequence s;
   const double hs[3] = {0.2e-3, 0.1e-3, 0.05e-3};
   for (int k = 0; k < 3; ++k) {
-    const DentRun r = RunDent(radius, hs[k], kPushTime);
+    const DentRun r = RunDent(radius, hs[k], kPushTime, indenter);
     s.work[k] = r.work;
     s.wall += r.wall;
   }
@@ -160,7 +199,7 @@ std::vector<CheckRow> RunDenting() {
   Sequence seq[2];
   double column[2], g[2];
   for (int i = 0; i < 2; ++i) {
-    seq[i] = RunSequence(radii[i]);
+    seq[i] = RunSequence(radii[i], Indenter::kRigid);
     column[i] = oracles::DentingColumnWork(sc, m, kHeight, radii[i], kDepth);
     g[i] = seq[i].limit / column[i] - 1.0;
     std::fprintf(stderr,
@@ -171,7 +210,9 @@ std::vector<CheckRow> RunDenting() {
                  seq[i].limit, seq[i].limit_order_1, column[i],
                  oracles::DentingWorkPerLength(sc, radii[i], kDepth), g[i], seq[i].wall);
   }
-  const DentRun slow = RunDent(radii[0], 0.2e-3, 2.0 * kPushTime);
+  const DentRun slow = RunDent(radii[0], 0.2e-3, 2.0 * kPushTime, Indenter::kRigid);
+  const Sequence yarn = RunSequence(radii[0], Indenter::kYarn);
+  const DentRun yarn_slow = RunDent(radii[0], 0.2e-3, 2.0 * kPushTime, Indenter::kYarn);
   const double quasi_static = 2.0 * std::abs(slow.work - seq[0].work[0]);
   const double mesh = std::abs(seq[0].limit - seq[0].limit_order_1);
   const double shear = std::abs(g[1] - g[0]) * column[0];
@@ -179,12 +220,39 @@ std::vector<CheckRow> RunDenting() {
                "  R = 80 mm, h = 0.2 mm pushed over 4 ms: W %.6f N; errors: mesh %.2e N, "
                "quasi-static %.2e N, the column model's shear %.2e N\n",
                slow.work, mesh, quasi_static, shear);
+  const double yarn_qs = 2.0 * std::abs(yarn_slow.work - yarn.work[0]);
+  // The yarn's sequence is not in an asymptotic range (its W differs from the rigid cylinder's
+  // on the same mesh by run-to-run noise of up to 6e-4): extrapolated at the expected order 1,
+  // with the whole last step |W(0.05) - W(0.1)| as that extrapolation's error bound.
+  const double yarn_mesh = std::abs(yarn.work[2] - yarn.work[1]);
+  std::fprintf(stderr,
+               "  taut yarn, R = 80 mm: W %.6f %.6f %.6f N, observed order %.3f, limit %.6f N "
+               "(order 1: %.6f, %+.3e of the column model, %+.3e of the rigid cylinder's); "
+               "pushed over 4 ms at h = 0.2 mm: W %.6f N; errors: mesh %.2e N, quasi-static "
+               "%.2e N (%.1f s)\n",
+               yarn.work[0], yarn.work[1], yarn.work[2], yarn.order, yarn.limit, yarn.limit_order_1,
+               yarn.limit_order_1 / column[0] - 1.0,
+               yarn.limit_order_1 / seq[0].limit_order_1 - 1.0, yarn_slow.work, yarn_mesh, yarn_qs,
+               yarn.wall + yarn_slow.wall);
   const double wall = seq[0].wall + seq[1].wall + slow.wall;
   rows.push_back(MakeEstimatedRow(kName,
                                   "R = 80 mm, H = 2 mm, d = 0.3 mm: W extrapolated h -> 0 vs "
                                   "column model [N]",
                                   column[0], seq[0].limit,
                                   (mesh + quasi_static + shear) / column[0], wall));
+  rows.push_back(MakeEstimatedRow(kName,
+                                  "taut yarn R = 80 mm (surface pass): W extrapolated h -> 0 at "
+                                  "order 1 vs column model [N]",
+                                  column[0], yarn.limit_order_1,
+                                  (yarn_mesh + yarn_qs + shear) / column[0],
+                                  yarn.wall + yarn_slow.wall));
+  rows.push_back(MakeInfoRow(kName,
+                             "taut yarn R = 80 mm, h = 0.05 mm: W vs the rigid cylinder's on "
+                             "the same mesh [N]",
+                             seq[0].work[2], yarn.work[2], 0.0));
+  rows.push_back(MakeInfoRow(kName,
+                             "taut yarn R = 80 mm: observed order of W, h = 0.2, 0.1, 0.05 mm", 1.0,
+                             yarn.order, 0.0));
   rows.push_back(MakeInfoRow(kName, "R = 20 mm: W extrapolated h -> 0 vs column model [N]",
                              column[1], seq[1].limit, 0.0));
   rows.push_back(MakeInfoRow(kName, "R = 80 mm: observed order of W, h = 0.2, 0.1, 0.05 mm", 1.0,
