@@ -8,7 +8,9 @@ add_library(stitchsim_core
   contact/rigid.cc
   contact/rigid_surface.cc
   contact/solid.cc
+  contact/hex_group_faces.cc
   contact/surface.cc
+  contact/surface_pass.cc
   elements/axisymmetric/increment.cc
   elements/axisymmetric/mesh.cc
   elements/axisymmetric/quad.cc

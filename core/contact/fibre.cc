@@ -5,17 +5,14 @@
 #include <limits>
 
 #include "core/base/error.h"
+#include "core/contact/grid_key.h"
 #include "core/model/model.h"
 
 namespace stitchsim {
 
 namespace {
 
-constexpr long long kOffset = 1 << 20;
-
-long long CellKey(long long ix, long long iy, long long iz) {
-  return (ix + kOffset) | ((iy + kOffset) << 21) | ((iz + kOffset) << 42);
-}
+using contact_grid::CellKey;
 
 }  // namespace
 
