@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <memory>
+#include <sstream>
+#include <string>
 
 #include "core/contact/surface.h"
 #include "core/elements/hex/mesh.h"
@@ -11,6 +14,7 @@
 #include "core/model/scene.h"
 #include "core/solver/explicit_solver.h"
 #include "io/material_reader.h"
+#include "io/scene_reader.h"
 #include "tests/core/surface_test_util.h"
 #include "verification/suite.h"
 
@@ -181,6 +185,41 @@ TEST(SurfacePass, AYarnPressedOnAnElasticHexBlockIsCarriedAndKeepsTheBalance) {
     EXPECT_NEAR(c.HistoryValues()[0], 11e-3, 1e-2 * 11e-3);  // the sum of the normal forces [N]
     EXPECT_LT(r.ledger.relative_error(), 1e-2);
   }
+}
+
+// The shipped yarn_on_foam_block scene (a yarn of radius 0.4 mm across a Rohacell 71 RIST block,
+// mu = 0.3) with its ends pulled down 0.3 mm instead of 0.02 mm, so that the taut yarn bends
+// hard over the block's two top edges, on a block of 0.5 mm elements (8 x 4 x 4), by the
+// given pass. Returns the run's final balance error over its largest energy (NaN if it stopped).
+double HardPulledYarnBalance(const std::string& passes) {
+  const std::string path = DataPath("scenes/yarn_on_foam_block.toml");
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string t = text.str();
+  auto replace = [&](const std::string& from, const std::string& to) {
+    for (std::size_t at = t.find(from); at != std::string::npos; at = t.find(from, at + to.size()))
+      t.replace(at, from.size(), to);
+  };
+  replace("displacement_mm = -0.02", "displacement_mm = -0.3");
+  replace("elements_x = 16", "elements_x = 8");
+  replace("elements_y = 8", "elements_y = 4");
+  replace("elements_z = 8", "elements_z = 4");
+  replace("friction = 0.3", "friction = 0.3\npasses = \"" + passes + "\"");
+  PreparedRun run = PrepareRun(ParseScene(t, path));
+  ExplicitSolver solver(run.model, run.settings);
+  const RunResult r = solver.Run();
+  return r.status == RunStatus::kCompleted ? r.ledger.relative_error() : NAN;
+}
+
+TEST(SurfacePass, AYarnPulledHardOverABlocksEdgesKeepsTheBalance) {
+  // The block's convex top edges press into the yarn between its nodes. The yarn's samples
+  // alone (passes "yarn") sink into the edges' elements, where the nearest face of a deep
+  // sample switches between the top and the side: final balance error 1.9e-2 of the largest
+  // energy here (0.29 on the shipped 0.25 mm mesh, where the guard stops the run). The surface
+  // pass carries the edges' nodes on the yarn's capsules: 4.0e-5 here (7.6e-6 on the 0.25 mm
+  // mesh). A regression bound: it shows the pass closing the balance, not its error's order.
+  EXPECT_LT(HardPulledYarnBalance("surface"), 1e-3);
 }
 
 }  // namespace
