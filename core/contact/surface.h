@@ -108,8 +108,14 @@ class HexGroupFaces final : public ContactFaces {
 // k_y,min the smallest E A / L0 of the yarn, the same whichever segment it touches), taken at
 // the first evaluation (for a node a deletion exposes later, at its first contact) and fixed
 // from then on; with it every node sinks about alike under a uniform pressure (its load and
-// m_a both go with its share of the surface). kBoth runs both passes: where a sample rests on a
-// surface node, both push (locally twice the penalty).
+// m_a both go with its share of the surface). It sees the whole capsule at once: a yarn meshed
+// on an arc that touches a convex surface at its nodes cuts into it between them by the chords'
+// sagitta (the capstan die, 0.67 mm elements on an arc of 5.5 mm: 10 um; on a fixed die of 45
+// to 720 facets an initial contact energy of 4e-3 to 1.8e-2 J, 10 to 40 times the pull's work,
+// which throws the yarn into vibration), so such a yarn must start with its chords clear; the
+// scene reader refuses a yarn that starts inside the solid, by either pass, by more than 1 % of
+// its radius. kBoth runs both passes: where a sample rests on a surface node, both push
+// (locally twice the penalty).
 //
 // Law: f_n = max(0, k_n <-g> - c v_n), c = 2 damping_ratio sqrt(k_n m_c), m_c the point's
 // reduced mass 1 / ((1 - xi)^2 / m_0 + xi^2 / m_1 + sum_a w_a^2 / m_a) (m_0, m_1 the sample's

@@ -56,7 +56,8 @@
 // last step |W(0.05) - W(0.1)| as that extrapolation's error; its quasi-static error from its
 // own push at half speed, and the column model's shear bound as above. Measured: 4.094787 N,
 // -1.23e-3 of the column model, tolerance 3.88e-2 (3 x: mesh 2.9e-3, quasi-static 2.1e-3, shear
-// 8.0e-3, relative); about 54 s more.
+// 8.0e-3, relative); about 54 s more. The solver's sigma_c x 1.05 fails it: +4.79 % against
+// 4.41 %.
 //
 // Rows: (oracle) R = 80 mm: W extrapolated h -> 0 against the column model, estimate the sum of
 // the three errors above; (oracle) the taut yarn's W extrapolated at order 1 against the
