@@ -213,27 +213,21 @@ void SurfaceContact::UpdateLists(const Model& model) {
                  : built_yarn_[3 * sp.a + d];
     long long c[3];
     for (int d = 0; d < 3; ++d) c[d] = static_cast<long long>(std::floor(x[d] / cell_));
-    for (long long dx = -1; dx <= 1; ++dx)
-      for (long long dy = -1; dy <= 1; ++dy)
-        for (long long dz = -1; dz <= 1; ++dz) {
-          auto it = grid_.find(CellKey(c[0] + dx, c[1] + dy, c[2] + dz));
-          if (it == grid_.end()) continue;
-          for (int fi : it->second) {
-            // The face's bounding sphere about its centre against the reach.
-            double centre[3] = {0, 0, 0}, radius2 = 0.0;
-            for (int a : faces[fi])
-              for (int d = 0; d < 3; ++d) centre[d] += 0.25 * n.Position(a, d);
-            for (int a : faces[fi]) {
-              double r2 = 0.0;
-              for (int d = 0; d < 3; ++d) r2 += std::pow(n.Position(a, d) - centre[d], 2);
-              radius2 = std::max(radius2, r2);
-            }
-            double d2 = 0.0;
-            for (int d = 0; d < 3; ++d) d2 += std::pow(x[d] - centre[d], 2);
-            const double lim = std::sqrt(radius2) + reach_;
-            if (d2 <= lim * lim) list_.push_back(fi);
-          }
-        }
+    contact_grid::ForEachNear(grid_, c, [&](int fi) {
+      // The face's bounding sphere about its centre against the reach.
+      double centre[3] = {0, 0, 0}, radius2 = 0.0;
+      for (int a : faces[fi])
+        for (int d = 0; d < 3; ++d) centre[d] += 0.25 * n.Position(a, d);
+      for (int a : faces[fi]) {
+        double r2 = 0.0;
+        for (int d = 0; d < 3; ++d) r2 += std::pow(n.Position(a, d) - centre[d], 2);
+        radius2 = std::max(radius2, r2);
+      }
+      double d2 = 0.0;
+      for (int d = 0; d < 3; ++d) d2 += std::pow(x[d] - centre[d], 2);
+      const double lim = std::sqrt(radius2) + reach_;
+      if (d2 <= lim * lim) list_.push_back(fi);
+    });
   }
   list_start_[points_.size()] = static_cast<int>(list_.size());
 }

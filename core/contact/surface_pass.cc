@@ -20,6 +20,21 @@ using contact_grid::CellKey;
 
 using contact_grid::Dot;
 
+// The squared distance from x to the segment p0 p1, and the parameter t in [0, 1] of its nearest
+// point (1 - t) p0 + t p1.
+double SegmentDistance2(const double* x, const double* p0, const double* p1, double* t) {
+  double e[3], l2 = 0.0, dot = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    e[d] = p1[d] - p0[d];
+    l2 += e[d] * e[d];
+    dot += (x[d] - p0[d]) * e[d];
+  }
+  *t = l2 > 0.0 ? std::clamp(dot / l2, 0.0, 1.0) : 0.0;
+  double d2 = 0.0;
+  for (int d = 0; d < 3; ++d) d2 += std::pow(x[d] - p0[d] - *t * e[d], 2);
+  return d2;
+}
+
 }  // namespace
 
 double SurfaceContact::NodePenalty(const Model& model, int a) const {
@@ -60,26 +75,12 @@ void SurfaceContact::BuildSegmentLists(const Model& model) {
     long long c[3];
     for (int d = 0; d < 3; ++d) c[d] = static_cast<long long>(std::floor(x[d] / cell));
     const std::size_t before = seg_list_.size();
-    for (long long dx = -1; dx <= 1; ++dx)
-      for (long long dy = -1; dy <= 1; ++dy)
-        for (long long dz = -1; dz <= 1; ++dz) {
-          auto it = grid.find(CellKey(c[0] + dx, c[1] + dy, c[2] + dz));
-          if (it == grid.end()) continue;
-          for (int k : it->second) {
-            const double* p0 = &built_yarn_[3 * segments_[k][0]];
-            const double* p1 = &built_yarn_[3 * segments_[k][1]];
-            double e[3], l2 = 0.0, dot = 0.0;
-            for (int d = 0; d < 3; ++d) {
-              e[d] = p1[d] - p0[d];
-              l2 += e[d] * e[d];
-              dot += (x[d] - p0[d]) * e[d];
-            }
-            const double t = l2 > 0.0 ? std::clamp(dot / l2, 0.0, 1.0) : 0.0;
-            double d2 = 0.0;
-            for (int d = 0; d < 3; ++d) d2 += std::pow(x[d] - p0[d] - t * e[d], 2);
-            if (d2 <= reach_ * reach_) seg_list_.push_back(k);
-          }
-        }
+    contact_grid::ForEachNear(grid, c, [&](int k) {
+      double t;
+      if (SegmentDistance2(x, &built_yarn_[3 * segments_[k][0]], &built_yarn_[3 * segments_[k][1]],
+                           &t) <= reach_ * reach_)
+        seg_list_.push_back(k);
+    });
     if (seg_list_.size() == before) continue;
     near_nodes_.push_back(face_nodes_[q]);
     seg_start_.push_back(static_cast<int>(seg_list_.size()));
@@ -104,16 +105,10 @@ void SurfaceContact::NearestSegment(const Nodes& nd, int a, int l0, int l1, int*
   for (int l = l0; l < l1; ++l) {
     const int k = seg_list_[l];
     const int i0 = yarn_[segments_[k][0]], i1 = yarn_[segments_[k][1]];
-    double p[3], e[3], l2 = 0.0, dot = 0.0;
-    for (int d = 0; d < 3; ++d) {
-      p[d] = nd.Position(i0, d);
-      e[d] = nd.Position(i1, d) - p[d];
-      l2 += e[d] * e[d];
-      dot += (x[d] - p[d]) * e[d];
-    }
-    const double tk = l2 > 0.0 ? std::clamp(dot / l2, 0.0, 1.0) : 0.0;
-    double dk = 0.0;
-    for (int d = 0; d < 3; ++d) dk += std::pow(x[d] - p[d] - tk * e[d], 2);
+    const double p0[3] = {nd.Position(i0, 0), nd.Position(i0, 1), nd.Position(i0, 2)};
+    const double p1[3] = {nd.Position(i1, 0), nd.Position(i1, 1), nd.Position(i1, 2)};
+    double tk;
+    const double dk = SegmentDistance2(x, p0, p1, &tk);
     if (dk < *d2) *d2 = dk, *seg = k, *t = tk;
   }
 }

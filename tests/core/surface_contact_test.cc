@@ -316,38 +316,46 @@ TEST(SurfaceContact, YarnOverAFinelyFacetedDieGivesTheCapstanRatioOfTheAnalytica
 TEST(SurfaceContact, AYarnPressedOnAnElasticHexBlockIsCarriedByItsFaces) {
   // A yarn on the top of an elastic block of hexahedra (fixed at its bottom), every yarn node
   // pushed down by 1 mN, settled by mass-proportional damping: the contact carries the load
-  // (the normal forces sum to it) and the block's top dents under the yarn.
-  SceneSpec s;
-  s.chains.push_back(Yarn({0.05e-3, 0.5e-3, 1e-3 + kR}, {1.95e-3, 0.5e-3, 1e-3 + kR}, 10));
-  s.boundaries.push_back({"yarn.all", {true, true, false}});
-  s.loads.push_back({"yarn.all", {0, 0, -1e-3}, {}});
-  s.solver.duration = 1.5e-3;
-  Model m = BuildModel(s);
-  HexBlockSpec b;
-  b.x = {0.0, 2e-3, 8, 1.0, SmallAt::kMin};
-  b.y = {0.0, 1e-3, 4, 1.0, SmallAt::kMin};
-  b.z = {0.0, 1e-3, 4, 1.0, SmallAt::kMin};
-  const int g = AddHexMesh(m, "block", BuildHexBlock(b),
-                           std::make_shared<LinearElastic>(100e6, 0.3, 1000.0), HexSettings{});
-  m.AssembleMass();
-  m.Fix("block.zmin", 0);
-  m.Fix("block.zmin", 1);
-  m.Fix("block.zmin", 2);
-  m.damping_alpha = 5e3;
-  SurfaceContact::Settings cs;
-  cs.yarn_radius = kR;
-  m.contributors.push_back(std::make_unique<SurfaceContact>(
-      m, std::vector<int>{0}, std::make_shared<HexGroupFaces>(m, g), cs));
-  ExplicitSolver solver(m, s.solver);
-  const RunResult r = solver.Run();
-  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
-  const auto& c = static_cast<const SurfaceContact&>(*m.contributors.back());
-  EXPECT_EQ(c.active(), 41);  // 4 samples on each of 10 segments and the last node
-  EXPECT_NEAR(c.HistoryValues()[0], 11e-3, 1e-2 * 11e-3);  // the sum of the normal forces [N]
-  double dent = 0.0;
-  for (int a : m.NodeSet("block.zmax")) dent = std::min(dent, m.nodes.u[2][a]);
-  EXPECT_LT(dent, 0.0);
-  EXPECT_LT(r.ledger.relative_error(), 1e-2);
+  // (the normal forces sum to it), the block's top dents under the yarn and the ledger closes,
+  // by the yarn's samples, by the surface pass (the block's nodes against the yarn's capsules)
+  // and by both.
+  using Passes = SurfaceContact::Settings::Passes;
+  for (const Passes passes : {Passes::kYarn, Passes::kSurface, Passes::kBoth}) {
+    SceneSpec s;
+    s.chains.push_back(Yarn({0.05e-3, 0.5e-3, 1e-3 + kR}, {1.95e-3, 0.5e-3, 1e-3 + kR}, 10));
+    s.boundaries.push_back({"yarn.all", {true, true, false}});
+    s.loads.push_back({"yarn.all", {0, 0, -1e-3}, {}});
+    s.solver.duration = 1.5e-3;
+    Model m = BuildModel(s);
+    HexBlockSpec b;
+    b.x = {0.0, 2e-3, 8, 1.0, SmallAt::kMin};
+    b.y = {0.0, 1e-3, 4, 1.0, SmallAt::kMin};
+    b.z = {0.0, 1e-3, 4, 1.0, SmallAt::kMin};
+    const int g = AddHexMesh(m, "block", BuildHexBlock(b),
+                             std::make_shared<LinearElastic>(100e6, 0.3, 1000.0), HexSettings{});
+    m.AssembleMass();
+    for (int d = 0; d < 3; ++d) m.Fix("block.zmin", d);
+    m.damping_alpha = 5e3;
+    SurfaceContact::Settings cs;
+    cs.yarn_radius = kR;
+    cs.passes = passes;
+    m.contributors.push_back(std::make_unique<SurfaceContact>(
+        m, std::vector<int>{0}, std::make_shared<HexGroupFaces>(m, g), cs));
+    ExplicitSolver solver(m, s.solver);
+    const RunResult r = solver.Run();
+    ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+    const auto& c = static_cast<const SurfaceContact&>(*m.contributors.back());
+    if (passes == Passes::kYarn) {
+      EXPECT_EQ(c.active(), 41);  // 4 samples on each of 10 segments and the last node
+    } else {
+      EXPECT_GT(c.HistoryValues()[4], 0.0);  // surface nodes in contact
+    }
+    EXPECT_NEAR(c.HistoryValues()[0], 11e-3, 1e-2 * 11e-3);  // the sum of the normal forces [N]
+    double dent = 0.0;
+    for (int a : m.NodeSet("block.zmax")) dent = std::min(dent, m.nodes.u[2][a]);
+    EXPECT_LT(dent, 0.0);
+    EXPECT_LT(r.ledger.relative_error(), 1e-2);
+  }
 }
 
 TEST(SurfaceContact, FacesExposedByDeletionJoinAndTheRemovedSpringsEnergyIsBooked) {

@@ -9,11 +9,8 @@
 #include <string>
 
 #include "core/contact/surface.h"
-#include "core/elements/hex/mesh.h"
-#include "core/materials/crushable_foam.h"
 #include "core/model/scene.h"
 #include "core/solver/explicit_solver.h"
-#include "io/material_reader.h"
 #include "io/scene_reader.h"
 #include "tests/core/surface_test_util.h"
 #include "verification/suite.h"
@@ -149,42 +146,6 @@ TEST(SurfacePass, TheStableIncrementBoundsAYarnOnTheSurfacesSprings) {
   EXPECT_EQ(RunOnTheSurfacesSprings(1.0), RunStatus::kCompleted);
   EXPECT_EQ(RunOnTheSurfacesSprings(1.5), RunStatus::kCompleted);
   EXPECT_NE(RunOnTheSurfacesSprings(1.55), RunStatus::kCompleted);
-}
-
-TEST(SurfacePass, AYarnPressedOnAnElasticHexBlockIsCarriedAndKeepsTheBalance) {
-  // The block of AYarnPressedOnAnElasticHexBlockIsCarriedByItsFaces (elastic, 8 x 4 x 4
-  // hexahedra of 0.25 mm, fixed at its bottom) with a yarn on its top pushed down by 1 mN a
-  // node and settled by mass-proportional damping, once by the surface pass alone and once by
-  // both passes: the contact carries the load and the ledger closes.
-  for (const Passes passes : {Passes::kSurface, Passes::kBoth}) {
-    SceneSpec s;
-    s.chains.push_back(Yarn({0.05e-3, 0.5e-3, 1e-3 + kR}, {1.95e-3, 0.5e-3, 1e-3 + kR}, 10));
-    s.boundaries.push_back({"yarn.all", {true, true, false}});
-    s.loads.push_back({"yarn.all", {0, 0, -1e-3}, {}});
-    s.solver.duration = 1.5e-3;
-    Model m = BuildModel(s);
-    HexBlockSpec b;
-    b.x = {0.0, 2e-3, 8, 1.0, SmallAt::kMin};
-    b.y = {0.0, 1e-3, 4, 1.0, SmallAt::kMin};
-    b.z = {0.0, 1e-3, 4, 1.0, SmallAt::kMin};
-    const int g = AddHexMesh(m, "block", BuildHexBlock(b),
-                             std::make_shared<LinearElastic>(100e6, 0.3, 1000.0), HexSettings{});
-    m.AssembleMass();
-    for (int d = 0; d < 3; ++d) m.Fix("block.zmin", d);
-    m.damping_alpha = 5e3;
-    SurfaceContact::Settings cs;
-    cs.yarn_radius = kR;
-    cs.passes = passes;
-    m.contributors.push_back(std::make_unique<SurfaceContact>(
-        m, std::vector<int>{0}, std::make_shared<HexGroupFaces>(m, g), cs));
-    ExplicitSolver solver(m, s.solver);
-    const RunResult r = solver.Run();
-    ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
-    const auto& c = static_cast<const SurfaceContact&>(*m.contributors.back());
-    EXPECT_GT(c.HistoryValues()[4], 0.0);                    // surface nodes in contact
-    EXPECT_NEAR(c.HistoryValues()[0], 11e-3, 1e-2 * 11e-3);  // the sum of the normal forces [N]
-    EXPECT_LT(r.ledger.relative_error(), 1e-2);
-  }
 }
 
 // The shipped yarn_on_foam_block scene (a yarn of radius 0.4 mm across a Rohacell 71 RIST block,
