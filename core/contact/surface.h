@@ -147,9 +147,9 @@ class HexGroupFaces final : public ContactFaces {
 // sqrt(m_0), -t / sqrt(m_1)): a surface node's row gets k_2 g_a (g_a + G_y) (one contact), a
 // yarn node's g_i (g + G_y) times the sum of k_2 over the surface nodes listed near its
 // segments (at weight at most 1; at least the largest k_2), G_y the largest 1 / sqrt(m) of the
-// yarn's nodes. A node whose three
-// DOFs are all fixed or prescribed is not in the eigenproblem: its 1 / sqrt(m) counts as 0 and
-// its elements' frequencies are left out (a prescribed yarn adds nothing). So
+// yarn's nodes. A node whose three DOFs are all fixed or prescribed is not in the eigenproblem:
+// its 1 / sqrt(m) counts as 0 and its elements' frequencies are left out (a prescribed yarn
+// adds nothing). So
 //   dt = s(damping_ratio) 2 / sqrt(omega_A^2 + lambda_B),
 // omega_A^2 the largest over the yarn and face nodes of their elements' frequency bound (truss:
 // 2 / dt_e of each adjacent element, exact for it with its own lumped mass; solid: NodeOmega),

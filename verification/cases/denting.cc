@@ -1,11 +1,11 @@
-// Verification case denting: a long rigid cylinder pressed into the flat top of a crushable-foam
-// layer in plane strain, meshed in 8-node hexahedra, against the denting oracle of
-// verification/oracles/denting.h (thesis Section 5.2.4, Figure 5.6: the yarn denting the foam
-// under its tension). Rohacell 71 RIST (data/foam/rohacell_71rist.toml, nu = 0, plastic Poisson's
-// ratio 0) without damage: under the cylinder each column crushes uniaxially at sigma_c, so the
-// force per unit length is sigma_c times the contact width, F / L = sigma_c 2 sqrt(2 R d - d^2),
-// less the columns at the contact's edges that are still elastic (the column model's edge,
-// DentingElasticEdge).
+// Verification case denting: a long rigid cylinder, and then a taut yarn of the same radius,
+// pressed into the flat top of a crushable-foam layer in plane strain, meshed in 8-node
+// hexahedra, against the denting oracle of verification/oracles/denting.h (thesis Section
+// 5.2.4, Figure 5.6: the yarn denting the foam under its tension). Rohacell 71 RIST
+// (data/foam/rohacell_71rist.toml, nu = 0, plastic Poisson's ratio 0) without damage: under the
+// cylinder each column crushes uniaxially at sigma_c, so the force per unit length is sigma_c
+// times the contact width, F / L = sigma_c 2 sqrt(2 R d - d^2), less the columns at the
+// contact's edges that are still elastic (the column model's edge, DentingElasticEdge).
 //
 // SCENE: a layer of height H = 2 mm bonded to a rigid base (its bottom fixed), the cylinder's
 // axis along y, pushed down by d = 0.3 mm (strain 0.15, the plateau: sigma_c there is 5e-5 above
